@@ -36,16 +36,6 @@ DATASET_COLUMNS = {  # name: unit, meaning (SPEC.md "Dataset contract")
 ROAD_CLASS_CATEGORIES = ["urban", "suburban", "highway", "cycle"]
 
 
-def route_profile_from_trace(trace: pd.DataFrame):
-    """Grade and elevation over distance from the SUMO trace (where the ego moved)."""
-    from vehicle import RouteProfile
-
-    dist = trace["distance_m"].to_numpy()
-    keep = np.concatenate([[True], np.diff(dist) > 1e-6])
-    return RouteProfile(distance_m=dist[keep], grade_pct=trace["grade_pct"].to_numpy()[keep],
-                        elevation_m=trace["z_m"].to_numpy()[keep])
-
-
 def _lookup_by_distance(trace: pd.DataFrame, distance_m: np.ndarray, column: str) -> np.ndarray:
     dist = trace["distance_m"].to_numpy()
     idx = np.clip(np.searchsorted(dist, distance_m, side="right") - 1, 0, len(dist) - 1)
@@ -60,16 +50,57 @@ def drive_to_frame(columns: dict[str, np.ndarray], *, speed_limit_mps, road_clas
     return pd.DataFrame({name: data[name] for name in DATASET_COLUMNS})
 
 
-def dataset_from_trace(trace: pd.DataFrame, vehicle, *, regen: bool = False) -> pd.DataFrame:
-    """Drive the BEV after the SUMO ego: target = SUMO speed, grade at the BEV's own position."""
-    from vehicle import simulate_drive
+class TraceDrive:
+    """The BEV driven after the SUMO ego while the trace arrives, chunk by chunk.
 
-    t_s = trace["t_s"].to_numpy()
-    cols = simulate_drive(t_s, trace["speed_mps"].to_numpy(), route_profile_from_trace(trace),
-                          vehicle=vehicle, regen=regen)
-    dist = cols["distance_m"]
-    return drive_to_frame(cols, speed_limit_mps=_lookup_by_distance(trace, dist, "speed_limit_mps"),
-                          road_class=_lookup_by_distance(trace, dist, "road_class").astype(object))
+    Target = SUMO speed; the route profile (grade and elevation over distance) is the trace's
+    own where the ego moved; the BEV looks both up at its own position. Call it with each chunk
+    of trace columns (`pipeline.sumo_run.run_trace`'s ``on_rows``), then `finish` with the
+    whole trace. ready() says whether to drive now (False while the kernel still loads in
+    another thread: the chunks wait and the caller's pipe reader never stalls).
+    """
+
+    def __init__(self, vehicle, *, sample_time_s: float, regen: bool = False, ready=None):
+        from vehicle import DriveStream
+
+        self._stream = DriveStream(sample_time_s, vehicle=vehicle, regen=regen)
+        self._ready = ready
+        self._pending: list[dict] = []
+        self._last_m: float | None = None
+
+    def __call__(self, columns: dict) -> None:
+        self._pending.append(columns)
+        if self._ready is None or self._ready():
+            self._drive()
+
+    def _drive(self) -> None:
+        for columns in self._pending:
+            dist = np.asarray(columns["distance_m"], dtype=np.float64)
+            before = [self._last_m] if self._last_m is not None else []
+            keep = np.diff(np.concatenate([before, dist])) > 1e-6  # points where the ego moved
+            if not before and dist.size:
+                keep = np.concatenate([[True], keep])
+            if dist.size:
+                self._last_m = float(dist[-1])
+            self._stream.extend(columns["speed_mps"], dist[keep], np.asarray(columns["grade_pct"])[keep],
+                                np.asarray(columns["z_m"])[keep])
+        self._pending.clear()
+
+    def finish(self, trace: pd.DataFrame) -> pd.DataFrame:
+        """The dataset table of the whole trace (every chunk must have been passed)."""
+        self._drive()
+        cols = self._stream.finish(trace["t_s"].to_numpy())
+        dist = cols["distance_m"]
+        return drive_to_frame(cols, speed_limit_mps=_lookup_by_distance(trace, dist, "speed_limit_mps"),
+                              road_class=_lookup_by_distance(trace, dist, "road_class").astype(object))
+
+
+def dataset_from_trace(trace: pd.DataFrame, vehicle, *, regen: bool = False) -> pd.DataFrame:
+    """Drive the BEV after a whole SUMO ego trace (`TraceDrive` in one chunk)."""
+    t = trace["t_s"].to_numpy()
+    drive = TraceDrive(vehicle, sample_time_s=float(t[1] - t[0]) if len(t) > 1 else 0.1, regen=regen)
+    drive({name: trace[name].to_numpy() for name in ("speed_mps", "distance_m", "grade_pct", "z_m")})
+    return drive.finish(trace)
 
 
 def dataset_from_cycle(cycle, vehicle, *, regen: bool = False) -> pd.DataFrame:

@@ -11,9 +11,10 @@ import threading
 import time
 from pathlib import Path
 
-from pipeline.dataset import (DATASET_COLUMNS, dataset_from_cycle, dataset_from_trace,
-                              dataset_summary, vehicle_metadata)
+from pipeline.dataset import (DATASET_COLUMNS, TraceDrive, dataset_from_cycle, dataset_summary,
+                              vehicle_metadata)
 from pipeline.outputs import staged_output, write_json, write_table
+from pipeline.scenario import build_scenario, resolve_scenario
 from pipeline.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
 
 DEFAULT_VEHICLE = "leaf_2011"
@@ -29,20 +30,24 @@ def _warm_vehicle(params) -> None:
     """Load the compiled BEV kernel (numba cache) on a short trace."""
     import numpy as np
 
-    from vehicle import simulate_drive
+    from vehicle import DriveStream
 
-    t_s = np.arange(20) * 0.1
-    simulate_drive(t_s, np.linspace(0.0, 2.0, 20), None, vehicle=params)
+    stream = DriveStream(0.1, vehicle=params)
+    stream.extend(np.linspace(0.0, 2.0, 20), np.linspace(0.0, 2.0, 20), np.zeros(20), np.zeros(20))
+    stream.finish()
 
 
 def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: str | Path | None = None,
              duration_s: float | None = None, regen: bool = False, progress=None,
-             plots: bool = False, fill_gaps: str | Path | None = None) -> dict:
+             plots: bool = False, fill_gaps: str | Path | None = None, overlap: bool = True) -> dict:
     """Run the scenario with `seed`, drive the BEV after the ego, write the outputs.
 
     The SUMO ego's maximum speed is the car's top speed, so SUMO never asks for more than the car
     can do flat out. Same scenario sources, seed and parameters give the same bytes.
     fill_gaps: a coverage.json whose gaps become ego manoeuvres (pipeline.gapfill).
+    overlap: drive the BEV on the trace's chunks while SUMO drives on (a second core does the
+    BEV); False drives it once SUMO is done (one core a job: what a batch on every core wants).
+    The dataset is the same either way, bit for bit.
     """
     from vehicle import top_speed_mps
 
@@ -53,15 +58,19 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         from pipeline.gapfill import load_gaps, plan_manoeuvres
 
         plan = plan_manoeuvres(load_gaps(fill_gaps), seed=seed)
-    # the BEV kernel loads while SUMO runs (the caller waits on the worker's pipe meanwhile)
+    built = build_scenario(resolve_scenario(scenario))
+    # the BEV kernel loads in a thread while SUMO starts, then drives each chunk of the trace as
+    # it arrives (SUMO runs on in its own process): the lap's BEV run is done when SUMO is
     warm = threading.Thread(target=_warm_vehicle, args=(params,), daemon=True)
     warm.start()
-    trace, stats, built = run_scenario_trace(scenario, seed, duration_s=duration_s, progress=progress,
-                                             gap_plan=plan,
+    drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen,
+                       ready=lambda: overlap and not warm.is_alive())
+    trace, stats, built = run_scenario_trace(built, seed, duration_s=duration_s, progress=progress,
+                                             on_rows=drive, gap_plan=plan,
                                              ego_max_speed_mps=round(float(top_speed_mps(params)), 3))
     warm.join()
     sc = built.scenario
-    df = dataset_from_trace(trace, params, regen=regen)
+    df = drive.finish(trace)
     summary = dataset_summary(df)
     tsum = trace_summary(trace, stats)
     for key in ("traffic_light_stops", "teleports", "collisions"):

@@ -69,7 +69,10 @@ def content_hash(df: pd.DataFrame) -> str:
     for name in df.columns:
         col = df[name]
         digest.update(f"{name}:{col.dtype}".encode())
-        if col.dtype == object or isinstance(col.dtype, pd.CategoricalDtype) or pd.api.types.is_string_dtype(col.dtype):
+        if isinstance(col.dtype, pd.CategoricalDtype):  # the categories, then each row's code
+            digest.update("\x1f".join(map(str, col.cat.categories)).encode())
+            digest.update(np.ascontiguousarray(col.cat.codes.to_numpy(), dtype=np.int32).tobytes())
+        elif col.dtype == object or pd.api.types.is_string_dtype(col.dtype):
             digest.update("\x1f".join(map(str, col.tolist())).encode())
         else:
             digest.update(np.ascontiguousarray(col.to_numpy()).tobytes())
@@ -89,7 +92,10 @@ def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object]) -> st
     meta["content_hash"] = digest
     kv = {k.encode(): v.encode() for k, v in sorted(meta.items())}
     table = table.replace_schema_metadata(kv)  # drop pandas' own metadata: same bytes every time
-    pq.write_table(table, path, compression="snappy", write_statistics=True)  # fastest to write, read everywhere
+    # snappy: fastest to write, read everywhere; dictionary encoding where the column is a
+    # category (trying it on float columns only costs time: their values hardly repeat)
+    categories = [f.name for f in table.schema if pa.types.is_dictionary(f.type)]
+    pq.write_table(table, path, compression="snappy", write_statistics=True, use_dictionary=categories)
     return digest
 
 

@@ -42,24 +42,25 @@ def make_request(built: BuiltScenario, seed: int, *, duration_s: float | None = 
         events=tuple(events), record_demand=record_demand)
 
 
-def run_scenario_trace(scenario: str | Path, seed: int, *, duration_s: float | None = None,
-                       progress=None, gap_plan: dict | None = None,
+def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, duration_s: float | None = None,
+                       progress=None, on_rows=None, gap_plan: dict | None = None,
                        **ego) -> tuple[pd.DataFrame, dict, BuiltScenario]:
     """Build (if needed) and run a scenario; returns (trace table, run stats, build).
 
     gap_plan: manoeuvres from `pipeline.gapfill.plan_manoeuvres` for this run; a scenario's own
     [gap_filling] table (written by `scenario new --fill-gaps`) is used when none is given.
+    on_rows: called with each chunk of trace columns while SUMO runs (see `run_trace`).
     """
     from pipeline.gapfill import place_events
 
     wall0 = time.perf_counter()
-    built = build_scenario(resolve_scenario(scenario))
+    built = scenario if isinstance(scenario, BuiltScenario) else build_scenario(resolve_scenario(scenario))
     plan = gap_plan or built.scenario.config.get("gap_filling")
     events = place_events(plan, built.route_info(), seed=seed) if plan else ()
     req = make_request(built, seed, duration_s=duration_s, events=events, **ego)
     if plan:
         req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan["sporty_share"]})
-    result = run_trace(req, progress=progress)
+    result = run_trace(req, progress=progress, on_rows=on_rows)
     info = req.route_info
     cols = result["columns"]
     names = np.array([e["id"] for e in info["edges"]], dtype=object)

@@ -22,10 +22,11 @@ from vehicle.physics import (
     torque_envelope_nm,
 )
 from vehicle.route import RouteProfile
-from vehicle.simulate import COLUMNS, ENERGY_TERMS, simulate_drive, simulate_drive_energy, simulate_pedal
+from vehicle.simulate import (COLUMNS, ENERGY_TERMS, DriveStream, simulate_drive, simulate_drive_energy,
+                              simulate_pedal)
 
 __all__ = [
-    "COLUMNS", "DEFAULT_VEHICLE", "ENERGY_TERMS", "DriverParams", "DriverParamsError", "RouteProfile",
+    "COLUMNS", "DEFAULT_VEHICLE", "ENERGY_TERMS", "DriveStream", "DriverParams", "DriverParamsError", "RouteProfile",
     "TraceError", "VehicleParams", "VehicleParamsError", "available_vehicles", "load_vehicle_params",
     "motor_loss_w", "pedal_torque_request_nm", "road_load_force_n", "simulate_drive", "simulate_drive_energy",
     "simulate_pedal", "top_speed_mps", "torque_envelope_nm", "vehicle_params_dict", "vehicle_params_from_dict",

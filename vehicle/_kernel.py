@@ -435,7 +435,86 @@ def motor_loss_array(torque, omega, kv):
     return out
 
 
-# ---- the simulation ------------------------------------------------------------------------------
+# ---- the simulation: a state vector carried between calls, so that a trace can be driven as it grows
+
+ST_V = 0  # speed, m/s
+ST_S = 1  # travelled distance, m
+ST_SOC = 2  # state of charge, fraction
+ST_A_PREV = 3  # acceleration of the last step, m/s2
+ST_RI = 4  # route segment index
+ST_OMEGA = 5  # motor speed, rad/s
+ST_MODE = 6  # MODE_*
+ST_PEDAL = 7  # %
+ST_BRAKE = 8  # %
+ST_T_RL = 9  # rate-limited torque request, Nm
+ST_AJ1 = 10  # anti-jerk filter states, Nm
+ST_AJ2 = 11
+ST_TORQUE = 12  # motor torque, Nm
+ST_GAP = 13  # distance behind the target, m
+ST_J = 14  # the next internal step
+ST_DELAY = 15  # the driver's perception delay line starts here
+N_STATE_FIXED = ST_DELAY
+
+
+@njit(cache=True)
+def delay_steps(kd, dt_out, n_sub):
+    """Length of the driver's perception delay line, internal steps."""
+    return int(round(kd.reaction_delay_s / (dt_out / n_sub))) + 1
+
+
+@njit(cache=True)
+def init_state(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, route_s, route_grade,
+               v0, soc0, state):
+    """Steady state at the first sample (speed v0, state of charge soc0) into ``state``.
+
+    ``state`` has N_STATE_FIXED + delay_steps(kd, dt_out, n_sub) entries; v_target (closed loop)
+    or pedal_in/brake_in (open loop) need their samples up to preview_s only.
+    """
+    r = kv.wheel_radius_m
+    for i in range(ST_DELAY, state.shape[0]):
+        state[i] = v0
+    v = v0
+    s = 0.0
+    ri = 0
+    grade = route_value(route_s, route_grade, s, ri)
+    theta = math.atan(grade * 0.01)
+    omega = kv.gear_ratio * v / r
+    mode = MODE_ACCEL
+    if closed_loop:
+        brake = 0.0
+        pedal = 0.0
+        if v > kd.stop_speed_mps:
+            torque_ss = motor_torque_for_force(road_load_n(v, math.sin(theta), math.cos(theta), kv), kv)
+            pedal = pedal_for_torque(torque_ss, omega, kv, regen)
+        elif sample_uniform(v_target, kd.preview_s, dt_out) <= kd.stop_speed_mps:
+            mode = MODE_HOLD
+            brake = kd.hold_brake_pct
+    else:
+        pedal = pedal_in[0]
+        brake = brake_in[0]
+    torque0 = pedal_request_nm(pedal, omega, kv, regen)
+    if torque0 > 0.0:
+        torque0 = min(torque0, max(limiter_cap_nm(v, kv), 0.0))
+    t_min, t_max = battery_torque_limits(omega, kv)
+    env = envelope_nm(omega, kv)
+    torque0 = clip(torque0, max(-env, t_min), min(env, t_max))
+    fz0 = driven_axle_load_n(0.0, math.sin(theta), math.cos(theta), kv)
+    omega = motor_speed_radps(v, tyre_slip(wheel_force_n(torque0, kv), fz0, kv), kv)
+    state[ST_V] = v
+    state[ST_S] = s
+    state[ST_SOC] = soc0
+    state[ST_A_PREV] = 0.0
+    state[ST_RI] = ri
+    state[ST_OMEGA] = omega
+    state[ST_MODE] = mode
+    state[ST_PEDAL] = pedal
+    state[ST_BRAKE] = brake
+    state[ST_T_RL] = torque0
+    state[ST_AJ1] = torque0
+    state[ST_AJ2] = torque0
+    state[ST_TORQUE] = torque0
+    state[ST_GAP] = 0.0
+    state[ST_J] = 0
 
 
 @njit(cache=True)
@@ -467,9 +546,29 @@ def run(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in,
     ledger : array of shape (N_LEDGER,)
         Filled with the energy totals, J.
     """
-    n = out.shape[0]
+    state = np.empty(N_STATE_FIXED + delay_steps(kd, dt_out, n_sub))
+    init_state(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, route_s, route_grade,
+               v0, soc0, state)
+    for i in range(N_LEDGER):
+        ledger[i] = 0.0
+    run_steps(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, speed_limit,
+              route_s, route_grade, route_elev, ocv_soc, ocv_cell_v, True, state, out, ledger)
+
+
+@njit(cache=True)
+def run_steps(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, speed_limit,
+              route_s, route_grade, route_elev, ocv_soc, ocv_cell_v, final, state, out, ledger):
+    """Advance the run held in ``state`` (see `run` for the arguments); returns the samples done.
+
+    final: the inputs are complete, run to their last sample. Otherwise they are a prefix of
+    longer inputs: stop before the first step that would look past their end (the driver's
+    preview, the route profile at the car's position), so that driving a trace piece by piece
+    gives the very bits of one call on the whole trace. ``out`` must hold every sample; the
+    ledger accumulates.
+    """
+    n_samples = v_target.shape[0] if closed_loop else pedal_in.shape[0]
     h = dt_out / n_sub
-    n_steps = (n - 1) * n_sub + 1
+    n_steps = (n_samples - 1) * n_sub + 1
     r = kv.wheel_radius_m
     m = kv.mass_kg
     meq = kv.mass_equivalent_kg
@@ -480,55 +579,32 @@ def run(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in,
         alpha_aj = 1.0 - math.exp(-h / kv.antijerk_time_constant_s)
     else:
         alpha_aj = 1.0
-    for i in range(N_LEDGER):
-        ledger[i] = 0.0
-
-    # driver's perception delay line
-    n_delay = int(round(kd.reaction_delay_s / h))
-    delay_len = n_delay + 1
-    v_seen_buf = np.empty(delay_len)
-    for i in range(delay_len):
-        v_seen_buf[i] = v0
+    delay_len = state.shape[0] - ST_DELAY
+    v_seen_buf = state[ST_DELAY:]
     half_window = 0.5 * kd.preview_window_s
+    look_ahead_s = kd.preview_s + half_window if closed_loop else 0.0
+    last_sample = n_samples - 1.5  # a lookup beyond this would interpolate towards samples not there yet
+    route_end = route_s[route_s.shape[0] - 1]
 
-    # ---- initial state: steady state for the first sample
-    v = v0
-    s = 0.0
-    soc = soc0
-    a_prev = 0.0
-    ri = 0
-    grade = route_value(route_s, route_grade, s, ri)
-    theta = math.atan(grade * 0.01)
-    omega = kv.gear_ratio * v / r
-    mode = MODE_ACCEL
-    if closed_loop:
-        brake = 0.0
-        pedal = 0.0
-        if v > kd.stop_speed_mps:
-            torque_ss = motor_torque_for_force(road_load_n(v, math.sin(theta), math.cos(theta), kv), kv)
-            pedal = pedal_for_torque(torque_ss, omega, kv, regen)
-        elif sample_uniform(v_target, kd.preview_s, dt_out) <= kd.stop_speed_mps:
-            mode = MODE_HOLD
-            brake = kd.hold_brake_pct
-    else:
-        pedal = pedal_in[0]
-        brake = brake_in[0]
-    torque0 = pedal_request_nm(pedal, omega, kv, regen)
-    if torque0 > 0.0:
-        torque0 = min(torque0, max(limiter_cap_nm(v, kv), 0.0))
-    t_min, t_max = battery_torque_limits(omega, kv)
-    env = envelope_nm(omega, kv)
-    torque0 = clip(torque0, max(-env, t_min), min(env, t_max))
-    fz0 = driven_axle_load_n(0.0, math.sin(theta), math.cos(theta), kv)
-    omega = motor_speed_radps(v, tyre_slip(wheel_force_n(torque0, kv), fz0, kv), kv)
-    t_rl = torque0
-    aj1 = torque0
-    aj2 = torque0
-    torque = torque0
-    gap = 0.0
-
-    for j in range(n_steps):
+    v = state[ST_V]
+    s = state[ST_S]
+    soc = state[ST_SOC]
+    a_prev = state[ST_A_PREV]
+    ri = int(state[ST_RI])
+    omega = state[ST_OMEGA]
+    mode = int(state[ST_MODE])
+    pedal = state[ST_PEDAL]
+    brake = state[ST_BRAKE]
+    t_rl = state[ST_T_RL]
+    aj1 = state[ST_AJ1]
+    aj2 = state[ST_AJ2]
+    torque = state[ST_TORQUE]
+    gap = state[ST_GAP]
+    j = int(state[ST_J])
+    while j < n_steps:
         t = j * h
+        if not final and ((t + look_ahead_s) / dt_out >= last_sample or s >= route_end):
+            break
         record = j % n_sub == 0
         # ---- road at the car's own position
         ri = route_index(route_s, s, ri)
@@ -548,7 +624,7 @@ def run(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in,
             vt_prev = sample_uniform(v_target, t_prev, dt_out)
             a_ff = (sample_uniform(v_target, t_prev + half_window, dt_out)
                     - sample_uniform(v_target, t_prev - half_window, dt_out)) / kd.preview_window_s
-            k_lim = min(int(t / dt_out + 1e-9), n - 1)
+            k_lim = min(int(t / dt_out + 1e-9), n_samples - 1)
             limit = speed_limit[k_lim]
             if v_target_now <= kd.stop_speed_mps:
                 gap = 0.0
@@ -705,3 +781,21 @@ def run(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in,
         v = v1
         omega = omega1
         a_prev = a_eff
+        j += 1
+
+    state[ST_V] = v
+    state[ST_S] = s
+    state[ST_SOC] = soc
+    state[ST_A_PREV] = a_prev
+    state[ST_RI] = ri
+    state[ST_OMEGA] = omega
+    state[ST_MODE] = mode
+    state[ST_PEDAL] = pedal
+    state[ST_BRAKE] = brake
+    state[ST_T_RL] = t_rl
+    state[ST_AJ1] = aj1
+    state[ST_AJ2] = aj2
+    state[ST_TORQUE] = torque
+    state[ST_GAP] = gap
+    state[ST_J] = j
+    return (j + n_sub - 1) // n_sub

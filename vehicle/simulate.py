@@ -16,7 +16,7 @@ from vehicle.driver import DriverParams
 from vehicle.errors import TraceError
 from vehicle.parameters import VehicleParams
 from vehicle.physics import kernel_driver, kernel_vehicle
-from vehicle.route import RouteProfile
+from vehicle.route import RouteProfile, _as_profile_array
 
 COLUMNS = (
     "t_s", "vx_mps", "pedal_pct", "brake_pct", "omega_radps", "torque_nm", "torque_demand_nm",
@@ -57,7 +57,9 @@ def _check_time(t_s: object) -> tuple[np.ndarray, float]:
         raise TraceError(
             f"t_s: not increasing at index {i} (t_s={t[i]:g} after {t[i - 1]:g}); expected strictly increasing times"
         )
-    step = (t[-1] - t[0]) / (t.size - 1)
+    # the mean step to 12 significant digits: 0.1 s stays 0.1 whatever the length of the trace
+    # (the float mean of a long grid is off by an ulp or two, and every internal step with it)
+    step = float(f"{(t[-1] - t[0]) / (t.size - 1):.12g}")
     bad = np.flatnonzero(np.abs(dt - step) > 1e-6 * step + 1e-9)
     if bad.size:
         i = int(bad[0]) + 1
@@ -65,7 +67,7 @@ def _check_time(t_s: object) -> tuple[np.ndarray, float]:
             f"t_s: uneven spacing at index {i} (t_s={t[i]:g}, step {dt[i - 1]:g} s); "
             f"expected evenly spaced times (step {step:g} s)"
         )
-    return t, float(step)
+    return t, step
 
 
 def _check_trace(name: str, values: object, t: np.ndarray, low: float, high: float | None,
@@ -256,3 +258,133 @@ def simulate_pedal(t_s: object, pedal_pct: object, brake_pct: object = None, rou
     columns, _ = _run(t, dt_out, n_sub, vehicle, DriverParams(), regen, False, np.zeros(t.size), pedal, brake,
                       np.full(t.size, np.nan), route, float(initial_speed_mps), soc0)
     return columns
+
+
+class DriveStream:
+    """Drive a target speed trace that arrives in pieces, as a simulation produces it.
+
+    The same run as :func:`simulate_drive` on the whole trace, bit for bit: each piece is driven
+    as far as the driver's preview and the route profile already reach, the rest waits for the
+    next piece. A caller can so drive the BEV on the first part of a lap while SUMO still drives
+    the rest.
+
+    Parameters
+    ----------
+    sample_time_s : float
+        Spacing of the target samples, s (the first sample is at t = 0).
+    vehicle, driver, regen, internal_step_s, initial_soc_pct
+        As for :func:`simulate_drive`. The speed limit is not used (NaN).
+
+    Examples
+    --------
+    >>> stream = DriveStream(0.1, vehicle=params)          # doctest: +SKIP
+    >>> for speed, dist, grade, elev in pieces:             # doctest: +SKIP
+    ...     stream.extend(speed, dist, grade, elev)
+    >>> columns = stream.finish(t_s)                        # doctest: +SKIP
+    """
+
+    _MIN_START_SAMPLES = 16  # the first call needs the preview of the first sample
+
+    def __init__(self, sample_time_s: float, *, vehicle: VehicleParams, driver: DriverParams = _DEFAULT_DRIVER,
+                 regen: bool = False, internal_step_s: float = 0.01, initial_soc_pct: float = 90.0):
+        if not isinstance(sample_time_s, (int, float)) or not math.isfinite(sample_time_s) or sample_time_s <= 0:
+            raise TraceError(f"sample_time_s: {sample_time_s!r}; expected a sample time > 0 s")
+        self.dt_out = float(f"{float(sample_time_s):.12g}")
+        self.n_sub = _sub_steps(internal_step_s, self.dt_out)
+        self._soc0 = _check_soc(initial_soc_pct)
+        self._regen = bool(regen)
+        self._kv = kernel_vehicle(vehicle)
+        self._kd = kernel_driver(driver)
+        self._ocv_soc = np.asarray(vehicle.battery_ocv_soc_pct, dtype=np.float64) / 100.0
+        self._ocv_cell = np.asarray(vehicle.battery_ocv_cell_v, dtype=np.float64)
+        self._v = np.empty(4096)
+        self._route = np.empty((3, 4096))
+        self._out = np.empty((4096, _kernel.N_CHANNELS))
+        self._n = 0  # target samples so far
+        self._m = 0  # route points so far
+        self._ledger = np.zeros(_kernel.N_LEDGER)
+        self._state = None
+        self.samples_done = 0
+        self._finished = False
+
+    @staticmethod
+    def _grow(buf: np.ndarray, need: int, axis: int) -> np.ndarray:
+        size = buf.shape[axis]
+        if need <= size:
+            return buf
+        while size < need:
+            size *= 2
+        shape = list(buf.shape)
+        shape[axis] = size
+        bigger = np.empty(shape)
+        index = [slice(None)] * buf.ndim
+        index[axis] = slice(0, buf.shape[axis])
+        bigger[tuple(index)] = buf
+        return bigger
+
+    def extend(self, v_target_mps: object, route_distance_m: object = (), route_grade_pct: object = (),
+               route_elevation_m: object = ()) -> int:
+        """Append target samples and route profile points; drive as far as they allow.
+
+        The route points continue the profile (strictly increasing distance, see
+        :class:`RouteProfile`); they may come in pieces of their own. Returns the samples driven
+        so far.
+        """
+        if self._finished:
+            raise TraceError("DriveStream.extend: the stream is finished; expected a new DriveStream")
+        n_new = np.size(v_target_mps)
+        t_new = (self._n + np.arange(n_new)) * self.dt_out
+        v = _check_trace("v_target_mps", v_target_mps, t_new, 0.0, None) if n_new else np.empty(0)
+        dist = _as_profile_array("distance_m", route_distance_m, None)
+        grade = _as_profile_array("grade_pct", route_grade_pct, dist.size)
+        elev = _as_profile_array("elevation_m", route_elevation_m, dist.size)
+        if dist.size:
+            joined = np.concatenate([self._route[0, self._m - 1:self._m], dist])
+            bad = np.flatnonzero(np.diff(joined) <= 0.0)
+            if bad.size:
+                i = self._m - min(self._m, 1) + int(bad[0]) + 1
+                raise TraceError(f"route.distance_m: not increasing at index {i}; expected strictly increasing distances")
+        self._v = self._grow(self._v, self._n + v.size, 0)
+        self._v[self._n:self._n + v.size] = v
+        self._n += v.size
+        self._route = self._grow(self._route, self._m + dist.size, 1)
+        self._route[:, self._m:self._m + dist.size] = (dist, grade, elev)
+        self._m += dist.size
+        if self._state is None and (self._n < self._MIN_START_SAMPLES or self._m < 2):
+            return 0
+        return self._advance(final=False)
+
+    def _advance(self, final: bool) -> int:
+        n, m = self._n, self._m
+        v = self._v[:n]
+        route_s, route_grade, route_elev = (np.ascontiguousarray(self._route[i, :m]) for i in range(3))
+        self._out = self._grow(self._out, n, 0)
+        zeros = np.zeros(1)
+        if self._state is None:
+            self._state = np.empty(_kernel.N_STATE_FIXED + _kernel.delay_steps(self._kd, self.dt_out, self.n_sub))
+            _kernel.init_state(self._kv, self._kd, self._regen, True, self.dt_out, self.n_sub, v, zeros, zeros,
+                               route_s, route_grade, float(v[0]), self._soc0, self._state)
+        limit = np.full(n, np.nan)
+        self.samples_done = int(_kernel.run_steps(
+            self._kv, self._kd, self._regen, True, self.dt_out, self.n_sub, v, zeros, zeros, limit,
+            route_s, route_grade, route_elev, self._ocv_soc, self._ocv_cell, bool(final), self._state,
+            self._out, self._ledger))
+        return self.samples_done
+
+    def finish(self, t_s: object = None) -> dict[str, np.ndarray]:
+        """Drive the rest; returns the columns of :func:`simulate_drive` (t_s: the sample times)."""
+        if self._n < 2:
+            raise TraceError(f"v_target_mps: {self._n} samples; expected at least 2")
+        if self._m < 2:
+            raise TraceError(f"route.distance_m: {self._m} points; expected at least 2")
+        self._advance(final=True)
+        self._finished = True
+        n = self._n
+        t = np.round(np.arange(n) * self.dt_out, 9) if t_s is None else np.asarray(t_s, dtype=np.float64)
+        if t.shape != (n,):
+            raise TraceError(f"t_s: array of shape {t.shape}; expected shape ({n},), one value per target sample")
+        columns = {"t_s": t.copy()}
+        for name in COLUMNS[1:]:
+            columns[name] = np.ascontiguousarray(self._out[:n, _CHANNEL_OF[name]])
+        columns["v_target_mps"] = self._v[:n].copy()
+        return columns

@@ -100,3 +100,14 @@ def test_read_dataset_errors(tmp_path):
     pd.DataFrame({"t_s": [0.0]}).to_parquet(tmp_path / "few.parquet")
     with pytest.raises(InputError, match="column 'vx_mps' missing"):
         read_dataset(tmp_path / "few.parquet")
+
+
+def test_the_bev_driven_while_sumo_runs_is_the_bev_driven_afterwards(small_runs):
+    """generate drives the BEV on each chunk of the trace as SUMO sends it: same bits as one go."""
+    from pipeline.dataset import dataset_from_trace
+    from pipeline.outputs import content_hash
+    from vehicle import load_vehicle_params
+
+    path, summary = small_runs["a"]
+    trace = pd.read_parquet(path / "trace.parquet")
+    assert content_hash(dataset_from_trace(trace, load_vehicle_params("leaf_2011"))) == summary["dataset_hash"]

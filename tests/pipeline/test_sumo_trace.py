@@ -68,10 +68,15 @@ def test_same_seed_same_bytes_other_seed_other_trace(short_runs):
 
 def test_small_loop_full_lap_in_a_lean_worker(small_scenario):
     built = build_scenario(load_scenario(small_scenario))
-    result = run_trace(make_request(built, 5))
+    chunks = []
+    result = run_trace(make_request(built, 5), on_rows=chunks.append)
     stats, cols = result["stats"], result["columns"]
+    # the trace arrives in chunks of 30 s while SUMO runs; together they are the whole trace
+    assert len(chunks) > 10 and all(len(c["speed_mps"]) == 300 for c in chunks[:-1])
+    for name, column in cols.items():
+        assert np.array_equal(np.concatenate([c[name] for c in chunks]), column, equal_nan=True), name
     assert stats["arrived"] and stats["teleports"] == 0
-    assert not stats["worker_loaded_pyarrow"]
+    assert stats["worker_heavy_modules"] == []  # no numpy, pyarrow, traci: a lap costs little more than SUMO
     assert cols["distance_m"][-1] == pytest.approx(built.route_info()["length_m"], rel=0.02)
     assert cols["route_index"][-1] == len(built.route_info()["edges"]) - 1
     # the lap visits every road class and climbs the hills the sources put there

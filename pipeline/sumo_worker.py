@@ -1,0 +1,490 @@
+"""The SUMO worker process: one lap in libsumo, the ego's trace sent back in chunks.
+
+`python -m pipeline.sumo_worker` is started by `pipeline.sumo_run.run_trace` for every run
+(libsumo runs one simulation per process and is not thread-safe; a SUMO crash then cannot take
+the caller down). It reads a pickled `RunRequest` on stdin and writes length-prefixed pickled
+messages on the file descriptor named by EVTORQUE_WORKER_FD: ("rows", chunk) every
+`chunk_every_s` of simulated time, ("progress", (t_s, distance_m)), then ("done", (chunk,
+stats)) or ("error", (class name, message)). A chunk holds the trace columns of the steps since
+the last one as `array.array` (plain bytes, no numpy here).
+
+The worker stays lean so that a lap costs little more than SUMO itself: it imports the standard
+library and libsumo's compiled module only (no numpy, no pyarrow; libsumo's package
+`__init__` would pull in traci, sumolib and numpy, 0.2 s of a 3-4 s lap).
+
+Background traffic is kept around the ego (a "traffic bubble"): every 2 s, vehicles are inserted
+on the ego's route between `insert_min_ahead_m` and `window_ahead_m` ahead of it (or on side
+roads that feed into it) until the window holds the scenario's density in vehicles per km and
+lane for its road class; each one drives a trip of about `trip_length_m` along the route and
+leaves by a side road, and those more than `window_behind_m` behind the ego are removed. SUMO's
+cost grows with the vehicles it moves, so traffic far from the ego would be pure cost.
+"""
+
+from __future__ import annotations
+
+import array
+import bisect
+import contextlib
+import importlib.util
+import io
+import itertools
+import math
+import os
+import pickle
+import random
+import struct
+import sys
+import time
+import traceback
+import types
+from dataclasses import dataclass
+
+from pipeline.errors import InputError, SimulationError
+
+RED_STATES = set("rRyYu")
+TRACE_FLOAT_COLUMNS = ("speed_mps", "accel_mps2", "x_m", "y_m", "z_m", "distance_m",
+                       "grade_pct", "speed_limit_mps", "leader_gap_m", "leader_speed_mps")
+TRACE_INT_COLUMNS = {"route_index": "i", "lane_index": "b", "red_light_stop": "b"}
+
+
+@dataclass(frozen=True)
+class RunRequest:
+    """Everything the worker needs (plain data, picklable)."""
+
+    net_path: str
+    vtypes_path: str
+    route_info: dict
+    traffic: dict
+    seed: int
+    step_length_s: float = 0.1
+    max_duration_s: float = 9000.0
+    duration_s: float | None = None  # stop early (short runs); None: drive the whole lap
+    depart_pos_m: float = 20.0
+    ego_vtype: str = "ego"
+    ego_max_speed_mps: float | None = None
+    ego_accel_mps2: float | None = None  # fixed maximum acceleration (overrides ego_style)
+    ego_style: dict | None = None  # {"sporty_share", "accel_sporty_mps2", "accel_calm_mps2"}
+    events: tuple = ()  # gap-filling manoeuvres (pipeline.gapfill.place_events), by at_m
+    record_demand: bool = False
+    progress_every_s: float = 50.0
+    chunk_every_s: float = 30.0  # trace rows are sent this often (simulated time)
+
+
+def sumo_command_args(req: RunRequest) -> list[str]:
+    """SUMO options of a run (shared by libsumo and the bare `sumo` benchmark floor)."""
+    return [
+        "-n", req.net_path, "-a", req.vtypes_path,
+        "--step-length", repr(req.step_length_s),
+        "--seed", str(int(req.seed)),
+        "--time-to-teleport", "-1",
+        "--collision.action", "warn",
+        "--collision.check-junctions", "true",
+        "--no-step-log", "true",
+        "--no-warnings", "true",
+        "--duration-log.disable", "true",
+        "--begin", "0",
+    ]
+
+
+
+
+def load_libsumo():
+    """(libsumo module, TraCI constants module) without running libsumo's package `__init__`.
+
+    The `__init__` only sets SUMO_HOME (the caller's environment has it), checks the pyarrow
+    version and imports traci (which imports sumolib and numpy); the SWIG module `libsumo.libsumo`
+    needs none of that. Falls back to a plain import if the package is laid out otherwise.
+    """
+    try:
+        spec = importlib.util.find_spec("libsumo")
+        locations = list(spec.submodule_search_locations or [])
+        consts = importlib.util.find_spec("traci").submodule_search_locations[0]
+        if "SUMO_HOME" not in os.environ or not locations:
+            raise ImportError("plain import")
+        package = types.ModuleType("libsumo")
+        package.__path__, package.__spec__ = locations, spec
+        sys.modules["libsumo"] = package
+        from libsumo import libsumo as sim
+
+        cspec = importlib.util.spec_from_file_location("pipeline._traci_constants", os.path.join(consts, "constants.py"))
+        constants = importlib.util.module_from_spec(cspec)
+        cspec.loader.exec_module(constants)
+        return sim, constants
+    except (ImportError, AttributeError, OSError, TypeError):
+        sys.modules.pop("libsumo", None)
+        with contextlib.redirect_stdout(io.StringIO()):  # libsumo's arrow-version notice
+            import libsumo as sim
+        from traci import constants
+        return sim, constants
+
+
+class _Channel:
+    def __init__(self, fd: int):
+        self.out = os.fdopen(fd, "wb")
+
+    def put(self, message) -> None:
+        data = pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL)
+        self.out.write(struct.pack("<Q", len(data)) + data)
+        self.out.flush()
+
+
+def main() -> None:
+    channel = _Channel(int(os.environ["EVTORQUE_WORKER_FD"]))
+    try:
+        req = pickle.loads(sys.stdin.buffer.read())
+        sim, tc = load_libsumo()
+        channel.put(("done", _simulate(sim, tc, req, channel)))
+    except (InputError, SimulationError) as exc:
+        channel.put(("error", (type(exc).__name__, str(exc))))
+    except Exception as exc:  # report, never hang the parent
+        last = traceback.format_exc().strip().splitlines()[-1]
+        channel.put(("error", ("SimulationError", f"SUMO worker failed: {last or exc}")))
+    finally:
+        channel.out.close()
+    os._exit(0)  # libsumo is closed and everything sent: skip the interpreter's teardown
+
+
+class _Bubble:
+    """Background traffic kept around the ego along its route."""
+
+    def __init__(self, sim, route_info: dict, traffic: dict, rng: random.Random):
+        self.sim = sim
+        self.rng = rng
+        self.t = traffic
+        self.edges = route_info["edges"]
+        lengths = [float(e["length_m"]) for e in self.edges]
+        # vehicles the route should hold from its start to each edge boundary (for windows)
+        want = [length / 1000.0 * e["lanes"] * traffic[f"density_{e['road_class']}_veh_per_km_lane"]
+                for length, e in zip(lengths, self.edges)]
+        self.start_list = list(itertools.accumulate(lengths, initial=0.0))
+        self.cum_target = list(itertools.accumulate(want, initial=0.0))
+        self.edge_ids = [e["id"] for e in self.edges]
+        self.last = len(self.edges) - 1
+        self.active: dict[str, int] = {}  # vehicle id -> ego-route index of its first route edge
+        self.pending: dict[str, float] = {}  # id -> time added, until SUMO has inserted it
+        self.routes: set[str] = set()
+        self.route_edges: dict[str, str] = {}
+        self.serial = 0
+        self.inserted = 0
+        self.removed_behind = 0
+        self.demand_log: list[tuple] | None = None
+
+    def index_at(self, pos_m: float) -> int:
+        return min(max(bisect.bisect_right(self.start_list, pos_m) - 1, 0), self.last)
+
+    def _cum_at(self, x: float) -> float:
+        """np.interp(x, start_m, cum_target) on Python floats (the same operations, the same bits)."""
+        xp, fp = self.start_list, self.cum_target
+        if x <= xp[0]:
+            return fp[0]
+        if x >= xp[-1]:
+            return fp[-1]
+        j = bisect.bisect_right(xp, x) - 1
+        if x == xp[j]:
+            return fp[j]
+        return (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j]) * (x - xp[j]) + fp[j]
+
+    def target_count(self, a_m: float, b_m: float) -> float:
+        """Vehicles the window [a, b] along the route should hold."""
+        return self._cum_at(b_m) - self._cum_at(a_m)
+
+    def _route_for(self, k0: int, entry: str | None) -> str:
+        trip = self.t["trip_length_m"] * self.rng.uniform(0.5, 1.5)
+        k1 = max(self.index_at(self.start_list[k0] + trip), k0)
+        exits = self.edges[k1]["exits"]
+        exit_edge = self.rng.choice(exits) if exits and k1 < self.last else None
+        rid = f"bg_{entry or ''}_{k0}_{k1}_{exit_edge or ''}"
+        if rid not in self.routes:
+            edges = ([entry] if entry else []) + self.edge_ids[k0:k1 + 1]
+            if exit_edge:
+                edges.append(exit_edge)
+            self.sim.route.add(rid, edges)
+            self.routes.add(rid)
+            self.route_edges[rid] = " ".join(edges)
+        return rid
+
+    def insert(self, now_s: float, pos_m: float, use_entry: bool) -> None:
+        k = self.index_at(pos_m)
+        entries = self.edges[k]["entries"]
+        vid = f"bg{self.serial}"
+        self.serial += 1
+        if use_entry and entries and k > 0:
+            entry = self.rng.choice(entries)
+            rid = self._route_for(k, entry)
+            depart_pos = "random"
+        else:
+            entry = None
+            rid = self._route_for(k, None)
+            lane_pos = pos_m - self.start_list[k]
+            depart_pos = f"{min(max(lane_pos, 1.0), self.edges[k]['length_m'] - 1.0):.1f}"
+        self.sim.vehicle.add(vid, rid, typeID="background", depart="now", departLane="random",
+                             departPos=depart_pos, departSpeed="max")
+        self.active[vid] = k - 1 if entry else k  # ego-route index of the vehicle's route index 0
+        self.pending[vid] = now_s
+        self.inserted += 1
+        if self.demand_log is not None:
+            self.demand_log.append((now_s, vid, self.route_edges[rid], depart_pos))
+
+    def update(self, now_s: float, ego_pos_m: float) -> int:
+        """Drop vehicles far behind, top up the window ahead; returns the vehicles it keeps."""
+        sim, vehicle = self.sim, self.sim.vehicle
+        present = set(vehicle.getIDList())
+        waiting = set(sim.simulation.getPendingVehicles()) if self.pending else ()
+        ahead = 0.0
+        behind, ahead_m = self.t["window_behind_m"], self.t["window_ahead_m"]
+        for vid in list(self.active):
+            if vid in self.pending:
+                if vid in waiting:  # not inserted yet
+                    if now_s - self.pending[vid] > 10.0:  # could not be inserted: give up
+                        vehicle.remove(vid)
+                        del self.active[vid], self.pending[vid]
+                    else:
+                        ahead += 1.0
+                    continue
+                del self.pending[vid]  # departed since the last update
+            if vid not in present:  # arrived (left by its exit)
+                del self.active[vid]
+                continue
+            k = self.active[vid] + vehicle.getRouteIndex(vid)
+            road = vehicle.getRoadID(vid)
+            if k > self.last or (road != self.edge_ids[k] and road[:1] != ":"):
+                continue  # on its entry or exit edge, not on the ego's route
+            pos = self.start_list[k] + vehicle.getLanePosition(vid)
+            if pos < ego_pos_m - behind:
+                vehicle.remove(vid)
+                del self.active[vid]
+                self.removed_behind += 1
+            elif ego_pos_m <= pos <= ego_pos_m + ahead_m:
+                ahead += 1.0
+        want = self.target_count(ego_pos_m, ego_pos_m + ahead_m)
+        deficit = int(round(want - ahead))
+        for _ in range(min(max(deficit, 0), 4)):
+            pos = ego_pos_m + self.rng.uniform(self.t["insert_min_ahead_m"], ahead_m)
+            self.insert(now_s, pos, use_entry=self.rng.random() < 0.3)
+        return len(self.active)
+
+
+def _ego_getters(veh, tc) -> dict:
+    """The subscribed ego values, read with getters (the step the subscription starts)."""
+    return {tc.VAR_SPEED: veh.getSpeed("ego"), tc.VAR_ACCELERATION: veh.getAcceleration("ego"),
+            tc.VAR_POSITION3D: veh.getPosition3D("ego"), tc.VAR_DISTANCE: veh.getDistance("ego"),
+            tc.VAR_SLOPE: veh.getSlope("ego"), tc.VAR_ROUTE_INDEX: veh.getRouteIndex("ego"),
+            tc.VAR_LANE_INDEX: veh.getLaneIndex("ego"), tc.VAR_LEADER: veh.getLeader("ego", 250.0)}
+
+
+def _simulate(sim, tc, req: RunRequest, channel) -> tuple[dict, dict]:
+    wall0 = time.perf_counter()
+    sim.simulation.start(["sumo"] + sumo_command_args(req))
+    try:
+        return _drive(sim, tc, req, channel, wall0)
+    finally:
+        sim.simulation.close()
+
+
+def _chunk(tc, rows: list[dict], leader_speed: list[float], red: list[bool],
+           speed_by_index: list[float]) -> dict[str, array.array]:
+    """Trace columns from the ego's per-step subscription results."""
+    tan, radians, nan = math.tan, math.radians, math.nan
+    xyz = [r[tc.VAR_POSITION3D] for r in rows]
+    leaders = [r[tc.VAR_LEADER] for r in rows]
+    route_index = array.array("i", [r[tc.VAR_ROUTE_INDEX] for r in rows])
+    return {
+        "speed_mps": array.array("d", [r[tc.VAR_SPEED] for r in rows]),
+        "accel_mps2": array.array("d", [r[tc.VAR_ACCELERATION] for r in rows]),
+        "x_m": array.array("d", [p[0] for p in xyz]),
+        "y_m": array.array("d", [p[1] for p in xyz]),
+        "z_m": array.array("d", [p[2] for p in xyz]),
+        "distance_m": array.array("d", [r[tc.VAR_DISTANCE] for r in rows]),
+        "grade_pct": array.array("d", [100.0 * tan(radians(r[tc.VAR_SLOPE])) for r in rows]),
+        "speed_limit_mps": array.array("d", [speed_by_index[k] for k in route_index]),
+        "leader_gap_m": array.array("d", [g[1] if g and g[0] else nan for g in leaders]),
+        "leader_speed_mps": array.array("d", leader_speed),
+        "route_index": route_index,
+        "lane_index": array.array("b", [r[tc.VAR_LANE_INDEX] for r in rows]),
+        "red_light_stop": array.array("b", red),
+    }
+
+
+def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
+
+    # one subscription read a step (SUMO_NOTES: getters ~0.2-0.6 us each); the rows are turned
+    # into columns after the run, and the loop below does only what must happen at each step
+    ego_vars = [tc.VAR_SPEED, tc.VAR_ACCELERATION, tc.VAR_POSITION3D, tc.VAR_DISTANCE, tc.VAR_SLOPE,
+                tc.VAR_ROUTE_INDEX, tc.VAR_LANE_INDEX]
+    info = req.route_info
+    edges = info["edges"]
+    route_ids = [e["id"] for e in edges]
+    speed_by_index = [e["speed_mps"] for e in edges]
+    rng = random.Random(req.seed)
+    sim.route.add("ego_route", route_ids)
+    last_len = edges[-1]["length_m"]
+    arrival = min(req.depart_pos_m, max(last_len - 0.5, 0.1))
+    sim.vehicle.add("ego", "ego_route", typeID=req.ego_vtype, depart="0", departLane="best",
+                    departPos=f"{req.depart_pos_m:.2f}", departSpeed="0", arrivalPos=f"{arrival:.2f}")
+    if req.ego_max_speed_mps:
+        sim.vehicle.setMaxSpeed("ego", req.ego_max_speed_mps)
+    if req.ego_accel_mps2:
+        sim.vehicle.setAccel("ego", req.ego_accel_mps2)
+    style_rng = random.Random(req.seed * 7919 + 1)
+    style = req.ego_style if req.ego_accel_mps2 is None else None
+    ramps = [bool(e.get("on_ramp", "ramp_on" in e["id"])) for e in edges]
+
+    def launch_accel(on_ramp: bool) -> float:
+        if on_ramp or style_rng.random() < style["sporty_share"]:
+            return style["accel_sporty_mps2"]
+        return style_rng.uniform(*style["accel_calm_mps2"])
+
+    if style:
+        sim.vehicle.setAccel("ego", launch_accel(False))
+    stopped_steps = 0
+    last_ramp = False
+    events = list(req.events)
+    event, event_phase, event_t0 = None, "", 0.0
+    events_done = events_skipped = 0
+    bubble = _Bubble(sim, info, req.traffic, rng)
+    if req.record_demand:
+        bubble.demand_log = []
+    # initial fill: the window ahead of the ego's start, as dense as the road class says
+    n0 = int(round(bubble.target_count(req.depart_pos_m + 30.0, req.depart_pos_m + req.traffic["window_ahead_m"])))
+    for _ in range(n0):
+        bubble.insert(0.0, req.depart_pos_m + rng.uniform(30.0, req.traffic["window_ahead_m"]), False)
+
+    dt = req.step_length_s
+    limit_s = req.max_duration_s if req.duration_s is None else min(req.duration_s, req.max_duration_s)
+    n_max = int(round(limit_s / dt))
+    rows: list[dict] = []
+    leader_speed: list[float] = []
+    red: list[bool] = []
+    veh, simulation = sim.vehicle, sim.simulation
+    teleports = collisions = red_events = 0
+    last_red_tls, last_red_line_m = None, 0.0
+    stop_tls = None  # (signal, link index, stop line along the route) of the current stop
+    max_vehicles = 0
+    every = max(1, int(round(2.0 / dt)))  # bubble and manoeuvre checks every 2 s
+    report_every = max(1, int(round(req.progress_every_s / dt)))
+    chunk_rows = max(1, int(round(req.chunk_every_s / dt)))
+    n = 0
+    arrived = False
+    K_SPEED, K_ROUTE_INDEX, K_DISTANCE, K_LEADER = tc.VAR_SPEED, tc.VAR_ROUTE_INDEX, tc.VAR_DISTANCE, tc.VAR_LEADER
+    step_fn, veh_results, get_speed, next_tls = simulation.step, veh.getSubscriptionResults, veh.getSpeed, veh.getNextTLS
+    tls_state = sim.trafficlight.getRedYellowGreenState
+    teleport_count, collision_count = simulation.getStartingTeleportNumber, simulation.getCollidingVehiclesNumber
+    nan = math.nan
+    add_row, add_leader_speed, add_red = rows.append, leader_speed.append, red.append
+    departed = False
+    for step in range(n_max * 4):
+        step_fn()
+        if departed:
+            ev = veh_results("ego")
+            if not ev:  # the ego has arrived (its subscription ended with it)
+                arrived = True
+                break
+        if teleport_count():
+            ids = simulation.getStartingTeleportIDList()
+            teleports += len(ids)
+            if "ego" in ids:
+                raise SimulationError(f"ego teleported at t={simulation.getTime():.1f} s on edge {veh.getRoadID('ego')!r}")
+        if collision_count():
+            for c in simulation.getCollisions():
+                collisions += 1
+                if "ego" in (c.collider, c.victim):
+                    raise SimulationError(f"ego collision with {c.victim if c.collider == 'ego' else c.collider!r}"
+                                          f" at t={simulation.getTime():.1f} s on lane {c.lane!r}")
+        if not departed:  # the ego departs at t = 0 unless its lane is blocked
+            if "ego" not in simulation.getDepartedIDList():
+                if simulation.getTime() > 60.0:
+                    raise SimulationError("ego could not be inserted at its departure position within 60 s")
+                continue
+            departed = True
+            veh.subscribe("ego", ego_vars)
+            veh.subscribeLeader("ego", 250.0)
+            ev = _ego_getters(veh, tc)
+        add_row(ev)
+        speed = ev[K_SPEED]
+        k = ev[K_ROUTE_INDEX]
+        leader = ev[K_LEADER]
+        add_leader_speed(get_speed(leader[0]) if leader and leader[0] else nan)
+        if style:
+            stopped_steps = stopped_steps + 1 if speed < 0.1 else 0
+            on_ramp = ramps[k]
+            if stopped_steps == 10 or (on_ramp and not last_ramp):
+                veh.setAccel("ego", launch_accel(on_ramp))
+            last_ramp = on_ramp
+        at_red = False
+        if speed < 0.1:
+            if stop_tls is None:  # a stop begins: which signal is ahead (one route walk a stop)
+                tls = next_tls("ego")
+                stop_tls = (tls[0][0], tls[0][1], ev[K_DISTANCE] + tls[0][2]) if tls else ()
+            if stop_tls and stop_tls[2] - ev[K_DISTANCE] < 60.0 and tls_state(stop_tls[0])[stop_tls[1]] in RED_STATES:
+                at_red = True
+                if last_red_tls != stop_tls[0]:
+                    red_events += 1
+                    last_red_tls, last_red_line_m = stop_tls[0], stop_tls[2]
+        else:
+            stop_tls = None
+            if last_red_tls is not None and ev[K_DISTANCE] > last_red_line_m:  # past its stop line
+                last_red_tls = None
+        add_red(at_red)
+        n += 1
+        if step % every == 0:
+            now = simulation.getTime()
+            ego_pos = bubble.start_list[k] + veh.getLanePosition("ego") if not veh.getRoadID("ego").startswith(":") \
+                else bubble.start_list[min(k + 1, len(edges) - 1)]
+            max_vehicles = max(max_vehicles, bubble.update(now, ego_pos) + 1)
+            if event is None and events and ego_pos >= events[0]["at_m"]:
+                e0 = events[0]
+                if ego_pos > e0["at_m"] + 2000.0:
+                    events.pop(0)
+                    events_skipped += 1
+                elif speed >= e0["from_mps"] + 3.0 and e0["min_limit_mps"] - 0.1 <= speed_by_index[k] \
+                        <= e0.get("max_limit_mps", 1e9):
+                    event, event_phase, event_t0 = events.pop(0), "slow", now
+                    rate = e0.get("rate_mps2", 1.2)
+                    event["duration_s"] = (speed - e0["from_mps"]) / rate
+                    veh.slowDown("ego", e0["from_mps"], event["duration_s"])
+            elif event is not None:
+                if event_phase == "slow" and (speed <= event["from_mps"] + 0.5
+                                              or now - event_t0 > event["duration_s"] + 10.0):
+                    veh.setSpeed("ego", -1.0)
+                    veh.setAccel("ego", event.get("accel_mps2") or launch_accel(False) if style else
+                                 event.get("accel_mps2", req.ego_accel_mps2 or 2.6))
+                    event_phase, event_t0 = "go", now
+                elif event_phase == "go" and (speed >= speed_by_index[k] - 1.0 or now - event_t0 > 60.0):
+                    if style:
+                        veh.setAccel("ego", launch_accel(False))
+                    elif req.ego_accel_mps2:
+                        veh.setAccel("ego", req.ego_accel_mps2)
+                    event = None
+                    events_done += 1
+        if step % report_every == 0:
+            channel.put(("progress", (simulation.getTime(), ev[K_DISTANCE])))
+        if len(rows) >= chunk_rows:
+            channel.put(("rows", _chunk(tc, rows, leader_speed, red, speed_by_index)))
+            rows.clear()
+            leader_speed.clear()
+            red.clear()
+        if n >= n_max:
+            break
+    if req.duration_s is None and not arrived:
+        raise SimulationError(f"ego did not finish the lap within max_duration_s={req.max_duration_s:.0f} s "
+                              f"(at {ev[K_DISTANCE]:.0f} m of {info['length_m']:.0f} m)")
+    stats = {
+        "arrived": arrived,
+        "teleports": teleports,
+        "collisions": collisions,
+        "traffic_light_stops": red_events,
+        "gap_events_done": events_done,
+        "gap_events_skipped": events_skipped + len(events),
+        "background_inserted": bubble.inserted,
+        "background_removed_behind": bubble.removed_behind,
+        "max_vehicles": max_vehicles,
+        "sumo_wall_s": time.perf_counter() - wall0,
+        "demand_log": bubble.demand_log,
+        # the worker stays lean: none of these may be loaded (tests check it)
+        "worker_heavy_modules": sorted({"numpy", "pandas", "pyarrow", "traci", "sumolib"} & set(sys.modules)),
+    }
+    return _chunk(tc, rows, leader_speed, red, speed_by_index), stats
+
+
+if __name__ == "__main__":
+    main()
