@@ -6,7 +6,7 @@ processes it started, the load average before each run, and whether both runs ga
 dataset hashes. Target (issue 7): speed-up >= 1.8 on 2 cores. The machine should be quiet: other
 work on the cores shows up directly in the speed-up.
 
-    python bench/batch.py [--jobs 8] [--workers 1,2]
+    python bench/batch.py [--jobs 8] [--workers 1,2] [--rounds 2]
 """
 
 from __future__ import annotations
@@ -94,21 +94,28 @@ def _one_run(batch: Path, workers: int) -> dict:
     }
 
 
-def main(jobs: int = 8, workers: tuple[int, ...] = (1, 2)) -> dict:
+def main(jobs: int = 8, workers: tuple[int, ...] = (1, 2), rounds: int = 2) -> dict:
+    """Run the worker counts in turn, `rounds` times; each count's fastest run counts.
+
+    The host of these virtual machines changes speed by 10-20 % from minute to minute: runs taken
+    in turn, best of each, compare the batch and not the moment.
+    """
     _warm_up()
     cpu_before = _cpu_speedup()
     with tempfile.TemporaryDirectory() as tmp:
         batch = Path(tmp) / "bench_batch.toml"
         batch.write_text(_batch_text(jobs))
-        runs = [_one_run(batch, n) for n in workers]
+        all_runs = [_one_run(batch, n) for _ in range(rounds) for n in workers]
     cpu_after = _cpu_speedup()
+    runs = [min((r for r in all_runs if r["workers"] == n), key=lambda r: r["wall_s"]) for n in workers]
     base = runs[0]
     figures = {
-        "scenario": DEFAULT_SCENARIO, "jobs": jobs, "cores": default_workers(),
+        "scenario": DEFAULT_SCENARIO, "jobs": jobs, "cores": default_workers(), "rounds": rounds,
         "cpu_speedup_2_processes": {"before": cpu_before, "after": cpu_after},
         "runs": [{k: v for k, v in r.items() if k != "hashes"} for r in runs],
+        "wall_s_all_rounds": {str(n): [r["wall_s"] for r in all_runs if r["workers"] == n] for n in workers},
         "speedup": {f"{r['workers']}_over_{base['workers']}": round(base["wall_s"] / r["wall_s"], 3) for r in runs[1:]},
-        "same_hashes": all(r["hashes"] == base["hashes"] for r in runs),
+        "same_hashes": all(r["hashes"] == base["hashes"] for r in all_runs),
         "target_speedup_2_workers": TARGET_SPEEDUP,
     }
     out = BENCH / "results"
@@ -122,6 +129,7 @@ def main(jobs: int = 8, workers: tuple[int, ...] = (1, 2)) -> dict:
               f"(load before {run['load_avg_1min_before']}); per worker {mem}")
     for key, value in figures["speedup"].items():
         print(f"speed-up {key.replace('_', ' ')}: {value:.2f} (target {TARGET_SPEEDUP} for 2 over 1)")
+    print(f"every round's wall times: {figures['wall_s_all_rounds']}")
     print(f"same dataset hashes on every run: {figures['same_hashes']}")
     print(f"two busy loops on this machine: speed-up {cpu_before:.2f} before, {cpu_after:.2f} after "
           "(2.0 = two free cores)")
@@ -132,5 +140,6 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--jobs", type=int, default=8)
     parser.add_argument("--workers", default="1,2", help="comma-separated worker counts, the first is the base")
+    parser.add_argument("--rounds", type=int, default=2, help="each worker count this often, in turn; best counts")
     args = parser.parse_args()
-    main(args.jobs, tuple(int(w) for w in args.workers.split(",")))
+    main(args.jobs, tuple(int(w) for w in args.workers.split(",")), args.rounds)

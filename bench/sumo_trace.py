@@ -5,6 +5,10 @@ the worker's peak memory, and the ratio to the bare `sumo` binary running the sa
 vehicle types, ego route and the very background vehicles the traffic bubble inserted (replayed
 from a routes file), measured in the same run. Targets (issue 2): full lap < 30 s on one core,
 at most 1.3 x the bare SUMO time.
+
+Two more floors of the same replay, in libsumo, say where the ratio comes from: libsumo stepping
+alone (a Python process, the shared library), and libsumo stepping plus reading the ego's eight
+values every step (what any per-step trace through libsumo costs at least).
 """
 
 from __future__ import annotations
@@ -38,11 +42,35 @@ def _routes_file(path: Path, req, demand_log, lap_s: float) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
+_LIBSUMO_REPLAY = """
+import sys
+from pipeline.sumo_worker import load_libsumo
+sim = load_libsumo()
+args, record = sys.argv[1:-1], sys.argv[-1] == "record"
+end = float(args[args.index("--end") + 1])
+sim.simulation.start(["sumo"] + args)
+v, step, rows, departed = sim.vehicle, sim.simulation.step, [], False
+while sim.simulation.getTime() < end - 1.0:
+    step()
+    if record and not departed:
+        departed = "ego" in sim.simulation.getDepartedIDList()
+    elif record:
+        try:  # the eight values the worker reads a step
+            rows.append((v.getSpeed("ego"), v.getAcceleration("ego"), v.getPosition3D("ego"), v.getDistance("ego"),
+                         v.getSlope("ego"), v.getRouteIndex("ego"), v.getLaneIndex("ego"), v.getLeader("ego", 250.0)))
+        except sim.TraCIException:
+            break
+        if len(rows) == 300:
+            rows.clear()
+sim.simulation.close()
+"""
+
+
 def main(seed: int = 0, repeats: int = 3) -> dict:
     """Alternate our run and the bare replay `repeats` times; best of each (the machine is shared)."""
     built = build_scenario(resolve_scenario(DEFAULT_SCENARIO))
     req = make_request(built, seed, record_demand=True)
-    walls, bares = [], []
+    walls, bares, steps, records = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(repeats):
             t0 = time.perf_counter()
@@ -56,6 +84,11 @@ def main(seed: int = 0, repeats: int = 3) -> dict:
             t1 = time.perf_counter()
             subprocess.run(cmd, check=True, env=sumo_env(), stdout=subprocess.DEVNULL)
             bares.append(time.perf_counter() - t1)
+            for kind, walls_of_kind in (("step", steps), ("record", records)):
+                t2 = time.perf_counter()
+                subprocess.run([sys.executable, "-c", _LIBSUMO_REPLAY] + cmd[1:] + [kind], check=True,
+                               env=sumo_env(), stdout=subprocess.DEVNULL)
+                walls_of_kind.append(time.perf_counter() - t2)
     peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     wall, bare = min(walls), min(bares)
     figures = {
@@ -68,6 +101,11 @@ def main(seed: int = 0, repeats: int = 3) -> dict:
         "peak_rss_mib_largest_child": round(peak_kib / 1024.0, 1),
         "bare_sumo_wall_s": round(bare, 3),
         "ratio_to_bare_sumo": round(wall / bare, 3),
+        "libsumo_replay_wall_s": round(min(steps), 3),
+        "libsumo_replay_recording_ego_wall_s": round(min(records), 3),
+        "libsumo_replay_ratio_to_bare_sumo": round(min(steps) / bare, 3),
+        "libsumo_replay_recording_ego_ratio_to_bare_sumo": round(min(records) / bare, 3),
+        "ratio_to_libsumo_recording_floor": round(wall / min(records), 3),
         "background_inserted": stats["background_inserted"], "max_vehicles": stats["max_vehicles"],
         "targets": {"wall_s": 30.0, "ratio_to_bare_sumo": 1.3},
     }

@@ -89,16 +89,17 @@ def sumo_command_args(req: RunRequest) -> list[str]:
 
 
 def load_libsumo():
-    """(libsumo module, TraCI constants module) without running libsumo's package `__init__`.
+    """libsumo's API module without running libsumo's package `__init__`.
 
-    The `__init__` only sets SUMO_HOME (the caller's environment has it), checks the pyarrow
-    version and imports traci (which imports sumolib and numpy); the SWIG module `libsumo.libsumo`
-    needs none of that. Falls back to a plain import if the package is laid out otherwise.
+    The `__init__` sets SUMO_HOME (the caller's environment has it), checks the pyarrow version,
+    imports traci (which imports sumolib and numpy) and adds Python helpers to the domains; the
+    SWIG module `libsumo.libsumo` needs none of that but the getLeader flag set below. Only for
+    the worker process (it puts a bare `libsumo` package into sys.modules). Falls back to a plain
+    import if the package is laid out otherwise.
     """
     try:
         spec = importlib.util.find_spec("libsumo")
         locations = list(spec.submodule_search_locations or [])
-        consts = importlib.util.find_spec("traci").submodule_search_locations[0]
         if "SUMO_HOME" not in os.environ or not locations:
             raise ImportError("plain import")
         package = types.ModuleType("libsumo")
@@ -106,16 +107,13 @@ def load_libsumo():
         sys.modules["libsumo"] = package
         from libsumo import libsumo as sim
 
-        cspec = importlib.util.spec_from_file_location("pipeline._traci_constants", os.path.join(consts, "constants.py"))
-        constants = importlib.util.module_from_spec(cspec)
-        cspec.loader.exec_module(constants)
-        return sim, constants
+        sim.vehicle._legacyGetLeader = True  # as the package sets it: getLeader gives None for no leader
+        return sim
     except (ImportError, AttributeError, OSError, TypeError):
         sys.modules.pop("libsumo", None)
         with contextlib.redirect_stdout(io.StringIO()):  # libsumo's arrow-version notice
             import libsumo as sim
-        from traci import constants
-        return sim, constants
+        return sim
 
 
 class _Channel:
@@ -132,8 +130,7 @@ def main() -> None:
     channel = _Channel(int(os.environ["EVTORQUE_WORKER_FD"]))
     try:
         req = pickle.loads(sys.stdin.buffer.read())
-        sim, tc = load_libsumo()
-        channel.put(("done", _simulate(sim, tc, req, channel)))
+        channel.put(("done", _simulate(load_libsumo(), req, channel)))
     except (InputError, SimulationError) as exc:
         channel.put(("error", (type(exc).__name__, str(exc))))
     except Exception as exc:  # report, never hang the parent
@@ -264,53 +261,47 @@ class _Bubble:
         return len(self.active)
 
 
-def _ego_getters(veh, tc) -> dict:
-    """The subscribed ego values, read with getters (the step the subscription starts)."""
-    return {tc.VAR_SPEED: veh.getSpeed("ego"), tc.VAR_ACCELERATION: veh.getAcceleration("ego"),
-            tc.VAR_POSITION3D: veh.getPosition3D("ego"), tc.VAR_DISTANCE: veh.getDistance("ego"),
-            tc.VAR_SLOPE: veh.getSlope("ego"), tc.VAR_ROUTE_INDEX: veh.getRouteIndex("ego"),
-            tc.VAR_LANE_INDEX: veh.getLaneIndex("ego"), tc.VAR_LEADER: veh.getLeader("ego", 250.0)}
+# an ego row: what the getters below read after each step, in this order
+R_SPEED, R_ACCEL, R_XYZ, R_DISTANCE, R_SLOPE, R_ROUTE_INDEX, R_LANE_INDEX, R_LEADER = range(8)
 
 
-def _simulate(sim, tc, req: RunRequest, channel) -> tuple[dict, dict]:
+def _simulate(sim, req: RunRequest, channel) -> tuple[dict, dict]:
     wall0 = time.perf_counter()
     sim.simulation.start(["sumo"] + sumo_command_args(req))
     try:
-        return _drive(sim, tc, req, channel, wall0)
+        return _drive(sim, req, channel, wall0)
     finally:
         sim.simulation.close()
 
 
-def _chunk(tc, rows: list[dict], leader_speed: list[float], red: list[bool],
+def _chunk(rows: list[tuple], leader_speed: list[float], red: list[bool],
            speed_by_index: list[float]) -> dict[str, array.array]:
-    """Trace columns from the ego's per-step subscription results."""
+    """Trace columns from the ego's rows."""
     tan, radians, nan = math.tan, math.radians, math.nan
-    xyz = [r[tc.VAR_POSITION3D] for r in rows]
-    leaders = [r[tc.VAR_LEADER] for r in rows]
-    route_index = array.array("i", [r[tc.VAR_ROUTE_INDEX] for r in rows])
+    xyz = [r[R_XYZ] for r in rows]
+    route_index = array.array("i", [r[R_ROUTE_INDEX] for r in rows])
     return {
-        "speed_mps": array.array("d", [r[tc.VAR_SPEED] for r in rows]),
-        "accel_mps2": array.array("d", [r[tc.VAR_ACCELERATION] for r in rows]),
+        "speed_mps": array.array("d", [r[R_SPEED] for r in rows]),
+        "accel_mps2": array.array("d", [r[R_ACCEL] for r in rows]),
         "x_m": array.array("d", [p[0] for p in xyz]),
         "y_m": array.array("d", [p[1] for p in xyz]),
         "z_m": array.array("d", [p[2] for p in xyz]),
-        "distance_m": array.array("d", [r[tc.VAR_DISTANCE] for r in rows]),
-        "grade_pct": array.array("d", [100.0 * tan(radians(r[tc.VAR_SLOPE])) for r in rows]),
+        "distance_m": array.array("d", [r[R_DISTANCE] for r in rows]),
+        "grade_pct": array.array("d", [100.0 * tan(radians(r[R_SLOPE])) for r in rows]),
         "speed_limit_mps": array.array("d", [speed_by_index[k] for k in route_index]),
-        "leader_gap_m": array.array("d", [g[1] if g and g[0] else nan for g in leaders]),
+        "leader_gap_m": array.array("d", [r[R_LEADER][1] if r[R_LEADER] else nan for r in rows]),
         "leader_speed_mps": array.array("d", leader_speed),
         "route_index": route_index,
-        "lane_index": array.array("b", [r[tc.VAR_LANE_INDEX] for r in rows]),
+        "lane_index": array.array("b", [r[R_LANE_INDEX] for r in rows]),
         "red_light_stop": array.array("b", red),
     }
 
 
-def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
-
-    # one subscription read a step (SUMO_NOTES: getters ~0.2-0.6 us each); the rows are turned
-    # into columns after the run, and the loop below does only what must happen at each step
-    ego_vars = [tc.VAR_SPEED, tc.VAR_ACCELERATION, tc.VAR_POSITION3D, tc.VAR_DISTANCE, tc.VAR_SLOPE,
-                tc.VAR_ROUTE_INDEX, tc.VAR_LANE_INDEX]
+def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
+    # the ego's values are read with plain getters after each step: in libsumo eight of them
+    # cost less than one subscription (which goes through TraCI's generic storage; measured on
+    # the default lap: 3.64 s against 3.87 s). The rows become columns chunk by chunk, and the
+    # loop below does only what must happen at each step.
     info = req.route_info
     edges = info["edges"]
     route_ids = [e["id"] for e in edges]
@@ -365,8 +356,10 @@ def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]
     chunk_rows = max(1, int(round(req.chunk_every_s / dt)))
     n = 0
     arrived = False
-    K_SPEED, K_ROUTE_INDEX, K_DISTANCE, K_LEADER = tc.VAR_SPEED, tc.VAR_ROUTE_INDEX, tc.VAR_DISTANCE, tc.VAR_LEADER
-    step_fn, veh_results, get_speed, next_tls = simulation.step, veh.getSubscriptionResults, veh.getSpeed, veh.getNextTLS
+    step_fn, get_speed, next_tls = simulation.step, veh.getSpeed, veh.getNextTLS
+    get_accel, get_xyz, get_distance, get_slope = veh.getAcceleration, veh.getPosition3D, veh.getDistance, veh.getSlope
+    get_route_index, get_lane_index, get_leader = veh.getRouteIndex, veh.getLaneIndex, veh.getLeader
+    gone = sim.TraCIException
     tls_state = sim.trafficlight.getRedYellowGreenState
     teleport_count, collision_count = simulation.getStartingTeleportNumber, simulation.getCollidingVehiclesNumber
     nan = math.nan
@@ -375,8 +368,12 @@ def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]
     for step in range(n_max * 4):
         step_fn()
         if departed:
-            ev = veh_results("ego")
-            if not ev:  # the ego has arrived (its subscription ended with it)
+            try:
+                ev = (get_speed("ego"), get_accel("ego"), get_xyz("ego"), get_distance("ego"), get_slope("ego"),
+                      get_route_index("ego"), get_lane_index("ego"), get_leader("ego", 250.0))
+            except gone:
+                if "ego" not in simulation.getArrivedIDList():
+                    raise
                 arrived = True
                 break
         if teleport_count():
@@ -396,14 +393,13 @@ def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]
                     raise SimulationError("ego could not be inserted at its departure position within 60 s")
                 continue
             departed = True
-            veh.subscribe("ego", ego_vars)
-            veh.subscribeLeader("ego", 250.0)
-            ev = _ego_getters(veh, tc)
+            ev = (get_speed("ego"), get_accel("ego"), get_xyz("ego"), get_distance("ego"), get_slope("ego"),
+                  get_route_index("ego"), get_lane_index("ego"), get_leader("ego", 250.0))
         add_row(ev)
-        speed = ev[K_SPEED]
-        k = ev[K_ROUTE_INDEX]
-        leader = ev[K_LEADER]
-        add_leader_speed(get_speed(leader[0]) if leader and leader[0] else nan)
+        speed = ev[R_SPEED]
+        k = ev[R_ROUTE_INDEX]
+        leader = ev[R_LEADER]
+        add_leader_speed(get_speed(leader[0]) if leader else nan)
         if style:
             stopped_steps = stopped_steps + 1 if speed < 0.1 else 0
             on_ramp = ramps[k]
@@ -414,15 +410,15 @@ def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]
         if speed < 0.1:
             if stop_tls is None:  # a stop begins: which signal is ahead (one route walk a stop)
                 tls = next_tls("ego")
-                stop_tls = (tls[0][0], tls[0][1], ev[K_DISTANCE] + tls[0][2]) if tls else ()
-            if stop_tls and stop_tls[2] - ev[K_DISTANCE] < 60.0 and tls_state(stop_tls[0])[stop_tls[1]] in RED_STATES:
+                stop_tls = (tls[0][0], tls[0][1], ev[R_DISTANCE] + tls[0][2]) if tls else ()
+            if stop_tls and stop_tls[2] - ev[R_DISTANCE] < 60.0 and tls_state(stop_tls[0])[stop_tls[1]] in RED_STATES:
                 at_red = True
                 if last_red_tls != stop_tls[0]:
                     red_events += 1
                     last_red_tls, last_red_line_m = stop_tls[0], stop_tls[2]
         else:
             stop_tls = None
-            if last_red_tls is not None and ev[K_DISTANCE] > last_red_line_m:  # past its stop line
+            if last_red_tls is not None and ev[R_DISTANCE] > last_red_line_m:  # past its stop line
                 last_red_tls = None
         add_red(at_red)
         n += 1
@@ -457,9 +453,9 @@ def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]
                     event = None
                     events_done += 1
         if step % report_every == 0:
-            channel.put(("progress", (simulation.getTime(), ev[K_DISTANCE])))
+            channel.put(("progress", (simulation.getTime(), ev[R_DISTANCE])))
         if len(rows) >= chunk_rows:
-            channel.put(("rows", _chunk(tc, rows, leader_speed, red, speed_by_index)))
+            channel.put(("rows", _chunk(rows, leader_speed, red, speed_by_index)))
             rows.clear()
             leader_speed.clear()
             red.clear()
@@ -467,7 +463,7 @@ def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]
             break
     if req.duration_s is None and not arrived:
         raise SimulationError(f"ego did not finish the lap within max_duration_s={req.max_duration_s:.0f} s "
-                              f"(at {ev[K_DISTANCE]:.0f} m of {info['length_m']:.0f} m)")
+                              f"(at {ev[R_DISTANCE]:.0f} m of {info['length_m']:.0f} m)")
     stats = {
         "arrived": arrived,
         "teleports": teleports,
@@ -483,7 +479,7 @@ def _drive(sim, tc, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]
         # the worker stays lean: none of these may be loaded (tests check it)
         "worker_heavy_modules": sorted({"numpy", "pandas", "pyarrow", "traci", "sumolib"} & set(sys.modules)),
     }
-    return _chunk(tc, rows, leader_speed, red, speed_by_index), stats
+    return _chunk(rows, leader_speed, red, speed_by_index), stats
 
 
 if __name__ == "__main__":

@@ -90,3 +90,18 @@ def test_generate_cli_writes_and_reports(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "trace.parquet" in out and "samples: 600" in out
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["dataset.parquet", "summary.json", "trace.parquet"]
+
+
+def test_the_worker_loads_libsumo_without_its_heavy_package_init():
+    """libsumo's SWIG module alone: no traci, sumolib or numpy, and getLeader as the package has it."""
+    import subprocess
+    import sys
+
+    from pipeline.sumo_env import sumo_env
+
+    probe = ("import sys, json; from pipeline.sumo_worker import load_libsumo; sim = load_libsumo(); "
+             "print(json.dumps([sorted({'numpy', 'traci', 'sumolib', 'pyarrow'} & set(sys.modules)), "
+             "sim.vehicle._legacyGetLeader, callable(sim.simulation.start), sim.TraCIException.__name__]))")
+    done = subprocess.run([sys.executable, "-c", probe], env=sumo_env(), capture_output=True, text=True,
+                          timeout=120, check=True)
+    assert json.loads(done.stdout.strip().splitlines()[-1]) == [[], True, True, "TraCIException"]
