@@ -66,29 +66,41 @@ sim.simulation.close()
 """
 
 
-def main(seed: int = 0, repeats: int = 3) -> dict:
+def bare_replay_command(req, tmp: str) -> list[str]:
+    """The bare `sumo` command that replays the lap of `req` (one recording run first).
+
+    `req` must have record_demand=True: the background vehicles the bubble inserted are written
+    to a routes file, with the ego, so that the binary moves the same traffic.
+    """
+    result = run_trace(req)
+    lap_s = len(result["columns"]["speed_mps"]) * req.step_length_s
+    routes = Path(tmp) / "replay.rou.xml"
+    _routes_file(routes, req, result["stats"]["demand_log"], lap_s)
+    return [str(sumo_binary("sumo"))] + sumo_command_args(req) + ["-r", str(routes), "--end", f"{lap_s + 1:.1f}"]
+
+
+def timed(cmd: list[str]) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, env=sumo_env(), stdout=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def main(seed: int = 0, repeats: int = 5) -> dict:
     """Alternate our run and the bare replay `repeats` times; best of each (the machine is shared)."""
     built = build_scenario(resolve_scenario(DEFAULT_SCENARIO))
     req = make_request(built, seed, record_demand=True)
     walls, bares, steps, records = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
+        cmd = bare_replay_command(req, tmp)
         for _ in range(repeats):
             t0 = time.perf_counter()
             result = run_trace(req)
             walls.append(time.perf_counter() - t0)
             stats = result["stats"]
             lap_s = len(result["columns"]["speed_mps"]) * req.step_length_s
-            routes = Path(tmp) / "replay.rou.xml"
-            _routes_file(routes, req, stats["demand_log"], lap_s)
-            cmd = [str(sumo_binary("sumo"))] + sumo_command_args(req) + ["-r", str(routes), "--end", f"{lap_s + 1:.1f}"]
-            t1 = time.perf_counter()
-            subprocess.run(cmd, check=True, env=sumo_env(), stdout=subprocess.DEVNULL)
-            bares.append(time.perf_counter() - t1)
-            for kind, walls_of_kind in (("step", steps), ("record", records)):
-                t2 = time.perf_counter()
-                subprocess.run([sys.executable, "-c", _LIBSUMO_REPLAY] + cmd[1:] + [kind], check=True,
-                               env=sumo_env(), stdout=subprocess.DEVNULL)
-                walls_of_kind.append(time.perf_counter() - t2)
+            bares.append(timed(cmd))
+            steps.append(timed([sys.executable, "-c", _LIBSUMO_REPLAY] + cmd[1:] + ["step"]))
+            records.append(timed([sys.executable, "-c", _LIBSUMO_REPLAY] + cmd[1:] + ["record"]))
     peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     wall, bare = min(walls), min(bares)
     figures = {
