@@ -12,7 +12,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from pipeline.main_job import run_main_job
+# bench/ holds scripts named like the packages (vehicle.py, coverage.py): keep it off the path
+BENCH = Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
+
+from pipeline.main_job import run_main_job  # noqa: E402
 
 
 def main() -> dict:

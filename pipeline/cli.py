@@ -133,7 +133,8 @@ def cmd_coverage(args) -> int:
 def cmd_train(args) -> int:
     from pipeline.identify import train
 
-    metrics = train(args.data, args.val or [], args.out, seed=args.seed, progress=_train_progress)
+    metrics = train(args.data, args.val or [], args.out, test_paths=args.test or [], seed=args.seed,
+                    progress=_train_progress)
     _print_metrics(Path(args.out), metrics)
     return 0
 
@@ -334,6 +335,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("train", help="fit linear ARX and NARX -> model files, metrics.json")
     p.add_argument("--data", nargs="+", required=True, help="training dataset.parquet files")
     p.add_argument("--val", nargs="*", default=[], help="validation dataset.parquet files")
+    p.add_argument("--test", nargs="*", default=[], help="held-out dataset.parquet files: reported, never "
+                   "used to choose weights")
     p.add_argument("--out", required=True)
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=cmd_train)

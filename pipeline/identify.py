@@ -269,7 +269,7 @@ def _metrics_for(models: dict, sets: dict[str, list[_Dataset]], fig_dir: Path | 
 
 
 # ----------------------------------------------------------------------------- jobs
-def train(train_paths, val_paths, out_dir, **options) -> dict:
+def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
     """Train the linear ARX and the NARX model on dataset files; write models and metrics.
 
     Parameters
@@ -277,10 +277,15 @@ def train(train_paths, val_paths, out_dir, **options) -> dict:
     train_paths : path or sequence of paths
         Training datasets (Parquet); several are used together, never joined.
     val_paths : path or sequence of paths
-        Validation datasets: early stopping and validation metrics (may be empty).
+        Validation datasets: the choice among restarts, early stopping and validation metrics
+        (may be empty).
     out_dir : path
         Output directory: ``linear/`` and ``narx/`` model directories, ``metrics.json``,
         ``figures/``.
+    test_paths : path or sequence of paths
+        Held-out datasets: reported like the validation ones, never used to choose weights
+        (a case outside the training data's coverage belongs here, not among the validation
+        sets: choosing weights by how they extrapolate picks the wrong ones).
     **options
         ``inputs`` (column names, default pedal_pct, omega_radps, vx_mps), ``output``
         (default torque_nm), ``figures`` (bool, default True), and the
@@ -317,12 +322,13 @@ def train(train_paths, val_paths, out_dir, **options) -> dict:
     if "horizons" in opts and "free_run_iters" not in opts:
         del defaults["free_run_iters"]  # one per default horizon: the class default instead
     narx_opts = {**defaults, **opts}
-    train_paths, val_paths = _paths(train_paths), _paths(val_paths)
+    train_paths, val_paths, test_paths = _paths(train_paths), _paths(val_paths), _paths(test_paths)
     if not train_paths:
         raise InputError("train_paths: no dataset given; expected at least one Parquet file")
     out_dir = Path(out_dir)
     train_sets = [read_dataset(p, inputs, output) for p in train_paths]
     val_sets = [read_dataset(p, inputs, output) for p in val_paths]
+    test_sets = [read_dataset(p, inputs, output) for p in test_paths]
 
     t0 = time.perf_counter()
     try:
@@ -338,12 +344,12 @@ def train(train_paths, val_paths, out_dir, **options) -> dict:
     if len(train_sets) > 1:
         for name, d in zip(_unique_names(train_sets, {"train"}), train_sets):
             groups[f"train:{name}"] = [d]
-    for name, d in zip(_unique_names(val_sets, set(groups)), val_sets):
+    for name, d in zip(_unique_names(val_sets + test_sets, set(groups)), val_sets + test_sets):
         groups[name] = [d]
 
     provenance = {
         "datasets": [d.provenance("train") for d in train_sets]
-        + [d.provenance("validation") for d in val_sets],
+        + [d.provenance("validation") for d in val_sets] + [d.provenance("test") for d in test_sets],
         "options": {"inputs": list(inputs), "output": output, **narx_opts},
     }
     tmp = _staging(out_dir)

@@ -2,7 +2,8 @@
 
 Default lap (rwd_loop, seed 0) -> dataset; the four Artemis-style cycles -> datasets; coverage of
 the lap against the motorway cycle; linear ARX and NARX trained on the lap and validated on the
-cycles; report.html and a run.json with the headline numbers.
+cycles (motorway150, beyond the lap's coverage, held out); report.html and a run.json with the
+headline numbers.
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ from pipeline.cycles import CYCLE_NAMES
 from pipeline.generate import cycle, generate
 from pipeline.outputs import write_json
 from pipeline.scenario import DEFAULT_SCENARIO
+
+HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
 
 
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
@@ -41,9 +44,12 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     say("identification: linear ARX and NARX")
     from pipeline.identify import train
 
-    metrics = train([out / "lap" / "dataset.parquet"],
-                    [out / "cycles" / name / "dataset.parquet" for name in cycles],
-                    out / "model", progress=train_progress, **(train_options or {}))
+    # motorway150 runs into the top-speed limiter, which the lap reaches only briefly: it tests
+    # extrapolation and is reported, but does not choose the weights (it picked worse ones)
+    val = [out / "cycles" / name / "dataset.parquet" for name in cycles if name not in HELD_OUT_CYCLES]
+    test = [out / "cycles" / name / "dataset.parquet" for name in cycles if name in HELD_OUT_CYCLES]
+    metrics = train([out / "lap" / "dataset.parquet"], val or test, out / "model", test_paths=test if val else (),
+                    progress=train_progress, **(train_options or {}))
     say("report")
     from pipeline.report import build_report
 

@@ -154,3 +154,16 @@ def test_bad_model_dirs(trained, files, tmp_path):
     with pytest.raises(InputError, match=r"format_version 0; expected 1"):
         evaluate(tmp_path / "old", [files[1]], tmp_path / "e")
     assert not (tmp_path / "e").exists()
+
+
+def test_held_out_datasets_are_reported_but_never_choose_the_weights(trained, files, tmp_path):
+    """test_paths: metrics like a validation set, the same weights as a training without it."""
+    _, doc = trained
+    held = train([files[0]], [files[1]], tmp_path / "o", test_paths=[files[0]], figures=False,
+                 restarts=2, **QUICK)
+    again = train([files[0]], [files[1]], tmp_path / "p", figures=False, restarts=2, **QUICK)
+    assert "rwd_loop" in held["narx"] and "rwd_loop" not in again["narx"]  # the test set, by its name
+    assert held["narx"]["artemis-motorway130"] == again["narx"]["artemis-motorway130"]
+    assert held["best_check"] == again["best_check"]
+    roles = [d["role"] for d in held["datasets"]]
+    assert roles == ["train", "validation", "test"]
