@@ -154,9 +154,11 @@ def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
     head = "<tr><th>figure</th><th>this run</th><th>paper</th><th>beats / meets</th></tr>"
     table = "<table>" + head + "".join(rows) + "</table>"
     blocks = []
+    roles = {d.get("name"): d.get("role") for d in metrics.get("datasets", []) if isinstance(d, dict)}
+    role_note = {"validation": " (validation)", "test": " (held out: reported, not used to choose weights)"}
     for model, block in (("linear", lin), ("narx", narx)):
         lines = "".join(
-            f"<tr><td>{html.escape(name)}</td><td>{_fmt(m.get('fit_sim_pct'))}</td><td>{_fmt(m.get('fit_1step_pct'))}</td>"
+            f"<tr><td>{html.escape(name + role_note.get(roles.get(name), ''))}</td><td>{_fmt(m.get('fit_sim_pct'))}</td><td>{_fmt(m.get('fit_1step_pct'))}</td>"
             f"<td>{_fmt(m.get('rmse_nm'))}</td><td>{_fmt(m.get('max_abs_err_nm'))}</td><td>{_fmt(m.get('pearson_r'), 4)}</td></tr>"
             for name, m in block.items() if isinstance(m, dict) and "fit_sim_pct" in m)
         blocks.append(f"<h3>{'linear ARX' if model == 'linear' else 'NARX'}</h3><table><tr><th>dataset</th>"
