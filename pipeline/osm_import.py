@@ -12,7 +12,7 @@ each edge with its road class, and writes an ordinary scenario folder:
                     [traffic] the bubble's densities x `density`, [import] what made it
     net.net.xml, vtypes.add.xml, ego.rou.xml, import.json (the summary), build/ (built)
 
-Background traffic is the run-time bubble of `pipeline.sumo_run` (vehicles inserted along the
+Background traffic is the run-time bubble of `pipeline.sumo_worker` (vehicles inserted along the
 ego's route and on the roads feeding it, per road class in vehicles per km and lane): `density`
 scales its three densities. Everything is staged and renamed into place at the end; on any
 error nothing is left behind.
