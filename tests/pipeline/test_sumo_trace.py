@@ -105,3 +105,9 @@ def test_the_worker_loads_libsumo_without_its_heavy_package_init():
     done = subprocess.run([sys.executable, "-c", probe], env=sumo_env(), capture_output=True, text=True,
                           timeout=120, check=True)
     assert json.loads(done.stdout.strip().splitlines()[-1]) == [[], True, True, "TraCIException"]
+    # without SUMO_HOME the plain import (the package finds its home itself): same API, heavier
+    env = {k: v for k, v in sumo_env().items() if k != "SUMO_HOME"}
+    done = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True, text=True,
+                          timeout=120, check=True)
+    heavy, legacy, start, exc = json.loads(done.stdout.strip().splitlines()[-1])
+    assert "traci" in heavy and [legacy, start, exc] == [True, True, "TraCIException"]
