@@ -44,20 +44,19 @@ def _routes_file(path: Path, req, demand_log, lap_s: float) -> None:
 
 _LIBSUMO_REPLAY = """
 import sys
-from pipeline.sumo_worker import load_libsumo
+from pipeline.sumo_worker import ego_reader, load_libsumo
 sim = load_libsumo()
 args, record = sys.argv[1:-1], sys.argv[-1] == "record"
 end = float(args[args.index("--end") + 1])
 sim.simulation.start(["sumo"] + args)
-v, step, rows, departed = sim.vehicle, sim.simulation.step, [], False
+step, read_ego, rows, departed = sim.simulation.step, ego_reader(sim.vehicle), [], False
 while sim.simulation.getTime() < end - 1.0:
     step()
     if record and not departed:
         departed = "ego" in sim.simulation.getDepartedIDList()
     elif record:
-        try:  # the eight values the worker reads a step
-            rows.append((v.getSpeed("ego"), v.getAcceleration("ego"), v.getPosition3D("ego"), v.getDistance("ego"),
-                         v.getSlope("ego"), v.getRouteIndex("ego"), v.getLaneIndex("ego"), v.getLeader("ego", 250.0)))
+        try:  # the row the worker reads a step
+            rows.append(read_ego())
         except sim.TraCIException:
             break
         if len(rows) == 300:

@@ -21,19 +21,16 @@ import numpy as np
 
 from pipeline.errors import InputError, SimulationError
 from pipeline.sumo_env import sumo_env
-from pipeline.sumo_worker import TRACE_FLOAT_COLUMNS, TRACE_INT_COLUMNS, RunRequest, sumo_command_args
+from pipeline.sumo_worker import RunRequest, sumo_command_args
 
-__all__ = ["RunRequest", "TRACE_FLOAT_COLUMNS", "request_dict", "run_trace", "sumo_command_args"]
-
-_DTYPES = {**{name: np.float64 for name in TRACE_FLOAT_COLUMNS},
-           "route_index": np.int32, "lane_index": np.int8, "red_light_stop": np.bool_}
-assert set(_DTYPES) == set(TRACE_FLOAT_COLUMNS) | set(TRACE_INT_COLUMNS)
+__all__ = ["RunRequest", "request_dict", "run_trace", "sumo_command_args"]
 
 
 def _chunk_arrays(chunk: dict) -> dict[str, np.ndarray]:
-    """A worker chunk (array.array columns) as numpy arrays (copies the bytes once)."""
-    return {name: np.frombuffer(chunk[name], dtype=np.int8 if dtype is np.bool_ else dtype).astype(dtype)
-            for name, dtype in _DTYPES.items()}
+    """A worker chunk (array.array columns) as numpy arrays of the same typecodes (copies)."""
+    arrays = {name: np.frombuffer(column, dtype=column.typecode).copy() for name, column in chunk.items()}
+    arrays["red_light_stop"] = arrays["red_light_stop"].astype(bool)
+    return arrays
 
 
 def run_trace(req: RunRequest, progress=None, *, on_rows=None, timeout_s: float | None = None) -> dict:
@@ -100,7 +97,7 @@ def run_trace(req: RunRequest, progress=None, *, on_rows=None, timeout_s: float 
             except subprocess.TimeoutExpired:
                 proc.kill()
                 proc.wait()
-    columns = {name: np.concatenate([p[name] for p in parts]) for name in _DTYPES}
+    columns = {name: np.concatenate([p[name] for p in parts]) for name in parts[0]}
     return {"columns": columns, "stats": stats}
 
 

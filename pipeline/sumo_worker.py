@@ -42,9 +42,6 @@ from dataclasses import dataclass
 from pipeline.errors import InputError, SimulationError
 
 RED_STATES = set("rRyYu")
-TRACE_FLOAT_COLUMNS = ("speed_mps", "accel_mps2", "x_m", "y_m", "z_m", "distance_m",
-                       "grade_pct", "speed_limit_mps", "leader_gap_m", "leader_speed_mps")
-TRACE_INT_COLUMNS = {"route_index": "i", "lane_index": "b", "red_light_stop": "b"}
 
 
 @dataclass(frozen=True)
@@ -261,8 +258,25 @@ class _Bubble:
         return len(self.active)
 
 
-# an ego row: what the getters below read after each step, in this order
+# an ego row: what `ego_reader` reads after each step, in this order
 R_SPEED, R_ACCEL, R_XYZ, R_DISTANCE, R_SLOPE, R_ROUTE_INDEX, R_LANE_INDEX, R_LEADER = range(8)
+LEADER_RANGE_M = 250.0  # the leader is looked for this far ahead (trace column leader_gap_m)
+
+
+def ego_reader(vehicle):
+    """read() -> the ego's row (R_* order) with plain getters (libsumo raises once it has left).
+
+    In libsumo eight getters cost less than one subscription, which goes through TraCI's
+    generic storage (measured on the default lap: 3.64 s against 3.87 s).
+    """
+    speed, accel, xyz, distance = vehicle.getSpeed, vehicle.getAcceleration, vehicle.getPosition3D, vehicle.getDistance
+    slope, route_index, lane_index, leader = vehicle.getSlope, vehicle.getRouteIndex, vehicle.getLaneIndex, vehicle.getLeader
+
+    def read() -> tuple:
+        return (speed("ego"), accel("ego"), xyz("ego"), distance("ego"), slope("ego"), route_index("ego"),
+                lane_index("ego"), leader("ego", LEADER_RANGE_M))
+
+    return read
 
 
 def _simulate(sim, req: RunRequest, channel) -> tuple[dict, dict]:
@@ -276,7 +290,7 @@ def _simulate(sim, req: RunRequest, channel) -> tuple[dict, dict]:
 
 def _chunk(rows: list[tuple], leader_speed: list[float], red: list[bool],
            speed_by_index: list[float]) -> dict[str, array.array]:
-    """Trace columns from the ego's rows."""
+    """Trace columns from the ego's rows (the typecodes become the numpy dtypes)."""
     tan, radians, nan = math.tan, math.radians, math.nan
     xyz = [r[R_XYZ] for r in rows]
     route_index = array.array("i", [r[R_ROUTE_INDEX] for r in rows])
@@ -298,10 +312,7 @@ def _chunk(rows: list[tuple], leader_speed: list[float], red: list[bool],
 
 
 def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
-    # the ego's values are read with plain getters after each step: in libsumo eight of them
-    # cost less than one subscription (which goes through TraCI's generic storage; measured on
-    # the default lap: 3.64 s against 3.87 s). The rows become columns chunk by chunk, and the
-    # loop below does only what must happen at each step.
+    # the ego's rows become columns chunk by chunk; the loop does only what must happen a step
     info = req.route_info
     edges = info["edges"]
     route_ids = [e["id"] for e in edges]
@@ -343,7 +354,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     dt = req.step_length_s
     limit_s = req.max_duration_s if req.duration_s is None else min(req.duration_s, req.max_duration_s)
     n_max = int(round(limit_s / dt))
-    rows: list[dict] = []
+    rows: list[tuple] = []
     leader_speed: list[float] = []
     red: list[bool] = []
     veh, simulation = sim.vehicle, sim.simulation
@@ -356,9 +367,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     chunk_rows = max(1, int(round(req.chunk_every_s / dt)))
     n = 0
     arrived = False
-    step_fn, get_speed, next_tls = simulation.step, veh.getSpeed, veh.getNextTLS
-    get_accel, get_xyz, get_distance, get_slope = veh.getAcceleration, veh.getPosition3D, veh.getDistance, veh.getSlope
-    get_route_index, get_lane_index, get_leader = veh.getRouteIndex, veh.getLaneIndex, veh.getLeader
+    step_fn, get_speed, next_tls, read_ego = simulation.step, veh.getSpeed, veh.getNextTLS, ego_reader(veh)
     gone = sim.TraCIException
     tls_state = sim.trafficlight.getRedYellowGreenState
     teleport_count, collision_count = simulation.getStartingTeleportNumber, simulation.getCollidingVehiclesNumber
@@ -367,10 +376,13 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     departed = False
     for step in range(n_max * 4):
         step_fn()
+        if not departed:  # the ego departs at t = 0 unless its lane is blocked
+            departed = "ego" in simulation.getDepartedIDList()
+            if not departed and simulation.getTime() > 60.0:
+                raise SimulationError("ego could not be inserted at its departure position within 60 s")
         if departed:
             try:
-                ev = (get_speed("ego"), get_accel("ego"), get_xyz("ego"), get_distance("ego"), get_slope("ego"),
-                      get_route_index("ego"), get_lane_index("ego"), get_leader("ego", 250.0))
+                ev = read_ego()
             except gone:
                 if "ego" not in simulation.getArrivedIDList():
                     raise
@@ -387,14 +399,8 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
                 if "ego" in (c.collider, c.victim):
                     raise SimulationError(f"ego collision with {c.victim if c.collider == 'ego' else c.collider!r}"
                                           f" at t={simulation.getTime():.1f} s on lane {c.lane!r}")
-        if not departed:  # the ego departs at t = 0 unless its lane is blocked
-            if "ego" not in simulation.getDepartedIDList():
-                if simulation.getTime() > 60.0:
-                    raise SimulationError("ego could not be inserted at its departure position within 60 s")
-                continue
-            departed = True
-            ev = (get_speed("ego"), get_accel("ego"), get_xyz("ego"), get_distance("ego"), get_slope("ego"),
-                  get_route_index("ego"), get_lane_index("ego"), get_leader("ego", 250.0))
+        if not departed:
+            continue
         add_row(ev)
         speed = ev[R_SPEED]
         k = ev[R_ROUTE_INDEX]

@@ -342,7 +342,7 @@ class DriveStream:
             joined = np.concatenate([self._route[0, self._m - 1:self._m], dist])
             bad = np.flatnonzero(np.diff(joined) <= 0.0)
             if bad.size:
-                i = self._m - min(self._m, 1) + int(bad[0]) + 1
+                i = max(self._m - 1, 0) + int(bad[0]) + 1  # joined[0] is the last point so far
                 raise TraceError(f"route.distance_m: not increasing at index {i}; expected strictly increasing distances")
         self._v = self._grow(self._v, self._n + v.size, 0)
         self._v[self._n:self._n + v.size] = v
