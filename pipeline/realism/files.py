@@ -1,0 +1,204 @@
+"""Realism of files: dataset.parquet, trace.parquet or a cycle CSV, and the ``realism`` job.
+
+:func:`realism_job` is the one function ``evtorque realism FILE... [--out DIR]`` calls: it reads
+and checks every file first, so bad input raises :class:`~pipeline.errors.InputError` (one
+line naming the file and the fault) before anything is written; outputs go through
+:func:`pipeline.outputs.staged_output`, so a failure leaves nothing half-written.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+
+from pipeline.errors import InputError
+from pipeline.realism import realism_figures
+
+MIN_DURATION_S = 60.0
+# speed, elevation and limit columns of the two Parquet kinds (time is t_s in both)
+_PARQUET_KINDS = {
+    "dataset": {"speed": "vx_mps", "elevation": "elevation_m", "limit": "speed_limit_mps"},
+    "trace": {"speed": "speed_mps", "elevation": "z_m", "limit": "speed_limit_mps"},
+}
+_EXPECTED = "expected a dataset.parquet, a trace.parquet or a drive-cycle CSV"
+
+
+@dataclasses.dataclass(frozen=True)
+class SpeedTrace:
+    """What the realism figures need from a file.
+
+    Attributes
+    ----------
+    name : str
+        Parquet ``source`` metadata, else the file stem (the CSV cycle's name).
+    path : Path
+    t_s : ndarray of shape (n_samples,), s, strictly increasing
+    speed_mps : ndarray of shape (n_samples,), m/s, finite
+    elevation_m, speed_limit_mps : ndarray of shape (n_samples,) or None, m and m/s
+    """
+
+    name: str
+    path: Path
+    t_s: np.ndarray
+    speed_mps: np.ndarray
+    elevation_m: np.ndarray | None = None
+    speed_limit_mps: np.ndarray | None = None
+
+
+def read_speed_trace(path) -> SpeedTrace:
+    """Read and check one file.
+
+    Raises
+    ------
+    InputError
+        One line naming the file: not a Parquet or CSV file, no time or speed column, NaN
+        speeds (how many, first time), time not strictly increasing, less than 60 s of data.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: no such file; {_EXPECTED}")
+    suffix = path.suffix.lower()
+    if suffix == ".parquet":
+        trace = _read_parquet(path)
+    elif suffix == ".csv":
+        trace = _read_csv(path)
+    else:
+        raise InputError(f"{path}: not a Parquet or CSV file (suffix {path.suffix or 'none'!r}); "
+                         f"{_EXPECTED}")
+    _check(trace)
+    return trace
+
+
+def realism_of_file(path) -> dict:
+    """The ``realism`` block (trip, dynamics, human) of one file; see :func:`realism_figures`."""
+    trace = read_speed_trace(path)
+    return realism_figures(trace.t_s, trace.speed_mps, elevation_m=trace.elevation_m,
+                           speed_limit_mps=trace.speed_limit_mps)
+
+
+def realism_job(paths, out_dir=None) -> dict:
+    """Realism figures of every file; with ``out_dir``, write realism.json and safd.png.
+
+    Parameters
+    ----------
+    paths : sequence of str or Path
+        dataset.parquet, trace.parquet or cycle CSV files.
+    out_dir : str or Path, optional
+        Output folder; created if needed, written through a staging folder.
+
+    Returns
+    -------
+    dict
+        ``files`` (list of ``{"name", "path"}``), ``realism`` (name -> trip / dynamics /
+        human), ``figures`` (file names written, empty without ``out_dir``). Names are unique
+        (a repeated name gets ``-2``, ``-3``, ...). The same dict is realism.json.
+
+    Raises
+    ------
+    InputError
+        No files, or a bad file (see :func:`read_speed_trace`); nothing is written.
+    """
+    paths = [Path(p) for p in paths]
+    if not paths:
+        raise InputError("paths: no files given; " + _EXPECTED)
+    traces = _unique_names([read_speed_trace(p) for p in paths])
+    result = {
+        "files": [{"name": tr.name, "path": str(tr.path)} for tr in traces],
+        "realism": {tr.name: realism_figures(tr.t_s, tr.speed_mps, elevation_m=tr.elevation_m,
+                                             speed_limit_mps=tr.speed_limit_mps)
+                    for tr in traces},
+        "figures": [],
+    }
+    if out_dir is not None:
+        from pipeline.outputs import staged_output, write_json
+        from pipeline.realism.plots import safd_figure
+
+        with staged_output(out_dir) as stage:
+            figure = safd_figure([(tr.name, tr.t_s, tr.speed_mps) for tr in traces], stage)
+            result["figures"] = [figure.name]
+            write_json(stage / "realism.json", result)
+    return result
+
+
+# ---- readers --------------------------------------------------------------------------------
+def _load_cycle_csv(path: Path):
+    # the one place that names the CSV reader's module (moving to the package pipeline.cycles)
+    from pipeline.cycle_csv import load_cycle_csv
+
+    return load_cycle_csv(path)
+
+
+def _read_csv(path: Path) -> SpeedTrace:
+    cycle = _load_cycle_csv(path)  # raises InputError naming the file for bad rows
+    elevation = None
+    if cycle.grade_pct is not None:  # elevation from the grade along the distance driven
+        g = np.asarray(cycle.grade_pct, dtype=float) / 100.0
+        ds = np.concatenate([[0.0], 0.5 * (cycle.speed_mps[1:] + cycle.speed_mps[:-1])
+                             * np.diff(cycle.t_s)])
+        elevation = np.cumsum(ds * g / np.sqrt(1.0 + g * g))
+    return SpeedTrace(name=cycle.name or path.stem, path=path, t_s=np.asarray(cycle.t_s, float),
+                      speed_mps=np.asarray(cycle.speed_mps, float), elevation_m=elevation)
+
+
+def _read_parquet(path: Path) -> SpeedTrace:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    try:
+        schema = pq.read_schema(path)
+    except (pa.ArrowInvalid, OSError) as exc:
+        raise InputError(f"{path}: not a Parquet file ({str(exc).splitlines()[0]}); "
+                         f"{_EXPECTED}") from None
+    names = set(schema.names)
+    if "t_s" not in names:
+        raise InputError(f"{path}: no time column 't_s'; expected t_s in s beside the speed")
+    kind = next((k for k, cols in _PARQUET_KINDS.items() if cols["speed"] in names), None)
+    if kind is None:
+        raise InputError(f"{path}: no speed column ('vx_mps' of a dataset or 'speed_mps' of a "
+                         "trace); expected one of them in m/s")
+    cols = _PARQUET_KINDS[kind]
+    wanted = ["t_s"] + [c for c in cols.values() if c in names]
+    table = pq.read_table(path, columns=wanted)
+    meta = {k.decode(): v.decode() for k, v in (schema.metadata or {}).items()}
+
+    def column(name):
+        return table.column(name).to_numpy(zero_copy_only=False).astype(float) \
+            if name in names else None
+
+    return SpeedTrace(name=meta.get("source") or path.stem, path=path, t_s=column("t_s"),
+                      speed_mps=column(cols["speed"]), elevation_m=column(cols["elevation"]),
+                      speed_limit_mps=column(cols["limit"]))
+
+
+def _check(trace: SpeedTrace) -> None:
+    path, t, v = trace.path, trace.t_s, trace.speed_mps
+    if t.size < 2:
+        raise InputError(f"{path}: {t.size} row(s); expected at least {MIN_DURATION_S:g} s of data")
+    if not np.all(np.isfinite(t)):
+        n_bad = int(np.sum(~np.isfinite(t)))
+        raise InputError(f"{path}: t_s: {n_bad} times are NaN (first at row "
+                         f"{int(np.argmax(~np.isfinite(t)))}); expected finite times in s")
+    step = np.diff(t)
+    if np.any(step <= 0):
+        i = int(np.argmax(step <= 0))
+        raise InputError(f"{path}: t_s not increasing at row {i + 1} (t_s={t[i + 1]:g} after "
+                         f"{t[i]:g}); expected strictly increasing time")
+    bad = ~np.isfinite(v)
+    if bad.any():
+        raise InputError(f"{path}: speed: {int(bad.sum())} values are NaN (first at "
+                         f"t_s={t[np.argmax(bad)]:g}); expected finite speeds in m/s")
+    if t[-1] - t[0] < MIN_DURATION_S:
+        raise InputError(f"{path}: {t[-1] - t[0]:g} s of data; expected at least "
+                         f"{MIN_DURATION_S:g} s")
+
+
+def _unique_names(traces: list[SpeedTrace]) -> list[SpeedTrace]:
+    seen: dict[str, int] = {}
+    out = []
+    for tr in traces:
+        n = seen.get(tr.name, 0) + 1
+        seen[tr.name] = n
+        out.append(tr if n == 1 else dataclasses.replace(tr, name=f"{tr.name}-{n}"))
+    return out
