@@ -3,7 +3,7 @@
 Builds a synthetic dataset of 1,000,000 rows at 0.1 s (about 18 laps of the paper's 5600 s
 route): a smooth random speed trace, a pedal random walk with kick-downs, omega from the speed
 through the gear, and the moment from the steady-state pedal map plus noise. Times
-`pipeline.coverage.coverage(..., figures=False)` (reading the Parquet file, binning, reachable
+`pipeline.coverage.analysis.coverage(..., figures=False)` (reading the Parquet file, binning, reachable
 region, gaps, JSON) and reports wall time and peak memory; writes bench/results/coverage.json.
 Target: under 2 s on one core.
 """
@@ -24,8 +24,8 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__)
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from pipeline.coverage import coverage  # noqa: E402
-from pipeline.dataset import DATASET_COLUMNS  # noqa: E402
+from pipeline.coverage.analysis import coverage  # noqa: E402
+from pipeline.dataset.drive import DATASET_COLUMNS  # noqa: E402
 from vehicle import load_vehicle_params, pedal_torque_request_nm, torque_envelope_nm  # noqa: E402
 
 N_ROWS = 1_000_000

@@ -23,9 +23,9 @@ _sumo_trace = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_sumo_trace)
 bare_replay_command, timed = _sumo_trace.bare_replay_command, _sumo_trace.timed  # the bare SUMO floor
 
-from pipeline.generate import generate  # noqa: E402
-from pipeline.scenario import DEFAULT_SCENARIO, build_scenario, resolve_scenario  # noqa: E402
-from pipeline.trace import make_request  # noqa: E402
+from pipeline.jobs.generate import generate  # noqa: E402
+from pipeline.scenario.model import DEFAULT_SCENARIO, build_scenario, resolve_scenario  # noqa: E402
+from pipeline.sumo.trace import make_request  # noqa: E402
 from vehicle import DEFAULT_VEHICLE, load_vehicle_params, top_speed_mps  # noqa: E402
 
 

@@ -16,7 +16,7 @@ from pathlib import Path
 BENCH = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
 
-from pipeline.main_job import run_main_job  # noqa: E402
+from pipeline.jobs.main import run_main_job  # noqa: E402
 
 
 def main() -> dict:

@@ -22,10 +22,10 @@ import time
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from pipeline.scenario import DEFAULT_SCENARIO, build_scenario, resolve_scenario
-from pipeline.sumo_env import sumo_binary, sumo_env, sumo_version
-from pipeline.sumo_run import run_trace, sumo_command_args
-from pipeline.trace import make_request
+from pipeline.scenario.model import DEFAULT_SCENARIO, build_scenario, resolve_scenario
+from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
+from pipeline.sumo.run import run_trace, sumo_command_args
+from pipeline.sumo.trace import make_request
 
 
 def _routes_file(path: Path, req, demand_log, lap_s: float) -> None:
@@ -44,7 +44,7 @@ def _routes_file(path: Path, req, demand_log, lap_s: float) -> None:
 
 _LIBSUMO_REPLAY = """
 import sys
-from pipeline.sumo_worker import ego_reader, load_libsumo
+from pipeline.sumo.worker import ego_reader, load_libsumo
 sim = load_libsumo()
 args, record = sys.argv[1:-1], sys.argv[-1] == "record"
 end = float(args[args.index("--end") + 1])

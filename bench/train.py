@@ -5,11 +5,11 @@ Training data: the lap dataset given with ``--data`` (e.g. the default SUMO lap 
 mixes stop-and-go city driving, rural roads and highway up to the car's top speed, on a hilly
 road (elevations about 200-450 m, grades to about 8 %), driven by ``vehicle.simulate_drive``
 with the default car (leaf_2011). Validation: ``artemis-motorway130``; the other Artemis-style
-cycles are evaluated too. All cycles are made by ``pipeline.generate.cycle`` with default
+cycles are evaluated too. All cycles are made by ``pipeline.jobs.generate.cycle`` with default
 settings.
 
 Measures and prints
-- training wall time of ``pipeline.identify.train`` (ARX + NARX, default options),
+- training wall time of ``pipeline.jobs.identify.train`` (ARX + NARX, default options),
 - the metrics of both models on training, validation and the other cycles, against the issue's
   targets (NARX free-run fit >= 99.0 % training and >= 98.5 % validation, max |error| <= 5 Nm
   on training, Pearson r >= 0.999, training and validation fits within one point; train < 120 s),
@@ -99,14 +99,14 @@ def synthetic_elevation(seed: int, length_m: float = 400e3, step_m: float = 10.0
 
 
 def make_synthetic_lap(path: Path, duration_s: float = 5000.0, seed: int = 1) -> None:
-    from pipeline.dataset import drive_to_frame
+    from pipeline.dataset.drive import drive_to_frame
     from pipeline.outputs import write_table
     from vehicle import RouteProfile, load_vehicle_params, simulate_drive
 
     v_target = synthetic_target_speed(duration_s, seed)
     t_s = np.arange(v_target.size) * DT_S
     route = RouteProfile.from_elevation(*synthetic_elevation(seed))
-    cols = simulate_drive(t_s, v_target, route, vehicle=load_vehicle_params("leaf_2011"))
+    cols = simulate_drive(t_s, v_target, route, vehicle=load_vehicle_params())
     n = t_s.size
     road_class = np.where(v_target > 25.0, "highway", np.where(v_target > 15.0, "suburban",
                                                                 "urban")).astype(object)
@@ -117,7 +117,7 @@ def make_synthetic_lap(path: Path, duration_s: float = 5000.0, seed: int = 1) ->
 
 
 def make_cycles(root: Path) -> dict[str, Path]:
-    from pipeline.generate import cycle
+    from pipeline.jobs.generate import cycle
 
     out = {}
     for name in CYCLES:
@@ -129,10 +129,10 @@ def make_cycles(root: Path) -> dict[str, Path]:
 # ----------------------------------------------------------------------------- speed figures
 def sim_speed(model_dir: Path, data_path: Path) -> dict:
     from ident.persist import load_model
-    from pipeline.identify import read_dataset
+    from pipeline.jobs.identify import read_ident_dataset
 
     model = load_model(model_dir)
-    data = read_dataset(data_path, model.input_names_, model.output_name_).data
+    data = read_ident_dataset(data_path, model.input_names_, model.output_name_).data
     times = []
     for _ in range(3):
         t0 = time.perf_counter()
@@ -172,7 +172,7 @@ int main(void)
 
 
 def c_latency(model_dir: Path) -> dict:
-    from pipeline.identify import export
+    from pipeline.jobs.identify import export
 
     cc = shutil.which("cc")
     if cc is None:
@@ -193,11 +193,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", nargs="+", help="training datasets (default: a synthetic lap)")
     parser.add_argument("--val", nargs="+", help="validation datasets (default: "
-                        "artemis-motorway130 made by pipeline.generate.cycle)")
+                        "artemis-motorway130 made by pipeline.jobs.generate.cycle)")
     parser.add_argument("--out", help="output directory (default: a temporary one)")
     args = parser.parse_args(argv)
 
-    from pipeline.identify import evaluate, train
+    from pipeline.jobs.identify import evaluate, train
 
     keep = args.out is not None
     out = Path(args.out) if keep else Path(tempfile.mkdtemp(prefix="evtorque-bench-train-"))

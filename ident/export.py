@@ -16,14 +16,14 @@ from pathlib import Path
 import numpy as np
 
 from ident.errors import IdentError, NotFittedError
-from ident.models import _RegressorModel
+from ident.models import RegressorModel
 
 JSON_FORMAT_NAME = "evtorque-ident-weights"
 JSON_FORMAT_VERSION = 1
 
 
 def _check_model(model) -> None:
-    if not isinstance(model, _RegressorModel):
+    if not isinstance(model, RegressorModel):
         raise NotFittedError(
             f"model: got {type(model).__name__}; expected an ArxModel or NarxModel"
         )

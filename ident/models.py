@@ -27,7 +27,7 @@ from ident.regressors import (
 )
 
 
-class _RegressorModel:
+class RegressorModel:
     """What ARX and NARX share: orders, normalisation, regressors and numpy inference."""
 
     kind = "base"
@@ -162,7 +162,7 @@ def _solve_arx_least_squares(x: np.ndarray, target: np.ndarray) -> tuple[float, 
     return float(coef[0]), coef[1:]
 
 
-def _stacked_rows(model: _RegressorModel, datasets: Sequence[IdentData]):
+def _stacked_rows(model: RegressorModel, datasets: Sequence[IdentData]):
     """Full regressor rows and targets of every dataset, rows stacked (never the samples)."""
     xs, ts = [], []
     for d in datasets:
@@ -172,7 +172,7 @@ def _stacked_rows(model: _RegressorModel, datasets: Sequence[IdentData]):
     return np.concatenate(xs, axis=0), np.concatenate(ts)
 
 
-class ArxModel(_RegressorModel):
+class ArxModel(RegressorModel):
     """Linear ARX model ``A(q) y(t) = B(q) u(t - nk) + offset``, least squares.
 
     Parameters
@@ -241,7 +241,7 @@ class ArxModel(_RegressorModel):
         self.offset_ = float(offset)
 
 
-class NarxModel(_RegressorModel):
+class NarxModel(RegressorModel):
     """NARX model: offset + linear function + single-hidden-layer sigmoid network in parallel.
 
     The structure of MATLAB's ``idnlarx`` with ``idSigmoidNetwork``. Training (torch, CPU,

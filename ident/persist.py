@@ -18,7 +18,7 @@ import numpy as np
 from safetensors.numpy import load_file, save_file
 
 from ident.errors import ModelFormatError, NotFittedError
-from ident.models import ArxModel, NarxModel, _RegressorModel
+from ident.models import ArxModel, NarxModel, RegressorModel
 from ident.network import NetParams
 from ident.regressors import Orders, Scaler
 
@@ -81,7 +81,7 @@ def replace_dir(tmp: Path, target: Path) -> None:
         os.replace(tmp, target)
 
 
-def save_model(model: _RegressorModel, directory, provenance: dict | None = None) -> Path:
+def save_model(model: RegressorModel, directory, provenance: dict | None = None) -> Path:
     """Write a fitted model to ``directory`` (created or replaced).
 
     Parameters
@@ -98,7 +98,7 @@ def save_model(model: _RegressorModel, directory, provenance: dict | None = None
     -------
     Path of the model directory.
     """
-    if not isinstance(model, _RegressorModel):
+    if not isinstance(model, RegressorModel):
         raise NotFittedError(
             f"model: got {type(model).__name__}; expected an ArxModel or NarxModel"
         )

@@ -18,13 +18,15 @@ from ident.metrics import fit_pct, pearson_r
 
 
 def _save(fig: Figure, path) -> Path:
+    """Write the PNG with the axes' titles in its ``Title`` text chunk (what the figure states)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     FigureCanvasAgg(fig)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.tmp-", suffix=".png", dir=path.parent)
     os.close(fd)
     try:
-        fig.savefig(tmp, dpi=120)
+        title = " | ".join(ax.get_title() for ax in fig.axes if ax.get_title())
+        fig.savefig(tmp, dpi=120, metadata={"Title": title, "Software": "evtorque"})
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -55,6 +57,23 @@ def plot_fit(t_s, y, y_sim, path, *, title: str = "", ylabel: str = "torque M_e 
     return _save(fig, path)
 
 
+def error_map_grid(pedal_pct, omega_radps, err, *, bins: int = 25):
+    """The cells of Figure 11: (pedal edges, ω edges, grid of shape (bins, bins) [ω, pedal]).
+
+    Each cell holds the signed error of largest magnitude among its samples, NaN where none.
+    """
+    pedal_pct, omega_radps, err = (np.asarray(a, dtype=np.float64)
+                                   for a in (pedal_pct, omega_radps, err))
+    p_edges = np.linspace(min(0.0, pedal_pct.min()), max(100.0, pedal_pct.max()), bins + 1)
+    w_edges = np.linspace(omega_radps.min(), omega_radps.max() + 1e-9, bins + 1)
+    ip = np.clip(np.digitize(pedal_pct, p_edges) - 1, 0, bins - 1)
+    iw = np.clip(np.digitize(omega_radps, w_edges) - 1, 0, bins - 1)
+    grid = np.full((bins, bins), np.nan)
+    order = np.argsort(np.abs(err))  # later (larger) errors overwrite smaller ones
+    grid[iw[order], ip[order]] = err[order]
+    return p_edges, w_edges, grid
+
+
 def plot_error_map(pedal_pct, omega_radps, err, path, *, title: str = "", bins: int = 25) -> Path:
     """Simulation error over the operating points (S_D, ω) (Figure 11).
 
@@ -68,15 +87,8 @@ def plot_error_map(pedal_pct, omega_radps, err, path, *, title: str = "", bins: 
     err : array of shape (n_samples,), Nm
         Simulated minus measured output.
     """
-    pedal_pct, omega_radps, err = (np.asarray(a, dtype=np.float64)
-                                   for a in (pedal_pct, omega_radps, err))
-    p_edges = np.linspace(min(0.0, pedal_pct.min()), max(100.0, pedal_pct.max()), bins + 1)
-    w_edges = np.linspace(omega_radps.min(), omega_radps.max() + 1e-9, bins + 1)
-    ip = np.clip(np.digitize(pedal_pct, p_edges) - 1, 0, bins - 1)
-    iw = np.clip(np.digitize(omega_radps, w_edges) - 1, 0, bins - 1)
-    grid = np.full((bins, bins), np.nan)
-    order = np.argsort(np.abs(err))  # later (larger) errors overwrite smaller ones
-    grid[iw[order], ip[order]] = err[order]
+    err = np.asarray(err, dtype=np.float64)
+    p_edges, w_edges, grid = error_map_grid(pedal_pct, omega_radps, err, bins=bins)
     lim = max(float(np.nanmax(np.abs(grid))), 1e-9)
     fig = Figure(figsize=(7, 5), layout="constrained")
     ax = fig.add_subplot()

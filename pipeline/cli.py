@@ -29,7 +29,7 @@ def _progress_bar(total: float, unit: str, desc: str):
 
 
 def _lap_progress(scenario: str):
-    from pipeline.scenario import build_scenario, resolve_scenario
+    from pipeline.scenario.model import build_scenario, resolve_scenario
 
     built = build_scenario(resolve_scenario(scenario))
     return _progress_bar(built.route_info()["length_m"], "m", f"SUMO {built.scenario.name}")
@@ -37,7 +37,7 @@ def _lap_progress(scenario: str):
 
 # ---- commands -------------------------------------------------------------------------------
 def cmd_scenario(args) -> int:
-    from pipeline import scenario as sc
+    from pipeline.scenario import model as sc
 
     if args.action == "list":
         for name in sc.list_scenarios():
@@ -51,12 +51,12 @@ def cmd_scenario(args) -> int:
               f"{info['signals_on_route']} signals on the route, max grade {info['max_abs_grade_pct']:.1f} %")
         return 0
     if args.action == "new":
-        from pipeline.scenario_gen import LoopParams, write_loop_scenario
+        from pipeline.scenario.procedural import LoopParams, write_loop_scenario
 
         fields = {k: v for k, v in vars(args).items() if k in LoopParams.__dataclass_fields__ and v is not None}
         plan = None
         if args.fill_gaps:
-            from pipeline.gapfill import load_gaps, plan_manoeuvres, scenario_adjustments
+            from pipeline.coverage.gapfill import load_gaps, plan_manoeuvres, scenario_adjustments
 
             gaps = load_gaps(args.fill_gaps)
             plan = plan_manoeuvres(gaps, seed=fields.get("seed", 0))
@@ -69,7 +69,7 @@ def cmd_scenario(args) -> int:
               f"{info['signals_on_route']} signals on the route")
         return 0
     if args.action == "import":
-        from pipeline.osm_import import import_osm
+        from pipeline.scenario.osm.importer import import_osm
 
         result = import_osm(args.osm, args.via, args.target, heightmap=args.heightmap, flat=args.flat,
                             density=args.density, path=args.path, snap_max_m=args.snap_max_m,
@@ -84,7 +84,7 @@ def cmd_scenario(args) -> int:
 
 
 def cmd_generate(args) -> int:
-    from pipeline.generate import generate
+    from pipeline.jobs.generate import generate
 
     bar, update = _lap_progress(args.scenario)
     try:
@@ -100,7 +100,7 @@ def cmd_generate(args) -> int:
 
 
 def cmd_cycle(args) -> int:
-    from pipeline.generate import cycle
+    from pipeline.jobs.generate import cycle
 
     csv = {k: v for k, v in (("time_column", args.time_column), ("speed_column", args.speed_column),
                              ("unit", args.unit), ("grade_column", args.grade_column)) if v is not None}
@@ -113,7 +113,7 @@ def cmd_cycle(args) -> int:
 
 
 def cmd_coverage(args) -> int:
-    from pipeline.coverage import coverage
+    from pipeline.coverage.analysis import coverage
 
     result = coverage(args.datasets, args.out, vehicle=args.vehicle, pedal_bin_pct=args.pedal_bin,
                       omega_bin_radps=args.omega_bin, torque_bin_nm=args.torque_bin,
@@ -131,7 +131,7 @@ def cmd_coverage(args) -> int:
 
 
 def cmd_train(args) -> int:
-    from pipeline.identify import train
+    from pipeline.jobs.identify import train
 
     metrics = train(args.data, args.val or [], args.out, test_paths=args.test or [], seed=args.seed,
                     progress=_train_progress)
@@ -144,7 +144,7 @@ def _train_progress(stage: str, val_fit_pct: float) -> None:
 
 
 def cmd_evaluate(args) -> int:
-    from pipeline.identify import evaluate
+    from pipeline.jobs.identify import evaluate
 
     metrics = evaluate(args.model, args.data, args.out)
     _print_metrics(Path(args.out), metrics)
@@ -152,7 +152,7 @@ def cmd_evaluate(args) -> int:
 
 
 def cmd_export(args) -> int:
-    from pipeline.identify import export
+    from pipeline.jobs.identify import export
 
     result = export(args.model, args.format, args.out)
     print(f"exported {args.format} -> {args.out}")
@@ -163,8 +163,8 @@ def cmd_export(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from pipeline.main_job import run_main_job
-    from pipeline.scenario import DEFAULT_SCENARIO
+    from pipeline.jobs.main import run_main_job
+    from pipeline.scenario.model import DEFAULT_SCENARIO
 
     out = Path(args.out)
     bar, update = _lap_progress(DEFAULT_SCENARIO)
@@ -190,7 +190,7 @@ def cmd_run(args) -> int:
 def cmd_batch(args) -> int:
     from tqdm import tqdm
 
-    from pipeline.batch import run_batch
+    from pipeline.batch.run import run_batch
 
     bar = tqdm(total=0, unit="job", desc="batch", disable=None)
     laps: dict[str, float] = {}
@@ -226,8 +226,22 @@ def cmd_batch(args) -> int:
     return 0
 
 
+def cmd_realism(args) -> int:
+    from pipeline.realism.files import realism_job
+
+    result = realism_job(args.files, args.out)
+    if args.out:
+        print(f"wrote {Path(args.out) / 'realism.json'} and {', '.join(result['figures'])}")
+    for name, block in result["realism"].items():
+        dyn = block["dynamics"]
+        bins = ", ".join(f"{b} {'valid' if dyn[b]['valid'] else 'invalid'}" for b in ("urban", "rural", "motorway"))
+        print(f"  {name}: RDE trip {'valid' if block['trip']['valid'] else 'invalid'}; dynamics {bins}; "
+              f"steady {block['human']['steady_share_pct']} % of the moving time")
+    return 0
+
+
 def cmd_report(args) -> int:
-    from pipeline.report import build_report
+    from pipeline.report.html import build_report
 
     print(f"wrote {build_report(args.run_dir)}")
     return 0
@@ -273,7 +287,7 @@ def build_parser() -> argparse.ArgumentParser:
     a.set_defaults(func=cmd_scenario)
     a = acts.add_parser("new", help="write a new procedural closed-loop scenario")
     a.add_argument("target", metavar="DIR")
-    from pipeline.scenario_gen import LoopParams
+    from pipeline.scenario.procedural import LoopParams
 
     for name, fld in LoopParams.__dataclass_fields__.items():
         a.add_argument(f"--{name.replace('_', '-')}", dest=name, type=type(fld.default), default=None,
@@ -325,7 +339,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("coverage", help="operating-point coverage and gaps -> coverage.json, figures")
     p.add_argument("datasets", nargs="+", help="dataset.parquet files")
     p.add_argument("--out", required=True)
-    p.add_argument("--vehicle", default="leaf_2011", help="vehicle whose reachable region is the reference")
+    p.add_argument("--vehicle", default=None, help="vehicle whose reachable region is the reference (default: leaf_2011)")
     p.add_argument("--pedal-bin", type=float, default=5.0, help="pedal bin width, %% (default 5)")
     p.add_argument("--omega-bin", type=float, default=25.0, help="motor speed bin width, rad/s (default 25)")
     p.add_argument("--torque-bin", type=float, default=10.0, help="moment bin width, Nm (default 10)")
@@ -353,6 +367,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on an existing dask.distributed cluster")
     p.add_argument("--out", default=None, help="output folder (default: [batch] out, or <stem>_out beside the file)")
     p.set_defaults(func=cmd_batch)
+
+    p = sub.add_parser("realism", help="EU RDE trip and dynamics figures and human-likeness of traces")
+    p.add_argument("files", nargs="+", metavar="FILE", help="dataset.parquet, trace.parquet or drive-cycle CSV")
+    p.add_argument("--out", default=None, help="folder for realism.json and safd.png (default: print only)")
+    p.set_defaults(func=cmd_realism)
 
     p = sub.add_parser("report", help="rebuild report.html of a run folder")
     p.add_argument("run_dir")

@@ -13,6 +13,7 @@ import contextlib
 import hashlib
 import json
 import os
+import re
 import shutil
 import tempfile
 from importlib.metadata import PackageNotFoundError, version
@@ -23,6 +24,9 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from ident.persist import replace_dir
+from pipeline.errors import InputError
+
 
 def evtorque_version() -> str:
     try:
@@ -32,18 +36,34 @@ def evtorque_version() -> str:
 
 
 @contextlib.contextmanager
-def staged_output(out_dir: str | os.PathLike):
+def staged_output(out_dir: str | os.PathLike, owned: tuple[str, ...] = ()):
+    """A staging folder inside `out_dir` whose files are renamed into `out_dir` on success.
+
+    `owned`: names this kind of output writes; those an earlier run left that this run did not
+    make (figures of a run with figures on) are removed, so `out_dir` never mixes two runs.
+    """
     out_dir = Path(out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise InputError(f"{out_dir}: exists and is not a directory; expected an output directory")
     existed = out_dir.exists()
     out_dir.mkdir(parents=True, exist_ok=True)
     stage = Path(tempfile.mkdtemp(prefix=".staging-", dir=out_dir))
     try:
         yield stage
+        made = set()
         for child in sorted(stage.iterdir()):
+            made.add(child.name)
             target = out_dir / child.name
             if target.is_dir() and not target.is_symlink():
-                shutil.rmtree(target)
-            os.replace(child, target)
+                replace_dir(child, target)
+            else:
+                os.replace(child, target)
+        for name in owned:
+            stale = out_dir / name
+            if name not in made and stale.is_dir() and not stale.is_symlink():
+                shutil.rmtree(stale)
+            elif name not in made and stale.exists():
+                stale.unlink()
     except BaseException:
         shutil.rmtree(stage, ignore_errors=True)
         if not existed:
@@ -52,6 +72,26 @@ def staged_output(out_dir: str | os.PathLike):
     finally:
         if stage.exists():
             shutil.rmtree(stage, ignore_errors=True)
+
+
+def slug(name: str, empty: str = "data") -> str:
+    """A name as one file or folder name: ``lap/rwd_loop/seed=0`` -> ``lap_rwd_loop_seed_0``."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or empty
+
+
+def toml_value(value) -> str:
+    """A TOML literal of a bool, number, string, list or flat table (the scenario writers' one)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(toml_value(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k} = {toml_value(v)}" for k, v in value.items()) + "}"
+    raise TypeError(f"no TOML literal for {type(value).__name__}")
 
 
 def file_sha256(path: str | os.PathLike) -> str:
@@ -99,9 +139,13 @@ def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object]) -> st
     return digest
 
 
+def decode_metadata(raw: dict[bytes, bytes] | None) -> dict[str, str]:
+    """Parquet key-value metadata as text (the one place it is decoded)."""
+    return {k.decode("utf-8", "replace"): v.decode("utf-8", "replace") for k, v in (raw or {}).items()}
+
+
 def read_metadata(path: Path) -> dict[str, str]:
-    meta = pq.read_schema(path).metadata or {}
-    return {k.decode(): v.decode() for k, v in meta.items()}
+    return decode_metadata(pq.read_schema(path).metadata)
 
 
 def write_json(path: Path, data: dict) -> None:

@@ -125,7 +125,7 @@ def realism_job(paths, out_dir=None) -> dict:
 # ---- readers --------------------------------------------------------------------------------
 def _load_cycle_csv(path: Path):
     # the one place that names the CSV reader's module (moving to the package pipeline.cycles)
-    from pipeline.cycle_csv import load_cycle_csv
+    from pipeline.cycles import load_cycle_csv
 
     return load_cycle_csv(path)
 
@@ -146,6 +146,8 @@ def _read_parquet(path: Path) -> SpeedTrace:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
+    from pipeline.outputs import decode_metadata
+
     try:
         schema = pq.read_schema(path)
     except (pa.ArrowInvalid, OSError) as exc:
@@ -161,7 +163,7 @@ def _read_parquet(path: Path) -> SpeedTrace:
     cols = _PARQUET_KINDS[kind]
     wanted = ["t_s"] + [c for c in cols.values() if c in names]
     table = pq.read_table(path, columns=wanted)
-    meta = {k.decode(): v.decode() for k, v in (schema.metadata or {}).items()}
+    meta = decode_metadata(schema.metadata)
 
     def column(name):
         return table.column(name).to_numpy(zero_copy_only=False).astype(float) \

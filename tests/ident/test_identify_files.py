@@ -1,4 +1,4 @@
-"""pipeline.identify: train / evaluate / export on Parquet files (what the CLI calls).
+"""pipeline.jobs.identify: train / evaluate / export on Parquet files (what the CLI calls).
 
 It lives here beside the ident tests because it exercises the identification end to end.
 """
@@ -12,7 +12,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeline.errors import InputError
-from pipeline.identify import evaluate, export, train
+from pipeline.jobs.identify import evaluate, export, train
 
 QUICK = dict(na=1, nb=1, nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5)
 KEYS = {"fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples"}

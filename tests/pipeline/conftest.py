@@ -3,8 +3,8 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.scenario import SCENARIO_ROOT
-from pipeline.scenario_gen import SMALL_LOOP, LoopParams, write_loop_scenario
+from pipeline.scenario.model import SCENARIO_ROOT
+from pipeline.scenario.procedural import SMALL_LOOP, LoopParams, write_loop_scenario
 
 
 @pytest.fixture

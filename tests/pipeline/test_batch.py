@@ -19,10 +19,10 @@ import pandas as pd
 import pyarrow.dataset as pads
 import pytest
 
-from pipeline.batch import run_batch
-from pipeline.batch_spec import load_batch
+from pipeline.batch.run import run_batch
+from pipeline.batch.spec import load_batch
 from pipeline.errors import InputError
-from pipeline.generate import cycle, generate
+from pipeline.jobs.generate import cycle, generate
 from pipeline.outputs import read_metadata
 
 TINY_NARX = ('{units = 2, one_step_iters = 20, horizons = [20], free_run_iters = 3, check_every = 5, '

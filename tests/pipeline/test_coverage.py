@@ -10,9 +10,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.coverage import coverage
-from pipeline.coverage_grid import label_components, make_grid, nearest_source, reachable_region
-from pipeline.dataset import DATASET_COLUMNS
+from pipeline.coverage.analysis import coverage
+from pipeline.coverage.grid import label_components, make_grid, nearest_source, reachable_region
+from pipeline.dataset.drive import DATASET_COLUMNS
 from pipeline.errors import InputError
 import vehicle.parameters
 from vehicle.parameters import load_vehicle_params

@@ -6,7 +6,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from pipeline.cycle_csv import _pchip
+from pipeline.cycles.csv_file import _pchip
 from pipeline.cycles import CYCLE_NAMES, CycleTrace, artemis_cycle, load_cycle_csv, resolve_cycle
 from pipeline.errors import InputError
 

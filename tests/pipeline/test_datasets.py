@@ -8,9 +8,10 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeline.cli import main
-from pipeline.dataset import DATASET_COLUMNS, read_dataset
+from pipeline.dataset.io import read_dataset
+from pipeline.dataset.schema import DATASET_COLUMNS
 from pipeline.errors import InputError
-from pipeline.generate import cycle, generate
+from pipeline.jobs.generate import cycle, generate
 
 SPEC_SUMMARY_KEYS = ("samples", "duration_s", "distance_m", "elevation_min_m", "elevation_max_m",
                      "max_abs_grade_pct", "pedal_max_pct", "torque_max_nm", "omega_max_radps",
@@ -27,14 +28,15 @@ def small_runs(tmp_path_factory, small_scenario_module):
 
 @pytest.fixture(scope="module")
 def small_scenario_module(tmp_path_factory):
-    from pipeline.scenario_gen import SMALL_LOOP, LoopParams, write_loop_scenario
+    from pipeline.scenario.procedural import SMALL_LOOP, LoopParams, write_loop_scenario
 
     return write_loop_scenario(tmp_path_factory.mktemp("sc") / "small", LoopParams(seed=3, **SMALL_LOOP))
 
 
 def test_generate_writes_every_spec_column_and_key(small_runs):
     path, summary = small_runs["a"]
-    df, meta = read_dataset(path / "dataset.parquet")
+    ds = read_dataset(path / "dataset.parquet")
+    df, meta = ds.frame, ds.meta
     assert list(df.columns) == list(DATASET_COLUMNS)
     assert set(SPEC_SUMMARY_KEYS) <= set(json.loads((path / "summary.json").read_text()))
     assert (path / "trace.parquet").is_file()
@@ -62,7 +64,8 @@ def test_motorway_cycle_covers_less_of_the_pedal_moment_plane_than_the_lap(tmp_p
     mw = cycle("artemis-motorway130", tmp_path / "mw")
     assert mw["samples"] == pytest.approx(10680, abs=20)
     assert mw["tracking_rmse_mps"] < 1.0
-    df, meta = read_dataset(tmp_path / "mw" / "dataset.parquet")
+    ds = read_dataset(tmp_path / "mw" / "dataset.parquet")
+    df, meta = ds.frame, ds.meta
     assert meta["source"] == "artemis-motorway130"
     assert "not the official" in meta["cycle"]
     assert df["speed_limit_mps"].isna().all() and (df["road_class"] == "cycle").all()
@@ -77,7 +80,7 @@ def test_cycle_from_csv_with_grade(tmp_path):
     csv = tmp_path / "hill.csv"
     pd.DataFrame({"time_s": t, "speed_kmh": v, "grade_pct": np.where(t > 30, 5.0, 0.0)}).to_csv(csv, index=False)
     summary = cycle(str(csv), tmp_path / "b")
-    df, _ = read_dataset(tmp_path / "b" / "dataset.parquet")
+    df = read_dataset(tmp_path / "b" / "dataset.parquet").frame
     assert summary["samples"] == len(df) == 1201
     assert df["grade_pct"].max() == pytest.approx(5.0)
     assert df["elevation_m"].iloc[-1] > 0.0
@@ -95,16 +98,21 @@ def test_cycle_cli_bad_file(tmp_path, capsys):
 def test_read_dataset_errors(tmp_path):
     junk = tmp_path / "junk.parquet"
     junk.write_text("not parquet")
-    with pytest.raises(InputError, match="not a Parquet file"):
+    with pytest.raises(InputError, match="junk.parquet: not a readable Parquet file"):
         read_dataset(junk)
     pd.DataFrame({"t_s": [0.0]}).to_parquet(tmp_path / "few.parquet")
-    with pytest.raises(InputError, match="column 'vx_mps' missing"):
+    with pytest.raises(InputError, match="few.parquet: no column 'vx_mps'"):
         read_dataset(tmp_path / "few.parquet")
+    with pytest.raises(InputError, match="is a directory; expected a dataset.parquet file"):
+        read_dataset(tmp_path)
+    pd.DataFrame({"t_s": [], "vx_mps": []}).to_parquet(tmp_path / "empty.parquet")
+    with pytest.raises(InputError, match="empty.parquet: dataset is empty"):
+        read_dataset(tmp_path / "empty.parquet", ["t_s", "vx_mps"])
 
 
 def test_the_bev_driven_while_sumo_runs_is_the_bev_driven_afterwards(small_runs):
     """generate drives the BEV on each chunk of the trace as SUMO sends it: same bits as one go."""
-    from pipeline.dataset import dataset_from_trace
+    from pipeline.dataset.drive import dataset_from_trace
     from pipeline.outputs import content_hash
     from vehicle import load_vehicle_params
 

@@ -3,7 +3,7 @@
 import pandas as pd
 import pytest
 
-from pipeline.generate import cycle, generate
+from pipeline.jobs.generate import cycle, generate
 from vehicle import load_vehicle_params, torque_envelope_nm
 
 

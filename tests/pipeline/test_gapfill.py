@@ -6,16 +6,17 @@ import tomllib
 import pytest
 
 from pipeline.cli import main
-from pipeline.coverage import coverage
+from pipeline.coverage.analysis import coverage
 from pipeline.errors import InputError
-from pipeline.gapfill import load_gaps, place_events, plan_manoeuvres
-from pipeline.generate import generate
-from pipeline.scenario import build_scenario, load_scenario
+from pipeline.coverage.gapfill import load_gaps, plan_manoeuvres
+from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
+from pipeline.jobs.generate import generate
+from pipeline.scenario.model import build_scenario, load_scenario
 
 
 @pytest.fixture(scope="module")
 def base(tmp_path_factory):
-    from pipeline.scenario_gen import SMALL_LOOP, LoopParams, write_loop_scenario
+    from pipeline.scenario.procedural import SMALL_LOOP, LoopParams, write_loop_scenario
 
     root = tmp_path_factory.mktemp("gap")
     sc = write_loop_scenario(root / "small", LoopParams(seed=8, **SMALL_LOOP))
@@ -38,6 +39,7 @@ def test_plan_is_deterministic_and_events_sit_where_the_limit_allows(base):
     gaps = load_gaps(root / "cov" / "coverage.json")
     plan = plan_manoeuvres(gaps, seed=3)
     assert plan == plan_manoeuvres(gaps, seed=3)
+    assert ManoeuvrePlan.from_dict(plan.as_dict()) == plan  # the form scenario.toml stores
     info = build_scenario(load_scenario(sc)).route_info()
     events = place_events(plan, info, seed=3)
     assert events and [e["at_m"] for e in events] == sorted(e["at_m"] for e in events)
@@ -53,7 +55,7 @@ def test_plan_is_deterministic_and_events_sit_where_the_limit_allows(base):
 
 def test_scenario_new_bakes_the_plan_into_the_scenario(base, tmp_path):
     root, _, _ = base
-    from pipeline.scenario_gen import SMALL_LOOP
+    from pipeline.scenario.procedural import SMALL_LOOP
 
     options = [f"--{k.replace('_', '-')}={v}" for k, v in SMALL_LOOP.items()]
     assert main(["scenario", "new", str(tmp_path / "f"), "--seed", "8", *options,

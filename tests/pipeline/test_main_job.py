@@ -6,8 +6,8 @@ import re
 import pytest
 
 from pipeline.errors import InputError
-from pipeline.main_job import run_main_job
-from pipeline.report import build_report
+from pipeline.jobs.main import run_main_job
+from pipeline.report.html import build_report
 
 
 @pytest.fixture(scope="module")
@@ -45,7 +45,23 @@ def test_report_has_every_section_and_no_external_resource(short_run):
     assert "No lap trace" not in page and "No coverage analysis" not in page
     assert len(re.findall(r'src="data:image/png;base64,', page)) >= 8
     assert not re.search(r'(src|href)="(https?:)?//', page), "the page must open without network"
-    assert "98.25" in page and "57.00" in page  # the paper's figures, side by side
+
+
+
+def test_results_table_shows_this_runs_metrics_beside_the_papers(short_run):
+    out, _ = short_run
+    page = (out / "report.html").read_text()
+    metrics = json.loads((out / "model" / "metrics.json").read_text())
+    table = page.split("<h2>Results against the paper</h2>", 1)[1].split("</table>", 1)[0]
+    narx_train = metrics["narx"]["train"]["fit_sim_pct"]
+    row = re.search(r"<tr><td>NARX free-run fit, training \(lap\)</td><td>([^<]*)</td><td>([^<]*)</td>"
+                    r"<td>(.*?)</td></tr>", table)
+    assert row, "the NARX training row is missing"
+    assert row.group(1) == f"{narx_train:.2f} %" and row.group(2) == "98.25 %"
+    # the verdict follows the numbers: a tick exactly when this run meets the paper
+    assert ("ok" in row.group(3)) == (narx_train >= 98.25)
+    linear = re.search(r"<tr><td>linear ARX[^<]*</td><td>([^<]*)</td>", table)
+    assert linear.group(1) == f"{metrics['linear']['train']['fit_sim_pct']:.2f} %"
 
 
 def test_report_rebuilds_from_the_folder(short_run):

@@ -20,9 +20,9 @@ import numpy as np
 import pytest
 
 from pipeline.errors import InputError
-from pipeline.osm_geo import Heightmap, NetProjection, load_heightmap_csv
-from pipeline.osm_import import import_osm, parse_waypoint
-from pipeline.osm_source import fill_elevation, road_class, scan_osm
+from pipeline.scenario.osm.geo import Heightmap, NetProjection, load_heightmap_csv
+from pipeline.scenario.osm.importer import import_osm, parse_waypoint
+from pipeline.scenario.osm.source import fill_elevation, road_class, scan_osm
 
 DATA = Path(__file__).parent / "data" / "osm"
 TOWN = DATA / "town.osm"
@@ -177,7 +177,7 @@ def test_csv_heightmap_gives_the_tag_elevations_within_the_interpolation_error(
     # between nodes the tag import is linear while the heightmap follows the terrain: the lap's
     # elevation range agrees within the chord error of the longest rural-road segment (~165 m)
     chord_m = 165.0 ** 2 / 8.0 * CURVATURE_PER_M
-    from pipeline.generate import generate
+    from pipeline.jobs.generate import generate
 
     s = generate(out, 1, tmp_path / "gen")
     assert s["elevation_min_m"] == pytest.approx(generated["elevation_min_m"], abs=bilinear_m + 0.06)

@@ -10,9 +10,9 @@ import pytest
 
 from pipeline.cli import main
 from pipeline.errors import InputError
-from pipeline.scenario import build_scenario, load_scenario, resolve_scenario
-from pipeline.scenario_gen import SMALL_LOOP as SMALL
-from pipeline.scenario_gen import LoopParams, write_loop_scenario
+from pipeline.scenario.model import build_scenario, load_scenario, resolve_scenario
+from pipeline.scenario.procedural import SMALL_LOOP as SMALL
+from pipeline.scenario.procedural import LoopParams, write_loop_scenario
 
 
 def _node_z(directory: Path) -> np.ndarray:

@@ -8,10 +8,10 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeline.cli import main
-from pipeline.generate import generate
-from pipeline.scenario import build_scenario, load_scenario
-from pipeline.sumo_run import run_trace
-from pipeline.trace import TRACE_COLUMNS, make_request
+from pipeline.jobs.generate import generate
+from pipeline.scenario.model import build_scenario, load_scenario
+from pipeline.sumo.run import run_trace
+from pipeline.sumo.trace import TRACE_COLUMNS, make_request
 
 
 @pytest.fixture(scope="module")
@@ -97,9 +97,9 @@ def test_the_worker_loads_libsumo_without_its_heavy_package_init():
     import subprocess
     import sys
 
-    from pipeline.sumo_env import sumo_env
+    from pipeline.sumo.env import sumo_env
 
-    probe = ("import sys, json; from pipeline.sumo_worker import load_libsumo; sim = load_libsumo(); "
+    probe = ("import sys, json; from pipeline.sumo.worker import load_libsumo; sim = load_libsumo(); "
              "print(json.dumps([sorted({'numpy', 'traci', 'sumolib', 'pyarrow'} & set(sys.modules)), "
              "sim.vehicle._legacyGetLeader, callable(sim.simulation.start), sim.TraCIException.__name__]))")
     done = subprocess.run([sys.executable, "-c", probe], env=sumo_env(), capture_output=True, text=True,

@@ -12,9 +12,9 @@ import time
 from pathlib import Path
 
 from pipeline.cycles import CYCLE_NAMES
-from pipeline.generate import cycle, generate
+from pipeline.jobs.generate import cycle, generate
 from pipeline.outputs import write_json
-from pipeline.scenario import DEFAULT_SCENARIO
+from pipeline.scenario.model import DEFAULT_SCENARIO
 
 HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
 
@@ -36,13 +36,13 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
         say(f"cycle {name}")
         cycle_summaries[name] = cycle(name, out / "cycles" / name, plots=name == "artemis-motorway130")
     say("coverage: lap against the motorway cycle")
-    from pipeline.coverage import coverage
+    from pipeline.coverage.analysis import coverage
 
     compare = [out / "lap" / "dataset.parquet"] + [out / "cycles" / n / "dataset.parquet" for n in cycles
                                                    if n == "artemis-motorway130"]
     cov = coverage(compare, out / "coverage")
     say("identification: linear ARX and NARX")
-    from pipeline.identify import train
+    from pipeline.jobs.identify import train
 
     # motorway150 runs into the top-speed limiter, which the lap reaches only briefly: it tests
     # extrapolation and is reported, but does not choose the weights (it picked worse ones)
@@ -51,7 +51,7 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     metrics = train([out / "lap" / "dataset.parquet"], val or test, out / "model", test_paths=test if val else (),
                     progress=train_progress, **(train_options or {}))
     say("report")
-    from pipeline.report import build_report
+    from pipeline.report.html import build_report
 
     report = build_report(out)
     summary = {

@@ -28,14 +28,14 @@ A batch file has an optional ``[batch]`` table and one ``[[job]]`` table per ent
     name = "cov"
     datasets = ["lap", "artemis/*"]      # job names, entry names, globs or .parquet files
     vehicle = "leaf_2011"                # optional: whose reachable region
-    options = {pedal_bin_pct = 5.0}      # optional: keywords of pipeline.coverage.coverage
+    options = {pedal_bin_pct = 5.0}      # optional: keywords of pipeline.coverage.analysis.coverage
 
     [[job]]
     kind = "train"
     name = "model"
     train = ["lap"]
     val = ["artemis"]                    # optional
-    options = {units = 10}               # optional: keywords of pipeline.identify.train
+    options = {units = 10}               # optional: keywords of pipeline.jobs.identify.train
 
     [[job]]
     kind = "evaluate"
@@ -62,6 +62,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pipeline.errors import InputError
+from pipeline.outputs import slug
+from vehicle.parameters import DEFAULT_VEHICLE
 
 KINDS = ("generate", "cycle", "coverage", "train", "evaluate")
 DATASET_KINDS = ("generate", "cycle")
@@ -105,7 +107,7 @@ class Job:
 
     @property
     def slug(self) -> str:
-        return slug(self.name)
+        return slug(self.name, empty="job")
 
 
 @dataclass(frozen=True)
@@ -120,12 +122,6 @@ class Batch:
     vehicle: str | None = None
 
 
-def slug(name: str) -> str:
-    """A job name as one file or folder name: ``lap/rwd_loop/seed=0`` -> ``lap_rwd_loop_seed_0``."""
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or "job"
-
-
-# --------------------------------------------------------------------------------------------
 def load_batch(batch_toml: str | Path) -> Batch:
     """Read, expand and check a batch file.
 
@@ -198,10 +194,10 @@ def load_batch(batch_toml: str | Path) -> Batch:
 
     slugs: dict[str, str] = {}
     for name in jobs:
-        other = slugs.setdefault(slug(name), name)
+        other = slugs.setdefault(slug(name, empty="job"), name)
         if other != name:
             raise InputError(f"{path}: jobs {other!r} and {name!r} map to the same folder name "
-                             f"{slug(name)!r}; expected names that differ in letters or digits")
+                             f"{slug(name, empty='job')!r}; expected names that differ in letters or digits")
     for job, refs in pending_refs:
         jobs[job.name] = dataclasses.replace(job, refs=_resolve_refs(job, refs, jobs, where, path.parent))
     order = _topological(jobs, where)
@@ -303,7 +299,7 @@ def _keywords(func, drop=()) -> set[str]:
 def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
     """Jobs of one entry, each with its raw references {role: [pattern, ...]}."""
     if kind in DATASET_KINDS:
-        vehicles = _str_list(entry, "vehicles", ctx, default=default_vehicle or "leaf_2011")
+        vehicles = _str_list(entry, "vehicles", ctx, default=default_vehicle or DEFAULT_VEHICLE)
         seeds = _seeds(entry, ctx)
         common = {"regen": _flag(entry, "regen", ctx, False), "plots": _flag(entry, "plots", ctx, False)}
         refs = {}
@@ -321,7 +317,7 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
                                      "job or one coverage.json")
         else:
             items = _str_list(entry, "cycles", ctx)
-            from pipeline.cycle_csv import load_cycle_csv
+            from pipeline.cycles.csv_file import load_cycle_csv
 
             common["csv"] = _table(entry, "csv", ctx, _keywords(load_cycle_csv))
             builtin = [c for c in items if not c.endswith(".csv")]
@@ -342,10 +338,10 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
                     yield Job(job_name, kind, name, index, params, args), refs
         return
     if kind == "coverage":
-        from pipeline.coverage import coverage
+        from pipeline.coverage.analysis import coverage
 
         options = _table(entry, "options", ctx, _keywords(coverage, drop={"vehicle"}))
-        vehicle = entry.get("vehicle", default_vehicle or "leaf_2011")
+        vehicle = entry.get("vehicle", default_vehicle or DEFAULT_VEHICLE)
         if not isinstance(vehicle, str) or not vehicle:
             raise InputError(f"{ctx}: vehicle = {vehicle!r}; expected a vehicle name or .toml file")
         params = {"vehicle": vehicle, "options": options}

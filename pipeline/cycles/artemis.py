@@ -1,6 +1,6 @@
 """The Artemis-style cycle generator: micro-trips calibrated to the published CADC figures.
 
-Not the official speed tables (see :mod:`pipeline.cycles`).
+Not the official speed tables (see :mod:`pipeline.cycles.base`).
 """
 
 from __future__ import annotations
@@ -10,8 +10,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.cycles import _KMH, _NOTE, _SOURCE, CYCLE_NAMES, CycleTrace, _check_sample_time
+from pipeline.cycles.base import CYCLE_NAMES, CycleTrace, check_sample_time
+from vehicle.constants import MPS_PER_KMH
 from pipeline.errors import InputError
+
+ARTEMIS_SOURCE = (
+    'André M. (2004), "The ARTEMIS European driving cycles for measuring car pollutant '
+    'emissions", Sci. Total Environ. 334-335, 73-84'
+)
+ARTEMIS_NOTE = (
+    "generated from micro-trips to match the published CADC figures; "
+    "not the official speed table"
+)
 
 # --------------------------------------------------------------------------------------------
 # Artemis-style generator
@@ -125,7 +135,7 @@ def artemis_cycle(name: str, seed: int = 0, sample_time_s: float = 0.1) -> Cycle
         raise InputError(f"cycle {name!r}: unknown; expected one of {', '.join(CYCLE_NAMES)}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise InputError(f"seed: {seed!r}; expected a non-negative integer")
-    _check_sample_time(sample_time_s)
+    check_sample_time(sample_time_s)
     spec = _SPECS[name]
     rng = np.random.default_rng([int(seed), CYCLE_NAMES.index(name)])
     plan = _draw_plan(spec, rng)
@@ -135,9 +145,9 @@ def artemis_cycle(name: str, seed: int = 0, sample_time_s: float = 0.1) -> Cycle
     metadata = {
         "kind": "artemis-style",
         "official": False,
-        "note": _NOTE,
+        "note": ARTEMIS_NOTE,
         "seed": int(seed),
-        "source_of_targets": _SOURCE,
+        "source_of_targets": ARTEMIS_SOURCE,
         "target_duration_s": spec.duration_s,
         "target_distance_m": spec.distance_m,
         "target_max_speed_kmh": spec.max_speed_kmh,
@@ -179,7 +189,7 @@ def _draw_plan(spec: _CycleSpec, rng: np.random.Generator) -> _Plan:
 
 
 def _levels_mps(spec: _CycleSpec, plan: _Plan, speed_factor: float) -> list[np.ndarray]:
-    vmax = spec.max_speed_kmh * _KMH
+    vmax = spec.max_speed_kmh * MPS_PER_KMH
     out = []
     for fracs in plan.trips:
         fracs = np.asarray(fracs)
@@ -258,7 +268,7 @@ def _render(spec, plan, speed_factor, cruise_factor, dt) -> np.ndarray:
     kernel = np.hanning(width + 2)[1:-1]
     v = np.convolve(v, kernel / kernel.sum(), mode="same")
     v = np.maximum(v, 0.0)
-    return v * (spec.max_speed_kmh * _KMH / v.max())
+    return v * (spec.max_speed_kmh * MPS_PER_KMH / v.max())
 
 
 def _trace_distance_m(speed: np.ndarray, dt: float) -> float:

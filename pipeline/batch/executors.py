@@ -1,7 +1,7 @@
 """Where batch jobs run: a local process pool, or an existing Dask distributed cluster.
 
-Both executors take the same task dicts, run `pipeline.batch_jobs.run_job` and hand back
-futures that `pipeline.batch` polls with ``done()``. The local pool uses spawned processes (a
+Both executors take the same task dicts, run `pipeline.batch.jobs.run_job` and hand back
+futures that `pipeline.batch.run` polls with ``done()``. The local pool uses spawned processes (a
 fresh interpreter per worker: no inherited libsumo or torch state); each generate job starts
 its own SUMO process from there. A worker that dies (killed, out of memory) breaks a
 `ProcessPoolExecutor`; `restart()` starts a new pool, and the caller decides what to rerun.
@@ -21,7 +21,7 @@ import uuid
 from concurrent.futures import CancelledError, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
-from pipeline.batch_jobs import init_local_worker, run_job
+from pipeline.batch.jobs import init_local_worker, run_job
 from pipeline.errors import InputError
 
 
@@ -75,7 +75,7 @@ class LocalExecutor:
         self._start()
 
     def events(self) -> list[tuple]:
-        """Messages the workers sent (see `pipeline.batch_jobs.init_local_worker`)."""
+        """Messages the workers sent (see `pipeline.batch.jobs.init_local_worker`)."""
         got = []
         while True:
             try:

@@ -60,7 +60,7 @@ def road_class(edge_type: str, speed_mps: float) -> str:
 
     Motorways and their ramps are highway; trunk roads are highway at 90 km/h or more; any other
     road is urban up to 55 km/h, highway above 105 km/h and suburban between (the thresholds of
-    `pipeline.sumo_net`'s fallback).
+    `pipeline.sumo.net`'s fallback).
     """
     osm = next((part.split(".", 1)[1] for part in edge_type.split("|") if part.startswith("highway.")), "")
     speed_kmh = speed_mps * 3.6

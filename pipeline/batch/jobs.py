@@ -7,7 +7,7 @@ for a failing job: it returns the error (one line) in its result, and its stagin
 removed either way. Outputs are published only while the run's folder exists, so a job that is
 still running on a cluster after its batch was interrupted leaves nothing behind.
 
-The hash helpers here are shared with the parent (`pipeline.batch`): datasets are identified by
+The hash helpers here are shared with the parent (`pipeline.batch.run`): datasets are identified by
 their content hash (Parquet metadata), models by their weights, JSON results by their content
 without wall times and paths.
 """
@@ -30,6 +30,7 @@ import urllib.parse
 from pathlib import Path
 
 from pipeline.errors import InputError, SimulationError
+from ident.persist import replace_dir
 from pipeline.outputs import file_sha256
 
 _LOCAL_QUEUE = None  # set in local pool workers: (kind, job, ...) messages to the parent
@@ -89,7 +90,7 @@ def init_local_worker(queue) -> None:
 
 
 def run_job(task: dict) -> dict:
-    """Run one job (a plain dict made by `pipeline.batch`); returns outputs or the error.
+    """Run one job (a plain dict made by `pipeline.batch.run`); returns outputs or the error.
 
     Returns
     -------
@@ -171,8 +172,8 @@ def _file_lock(path: Path):
 
 # ---- one function per kind: run into `dest`, return the library's summary -------------------
 def _generate(task: dict, dest: Path) -> dict:
-    from pipeline.generate import generate
-    from pipeline.scenario import build_scenario, resolve_scenario
+    from pipeline.jobs.generate import generate
+    from pipeline.scenario.model import build_scenario, resolve_scenario
 
     a, name = task["args"], task["name"]
     # jobs of one scenario build it once, one after the other (the build folder is shared)
@@ -189,7 +190,7 @@ def _generate(task: dict, dest: Path) -> dict:
 
 
 def _cycle(task: dict, dest: Path) -> dict:
-    from pipeline.generate import cycle
+    from pipeline.jobs.generate import cycle
 
     a = task["args"]
     return cycle(a["cycle"], dest, vehicle=a["vehicle"], seed=a["seed"], regen=a["regen"], plots=a["plots"],
@@ -197,21 +198,21 @@ def _cycle(task: dict, dest: Path) -> dict:
 
 
 def _coverage(task: dict, dest: Path) -> dict:
-    from pipeline.coverage import coverage
+    from pipeline.coverage.analysis import coverage
 
     a = task["args"]
     return coverage(task["inputs"]["datasets"], dest, vehicle=a["vehicle"], **a["options"])
 
 
 def _train(task: dict, dest: Path) -> dict:
-    from pipeline.identify import train
+    from pipeline.jobs.identify import train
 
     inputs = task["inputs"]
     return train(inputs["train"], inputs.get("val", []), dest, **task["args"]["options"])
 
 
 def _evaluate(task: dict, dest: Path) -> dict:
-    from pipeline.identify import evaluate
+    from pipeline.jobs.identify import evaluate
 
     inputs = task["inputs"]
     return evaluate(inputs["model"][0], inputs["datasets"], dest, figures=task["args"]["figures"])
@@ -251,21 +252,10 @@ def _publish(task: dict, src: Path, doc: dict) -> dict:
         outputs["metrics"] = {"path": f"{dir_rel}/metrics.json", "hash": stable_hash(doc)}
     else:
         outputs["metrics"] = {"path": f"{dir_rel}/metrics.json", "hash": stable_hash(doc)}
+    (out / dir_rel).parent.mkdir(parents=True, exist_ok=True)
     replace_dir(src, out / dir_rel)
     outputs["dir"] = {"path": dir_rel}
     return outputs
-
-
-def replace_dir(src: Path, target: Path) -> None:
-    """Move the finished folder `src` to `target`, replacing an older one."""
-    target.parent.mkdir(parents=True, exist_ok=True)
-    if target.exists():
-        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
-        os.replace(target, old / target.name)
-        os.replace(src, target)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        os.replace(src, target)
 
 
 def _headline(kind: str, doc: dict) -> dict:

@@ -18,12 +18,12 @@ import json
 import random
 from pathlib import Path
 
-import numpy as np
 
 from pipeline.errors import InputError
+from pipeline.scenario.manoeuvres import Manoeuvre, ManoeuvrePlan
+from vehicle.constants import MPS_PER_KMH
 
 MAX_EVENTS = 40
-KMH = 1.0 / 3.6
 
 
 def load_gaps(path: str | Path) -> list[dict]:
@@ -44,16 +44,16 @@ def load_gaps(path: str | Path) -> list[dict]:
     return gaps
 
 
-def plan_manoeuvres(gaps: list[dict], *, seed: int, max_events: int = MAX_EVENTS) -> dict:
+def plan_manoeuvres(gaps: list[dict], *, seed: int, max_events: int = MAX_EVENTS) -> ManoeuvrePlan:
     """Manoeuvre kinds and speeds for the gaps (largest first); no route positions yet."""
     rng = random.Random(seed * 104729 + 17)
     total = sum(max(int(g["size_bins"]), 1) for g in gaps) or 1
-    events: list[dict] = []
+    events: list[Manoeuvre] = []
     standing = 0
     for gap in gaps:
         share = max(int(g_size := gap["size_bins"]), 1) / total
         n = max(1, int(round(share * max_events))) if g_size >= 2 else 0
-        v_lo, v_hi = (float(v) * KMH for v in gap["speed_kmh"])
+        v_lo, v_hi = (float(v) * MPS_PER_KMH for v in gap["speed_kmh"])
         if gap["manoeuvre"] == "standing_start" or v_hi < 4.0:
             standing += n
             continue
@@ -64,37 +64,14 @@ def plan_manoeuvres(gaps: list[dict], *, seed: int, max_events: int = MAX_EVENTS
             if gap["flat_accel_mps2"] > 0.2:
                 accel = min(4.8, max(0.6, rng.uniform(0.8, 2.2) * float(gap["flat_accel_mps2"])))
                 lo = max(v_from + 6.0, min(v_hi, v_from + 14.0))
-                events.append({"kind": "reaccelerate", "from_mps": round(v_from, 2),
-                               "accel_mps2": round(accel, 2), "min_limit_mps": round(lo, 2),
-                               "max_limit_mps": round(v_from + 25.0, 2)})
+                events.append(Manoeuvre("reaccelerate", from_mps=round(v_from, 2), accel_mps2=round(accel, 2),
+                                        min_limit_mps=round(lo, 2), max_limit_mps=round(v_from + 25.0, 2)))
             else:
                 lo = max(v_from + 4.0, min(v_hi, v_from + 10.0))
-                events.append({"kind": "ease", "from_mps": round(v_from, 2), "rate_mps2": 0.25,
-                               "min_limit_mps": round(lo, 2), "max_limit_mps": round(v_from + 20.0, 2)})
+                events.append(Manoeuvre("ease", from_mps=round(v_from, 2), rate_mps2=0.25,
+                                        min_limit_mps=round(lo, 2), max_limit_mps=round(v_from + 20.0, 2)))
     sporty_share = min(0.8, 0.3 + 0.02 * standing)
-    return {"events": events, "sporty_share": round(sporty_share, 3), "gaps_used": len(gaps)}
-
-
-def place_events(plan: dict, route_info: dict, *, seed: int) -> list[dict]:
-    """Give each planned event a trigger distance on the route where the limit allows it."""
-    rng = random.Random(seed * 15485863 + 3)
-    edges = route_info["edges"]
-    start = np.concatenate([[0.0], np.cumsum([e["length_m"] for e in edges])])
-    placed = []
-    events = sorted(plan["events"], key=lambda e: e["min_limit_mps"])
-    used: list[float] = []
-    for ev in events:
-        candidates = [k for k, e in enumerate(edges[:-1])
-                      if ev["min_limit_mps"] - 0.1 <= e["speed_mps"] <= ev.get("max_limit_mps", 1e9)
-                      and "ramp" not in e["id"] and e["length_m"] > 150.0]
-        rng.shuffle(candidates)
-        for k in candidates:
-            at = float(start[k] + rng.uniform(20.0, edges[k]["length_m"] - 100.0))
-            if all(abs(at - u) > 1000.0 for u in used):
-                used.append(at)
-                placed.append({**ev, "at_m": round(at, 1)})
-                break
-    return sorted(placed, key=lambda e: e["at_m"])
+    return ManoeuvrePlan(tuple(events), round(sporty_share, 3), len(gaps))
 
 
 def scenario_adjustments(gaps: list[dict], params) -> dict:

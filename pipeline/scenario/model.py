@@ -22,9 +22,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pipeline.errors import InputError
-from pipeline.sumo_env import sumo_binary, sumo_env, sumo_version
+from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
 
-SCENARIO_ROOT = Path(__file__).resolve().parent.parent / "sumo_scenarios"
+SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 DEFAULT_SCENARIO = "rwd_loop"
 BUILD_FORMAT = 2
 NETCONVERT_OPTIONS = (
@@ -245,7 +245,7 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
             shutil.copyfile(scenario.sources["net"], net_path)
         else:
             _netconvert(scenario, net_path)
-        from pipeline.sumo_net import read_net, route_info_from_net, stitch_route  # sumolib: build only
+        from pipeline.sumo.net import read_net, route_info_from_net, stitch_route  # sumolib: build only
 
         net = read_net(net_path)
         edges = stitch_route(scenario, net)

@@ -9,7 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.cycles import _GRADE_MAX_PCT, _KMH, _MPH, _SPEED_MAX_KMH, CycleTrace, _check_sample_time
+from pipeline.cycles.base import GRADE_MAX_PCT, SPEED_MAX_KMH, CycleTrace, check_sample_time
+from vehicle.constants import MPS_PER_KMH, MPS_PER_MPH
 from pipeline.errors import InputError
 
 # --------------------------------------------------------------------------------------------
@@ -21,7 +22,7 @@ _SPEED_UNITS = {
     "m/s": "m/s", "mps": "m/s", "m/sec": "m/s", "ms": "m/s",
     "mph": "mph", "mi/h": "mph",
 }
-_TO_MPS = {"km/h": _KMH, "m/s": 1.0, "mph": _MPH}
+_TO_MPS = {"km/h": MPS_PER_KMH, "m/s": 1.0, "mph": MPS_PER_MPH}
 _TIME_UNITS = {"s": 1.0, "sec": 1.0, "secs": 1.0, "seconds": 1.0, "ms": 1e-3, "min": 60.0}
 _GRADE_UNITS = {"%", "pct", "percent"}
 _ALL_UNITS = set(_SPEED_UNITS) | set(_TIME_UNITS) | _GRADE_UNITS
@@ -172,7 +173,7 @@ def load_cycle_csv(path, *, time_column: str | None = None, speed_column: str | 
         One line naming the file, the line or column, and what was expected.
     """
     path = Path(path)
-    _check_sample_time(sample_time_s)
+    check_sample_time(sample_time_s)
     if unit is not None and unit not in _TO_MPS:
         raise InputError(f"unit: {unit!r}; expected one of 'km/h', 'm/s', 'mph'")
     if not path.is_file():
@@ -307,16 +308,16 @@ def _check_values(path, names, line_nos, values, t_s, speed, speed_unit) -> None
     if r >= 0:
         raise InputError(f"{_at(path, line_nos[r], names[1])} speed {raw_v[r]:g} "
                          f"{speed_unit} is negative; expected a speed >= 0")
-    r = _first(speed > _SPEED_MAX_KMH * _KMH * (1.0 + 1e-12))
+    r = _first(speed > SPEED_MAX_KMH * MPS_PER_KMH * (1.0 + 1e-12))
     if r >= 0:
         raise InputError(f"{_at(path, line_nos[r], names[1])} speed {raw_v[r]:g} "
-                         f"{speed_unit} is above {_SPEED_MAX_KMH:.0f} km/h; expected a road "
+                         f"{speed_unit} is above {SPEED_MAX_KMH:.0f} km/h; expected a road "
                          "vehicle speed (check the unit)")
     grade = values[:, 2] if len(names) > 2 else None
-    r = -1 if grade is None else _first(np.abs(grade) > _GRADE_MAX_PCT)
+    r = -1 if grade is None else _first(np.abs(grade) > GRADE_MAX_PCT)
     if r >= 0:
         raise InputError(f"{_at(path, line_nos[r], names[2])} grade {grade[r]:g} % is "
-                         f"steeper than {_GRADE_MAX_PCT:.0f} %; expected a road grade in %")
+                         f"steeper than {GRADE_MAX_PCT:.0f} %; expected a road grade in %")
 
 
 def _at(path: Path, line_no: int, column: str) -> str:

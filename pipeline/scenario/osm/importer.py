@@ -1,10 +1,10 @@
 """`evtorque scenario import`: a scenario folder from an OpenStreetMap extract and waypoints.
 
 `import_osm` builds a SUMO network for passenger traffic with netconvert (speed limits and
-traffic lights from OSM, defaults by road type from `pipeline.osm_source.ROAD_TYPES`, ramps
+traffic lights from OSM, defaults by road type from `pipeline.scenario.osm.source.ROAD_TYPES`, ramps
 guessed, close junctions joined), gives it elevation (OSM ``ele`` tags, a GeoTIFF through
 netconvert's ``--heightmap.geotiff``, or a CSV grid applied here), stitches the ego's closed lap
-through the waypoints (`pipeline.osm_route`), cuts the network down to the part the lap lies in
+through the waypoints (`pipeline.scenario.osm.route`), cuts the network down to the part the lap lies in
 (every road reachable from every other, so background traffic can drive anywhere on it), tags
 each edge with its road class, and writes an ordinary scenario folder:
 
@@ -12,7 +12,7 @@ each edge with its road class, and writes an ordinary scenario folder:
                     [traffic] the bubble's densities x `density`, [import] what made it
     net.net.xml, vtypes.add.xml, ego.rou.xml, import.json (the summary), build/ (built)
 
-Background traffic is the run-time bubble of `pipeline.sumo_worker` (vehicles inserted along the
+Background traffic is the run-time bubble of `pipeline.sumo.worker` (vehicles inserted along the
 ego's route and on the roads feeding it, per road class in vehicles per km and lane): `density`
 scales its three densities. Everything is staged and renamed into place at the end; on any
 error nothing is left behind.
@@ -21,7 +21,6 @@ error nothing is left behind.
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import os
 import random
@@ -34,14 +33,15 @@ from pathlib import Path
 from typing import Callable, Sequence
 
 from pipeline.errors import InputError
-from pipeline.osm_geo import NetProjection, apply_heightmap, load_heightmap_csv, network_z_range
-from pipeline.osm_route import plan_lap, waypoint_label
-from pipeline.osm_source import (SPEED_LIMIT_NONE_MPS, fill_elevation, road_class, scan_osm,
+from pipeline.outputs import toml_value
+from pipeline.scenario.osm.geo import NetProjection, apply_heightmap, load_heightmap_csv, network_z_range
+from pipeline.scenario.osm.route import plan_lap, waypoint_label
+from pipeline.scenario.osm.source import (SPEED_LIMIT_NONE_MPS, fill_elevation, road_class, scan_osm,
                                  type_file_text, write_with_elevation)
 from pipeline.outputs import evtorque_version, file_sha256, staged_output, write_json
-from pipeline.scenario import EgoStyle, TrafficParams, build_scenario, load_scenario
-from pipeline.scenario_gen import VTYPES_XML
-from pipeline.sumo_env import sumo_binary, sumo_env
+from pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
+from pipeline.scenario.procedural import VTYPES_XML
+from pipeline.sumo.env import sumo_binary, sumo_env
 
 OSM_NETCONVERT_OPTIONS = (
     "--proj.utm", "true",
@@ -107,16 +107,6 @@ def _netconvert(args: list[str], source: Path, what: str, output: Path) -> float
     return time.perf_counter() - t0
 
 
-def _toml(value) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return repr(value)
-    if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(_toml(v) for v in value) + "]"
-    return json.dumps(str(value))
-
-
 
 
 def _tag_road_classes(root: ET.Element) -> dict[str, str]:
@@ -155,11 +145,11 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
         "# Written by `evtorque scenario import` from an OpenStreetMap extract: the network",
         "# (net.net.xml) and the ego's lap (ego.rou.xml) are prebuilt; run the import again to change",
         "# them. Edit [traffic], [ego] and [run] freely.",
-        f"name = {_toml(name)}",
-        f"description = {_toml(description)}",
+        f"name = {toml_value(name)}",
+        f"description = {toml_value(description)}",
         "",
         "[import]",
-        *(f"{k} = {_toml(v)}" for k, v in provenance.items()),
+        *(f"{k} = {toml_value(v)}" for k, v in provenance.items()),
         "",
         "[network]",
         'net = "net.net.xml"',
@@ -173,14 +163,14 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
         "",
         "[traffic]",
         "# background traffic kept around the ego, vehicles per km and lane by road class: the",
-        f"# defaults of pipeline.scenario.TrafficParams x density {density:g}",
-        *(f"{k} = {_toml(float(v))}" for k, v in traffic.items()),
+        f"# defaults of pipeline.scenario.model.TrafficParams x density {density:g}",
+        *(f"{k} = {toml_value(float(v))}" for k, v in traffic.items()),
         "",
         "[ego]",
         'vtype = "ego"',
         f"sporty_share = {style.sporty_share!r}",
         f"accel_sporty_mps2 = {style.accel_sporty_mps2!r}",
-        f"accel_calm_mps2 = {_toml(list(style.accel_calm_mps2))}",
+        f"accel_calm_mps2 = {toml_value(list(style.accel_calm_mps2))}",
         "",
         "[run]",
         "step_length_s = 0.1",
@@ -206,7 +196,7 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
         read by netconvert) or a CSV grid (.csv, columns lat, lon, elevation_m; bilinear).
     flat : import without elevation (z = 0). Without it, an OSM file whose roads have no ``ele``
         tag and no heightmap is refused.
-    density : factor on the background traffic densities of `pipeline.scenario.TrafficParams`
+    density : factor on the background traffic densities of `pipeline.scenario.model.TrafficParams`
         (0..5; 0: no background traffic).
     path : "fastest" (travel time at the speed limits) or "shortest" (length) between waypoints.
     snap_max_m : m, farthest a waypoint may be from a passenger lane.

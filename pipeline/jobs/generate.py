@@ -11,13 +11,12 @@ import threading
 import time
 from pathlib import Path
 
-from pipeline.dataset import (DATASET_COLUMNS, TraceDrive, dataset_from_cycle, dataset_summary,
-                              vehicle_metadata)
+from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
+from pipeline.dataset.io import write_dataset
 from pipeline.outputs import staged_output, write_json, write_table
-from pipeline.scenario import build_scenario, resolve_scenario
-from pipeline.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
-
-DEFAULT_VEHICLE = "leaf_2011"
+from pipeline.scenario.model import build_scenario, resolve_scenario
+from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
+from vehicle.parameters import DEFAULT_VEHICLE
 
 
 def _vehicle(name_or_path):
@@ -44,7 +43,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
 
     The SUMO ego's maximum speed is the car's top speed, so SUMO never asks for more than the car
     can do flat out. Same scenario sources, seed and parameters give the same bytes.
-    fill_gaps: a coverage.json whose gaps become ego manoeuvres (pipeline.gapfill).
+    fill_gaps: a coverage.json whose gaps become ego manoeuvres (pipeline.coverage.gapfill).
     overlap: drive the BEV on the trace's chunks while SUMO drives on (a second core does the
     BEV); False drives it once SUMO is done (one core a job: what a batch on every core wants).
     The dataset is the same either way, bit for bit.
@@ -55,7 +54,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     params = _vehicle(vehicle)
     plan = None
     if fill_gaps is not None:
-        from pipeline.gapfill import load_gaps, plan_manoeuvres
+        from pipeline.coverage.gapfill import load_gaps, plan_manoeuvres
 
         plan = plan_manoeuvres(load_gaps(fill_gaps), seed=seed)
     built = build_scenario(resolve_scenario(scenario))
@@ -84,17 +83,16 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     summary.update(scenario=sc.name, seed=int(seed), vehicle=str(vehicle or DEFAULT_VEHICLE),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
     common = {"source": sc.name, "seed": str(int(seed)), "sample_time_s": str(sc.step_length_s),
-              "gap_plan": json.dumps(plan, sort_keys=True),
+              "gap_plan": json.dumps(plan.as_dict() if plan else None, sort_keys=True),
               "scenario": json.dumps(sc.config, sort_keys=True, default=str),
               "scenario_sources_hash": built.sources_hash}
     with staged_output(out_dir) as stage:
         summary["trace_hash"] = write_table(trace, stage / "trace.parquet", {
             **common, "kind": "sumo-ego-trace", "columns": TRACE_COLUMNS})
-        summary["dataset_hash"] = write_table(df, stage / "dataset.parquet", {
-            **common, "kind": "dataset", "vehicle": vehicle_metadata(params), "regen": str(bool(regen)),
-            "columns": DATASET_COLUMNS})
+        summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet",
+                                                {**common, "regen": str(bool(regen))}, params)
         if plots:
-            from pipeline.figures import dataset_figures
+            from pipeline.report.figures import dataset_figures
 
             summary["figures"] = dataset_figures(df, stage, title=f"{sc.name}, seed {seed}")
         summary["wall_s"] = round(time.perf_counter() - wall0, 3)
@@ -116,13 +114,12 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
                    vehicle=str(vehicle or DEFAULT_VEHICLE), regen=bool(regen),
                    cycle_metadata=trace.metadata)
     with staged_output(out_dir) as stage:
-        summary["dataset_hash"] = write_table(df, stage / "dataset.parquet", {
+        summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet", {
             "source": trace.name, "seed": str(int(seed)), "sample_time_s": str(trace.sample_time_s),
-            "kind": "dataset", "cycle": json.dumps(trace.metadata, sort_keys=True, default=str),
-            "scenario": "null", "vehicle": vehicle_metadata(params), "regen": str(bool(regen)),
-            "columns": DATASET_COLUMNS})
+            "cycle": json.dumps(trace.metadata, sort_keys=True, default=str), "scenario": "null",
+            "regen": str(bool(regen))}, params)
         if plots:
-            from pipeline.figures import dataset_figures
+            from pipeline.report.figures import dataset_figures
 
             summary["figures"] = dataset_figures(df, stage, title=trace.name)
         summary["wall_s"] = round(time.perf_counter() - wall0, 3)

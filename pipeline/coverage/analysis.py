@@ -2,7 +2,7 @@
 
 `coverage(paths, out_dir)` bins every dataset on one (S_D %, omega rad/s, M_e Nm) grid, compares
 the visited bins with the region the vehicle can reach (pedal map and motor envelope, see
-`pipeline.coverage_grid` for how creep, zero and negative torque are treated), finds the gaps
+`pipeline.coverage.grid` for how creep, zero and negative torque are treated), finds the gaps
 (connected unvisited reachable regions, 6-connectivity), says for each what manoeuvre would reach
 it, and writes ``coverage.json``, ``coverage.md`` and PNG figures (paper Figures 4b and 7, one gap
 map per 2-D projection).
@@ -23,11 +23,12 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.coverage_grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts, bin_means, check_bin_width,
+from pipeline.coverage.grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts, bin_means, check_bin_width,
                                     label_components, make_grid, nearest_source, reachable_region)
-from pipeline.dataset import dataset_name, read_dataset
+from pipeline.dataset.io import read_dataset
 from pipeline.errors import InputError
 from pipeline.outputs import staged_output, write_json
+from vehicle.parameters import DEFAULT_VEHICLE
 
 _COLUMNS = ["pedal_pct", "omega_radps", "torque_nm", "vx_mps", "grade_pct"]
 MAX_GAPS_LISTED = 100  # coverage.json lists the largest gaps; `gaps_total` counts them all
@@ -60,7 +61,7 @@ class CoverageResult:
 
 
 # ---- public entry point ---------------------------------------------------------------------
-def coverage(dataset_paths, out_dir, *, vehicle="leaf_2011", pedal_bin_pct: float = 5.0,
+def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: float = 5.0,
              omega_bin_radps: float = 25.0, torque_bin_nm: float = 10.0, min_dwell_samples: int = 3,
              figures: bool = True) -> dict:
     """Coverage analysis of one or several datasets; writes coverage.json, coverage.md, figures.
@@ -109,12 +110,12 @@ def coverage(dataset_paths, out_dir, *, vehicle="leaf_2011", pedal_bin_pct: floa
     with staged_output(out_dir) as stage:
         names = []
         if figures:
-            from pipeline.coverage_plots import coverage_figures
+            from pipeline.coverage.plots import coverage_figures
 
             names = coverage_figures(result, data, params, stage)
         summary["figures"] = names
         summary["wall_s"] = round(time.perf_counter() - t0, 3)
-        from pipeline.coverage_plots import coverage_markdown
+        from pipeline.coverage.plots import coverage_markdown
 
         (stage / "coverage.md").write_text(coverage_markdown(summary))
         write_json(stage / "coverage.json", summary)
@@ -127,21 +128,21 @@ def _vehicle_params(vehicle):
     if isinstance(vehicle, VehicleParams):
         return vehicle
     try:
-        return load_vehicle_params(vehicle)
+        return load_vehicle_params(vehicle or DEFAULT_VEHICLE)
     except ValueError as exc:
         raise InputError(str(exc)) from None
 
 
 def load_coverage_data(path) -> CoverageData:
     """Read the coverage columns of one dataset; rows with a non-finite value are dropped."""
-    df, meta = read_dataset(path, columns=_COLUMNS)
-    cols = {c: df[c].to_numpy(dtype=np.float64) for c in _COLUMNS}
+    ds = read_dataset(path, columns=_COLUMNS, numeric=_COLUMNS)
+    cols = {c: ds.frame[c].to_numpy(dtype=np.float64) for c in _COLUMNS}
     values = np.column_stack([cols["pedal_pct"], cols["omega_radps"], cols["torque_nm"]])
     ok = np.isfinite(values).all(axis=1)
     if not ok.any():
         raise InputError(f"{path}: no row with finite pedal_pct, omega_radps and torque_nm; expected numbers")
     vx = np.where(np.isfinite(cols["vx_mps"]), cols["vx_mps"], np.nan)[ok]
-    return CoverageData(name=dataset_name(Path(path), meta), path=str(path), values=values[ok], vx_mps=vx,
+    return CoverageData(name=ds.name, path=str(path), values=values[ok], vx_mps=vx,
                         grade_pct=cols["grade_pct"][ok], samples_dropped=int((~ok).sum()))
 
 

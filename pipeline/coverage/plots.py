@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.coverage_grid import AXES, AXIS_LABELS, PROJECTIONS
+from pipeline.coverage.grid import AXES, AXIS_LABELS, PROJECTIONS
 
 _MAX_SCATTER = 30000  # points per dataset in the scatter plots (evenly thinned, deterministic)
 

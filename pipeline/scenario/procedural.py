@@ -16,7 +16,6 @@ suburban road back) and re-enters the grid at its south-west corner, where it st
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import random
 import shutil
@@ -26,6 +25,8 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.errors import InputError
+from pipeline.outputs import toml_value
+from pipeline.scenario.manoeuvres import ManoeuvrePlan
 
 KMH = 1.0 / 3.6
 
@@ -482,34 +483,18 @@ def write_sources(net: _Net, directory: Path) -> None:
     (directory / "edges.edg.xml").write_text("\n".join(lines) + "\n")
 
 
-def _toml_value(value) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return repr(value)
-    if isinstance(value, str):
-        return json.dumps(value)
-    if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
-    raise TypeError(type(value))
-
-
-def _inline_table(d: dict) -> str:
-    return "{" + ", ".join(f"{k} = {_toml_value(v)}" for k, v in d.items()) + "}"
-
-
 def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Net,
-                       gap_plan: dict | None = None) -> str:
+                       gap_plan: ManoeuvrePlan | None = None) -> str:
     """The scenario.toml of a generated loop: what made it, traffic, ego and run settings."""
     gen = dataclasses.asdict(params)
     out = [
         "# Written by `evtorque scenario new`: the XML sources beside it were generated from",
         "# [generator] (the same values make them again). Edit [traffic], [ego] and [run] freely.",
-        f"name = {_toml_value(name)}",
-        f"description = {_toml_value(description)}",
+        f"name = {toml_value(name)}",
+        f"description = {toml_value(description)}",
         "",
         "[generator]",
-        *(f"{k} = {_toml_value(v)}" for k, v in gen.items()),
+        *(f"{k} = {toml_value(v)}" for k, v in gen.items()),
         "",
         "[network]",
         'nodes = "nodes.nod.xml"',
@@ -519,14 +504,14 @@ def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Ne
         "[route]",
         "# the ego's source edges in driving order; the closed route is stitched from shortest",
         "# paths between them on the built network (ramps may be split by netconvert)",
-        f"via = {_toml_value(net.ego_path)}",
+        f"via = {toml_value(net.ego_path)}",
         "depart_pos_m = 20.0",
         "",
         "[signals]",
         "# static programs (netconvert's defaults) on an 80 s cycle; these signals are shifted",
         "cycle_time_s = 80",
-        f"quarter_offset = {_toml_value(net.signal_offsets.get('quarter_offset', []))}",
-        f"half_offset = {_toml_value(net.signal_offsets.get('half_offset', []))}",
+        f"quarter_offset = {toml_value(net.signal_offsets.get('quarter_offset', []))}",
+        f"half_offset = {toml_value(net.signal_offsets.get('half_offset', []))}",
         "",
         "[traffic]",
         "# background traffic is kept around the ego: vehicles per km and lane by road class,",
@@ -555,9 +540,9 @@ def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Ne
     if gap_plan:
         out += ["", "[gap_filling]",
                 "# manoeuvres that close coverage gaps (from `scenario new --fill-gaps coverage.json`)",
-                f"sporty_share = {gap_plan['sporty_share']!r}",
-                f"gaps_used = {gap_plan['gaps_used']!r}",
-                "events = [", *(f"    {_inline_table(e)}," for e in gap_plan["events"]), "]"]
+                f"sporty_share = {gap_plan.sporty_share!r}",
+                f"gaps_used = {gap_plan.gaps_used!r}",
+                "events = [", *(f"    {toml_value(e.as_dict())}," for e in gap_plan.events), "]"]
     return "\n".join(out) + "\n"
 
 
@@ -599,7 +584,7 @@ VTYPES_XML = """<?xml version="1.0" encoding="UTF-8"?>
 
 def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None = None,
                         description: str | None = None, overwrite: bool = False,
-                        gap_plan: dict | None = None) -> Path:
+                        gap_plan: ManoeuvrePlan | None = None) -> Path:
     """Write a complete scenario folder (sources, vehicle types, scenario.toml) for `params`."""
     directory = Path(directory)
     if directory.exists() and any(directory.iterdir()) and not overwrite:

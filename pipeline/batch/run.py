@@ -1,8 +1,8 @@
 """`evtorque batch`: the jobs of a batch file on a local process pool or a Dask cluster.
 
-`run_batch(batch_toml)` loads the batch (`pipeline.batch_spec`), then runs every job after the
-jobs it depends on, as many at once as there are workers (`pipeline.batch_exec`), each in a
-worker process (`pipeline.batch_jobs`). The output folder holds
+`run_batch(batch_toml)` loads the batch (`pipeline.batch.spec`), then runs every job after the
+jobs it depends on, as many at once as there are workers (`pipeline.batch.executors`), each in a
+worker process (`pipeline.batch.jobs`). The output folder holds
 
 - ``datasets/source=<name>/seed=<n>/<job>.parquet``: every generate and cycle dataset, one
   hive-partitioned Parquet dataset (pandas, pyarrow.dataset, DuckDB, polars, dask.dataframe);
@@ -41,12 +41,12 @@ from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
-from pipeline.batch_exec import DaskExecutor, LocalExecutor, default_workers, outcome
-from pipeline.batch_jobs import dataset_file_hash, model_hash
-from pipeline.batch_manifest import (BAD, CANCELLED, DONE, FAILED, MANIFEST_FILE, OK, SKIPPED, UP_TO_DATE,
+from pipeline.batch.executors import DaskExecutor, LocalExecutor, default_workers, outcome
+from pipeline.batch.jobs import dataset_file_hash, model_hash
+from pipeline.batch.manifest import (BAD, CANCELLED, DONE, FAILED, MANIFEST_FILE, OK, SKIPPED, UP_TO_DATE,
                                      exclusive, manifest_doc, now, previous_records, sha256_text, sweep,
                                      write_manifest)
-from pipeline.batch_spec import Batch, Job, load_batch
+from pipeline.batch.spec import Batch, Job, load_batch
 from pipeline.errors import InputError
 from pipeline.outputs import evtorque_version, file_sha256
 
@@ -86,7 +86,7 @@ def run_batch(batch_toml: str | Path, *, workers: int | None = None, scheduler: 
     Parameters
     ----------
     batch_toml : path
-        The batch file (see `pipeline.batch_spec`).
+        The batch file (see `pipeline.batch.spec`).
     workers : int >= 1, optional
         Local: processes in the pool (default: the cores this process may use). With
         `scheduler`: at most this many jobs on the cluster at once (default: no limit).
@@ -314,7 +314,7 @@ class _Run:
 
     def _scenario(self, scenario: str) -> tuple:
         if ("scenario", scenario) not in self._hashes:
-            from pipeline.scenario import sources_hash, resolve_scenario  # the build's own identity
+            from pipeline.scenario.model import sources_hash, resolve_scenario  # the build's own identity
 
             sc = resolve_scenario(scenario)
             self._hashes[("scenario", scenario)] = (sources_hash(sc), str(sc.directory), sc.name)
@@ -322,7 +322,7 @@ class _Run:
 
     def _vehicle(self, vehicle: str) -> str:
         if ("vehicle", vehicle) not in self._hashes:
-            from pipeline.dataset import vehicle_metadata
+            from pipeline.dataset.io import vehicle_metadata
             from vehicle import load_vehicle_params
 
             self._hashes[("vehicle", vehicle)] = (sha256_text(vehicle_metadata(load_vehicle_params(vehicle))),)

@@ -8,30 +8,24 @@ written under a temporary name and renamed, so nothing half-written is left behi
 
 from __future__ import annotations
 
-import json
+import inspect
 import os
-import re
-import shutil
-import tempfile
 import time
 from pathlib import Path
 from typing import Sequence
 
 import numpy as np
-import pandas as pd
-import pyarrow.parquet as pq
 
-# submodule imports (not ``import ident``): they also resolve when a tests/ident folder shadows
-# the package name on sys.path
 import ident.plots as plots
 from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
 from ident.errors import IdentError
 from ident.export import export_c, export_json
 from ident.metrics import evaluate_model
 from ident.models import ArxModel, NarxModel
-from ident.persist import MODEL_FILE, load_model, replace_dir, save_model
-from pipeline.dataset import dataset_name
+from ident.persist import MODEL_FILE, load_model, save_model
+from pipeline.dataset.io import read_dataset
 from pipeline.errors import InputError
+from pipeline.outputs import slug, staged_output, write_json
 
 MODEL_KEYS = {"arx": "linear", "narx": "narx"}
 # Defaults of the torque model, chosen on a 5,000 s synthetic lap (city, rural, highway to top
@@ -65,11 +59,8 @@ DEFAULT_OPTIONS = {
     "free_run_iters": (60, 120),
     "n_threads": 2,
 }
-_NARX_OPTIONS = {
-    "na", "nb", "nk", "units", "seed", "one_step_iters", "horizons", "free_run_iters",
-    "check_every", "patience", "weight_decay", "init_draws", "one_step_feedback", "batches",
-    "restarts", "n_threads",
-}
+# the keyword options of NarxModel, read from its signature (one list, not retyped here)
+_NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters)
 
 
 # ----------------------------------------------------------------------------- datasets
@@ -91,25 +82,9 @@ class _Dataset:
         }
 
 
-def _not_parquet(path: Path, exc: Exception) -> InputError:
-    return InputError(f"{path}: not a readable Parquet file ({type(exc).__name__}); expected a "
-                      "dataset written by evtorque generate or cycle")
-
-
-def _schema(path: Path) -> tuple[set[str], dict[str, str]]:
-    """Column names and key-value metadata of a Parquet file."""
-    try:
-        schema = pq.read_schema(path)
-    except Exception as exc:  # pyarrow raises several types for a file that is not Parquet
-        raise _not_parquet(path, exc) from None
-    raw = schema.metadata or {}
-    meta = {k.decode("utf-8", "replace"): v.decode("utf-8", "replace") for k, v in raw.items()}
-    return set(schema.names), meta
-
-
-def read_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
-                 output: str = DEFAULT_OUTPUT) -> _Dataset:
-    """Read one dataset file into an :class:`ident.IdentData`.
+def read_ident_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
+                       output: str = DEFAULT_OUTPUT) -> _Dataset:
+    """Read one dataset file (`pipeline.dataset.io.read_dataset`) into an :class:`ident.IdentData`.
 
     The name is the file's ``source`` metadata (else the name of its folder, else the file
     stem), the sample time comes from ``t_s`` (else the ``sample_time_s`` metadata, else 0.1 s).
@@ -119,49 +94,18 @@ def read_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
     InputError
         Missing or unreadable file, missing column, NaN values or an uneven time grid.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: no such file; expected a dataset Parquet file")
-    schema_names, meta = _schema(path)
     columns = list(dict.fromkeys([*inputs, output]))
-    missing = [c for c in columns if c not in schema_names]
-    if missing:
-        raise InputError(f"{path}: no column {missing[0]!r}; expected the dataset columns "
-                         f"{columns}")
-    read = columns + (["t_s"] if "t_s" in schema_names and "t_s" not in columns else [])
-    try:
-        frame = pd.read_parquet(path, columns=read)
-    except Exception as exc:  # a damaged file whose footer is still readable
-        raise _not_parquet(path, exc) from None
-    name = dataset_name(path, meta)
-    try:
-        sample_time_s = float(meta.get("sample_time_s", 0.1))
-    except ValueError:
-        raise InputError(f"{path}: metadata sample_time_s is {meta['sample_time_s']!r}; expected "
-                         "a number of seconds") from None
-    if "t_s" in frame:
-        t_s = frame["t_s"].to_numpy(dtype=np.float64)
-        if t_s.size >= 2:
-            steps = np.diff(t_s)
-            dt = float(np.median(steps))
-            if not (np.isfinite(steps).all() and dt > 0 and np.allclose(steps, dt, rtol=1e-6,
-                                                                          atol=1e-9)):
-                bad = int(np.flatnonzero(~np.isclose(steps, dt, rtol=1e-6, atol=1e-9))[0])
-                raise InputError(f"{path}: t_s is not evenly spaced (step {steps[bad]!r} s at row "
-                                 f"{bad + 1}, median {dt:g} s); expected a uniform time grid")
-            sample_time_s = dt
-    for col in columns:
-        if not pd.api.types.is_numeric_dtype(frame[col]):
-            raise InputError(f"{path}: column {col!r} has dtype {frame[col].dtype}; expected "
-                             "numbers")
+    probe = read_dataset(path, columns, optional=["t_s"], numeric=columns)
+    frame = probe.frame
+    sample_time_s = probe.sample_time_s()
     try:
         data = IdentData(frame[list(inputs)].to_numpy(dtype=np.float64),
-                         frame[output].to_numpy(dtype=np.float64), name,
+                         frame[output].to_numpy(dtype=np.float64), probe.name,
                          input_names=tuple(inputs), output_name=output,
                          sample_time_s=round(sample_time_s, 9))
     except IdentError as exc:
-        raise InputError(f"{path}: {exc}") from None
-    return _Dataset(data, path, meta.get("content_hash"))
+        raise InputError(f"{probe.path}: {exc}") from None
+    return _Dataset(data, probe.path, probe.content_hash)
 
 
 def _unique_names(datasets: list[_Dataset], reserved: set[str]) -> list[str]:
@@ -186,70 +130,23 @@ def _paths(paths) -> list[Path]:
 
 
 # ----------------------------------------------------------------------------- outputs
-def _slug(name: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or "data"
-
-
-def _publish(tmp: Path, out_dir: Path, owned: Sequence[str]) -> None:
-    """Move everything built in ``tmp`` into ``out_dir``, item by item, each one atomically.
-
-    Items named in ``owned`` that this run did not make (figures of an earlier run with
-    figures on) are removed, so ``out_dir`` never mixes two runs.
-    """
-    if not out_dir.exists():
-        os.replace(tmp, out_dir)
-        return
-    if not out_dir.is_dir():
-        raise InputError(f"{out_dir}: exists and is not a directory; expected an output "
-                         "directory")
-    made = {item.name for item in tmp.iterdir()}
-    for item in sorted(tmp.iterdir()):
-        target = out_dir / item.name
-        if item.is_dir():
-            replace_dir(item, target)
-        else:
-            os.replace(item, target)
-    shutil.rmtree(tmp)
-    for name in owned:
-        stale = out_dir / name
-        if name in made or not stale.exists():
-            continue
-        if stale.is_dir():
-            shutil.rmtree(stale)
-        else:
-            stale.unlink()
-
-
-def _staging(out_dir: Path) -> Path:
-    out_dir = Path(out_dir)
-    if out_dir.exists() and not out_dir.is_dir():
-        raise InputError(f"{out_dir}: exists and is not a directory; expected an output "
-                         "directory")
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    return Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.tmp-", dir=out_dir.parent))
-
-
-def _write_json(path: Path, doc: dict) -> None:
-    path.write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
-
-
 def _figures(model_key: str, model, name: str, ds: _Dataset, sim: np.ndarray,
              fig_dir: Path) -> list[str]:
     """Figures 9/10 (fit), 11 (error over operating points), 12 (scatter) of one dataset."""
     if not np.all(np.isfinite(sim)):  # a diverged free run: its metrics say so, no figure
         return []
-    d, w, slug = ds.data, model.window_, _slug(name)
+    d, w, stem = ds.data, model.window_, slug(name)
     label = f"{model_key.upper() if model_key == 'narx' else 'linear ARX'}, {name}:"
-    made = [plots.plot_fit(d.t_s, d.y, sim, fig_dir / f"fit_{slug}_{model_key}.png",
+    made = [plots.plot_fit(d.t_s, d.y, sim, fig_dir / f"fit_{stem}_{model_key}.png",
                            title=label)]
     if model_key == "narx":
         made.append(plots.plot_scatter(d.y[w:], sim[w:],
-                                       fig_dir / f"scatter_{slug}_{model_key}.png", title=label))
+                                       fig_dir / f"scatter_{stem}_{model_key}.png", title=label))
         cols = d.input_names
         if "pedal_pct" in cols and "omega_radps" in cols:
             made.append(plots.plot_error_map(
                 d.u[w:, cols.index("pedal_pct")], d.u[w:, cols.index("omega_radps")],
-                sim[w:] - d.y[w:], fig_dir / f"error_map_{slug}_{model_key}.png", title=label))
+                sim[w:] - d.y[w:], fig_dir / f"error_map_{stem}_{model_key}.png", title=label))
     return [str(Path("figures") / p.name) for p in made]
 
 
@@ -326,9 +223,9 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
     if not train_paths:
         raise InputError("train_paths: no dataset given; expected at least one Parquet file")
     out_dir = Path(out_dir)
-    train_sets = [read_dataset(p, inputs, output) for p in train_paths]
-    val_sets = [read_dataset(p, inputs, output) for p in val_paths]
-    test_sets = [read_dataset(p, inputs, output) for p in test_paths]
+    train_sets = [read_ident_dataset(p, inputs, output) for p in train_paths]
+    val_sets = [read_ident_dataset(p, inputs, output) for p in val_paths]
+    test_sets = [read_ident_dataset(p, inputs, output) for p in test_paths]
 
     t0 = time.perf_counter()
     try:
@@ -352,8 +249,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
         + [d.provenance("validation") for d in val_sets] + [d.provenance("test") for d in test_sets],
         "options": {"inputs": list(inputs), "output": output, **narx_opts},
     }
-    tmp = _staging(out_dir)
-    try:
+    with staged_output(out_dir, owned=("linear", "narx", "metrics.json", "figures")) as tmp:
         fig_dir = tmp / "figures" if make_figures else None
         models = {"linear": arx, "narx": narx}
         metrics, figures = _metrics_for(models, groups, fig_dir)
@@ -367,11 +263,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
             "best_check": narx.history_.get("best"),
             "figures": figures,
         }
-        _write_json(tmp / "metrics.json", _clean(doc))
-        _publish(tmp, out_dir, ("linear", "narx", "metrics.json", "figures"))
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+        write_json(tmp / "metrics.json", _clean(doc))
     return _clean(doc)
 
 
@@ -437,11 +329,10 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True) -> dict:
     paths = _paths(data_paths)
     if not paths:
         raise InputError("data_paths: no dataset given; expected at least one Parquet file")
-    sets = [read_dataset(p, ref.input_names_, ref.output_name_) for p in paths]
+    sets = [read_ident_dataset(p, ref.input_names_, ref.output_name_) for p in paths]
     t0 = time.perf_counter()
     groups = {name: [d] for name, d in zip(_unique_names(sets, set()), sets)}
-    tmp = _staging(Path(out_dir))
-    try:
+    with staged_output(out_dir, owned=("metrics.json", "figures")) as tmp:
         try:
             metrics, figs = _metrics_for(models, groups, tmp / "figures" if figures else None)
         except IdentError as exc:
@@ -455,11 +346,7 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True) -> dict:
             "figures": figs,
         }
         doc["wall_s"] = time.perf_counter() - t0
-        _write_json(tmp / "metrics.json", _clean(doc))
-        _publish(tmp, Path(out_dir), ("metrics.json", "figures"))
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+        write_json(tmp / "metrics.json", _clean(doc))
     return _clean(doc)
 
 

@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.scenario import BuiltScenario, build_scenario, resolve_scenario
-from pipeline.sumo_run import RunRequest, run_trace
+from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
+from pipeline.scenario.model import BuiltScenario, build_scenario, resolve_scenario
+from pipeline.sumo.run import RunRequest, run_trace
 
 TRACE_COLUMNS = {  # name: unit / meaning (trace.parquet)
     "t_s": "s, time from run start",
@@ -43,23 +44,24 @@ def make_request(built: BuiltScenario, seed: int, *, duration_s: float | None = 
 
 
 def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, duration_s: float | None = None,
-                       progress=None, on_rows=None, gap_plan: dict | None = None,
+                       progress=None, on_rows=None, gap_plan: ManoeuvrePlan | None = None,
                        **ego) -> tuple[pd.DataFrame, dict, BuiltScenario]:
     """Build (if needed) and run a scenario; returns (trace table, run stats, build).
 
-    gap_plan: manoeuvres from `pipeline.gapfill.plan_manoeuvres` for this run; a scenario's own
+    gap_plan: manoeuvres (`pipeline.coverage.gapfill.plan_manoeuvres`) for this run; a scenario's own
     [gap_filling] table (written by `scenario new --fill-gaps`) is used when none is given.
     on_rows: called with each chunk of trace columns while SUMO runs (see `run_trace`).
     """
-    from pipeline.gapfill import place_events
-
     wall0 = time.perf_counter()
     built = scenario if isinstance(scenario, BuiltScenario) else build_scenario(resolve_scenario(scenario))
-    plan = gap_plan or built.scenario.config.get("gap_filling")
+    plan = gap_plan
+    if plan is None and built.scenario.config.get("gap_filling"):
+        plan = ManoeuvrePlan.from_dict(built.scenario.config["gap_filling"],
+                                       where=f"scenario {built.scenario.name}: [gap_filling]")
     events = place_events(plan, built.route_info(), seed=seed) if plan else ()
     req = make_request(built, seed, duration_s=duration_s, events=events, **ego)
     if plan:
-        req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan["sporty_share"]})
+        req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan.sporty_share})
     result = run_trace(req, progress=progress, on_rows=on_rows)
     info = req.route_info
     cols = result["columns"]

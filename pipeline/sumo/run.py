@@ -1,7 +1,7 @@
 """Run a scenario's lap in libsumo and record what the ego experienced (the ego trace).
 
 libsumo runs one simulation per process and is not thread-safe, so `run_trace` starts a fresh
-worker process (`pipeline.sumo_worker`) for every run; a SUMO crash then cannot take the
+worker process (`pipeline.sumo.worker`) for every run; a SUMO crash then cannot take the
 caller down. The worker streams the trace back in chunks while SUMO runs, so the caller can work
 on the first part of the lap (drive the BEV) while SUMO drives the rest; the caller writes files.
 """
@@ -20,8 +20,8 @@ from dataclasses import asdict
 import numpy as np
 
 from pipeline.errors import InputError, SimulationError
-from pipeline.sumo_env import sumo_env
-from pipeline.sumo_worker import RunRequest, sumo_command_args
+from pipeline.sumo.env import sumo_env
+from pipeline.sumo.worker import RunRequest, sumo_command_args
 
 __all__ = ["RunRequest", "request_dict", "run_trace", "sumo_command_args"]
 
@@ -36,7 +36,7 @@ def _chunk_arrays(chunk: dict) -> dict[str, np.ndarray]:
 def run_trace(req: RunRequest, progress=None, *, on_rows=None, timeout_s: float | None = None) -> dict:
     """Run the lap in a fresh worker process; returns {"columns": {...}, "stats": {...}}.
 
-    The worker is `python -m pipeline.sumo_worker`, fed the pickled request on stdin; it sends
+    The worker is `python -m pipeline.sumo.worker`, fed the pickled request on stdin; it sends
     length-prefixed pickled messages back on a pipe of its own (SUMO writes to stdout itself).
     progress(sim_time_s, ego_distance_m) is called in the caller's process as the worker reports;
     on_rows(columns) with each new chunk of trace rows (numpy arrays, in order) as it arrives,
@@ -46,7 +46,7 @@ def run_trace(req: RunRequest, progress=None, *, on_rows=None, timeout_s: float 
     read_fd, write_fd = os.pipe()
     env = sumo_env()
     env["EVTORQUE_WORKER_FD"] = str(write_fd)
-    proc = subprocess.Popen([sys.executable, "-m", "pipeline.sumo_worker"], stdin=subprocess.PIPE,
+    proc = subprocess.Popen([sys.executable, "-m", "pipeline.sumo.worker"], stdin=subprocess.PIPE,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, pass_fds=(write_fd,),
                             env=env)
     os.close(write_fd)

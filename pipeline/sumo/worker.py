@@ -1,6 +1,6 @@
 """The SUMO worker process: one lap in libsumo, the ego's trace sent back in chunks.
 
-`python -m pipeline.sumo_worker` is started by `pipeline.sumo_run.run_trace` for every run
+`python -m pipeline.sumo.worker` is started by `pipeline.sumo.run.run_trace` for every run
 (libsumo runs one simulation per process and is not thread-safe; a SUMO crash then cannot take
 the caller down). It reads a pickled `RunRequest` on stdin and writes length-prefixed pickled
 messages on the file descriptor named by EVTORQUE_WORKER_FD: ("rows", chunk) every
@@ -61,7 +61,7 @@ class RunRequest:
     ego_max_speed_mps: float | None = None
     ego_accel_mps2: float | None = None  # fixed maximum acceleration (overrides ego_style)
     ego_style: dict | None = None  # {"sporty_share", "accel_sporty_mps2", "accel_calm_mps2"}
-    events: tuple = ()  # gap-filling manoeuvres (pipeline.gapfill.place_events), by at_m
+    events: tuple = ()  # gap-filling manoeuvres (pipeline.coverage.gapfill.place_events), by at_m
     record_demand: bool = False
     progress_every_s: float = 50.0
     chunk_every_s: float = 30.0  # trace rows are sent this often (simulated time)

@@ -1,39 +1,13 @@
-"""Datasets: a target speed (SUMO ego trace or drive cycle) through driver + BEV -> table.
-
-The column contract is the spec's; `read_dataset` checks it for every consumer (coverage,
-identification), so a file that is not Parquet, lacks a column or is empty gives one clear error.
-"""
+"""Datasets: a target speed (SUMO ego trace or drive cycle) through driver + BEV -> table."""
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
-import pyarrow as pa
-import pyarrow.parquet as pq
 
-from pipeline.errors import InputError
+from pipeline.dataset.schema import DATASET_COLUMNS, ROAD_CLASS_CATEGORIES
 
-DATASET_COLUMNS = {  # name: unit, meaning (SPEC.md "Dataset contract")
-    "t_s": "s, time from run start",
-    "vx_mps": "m/s, vehicle speed V_x (BEV model)",
-    "pedal_pct": "%, accelerator pedal S_D",
-    "brake_pct": "%, brake pedal",
-    "omega_radps": "rad/s, motor angular speed",
-    "torque_nm": "Nm, motor moment M_e (achieved)",
-    "torque_demand_nm": "Nm, VCU torque request before motor dynamics",
-    "v_target_mps": "m/s, speed the driver tracks",
-    "grade_pct": "%, road grade at the vehicle's own position",
-    "elevation_m": "m, elevation at the vehicle's own position",
-    "distance_m": "m, distance travelled by the BEV",
-    "speed_limit_mps": "m/s, posted limit (NaN for drive cycles)",
-    "road_class": "urban / suburban / highway / cycle",
-    "soc_pct": "%, battery state of charge",
-    "battery_power_w": "W, battery power (positive: discharge)",
-}
-ROAD_CLASS_CATEGORIES = ["urban", "suburban", "highway", "cycle"]
+
 
 
 def _lookup_by_distance(trace: pd.DataFrame, distance_m: np.ndarray, column: str) -> np.ndarray:
@@ -55,7 +29,7 @@ class TraceDrive:
 
     Target = SUMO speed; the route profile (grade and elevation over distance) is the trace's
     own where the ego moved; the BEV looks both up at its own position. Call it with each chunk
-    of trace columns (`pipeline.sumo_run.run_trace`'s ``on_rows``), then `finish` with the
+    of trace columns (`pipeline.sumo.run.run_trace`'s ``on_rows``), then `finish` with the
     whole trace. ready() says whether to drive now (False while the kernel still loads in
     another thread: the chunks wait and the caller's pipe reader never stalls).
     """
@@ -143,36 +117,3 @@ def dataset_summary(df: pd.DataFrame) -> dict:
         "road_class_share": {c: round(float(share.get(c, 0.0)), 4) for c in ROAD_CLASS_CATEGORIES
                              if share.get(c, 0.0) > 0},
     }
-
-
-# ---- reading, for every consumer -----------------------------------------------------------
-def read_dataset(path: str | Path, columns: list[str] | None = None) -> tuple[pd.DataFrame, dict]:
-    """Read a dataset file; returns (table, metadata). Checks the contract's columns."""
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: file not found; expected a dataset.parquet")
-    try:
-        schema = pq.read_schema(path)
-        table = pq.read_table(path, columns=columns)
-    except (pa.ArrowInvalid, OSError) as exc:
-        raise InputError(f"{path}: not a Parquet file ({str(exc).splitlines()[0]}); expected a "
-                         "dataset.parquet written by evtorque") from None
-    wanted = columns or list(DATASET_COLUMNS)
-    missing = [c for c in wanted if c not in schema.names]
-    if missing:
-        raise InputError(f"{path}: column {missing[0]!r} missing; expected the dataset columns "
-                         f"{', '.join(DATASET_COLUMNS)}")
-    if table.num_rows == 0:
-        raise InputError(f"{path}: dataset is empty; expected at least one row")
-    meta = {k.decode(): v.decode() for k, v in (schema.metadata or {}).items()}
-    return table.to_pandas(), meta
-
-
-def dataset_name(path: Path, meta: dict) -> str:
-    return meta.get("source") or Path(path).parent.name or Path(path).stem
-
-
-def vehicle_metadata(vehicle) -> str:
-    from vehicle import vehicle_params_dict
-
-    return json.dumps(vehicle_params_dict(vehicle), sort_keys=True)

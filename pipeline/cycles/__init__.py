@@ -1,0 +1,45 @@
+"""Drive cycles: built-in Artemis-style cycles and the import of measured cycles from CSV.
+
+`base` holds the cycle record, `artemis` the generator, `csv_file` the CSV import; this module
+resolves a command-line argument to a cycle.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pipeline.cycles.artemis import artemis_cycle
+from pipeline.cycles.base import CYCLE_NAMES, CycleTrace
+from pipeline.cycles.csv_file import load_cycle_csv
+from pipeline.errors import InputError
+
+__all__ = ["CYCLE_NAMES", "CycleTrace", "artemis_cycle", "load_cycle_csv", "resolve_cycle"]
+
+
+
+def resolve_cycle(name_or_path, *, seed: int = 0, sample_time_s: float = 0.1,
+                  **csv_options) -> CycleTrace:
+    """A built-in cycle by name, or a CSV file by path.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        One of :data:`CYCLE_NAMES`, or the path of a CSV file.
+    seed : int
+        Seed of a built-in cycle; a CSV file does not use it.
+    sample_time_s : float
+        Grid step in s.
+    **csv_options
+        ``time_column``, ``speed_column``, ``unit``, ``grade_column`` of :func:`load_cycle_csv`;
+        only for CSV files.
+    """
+    text = str(name_or_path)
+    if text in CYCLE_NAMES:
+        if csv_options:
+            raise InputError(f"cycle {text!r}: {', '.join(sorted(csv_options))} apply only to CSV "
+                             "files; expected no CSV options with a built-in cycle")
+        return artemis_cycle(text, seed=seed, sample_time_s=sample_time_s)
+    if not Path(text).is_file():
+        raise InputError(f"cycle {text!r}: not a built-in cycle and no such file; expected one of "
+                         f"{', '.join(CYCLE_NAMES)} or the path of a CSV file")
+    return load_cycle_csv(text, sample_time_s=sample_time_s, **csv_options)
