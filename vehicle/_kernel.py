@@ -6,7 +6,10 @@ a helper imported from another module could silently leave a stale compiled kern
 
 Conventions: speeds m/s, torques Nm at the motor shaft, forces N at the tyre contact, powers W,
 state of charge as a fraction inside the kernel. The parameters arrive as the named tuples
-``KVehicle`` and ``KDriver`` (plain floats; built by ``vehicle.physics.kernel_vehicle``).
+``KVehicle`` and ``KDriver`` (plain floats; built by ``vehicle.physics.kernel_vehicle`` and
+``kernel_driver``), a run's settings and inputs as ``KRun``, ``KTrace``, ``KRoute`` and
+``KCellTable``. Physical constants come in through ``KVehicle`` too (``gravity_mps2``), never as
+module globals of another file, for the reason above.
 
 One step of length h runs: driver -> VCU (pedal map, limiter, rate limits, anti-jerk) -> motor
 (first-order response, envelope and battery limits, traction control) -> forces -> integration
@@ -20,8 +23,6 @@ from typing import NamedTuple
 
 import numpy as np
 from numba import njit
-
-GRAVITY_MPS2 = 9.80665
 
 # Output channels of ``run`` (columns of ``out``).
 CH_T = 0
@@ -73,6 +74,7 @@ class KVehicle(NamedTuple):
 
     mass_kg: float
     mass_equivalent_kg: float
+    gravity_mps2: float  # from vehicle.constants, passed in: a cached kernel cannot keep a stale copy
     aero_n_per_mps2: float
     rolling_resist_coef: float
     wheel_radius_m: float
@@ -235,18 +237,36 @@ def motor_torque_for_force(force, kv):
 
 
 @njit(cache=True)
+def aero_drag_n(v, kv):
+    """Aerodynamic drag 1/2 rho c_d A v^2 on a car moving forward at v."""
+    return kv.aero_n_per_mps2 * v * v
+
+
+@njit(cache=True)
+def rolling_resistance_n(cos_t, kv):
+    """Rolling resistance m g C_rr cos(theta) (independent of speed in this model)."""
+    return kv.mass_kg * kv.gravity_mps2 * kv.rolling_resist_coef * cos_t
+
+
+@njit(cache=True)
+def grade_force_n(sin_t, kv):
+    """Downhill component of the weight, m g sin(theta) (positive uphill)."""
+    return kv.mass_kg * kv.gravity_mps2 * sin_t
+
+
+@njit(cache=True)
 def road_load_n(v, sin_t, cos_t, kv):
     """Aerodynamic drag + rolling resistance + grade force on a car moving forward at v."""
-    return kv.aero_n_per_mps2 * v * v + kv.mass_kg * GRAVITY_MPS2 * (kv.rolling_resist_coef * cos_t + sin_t)
+    return kv.aero_n_per_mps2 * v * v + kv.mass_kg * kv.gravity_mps2 * (kv.rolling_resist_coef * cos_t + sin_t)
 
 
 @njit(cache=True)
 def driven_axle_load_n(a, sin_t, cos_t, kv):
     """Normal load on the driven axle with load transfer from acceleration and grade."""
     m = kv.mass_kg
-    static = m * GRAVITY_MPS2 * cos_t * kv.driven_static_share
-    transfer = kv.transfer_sign * m * (a + GRAVITY_MPS2 * sin_t) * kv.cg_height_m / kv.wheelbase_m
-    return max(static + transfer, 0.1 * m * GRAVITY_MPS2)
+    static = m * kv.gravity_mps2 * cos_t * kv.driven_static_share
+    transfer = kv.transfer_sign * m * (a + kv.gravity_mps2 * sin_t) * kv.cg_height_m / kv.wheelbase_m
+    return max(static + transfer, 0.1 * m * kv.gravity_mps2)
 
 
 @njit(cache=True)
@@ -372,7 +392,7 @@ def route_value(route_s, values, s, i):
 @njit(cache=True)
 def steady_full_pedal_force_n(v, kv):
     """Drive force at full pedal in steady state on a flat road at speed v (regen off)."""
-    fz = kv.mass_kg * GRAVITY_MPS2 * kv.driven_static_share
+    fz = kv.mass_kg * kv.gravity_mps2 * kv.driven_static_share
     omega = kv.gear_ratio * v / kv.wheel_radius_m
     force = 0.0
     for _ in range(5):  # fixed point over the slip (converges in 2-3 passes)
@@ -434,9 +454,168 @@ def motor_loss_array(torque, omega, kv):
         out[i] = motor_loss_w(torque[i], omega[i], kv)
     return out
 
+@njit(cache=True)
+def grade_sin_cos(grade_pct):
+    theta = math.atan(grade_pct * 0.01)
+    return math.sin(theta), math.cos(theta)
 
-# ---- the simulation: a state vector carried between calls, so that a trace can be driven as it grows
 
+@njit(cache=True)
+def road_load_array(v, grade, kv):
+    out = np.empty(v.shape[0])
+    for i in range(v.shape[0]):
+        sin_t, cos_t = grade_sin_cos(grade[i])
+        out[i] = road_load_n(v[i], sin_t, cos_t, kv)
+    return out
+
+
+@njit(cache=True)
+def aero_drag_array(v, kv):
+    out = np.empty(v.shape[0])
+    for i in range(v.shape[0]):
+        out[i] = aero_drag_n(v[i], kv)
+    return out
+
+
+@njit(cache=True)
+def rolling_resistance_array(grade, kv):
+    out = np.empty(grade.shape[0])
+    for i in range(grade.shape[0]):
+        out[i] = rolling_resistance_n(grade_sin_cos(grade[i])[1], kv)
+    return out
+
+
+@njit(cache=True)
+def grade_force_array(grade, kv):
+    out = np.empty(grade.shape[0])
+    for i in range(grade.shape[0]):
+        out[i] = grade_force_n(grade_sin_cos(grade[i])[0], kv)
+    return out
+
+
+@njit(cache=True)
+def wheel_force_array(torque, kv):
+    out = np.empty(torque.shape[0])
+    for i in range(torque.shape[0]):
+        out[i] = wheel_force_n(torque[i], kv)
+    return out
+
+
+# ---- the simulation: records -------------------------------------------------------------------
+# A run is described by records, never by long lists of numbers: the parameters (KVehicle,
+# KDriver), how the run is driven (KRun), its input signals (KTrace), the road (KRoute) and the
+# cell table (KCellTable). Each internal step passes small state records (CarState, DriverState,
+# VcuState) through one function per stage; numba compiles the stages into the loop of
+# ``run_steps``, keeping each expression as written, so the results do not depend on the split.
+
+
+class KRun(NamedTuple):
+    """How a run is driven."""
+
+    regen: bool  # regenerative braking (lift-off and brake-pedal regen with blending)
+    closed_loop: bool  # True: the driver tracks the target; False: the pedal traces drive the car
+    sample_time_s: float  # spacing of the input and output samples, s
+    n_sub: int  # internal steps per sample
+    initial_speed_mps: float
+    initial_soc: float  # fraction
+
+
+class KTrace(NamedTuple):
+    """Input signals at the sample times, float arrays of shape (n_samples,)."""
+
+    v_target_mps: np.ndarray  # closed loop
+    pedal_pct: np.ndarray  # open loop
+    brake_pct: np.ndarray  # open loop
+    speed_limit_mps: np.ndarray  # closed loop; NaN: no posted limit
+
+
+class KRoute(NamedTuple):
+    """Route profile over travelled distance, float arrays of shape (n_points,)."""
+
+    distance_m: np.ndarray
+    grade_pct: np.ndarray
+    elevation_m: np.ndarray
+
+
+class KCellTable(NamedTuple):
+    """Cell open-circuit voltage over state of charge, float arrays of shape (n_ocv,)."""
+
+    soc: np.ndarray  # fraction
+    cell_v: np.ndarray
+
+
+class KStep(NamedTuple):
+    """Constants of the internal step, derived once per call."""
+
+    h: float  # internal step, s
+    k_inertia: float  # driven rotating inertia over r^2, kg
+    alpha_motor: float  # first-order gain of the motor response per step
+    alpha_aj: float  # gain of each anti-jerk filter stage per step
+
+
+class Road(NamedTuple):
+    """The road at the car's position."""
+
+    grade_pct: float
+    sin_t: float
+    cos_t: float
+
+
+class CarState(NamedTuple):
+    """Vehicle state at the start of a step."""
+
+    v_mps: float
+    s_m: float
+    soc: float  # fraction
+    a_prev_mps2: float  # acceleration of the last step
+    omega_radps: float
+    torque_nm: float  # motor torque of the last step
+
+
+class DriverState(NamedTuple):
+    mode: int  # MODE_*
+    pedal_pct: float
+    brake_pct: float
+    gap_m: float  # distance behind the target
+
+
+class VcuState(NamedTuple):
+    t_rl_nm: float  # rate-limited torque request
+    aj1_nm: float  # anti-jerk filter states
+    aj2_nm: float
+
+
+class TargetView(NamedTuple):
+    """What the driver reads off the target trace at time t."""
+
+    now_mps: float
+    seen_mps: float  # reaction_delay_s ago
+    preview_mps: float  # preview_s ahead
+    accel_ff_mps2: float  # slope over the preview window
+    limit_mps: float  # posted limit, NaN: none
+
+
+class Resistance(NamedTuple):
+    """Forces against the motion in one step, N."""
+
+    aero_n: float
+    grade_n: float
+    roll_n: float
+    fric_n: float  # friction brakes
+    fric_driven_n: float  # their share on the driven axle
+    total_n: float
+
+
+class Powers(NamedTuple):
+    mech_w: float
+    loss_w: float
+    terminal_w: float
+    ocv_v: float
+    current_a: float
+
+
+# The state between calls is a float vector, so that a trace can be driven as it grows
+# (DriveStream keeps it); ``load_state``/``store_state`` turn it into the records and back.
 ST_V = 0  # speed, m/s
 ST_S = 1  # travelled distance, m
 ST_SOC = 2  # state of charge, fraction
@@ -457,107 +636,395 @@ N_STATE_FIXED = ST_DELAY
 
 
 @njit(cache=True)
-def delay_steps(kd, dt_out, n_sub):
+def delay_steps(kd, cfg):
     """Length of the driver's perception delay line, internal steps."""
-    return int(round(kd.reaction_delay_s / (dt_out / n_sub))) + 1
+    return int(round(kd.reaction_delay_s / (cfg.sample_time_s / cfg.n_sub))) + 1
+
+
+@njit(cache=True, inline="always")
+def load_state(state):
+    """(car, driver, vcu, route segment index, next step) from the state vector."""
+    car = CarState(state[ST_V], state[ST_S], state[ST_SOC], state[ST_A_PREV], state[ST_OMEGA], state[ST_TORQUE])
+    drv = DriverState(int(state[ST_MODE]), state[ST_PEDAL], state[ST_BRAKE], state[ST_GAP])
+    vcu = VcuState(state[ST_T_RL], state[ST_AJ1], state[ST_AJ2])
+    return car, drv, vcu, int(state[ST_RI]), int(state[ST_J])
+
+
+@njit(cache=True, inline="always")
+def store_state(state, car, drv, vcu, ri, j):
+    state[ST_V] = car.v_mps
+    state[ST_S] = car.s_m
+    state[ST_SOC] = car.soc
+    state[ST_A_PREV] = car.a_prev_mps2
+    state[ST_RI] = ri
+    state[ST_OMEGA] = car.omega_radps
+    state[ST_MODE] = drv.mode
+    state[ST_PEDAL] = drv.pedal_pct
+    state[ST_BRAKE] = drv.brake_pct
+    state[ST_T_RL] = vcu.t_rl_nm
+    state[ST_AJ1] = vcu.aj1_nm
+    state[ST_AJ2] = vcu.aj2_nm
+    state[ST_TORQUE] = car.torque_nm
+    state[ST_GAP] = drv.gap_m
+    state[ST_J] = j
 
 
 @njit(cache=True)
-def init_state(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, route_s, route_grade,
-               v0, soc0, state):
-    """Steady state at the first sample (speed v0, state of charge soc0) into ``state``.
-
-    ``state`` has N_STATE_FIXED + delay_steps(kd, dt_out, n_sub) entries; v_target (closed loop)
-    or pedal_in/brake_in (open loop) need their samples up to preview_s only.
-    """
+def step_constants(kv, cfg):
+    h = cfg.sample_time_s / cfg.n_sub
     r = kv.wheel_radius_m
-    for i in range(ST_DELAY, state.shape[0]):
-        state[i] = v0
-    v = v0
-    s = 0.0
-    ri = 0
+    k_inertia = kv.driven_inertia_kg_m2 / (r * r)
+    alpha_motor = 1.0 - math.exp(-h / kv.motor_time_constant_s)
+    if kv.antijerk_time_constant_s > 0.0:
+        alpha_aj = 1.0 - math.exp(-h / kv.antijerk_time_constant_s)
+    else:
+        alpha_aj = 1.0
+    return KStep(h, k_inertia, alpha_motor, alpha_aj)
+
+
+@njit(cache=True, inline="always")
+def road_at(route_s, route_grade, s, ri):
+    """Grade and its sine and cosine at distance s in route segment ri."""
     grade = route_value(route_s, route_grade, s, ri)
     theta = math.atan(grade * 0.01)
-    omega = kv.gear_ratio * v / r
+    return Road(grade, math.sin(theta), math.cos(theta))
+
+
+# ---- stage: driver -----------------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def perceived_speed(delay_line, j, v):
+    """The car's speed as the driver perceives it at step j: v from reaction_delay_s before."""
+    n = delay_line.shape[0]
+    delay_line[j % n] = v
+    return delay_line[(j + 1) % n]
+
+
+@njit(cache=True, inline="always")
+def target_view(kd, dt_out, v_target, speed_limit, t):
+    """The target trace (m/s) and the posted limits at the sample times as the driver sees them at t."""
+    half_window = 0.5 * kd.preview_window_s
+    now = sample_uniform(v_target, t, dt_out)
+    seen = sample_uniform(v_target, t - kd.reaction_delay_s, dt_out)
+    t_prev = t + kd.preview_s
+    preview = sample_uniform(v_target, t_prev, dt_out)
+    a_ff = (sample_uniform(v_target, t_prev + half_window, dt_out)
+            - sample_uniform(v_target, t_prev - half_window, dt_out)) / kd.preview_window_s
+    k_lim = min(int(t / dt_out + 1e-9), v_target.shape[0] - 1)
+    return TargetView(now, seen, preview, a_ff, speed_limit[k_lim])
+
+
+@njit(cache=True, inline="always")
+def reference_speed(kd, view, gap):
+    """Speed the driver aims at: the perceived target, raised to catch up, within the limit."""
+    v_ref = view.seen_mps
+    if view.seen_mps > kd.stop_speed_mps:
+        v_ref += clip(kd.gap_gain_per_s * gap, -kd.catch_up_speed_max_mps, kd.catch_up_speed_max_mps)
+    limit = view.limit_mps
+    if limit == limit:  # not NaN: catching up never exceeds the posted limit
+        v_ref = min(v_ref, max(view.seen_mps, limit))
+    return max(v_ref, 0.0)
+
+
+@njit(cache=True, inline="always")
+def driver_mode(kd, mode, view, v_seen, d_force, meq):
+    """Hold at standstill, and the hysteresis between accelerator and brake (d_force in N)."""
+    if mode == MODE_HOLD:
+        if view.preview_mps > kd.start_speed_mps:
+            mode = MODE_ACCEL
+    elif (v_seen <= kd.stop_speed_mps and view.seen_mps <= kd.stop_speed_mps
+          and view.preview_mps <= kd.stop_speed_mps):
+        mode = MODE_HOLD
+    if mode == MODE_ACCEL and d_force < -kd.brake_threshold_mps2 * meq:
+        mode = MODE_BRAKE
+    elif mode == MODE_BRAKE and d_force > kd.accel_threshold_mps2 * meq:
+        mode = MODE_ACCEL
+    return mode
+
+
+@njit(cache=True, inline="always")
+def pedal_commands(kv, kd, regen, mode, force_req, d_force, omega):
+    """(accelerator, brake) the driver aims at, %: inverse pedal map or brake share."""
+    if mode == MODE_HOLD:
+        return 0.0, kd.hold_brake_pct
+    if mode == MODE_BRAKE:
+        return 0.0, clip(-d_force / (kv.mass_kg * kv.brake_decel_max_mps2) * 100.0, 0.0, 100.0)
+    pedal_cmd = 0.0
+    if d_force > 0.0:
+        pedal_cmd = pedal_for_torque(motor_torque_for_force(force_req, kv), omega, kv, regen)
+    return pedal_cmd, 0.0
+
+
+@njit(cache=True, inline="always")
+def move_feet(kd, h, drv, pedal_cmd, brake_cmd):
+    """(accelerator, brake) after one step of the pedal rates, one foot at a time, %."""
+    pedal = drv.pedal_pct
+    brake = drv.brake_pct
+    # one foot: a pedal is only pressed once the other one is fully released
+    if pedal_cmd > 0.0 and brake > 0.0:
+        pedal_cmd = 0.0
+    if brake_cmd > 0.0 and pedal > 0.0:
+        brake_cmd = 0.0
+    pedal += clip(pedal_cmd - pedal, -kd.pedal_rate_down_pct_per_s * h, kd.pedal_rate_up_pct_per_s * h)
+    brake += clip(brake_cmd - brake, -kd.brake_rate_down_pct_per_s * h, kd.brake_rate_up_pct_per_s * h)
+    return pedal, brake
+
+
+@njit(cache=True, inline="always")
+def driver_step(kv, kd, regen, step, view, v_seen, omega, road, drv):
+    """The driver's pedals after one step, from what it sees (new DriverState)."""
+    gap = 0.0 if view.now_mps <= kd.stop_speed_mps else drv.gap_m
+    meq = kv.mass_equivalent_kg
+    v_ref = reference_speed(kd, view, gap)
+    a_des = clip(view.accel_ff_mps2 + kd.speed_gain_per_s * (v_ref - v_seen), -kd.decel_max_mps2, kd.accel_max_mps2)
+    force_req = meq * a_des + road_load_n(v_seen, road.sin_t, road.cos_t, kv)
+    force_coast = wheel_force_n(pedal_request_nm(0.0, omega, kv, regen), kv)
+    d_force = force_req - force_coast
+    mode = driver_mode(kd, drv.mode, view, v_seen, d_force, meq)
+    pedal_cmd, brake_cmd = pedal_commands(kv, kd, regen, mode, force_req, d_force, omega)
+    pedal, brake = move_feet(kd, step.h, drv, pedal_cmd, brake_cmd)
+    return DriverState(mode, pedal, brake, gap)
+
+
+@njit(cache=True, inline="always")
+def pedals_from_trace(dt_out, pedal_pct, brake_pct, t, drv):
+    """Open loop: the pedal traces (%, at the sample times) at time t."""
+    pedal = sample_uniform(pedal_pct, t, dt_out)
+    brake = sample_uniform(brake_pct, t, dt_out)
+    return DriverState(drv.mode, pedal, brake, drv.gap_m)
+
+
+# ---- stage: VCU --------------------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def vcu_step(kv, regen, step, drv, v, omega, vcu):
+    """Pedal map, limiter, gradient limits, anti-jerk, brake blending.
+
+    Returns (new VcuState, motor torque demand in Nm, brake force demand in N).
+    """
+    request = pedal_request_nm(drv.pedal_pct, omega, kv, regen)
+    if request > 0.0:
+        request = min(request, limiter_cap_nm(v, kv))
+    t_rl = rate_limit(request, vcu.t_rl_nm, step.h, kv)
+    aj1 = flush(vcu.aj1_nm + step.alpha_aj * (t_rl - vcu.aj1_nm))
+    aj2 = flush(vcu.aj2_nm + step.alpha_aj * (aj1 - vcu.aj2_nm))
+    torque_cmd = aj2
+    brake_demand_n = drv.brake_pct * 0.01 * kv.mass_kg * kv.brake_decel_max_mps2
+    if regen and brake_demand_n > 0.0:
+        torque_cmd -= (kv.brake_regen_share * brake_demand_n * regen_fade(v, kv)
+                       * kv.wheel_radius_m * kv.gear_efficiency / kv.gear_ratio)
+    return VcuState(t_rl, aj1, aj2), torque_cmd, brake_demand_n
+
+
+# ---- stage: motor, brakes, traction control ----------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def limit_torque_nm(torque, omega, kv):
+    """Torque clipped to the envelope and the battery's power limits at motor speed omega."""
+    t_min, t_max = battery_torque_limits(omega, kv)
+    env = envelope_nm(omega, kv)
+    return clip(torque, max(-env, t_min), min(env, t_max))
+
+
+@njit(cache=True, inline="always")
+def motor_step(kv, step, torque, torque_cmd, omega):
+    """First-order motor response towards the demand, then the limits, Nm."""
+    torque = flush(torque + step.alpha_motor * (torque_cmd - torque))
+    return limit_torque_nm(torque, omega, kv)
+
+
+@njit(cache=True, inline="always")
+def friction_brake_n(kv, regen, force_drive, vcu, brake_demand_n):
+    """Friction brake force: the demand less the share regen already delivers, N."""
+    force_regen_brake = 0.0
+    if regen and brake_demand_n > 0.0:
+        force_regen_brake = clip(wheel_force_n(vcu.aj2_nm, kv) - force_drive, 0.0, brake_demand_n)
+    return brake_demand_n - force_regen_brake
+
+
+@njit(cache=True, inline="always")
+def resistances(kv, v, road, force_fric):
+    force_aero = aero_drag_n(v, kv)
+    force_grade = grade_force_n(road.sin_t, kv)
+    force_roll = rolling_resistance_n(road.cos_t, kv)
+    force_resist = force_aero + force_roll + force_grade + force_fric
+    return Resistance(force_aero, force_grade, force_roll, force_fric, force_fric * kv.brake_driven_share,
+                      force_resist)
+
+
+@njit(cache=True, inline="always")
+def traction_control(kv, step, force_drive, torque, res, a_prev, road):
+    """Cap the driven tyre's force at its friction share: (drive force N, motor torque Nm)."""
+    if force_drive > 0.0:
+        meq = kv.mass_equivalent_kg
+        fz = driven_axle_load_n(a_prev, road.sin_t, road.cos_t, kv)
+        limit_x = kv.tcs_friction_use * kv.tyre_friction_coef * fz
+        k_j = step.k_inertia / meq
+        fx = force_drive * (1.0 - k_j) + k_j * res.total_n - res.fric_driven_n
+        if fx > limit_x:
+            force_drive = max((limit_x + res.fric_driven_n - k_j * res.total_n) / (1.0 - k_j), 0.0)
+            torque = motor_torque_for_force(force_drive, kv)
+    return force_drive, torque
+
+
+# ---- stage: longitudinal step ------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def speed_after_step(kv, step, v, force_drive, res):
+    """Explicit Euler step of the speed, m/s; the car never rolls backwards (hill hold)."""
+    meq = kv.mass_equivalent_kg
+    h = step.h
+    if v <= 0.0:
+        push = force_drive - res.grade_n
+        if push > res.fric_n + res.roll_n:
+            a = (push - res.fric_n - res.roll_n) / meq
+        else:
+            a = 0.0
+        v1 = a * h
+    else:
+        a = (force_drive - res.total_n) / meq
+        v1 = v + a * h
+        if v1 < 0.0:
+            v1 = 0.0
+    return v1
+
+
+@njit(cache=True, inline="always")
+def motor_speed_after_step(kv, step, v1, a_eff, force_drive, res, road):
+    """Motor speed at the end of the step from speed and driven-tyre slip, rad/s."""
+    fx_driven = force_drive - step.k_inertia * a_eff - res.fric_driven_n
+    fz1 = driven_axle_load_n(a_eff, road.sin_t, road.cos_t, kv)
+    return motor_speed_radps(v1, tyre_slip(fx_driven, fz1, kv), kv)
+
+
+# ---- stage: powers, battery, energy ledger -----------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def step_powers(kv, ocv_soc, ocv_cell_v, torque, omega, omega1, soc):
+    """Mechanical, loss and terminal power over the step (midpoint motor speed), OCV, current."""
+    omega_mid = 0.5 * (omega + omega1)
+    p_mech = torque * omega_mid
+    p_loss = motor_loss_w(torque, omega_mid, kv)
+    p_term = p_mech + p_loss + kv.aux_power_w
+    ocv = kv.battery_cells_series * np.interp(soc, ocv_soc, ocv_cell_v)
+    current = battery_current_a(p_term, ocv, kv.battery_resistance_ohm)
+    return Powers(p_mech, p_loss, p_term, ocv, current)
+
+
+@njit(cache=True, inline="always")
+def add_to_ledger(ledger, kv, h, torque, force_drive, res, pw, v_mid, a_eff):
+    """Energy of one step into the ledger, J (midpoint speeds make the kinetic term exact)."""
+    meq = kv.mass_equivalent_kg
+    p_mech = pw.mech_w
+    p_shaft = kv.gear_efficiency * p_mech if torque >= 0.0 else p_mech / kv.gear_efficiency
+    moving = v_mid > 0.0
+    roll_used = res.roll_n if moving else 0.0
+    ledger[E_CHEMICAL] += pw.ocv_v * pw.current_a * h
+    ledger[E_BATTERY_LOSS] += pw.current_a * pw.current_a * kv.battery_resistance_ohm * h
+    ledger[E_TERMINAL] += pw.terminal_w * h
+    ledger[E_AUX] += kv.aux_power_w * h
+    ledger[E_MOTOR_LOSS] += pw.loss_w * h
+    ledger[E_MECHANICAL] += p_mech * h
+    ledger[E_GEAR_LOSS] += (p_mech - p_shaft) * h
+    ledger[E_SLIP_LOSS] += (p_shaft - force_drive * v_mid) * h
+    ledger[E_WHEEL] += force_drive * v_mid * h
+    ledger[E_AERO] += res.aero_n * v_mid * h
+    ledger[E_ROLLING] += roll_used * v_mid * h
+    ledger[E_POTENTIAL] += res.grade_n * v_mid * h
+    ledger[E_KINETIC] += meq * a_eff * v_mid * h
+    ledger[E_BRAKE] += (force_drive - res.aero_n - roll_used - res.grade_n - meq * a_eff) * v_mid * h
+
+
+@njit(cache=True, inline="always")
+def record_sample(out, k, t, car, drv, road, elevation, torque, torque_demand, v_target, battery_power):
+    """Row k of ``out``: the state at the start of the step with what acts during it."""
+    out[k, CH_T] = t
+    out[k, CH_VX] = car.v_mps
+    out[k, CH_PEDAL] = drv.pedal_pct
+    out[k, CH_BRAKE] = drv.brake_pct
+    out[k, CH_OMEGA] = car.omega_radps
+    out[k, CH_TORQUE] = torque
+    out[k, CH_TORQUE_DEMAND] = torque_demand
+    out[k, CH_V_TARGET] = v_target
+    out[k, CH_GRADE] = road.grade_pct
+    out[k, CH_ELEVATION] = elevation
+    out[k, CH_DISTANCE] = car.s_m
+    out[k, CH_SOC] = 100.0 * car.soc
+    out[k, CH_BATTERY_POWER] = battery_power
+
+
+# ---- the run -----------------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def init_state(kv, kd, cfg, trace, route, state):
+    """Steady state at the first sample (cfg.initial_speed_mps, cfg.initial_soc) into ``state``.
+
+    ``state`` has N_STATE_FIXED + delay_steps(kd, cfg) entries; the target (closed loop) or the
+    pedals (open loop) need their samples up to preview_s only.
+    """
+    regen = cfg.regen
+    v = cfg.initial_speed_mps
+    for i in range(ST_DELAY, state.shape[0]):
+        state[i] = v
+    ri = 0
+    road = road_at(route.distance_m, route.grade_pct, 0.0, ri)
+    omega = kv.gear_ratio * v / kv.wheel_radius_m
     mode = MODE_ACCEL
-    if closed_loop:
+    if cfg.closed_loop:
         brake = 0.0
         pedal = 0.0
         if v > kd.stop_speed_mps:
-            torque_ss = motor_torque_for_force(road_load_n(v, math.sin(theta), math.cos(theta), kv), kv)
+            torque_ss = motor_torque_for_force(road_load_n(v, road.sin_t, road.cos_t, kv), kv)
             pedal = pedal_for_torque(torque_ss, omega, kv, regen)
-        elif sample_uniform(v_target, kd.preview_s, dt_out) <= kd.stop_speed_mps:
+        elif sample_uniform(trace.v_target_mps, kd.preview_s, cfg.sample_time_s) <= kd.stop_speed_mps:
             mode = MODE_HOLD
             brake = kd.hold_brake_pct
     else:
-        pedal = pedal_in[0]
-        brake = brake_in[0]
+        pedal = trace.pedal_pct[0]
+        brake = trace.brake_pct[0]
     torque0 = pedal_request_nm(pedal, omega, kv, regen)
     if torque0 > 0.0:
         torque0 = min(torque0, max(limiter_cap_nm(v, kv), 0.0))
-    t_min, t_max = battery_torque_limits(omega, kv)
-    env = envelope_nm(omega, kv)
-    torque0 = clip(torque0, max(-env, t_min), min(env, t_max))
-    fz0 = driven_axle_load_n(0.0, math.sin(theta), math.cos(theta), kv)
+    torque0 = limit_torque_nm(torque0, omega, kv)
+    fz0 = driven_axle_load_n(0.0, road.sin_t, road.cos_t, kv)
     omega = motor_speed_radps(v, tyre_slip(wheel_force_n(torque0, kv), fz0, kv), kv)
-    state[ST_V] = v
-    state[ST_S] = s
-    state[ST_SOC] = soc0
-    state[ST_A_PREV] = 0.0
-    state[ST_RI] = ri
-    state[ST_OMEGA] = omega
-    state[ST_MODE] = mode
-    state[ST_PEDAL] = pedal
-    state[ST_BRAKE] = brake
-    state[ST_T_RL] = torque0
-    state[ST_AJ1] = torque0
-    state[ST_AJ2] = torque0
-    state[ST_TORQUE] = torque0
-    state[ST_GAP] = 0.0
-    state[ST_J] = 0
+    store_state(state, CarState(v, 0.0, cfg.initial_soc, 0.0, omega, torque0), DriverState(mode, pedal, brake, 0.0),
+                VcuState(torque0, torque0, torque0), ri, 0)
 
 
 @njit(cache=True)
-def run(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, speed_limit,
-        route_s, route_grade, route_elev, ocv_soc, ocv_cell_v, v0, soc0, out, ledger):
-    """Simulate driver + VCU + BEV at the step dt_out / n_sub; fill ``out`` and ``ledger``.
+def run(kv, kd, cfg, trace, route, table, out, ledger):
+    """Simulate driver + VCU + BEV at the step cfg.sample_time_s / cfg.n_sub; fill ``out`` and ``ledger``.
 
     Parameters
     ----------
     kv, kd : KVehicle, KDriver
-    regen : bool
-        Regenerative braking (lift-off and brake-pedal regen with blending).
-    closed_loop : bool
-        True: the driver tracks ``v_target``; False: ``pedal_in``/``brake_in`` drive the car.
-    dt_out : float
-        Sample time of the inputs and outputs, s.
-    n_sub : int
-        Internal steps per sample.
-    v_target, pedal_in, brake_in, speed_limit : arrays of shape (n_samples,)
-        Target speed (m/s), pedals (%), posted limit (m/s, NaN: none) at the sample times.
-    route_s, route_grade, route_elev : arrays of shape (n_points,)
-        Route profile over travelled distance (m, %, m).
-    ocv_soc, ocv_cell_v : arrays of shape (n_ocv,)
-        Cell open-circuit voltage table (SOC fraction, V).
-    v0, soc0 : float
-        Initial speed (m/s) and state of charge (fraction).
+    cfg : KRun
+    trace : KTrace
+        Arrays of shape (n_samples,): target speed (m/s), pedals (%), posted limit (m/s, NaN:
+        none) at the sample times; closed loop reads the target and the limit, open loop the pedals.
+    route : KRoute
+    table : KCellTable
     out : array of shape (n_samples, N_CHANNELS)
         Filled with the sampled channels (time from the first sample).
     ledger : array of shape (N_LEDGER,)
         Filled with the energy totals, J.
     """
-    state = np.empty(N_STATE_FIXED + delay_steps(kd, dt_out, n_sub))
-    init_state(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, route_s, route_grade,
-               v0, soc0, state)
+    state = np.empty(N_STATE_FIXED + delay_steps(kd, cfg))
+    init_state(kv, kd, cfg, trace, route, state)
     for i in range(N_LEDGER):
         ledger[i] = 0.0
-    run_steps(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, speed_limit,
-              route_s, route_grade, route_elev, ocv_soc, ocv_cell_v, True, state, out, ledger)
+    run_steps(kv, kd, cfg, trace, route, table, True, state, out, ledger)
 
 
 @njit(cache=True)
-def run_steps(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, brake_in, speed_limit,
-              route_s, route_grade, route_elev, ocv_soc, ocv_cell_v, final, state, out, ledger):
+def run_steps(kv, kd, cfg, trace, route, table, final, state, out, ledger):
     """Advance the run held in ``state`` (see `run` for the arguments); returns the samples done.
 
     final: the inputs are complete, run to their last sample. Otherwise they are a prefix of
@@ -565,237 +1032,62 @@ def run_steps(kv, kd, regen, closed_loop, dt_out, n_sub, v_target, pedal_in, bra
     preview, the route profile at the car's position), so that driving a trace piece by piece
     gives the very bits of one call on the whole trace. ``out`` must hold every sample; the
     ledger accumulates.
+
+    One step: driver -> VCU -> motor -> brakes and resistances -> traction control -> speed ->
+    slip and motor speed -> powers and battery -> sample row and ledger.
     """
-    n_samples = v_target.shape[0] if closed_loop else pedal_in.shape[0]
-    h = dt_out / n_sub
+    closed_loop = cfg.closed_loop
+    regen = cfg.regen
+    dt_out = cfg.sample_time_s
+    n_sub = cfg.n_sub
+    n_samples = trace.v_target_mps.shape[0] if closed_loop else trace.pedal_pct.shape[0]
+    step = step_constants(kv, cfg)
+    h = step.h
     n_steps = (n_samples - 1) * n_sub + 1
-    r = kv.wheel_radius_m
-    m = kv.mass_kg
-    meq = kv.mass_equivalent_kg
-    mg = m * GRAVITY_MPS2
-    k_inertia = kv.driven_inertia_kg_m2 / (r * r)
-    alpha_motor = 1.0 - math.exp(-h / kv.motor_time_constant_s)
-    if kv.antijerk_time_constant_s > 0.0:
-        alpha_aj = 1.0 - math.exp(-h / kv.antijerk_time_constant_s)
-    else:
-        alpha_aj = 1.0
-    delay_len = state.shape[0] - ST_DELAY
-    v_seen_buf = state[ST_DELAY:]
-    half_window = 0.5 * kd.preview_window_s
-    look_ahead_s = kd.preview_s + half_window if closed_loop else 0.0
+    delay_line = state[ST_DELAY:]
+    look_ahead_s = kd.preview_s + 0.5 * kd.preview_window_s if closed_loop else 0.0
     last_sample = n_samples - 1.5  # a lookup beyond this would interpolate towards samples not there yet
+    # the arrays out of their records once: a record read in the loop would count references
+    v_target, pedal_in, brake_in, speed_limit = trace
+    route_s, route_grade, route_elev = route
+    ocv_soc, ocv_cell_v = table
     route_end = route_s[route_s.shape[0] - 1]
 
-    v = state[ST_V]
-    s = state[ST_S]
-    soc = state[ST_SOC]
-    a_prev = state[ST_A_PREV]
-    ri = int(state[ST_RI])
-    omega = state[ST_OMEGA]
-    mode = int(state[ST_MODE])
-    pedal = state[ST_PEDAL]
-    brake = state[ST_BRAKE]
-    t_rl = state[ST_T_RL]
-    aj1 = state[ST_AJ1]
-    aj2 = state[ST_AJ2]
-    torque = state[ST_TORQUE]
-    gap = state[ST_GAP]
-    j = int(state[ST_J])
+    car, drv, vcu, ri, j = load_state(state)
     while j < n_steps:
         t = j * h
-        if not final and ((t + look_ahead_s) / dt_out >= last_sample or s >= route_end):
+        if not final and ((t + look_ahead_s) / dt_out >= last_sample or car.s_m >= route_end):
             break
-        record = j % n_sub == 0
-        # ---- road at the car's own position
-        ri = route_index(route_s, s, ri)
-        grade = route_value(route_s, route_grade, s, ri)
-        theta = math.atan(grade * 0.01)
-        sin_t = math.sin(theta)
-        cos_t = math.cos(theta)
-
-        # ---- driver (or open-loop pedals)
-        v_target_now = np.nan
+        ri = route_index(route_s, car.s_m, ri)
+        road = road_at(route_s, route_grade, car.s_m, ri)
         if closed_loop:
-            v_seen_buf[j % delay_len] = v
-            v_seen = v_seen_buf[(j + 1) % delay_len]
-            v_target_now = sample_uniform(v_target, t, dt_out)
-            vt_seen = sample_uniform(v_target, t - kd.reaction_delay_s, dt_out)
-            t_prev = t + kd.preview_s
-            vt_prev = sample_uniform(v_target, t_prev, dt_out)
-            a_ff = (sample_uniform(v_target, t_prev + half_window, dt_out)
-                    - sample_uniform(v_target, t_prev - half_window, dt_out)) / kd.preview_window_s
-            k_lim = min(int(t / dt_out + 1e-9), n_samples - 1)
-            limit = speed_limit[k_lim]
-            if v_target_now <= kd.stop_speed_mps:
-                gap = 0.0
-            v_ref = vt_seen
-            if vt_seen > kd.stop_speed_mps:
-                v_ref += clip(kd.gap_gain_per_s * gap, -kd.catch_up_speed_max_mps, kd.catch_up_speed_max_mps)
-            if limit == limit:  # not NaN: catching up never exceeds the posted limit
-                v_ref = min(v_ref, max(vt_seen, limit))
-            v_ref = max(v_ref, 0.0)
-            a_des = clip(a_ff + kd.speed_gain_per_s * (v_ref - v_seen), -kd.decel_max_mps2, kd.accel_max_mps2)
-            force_req = meq * a_des + road_load_n(v_seen, sin_t, cos_t, kv)
-            force_coast = wheel_force_n(pedal_request_nm(0.0, omega, kv, regen), kv)
-            d_force = force_req - force_coast
-            if mode == MODE_HOLD:
-                if vt_prev > kd.start_speed_mps:
-                    mode = MODE_ACCEL
-            elif (v_seen <= kd.stop_speed_mps and vt_seen <= kd.stop_speed_mps
-                  and vt_prev <= kd.stop_speed_mps):
-                mode = MODE_HOLD
-            if mode == MODE_ACCEL and d_force < -kd.brake_threshold_mps2 * meq:
-                mode = MODE_BRAKE
-            elif mode == MODE_BRAKE and d_force > kd.accel_threshold_mps2 * meq:
-                mode = MODE_ACCEL
-            if mode == MODE_HOLD:
-                pedal_cmd = 0.0
-                brake_cmd = kd.hold_brake_pct
-            elif mode == MODE_BRAKE:
-                pedal_cmd = 0.0
-                brake_cmd = clip(-d_force / (m * kv.brake_decel_max_mps2) * 100.0, 0.0, 100.0)
-            else:
-                brake_cmd = 0.0
-                pedal_cmd = 0.0
-                if d_force > 0.0:
-                    pedal_cmd = pedal_for_torque(motor_torque_for_force(force_req, kv), omega, kv, regen)
-            # one foot: a pedal is only pressed once the other one is fully released
-            if pedal_cmd > 0.0 and brake > 0.0:
-                pedal_cmd = 0.0
-            if brake_cmd > 0.0 and pedal > 0.0:
-                brake_cmd = 0.0
-            pedal += clip(pedal_cmd - pedal, -kd.pedal_rate_down_pct_per_s * h, kd.pedal_rate_up_pct_per_s * h)
-            brake += clip(brake_cmd - brake, -kd.brake_rate_down_pct_per_s * h, kd.brake_rate_up_pct_per_s * h)
+            v_seen = perceived_speed(delay_line, j, car.v_mps)
+            view = target_view(kd, dt_out, v_target, speed_limit, t)
+            v_target_now = view.now_mps
+            drv = driver_step(kv, kd, regen, step, view, v_seen, car.omega_radps, road, drv)
         else:
-            pedal = sample_uniform(pedal_in, t, dt_out)
-            brake = sample_uniform(brake_in, t, dt_out)
-
-        # ---- VCU: pedal map, limiter, gradient limits, anti-jerk, brake blending
-        request = pedal_request_nm(pedal, omega, kv, regen)
-        if request > 0.0:
-            request = min(request, limiter_cap_nm(v, kv))
-        t_rl = rate_limit(request, t_rl, h, kv)
-        aj1 = flush(aj1 + alpha_aj * (t_rl - aj1))
-        aj2 = flush(aj2 + alpha_aj * (aj1 - aj2))
-        torque_cmd = aj2
-        brake_demand_n = brake * 0.01 * m * kv.brake_decel_max_mps2
-        if regen and brake_demand_n > 0.0:
-            torque_cmd -= (kv.brake_regen_share * brake_demand_n * regen_fade(v, kv)
-                           * r * kv.gear_efficiency / kv.gear_ratio)
-
-        # ---- motor: first-order response, envelope and battery limits
-        t_min, t_max = battery_torque_limits(omega, kv)
-        env = envelope_nm(omega, kv)
-        torque = flush(torque + alpha_motor * (torque_cmd - torque))
-        torque = clip(torque, max(-env, t_min), min(env, t_max))
+            drv = pedals_from_trace(dt_out, pedal_in, brake_in, t, drv)
+            v_target_now = np.nan
+        vcu, torque_cmd, brake_demand_n = vcu_step(kv, regen, step, drv, car.v_mps, car.omega_radps, vcu)
+        torque = motor_step(kv, step, car.torque_nm, torque_cmd, car.omega_radps)
         force_drive = wheel_force_n(torque, kv)
-        force_regen_brake = 0.0
-        if regen and brake_demand_n > 0.0:
-            force_regen_brake = clip(wheel_force_n(aj2, kv) - force_drive, 0.0, brake_demand_n)
-        force_fric = brake_demand_n - force_regen_brake
-
-        # ---- forces; traction control caps the driven tyre's force
-        force_aero = kv.aero_n_per_mps2 * v * v
-        force_grade = mg * sin_t
-        force_roll = mg * kv.rolling_resist_coef * cos_t
-        force_resist = force_aero + force_roll + force_grade + force_fric
-        fric_driven = force_fric * kv.brake_driven_share
-        if force_drive > 0.0:
-            fz = driven_axle_load_n(a_prev, sin_t, cos_t, kv)
-            limit_x = kv.tcs_friction_use * kv.tyre_friction_coef * fz
-            k_j = k_inertia / meq
-            fx = force_drive * (1.0 - k_j) + k_j * force_resist - fric_driven
-            if fx > limit_x:
-                force_drive = max((limit_x + fric_driven - k_j * force_resist) / (1.0 - k_j), 0.0)
-                torque = motor_torque_for_force(force_drive, kv)
-
-        # ---- integration (the car never rolls backwards: hill hold)
-        if v <= 0.0:
-            push = force_drive - force_grade
-            if push > force_fric + force_roll:
-                a = (push - force_fric - force_roll) / meq
-            else:
-                a = 0.0
-            v1 = a * h
-        else:
-            a = (force_drive - force_resist) / meq
-            v1 = v + a * h
-            if v1 < 0.0:
-                v1 = 0.0
-        a_eff = (v1 - v) / h
-        v_mid = 0.5 * (v + v1)
-
-        # ---- tyre slip and motor speed at the end of the step
-        fx_driven = force_drive - k_inertia * a_eff - fric_driven
-        fz1 = driven_axle_load_n(a_eff, sin_t, cos_t, kv)
-        omega1 = motor_speed_radps(v1, tyre_slip(fx_driven, fz1, kv), kv)
-
-        # ---- powers and battery
-        omega_mid = 0.5 * (omega + omega1)
-        p_mech = torque * omega_mid
-        p_loss = motor_loss_w(torque, omega_mid, kv)
-        p_term = p_mech + p_loss + kv.aux_power_w
-        ocv = kv.battery_cells_series * np.interp(soc, ocv_soc, ocv_cell_v)
-        current = battery_current_a(p_term, ocv, kv.battery_resistance_ohm)
-
-        if record:
-            k = j // n_sub
-            out[k, CH_T] = t
-            out[k, CH_VX] = v
-            out[k, CH_PEDAL] = pedal
-            out[k, CH_BRAKE] = brake
-            out[k, CH_OMEGA] = omega
-            out[k, CH_TORQUE] = torque
-            out[k, CH_TORQUE_DEMAND] = torque_cmd
-            out[k, CH_V_TARGET] = v_target_now
-            out[k, CH_GRADE] = grade
-            out[k, CH_ELEVATION] = route_value(route_s, route_elev, s, ri)
-            out[k, CH_DISTANCE] = s
-            out[k, CH_SOC] = 100.0 * soc
-            out[k, CH_BATTERY_POWER] = p_term
-
-        # ---- energy ledger (midpoint speeds make the kinetic term exact)
-        p_shaft = kv.gear_efficiency * p_mech if torque >= 0.0 else p_mech / kv.gear_efficiency
-        moving = v_mid > 0.0
-        roll_used = force_roll if moving else 0.0
-        ledger[E_CHEMICAL] += ocv * current * h
-        ledger[E_BATTERY_LOSS] += current * current * kv.battery_resistance_ohm * h
-        ledger[E_TERMINAL] += p_term * h
-        ledger[E_AUX] += kv.aux_power_w * h
-        ledger[E_MOTOR_LOSS] += p_loss * h
-        ledger[E_MECHANICAL] += p_mech * h
-        ledger[E_GEAR_LOSS] += (p_mech - p_shaft) * h
-        ledger[E_SLIP_LOSS] += (p_shaft - force_drive * v_mid) * h
-        ledger[E_WHEEL] += force_drive * v_mid * h
-        ledger[E_AERO] += force_aero * v_mid * h
-        ledger[E_ROLLING] += roll_used * v_mid * h
-        ledger[E_POTENTIAL] += force_grade * v_mid * h
-        ledger[E_KINETIC] += meq * a_eff * v_mid * h
-        ledger[E_BRAKE] += (force_drive - force_aero - roll_used - force_grade - meq * a_eff) * v_mid * h
-
-        # ---- advance the state
-        soc -= current * h / kv.battery_capacity_as
-        s += v_mid * h
+        res = resistances(kv, car.v_mps, road, friction_brake_n(kv, regen, force_drive, vcu, brake_demand_n))
+        force_drive, torque = traction_control(kv, step, force_drive, torque, res, car.a_prev_mps2, road)
+        v1 = speed_after_step(kv, step, car.v_mps, force_drive, res)
+        a_eff = (v1 - car.v_mps) / h
+        v_mid = 0.5 * (car.v_mps + v1)
+        omega1 = motor_speed_after_step(kv, step, v1, a_eff, force_drive, res, road)
+        pw = step_powers(kv, ocv_soc, ocv_cell_v, torque, car.omega_radps, omega1, car.soc)
+        if j % n_sub == 0:
+            record_sample(out, j // n_sub, t, car, drv, road,
+                          elevation=route_value(route_s, route_elev, car.s_m, ri), torque=torque,
+                          torque_demand=torque_cmd, v_target=v_target_now, battery_power=pw.terminal_w)
+        add_to_ledger(ledger, kv, h, torque, force_drive, res, pw, v_mid, a_eff)
         if closed_loop:
-            gap = clip(gap + (v_target_now - v_mid) * h, -kd.gap_max_m, kd.gap_max_m)
-        v = v1
-        omega = omega1
-        a_prev = a_eff
+            gap = clip(drv.gap_m + (v_target_now - v_mid) * h, -kd.gap_max_m, kd.gap_max_m)
+            drv = DriverState(drv.mode, drv.pedal_pct, drv.brake_pct, gap)
+        car = CarState(v1, car.s_m + v_mid * h, car.soc - pw.current_a * h / kv.battery_capacity_as, a_eff, omega1,
+                       torque)
         j += 1
-
-    state[ST_V] = v
-    state[ST_S] = s
-    state[ST_SOC] = soc
-    state[ST_A_PREV] = a_prev
-    state[ST_RI] = ri
-    state[ST_OMEGA] = omega
-    state[ST_MODE] = mode
-    state[ST_PEDAL] = pedal
-    state[ST_BRAKE] = brake
-    state[ST_T_RL] = t_rl
-    state[ST_AJ1] = aj1
-    state[ST_AJ2] = aj2
-    state[ST_TORQUE] = torque
-    state[ST_GAP] = gap
-    state[ST_J] = j
+    store_state(state, car, drv, vcu, ri, j)
     return (j + n_sub - 1) // n_sub

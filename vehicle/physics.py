@@ -10,8 +10,9 @@ import functools
 
 import numpy as np
 
-from vehicle import _kernel
-from vehicle._kernel import GRAVITY_MPS2, KDriver, KVehicle
+import vehicle._kernel as _kernel
+from vehicle._kernel import KDriver, KVehicle
+from vehicle.constants import GRAVITY_MPS2
 from vehicle.driver import DriverParams
 from vehicle.errors import TraceError
 from vehicle.parameters import VehicleParams
@@ -27,6 +28,7 @@ def kernel_vehicle(params: VehicleParams) -> KVehicle:
     return KVehicle(
         mass_kg=params.mass_kg,
         mass_equivalent_kg=params.mass_equivalent_kg,
+        gravity_mps2=GRAVITY_MPS2,
         aero_n_per_mps2=0.5 * params.air_density_kg_per_m3 * params.drag_coef * params.frontal_area_m2,
         rolling_resist_coef=params.rolling_resist_coef,
         wheel_radius_m=params.wheel_radius_m,

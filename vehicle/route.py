@@ -9,7 +9,12 @@ import numpy as np
 from vehicle.errors import TraceError
 
 
-def _as_profile_array(name: str, values: object, n: int | None) -> np.ndarray:
+def as_profile_array(name: str, values: object, n: int | None) -> np.ndarray:
+    """A copy of one profile column as float64 array of shape (n_points,), finite.
+
+    ``name`` is the column (reported as ``route.<name>``); ``n``, if given, the expected length.
+    Raises TraceError otherwise.
+    """
     arr = np.array(values, dtype=np.float64)  # a copy: the profile freezes its own arrays
     if arr.ndim != 1:
         raise TraceError(f"route.{name}: array of shape {arr.shape}; expected shape (n_points,)")
@@ -44,7 +49,7 @@ class RouteProfile:
     elevation_m: np.ndarray
 
     def __post_init__(self) -> None:
-        distance = _as_profile_array("distance_m", self.distance_m, None)
+        distance = as_profile_array("distance_m", self.distance_m, None)
         if distance.size < 2:
             raise TraceError(f"route.distance_m: {distance.size} points; expected at least 2")
         steps = np.diff(distance)
@@ -55,8 +60,8 @@ class RouteProfile:
                 f"route.distance_m: not increasing at index {i} ({distance[i]:g} m after {distance[i - 1]:g} m); "
                 "expected strictly increasing distances"
             )
-        grade = _as_profile_array("grade_pct", self.grade_pct, distance.size)
-        elevation = _as_profile_array("elevation_m", self.elevation_m, distance.size)
+        grade = as_profile_array("grade_pct", self.grade_pct, distance.size)
+        elevation = as_profile_array("elevation_m", self.elevation_m, distance.size)
         for name, arr in (("distance_m", distance), ("grade_pct", grade), ("elevation_m", elevation)):
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
@@ -79,8 +84,8 @@ class RouteProfile:
         elevation_m : array of shape (n_points,), m
             Elevation; its rise over a step must be smaller than the step.
         """
-        distance = _as_profile_array("distance_m", distance_m, None)
-        elevation = _as_profile_array("elevation_m", elevation_m, distance.size)
+        distance = as_profile_array("distance_m", distance_m, None)
+        elevation = as_profile_array("elevation_m", elevation_m, distance.size)
         if distance.size < 2:
             raise TraceError(f"route.distance_m: {distance.size} points; expected at least 2")
         sin_theta = np.gradient(elevation, distance)

@@ -11,12 +11,12 @@ import math
 
 import numpy as np
 
-from vehicle import _kernel
+import vehicle._kernel as _kernel
 from vehicle.driver import DriverParams
 from vehicle.errors import TraceError
 from vehicle.parameters import VehicleParams
 from vehicle.physics import kernel_driver, kernel_vehicle
-from vehicle.route import RouteProfile, _as_profile_array
+from vehicle.route import RouteProfile, as_profile_array
 
 COLUMNS = (
     "t_s", "vx_mps", "pedal_pct", "brake_pct", "omega_radps", "torque_nm", "torque_demand_nm",
@@ -119,13 +119,18 @@ def _check_soc(initial_soc_pct: float) -> float:
     return float(initial_soc_pct) / 100.0
 
 
-def _route_arrays(route: RouteProfile | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _kernel_route(route: RouteProfile | None) -> _kernel.KRoute:
     if route is None:
         route = RouteProfile.flat()
     if not isinstance(route, RouteProfile):
         raise TypeError(f"route: got {type(route).__name__}; expected RouteProfile or None")
-    return (np.ascontiguousarray(route.distance_m), np.ascontiguousarray(route.grade_pct),
-            np.ascontiguousarray(route.elevation_m))
+    return _kernel.KRoute(np.ascontiguousarray(route.distance_m), np.ascontiguousarray(route.grade_pct),
+                          np.ascontiguousarray(route.elevation_m))
+
+
+def _cell_table(vehicle: VehicleParams) -> _kernel.KCellTable:
+    return _kernel.KCellTable(np.asarray(vehicle.battery_ocv_soc_pct, dtype=np.float64) / 100.0,
+                              np.asarray(vehicle.battery_ocv_cell_v, dtype=np.float64))
 
 
 # ---- the runs ----------------------------------------------------------------------------------
@@ -134,15 +139,13 @@ def _route_arrays(route: RouteProfile | None) -> tuple[np.ndarray, np.ndarray, n
 def _run(t: np.ndarray, dt_out: float, n_sub: int, vehicle: VehicleParams, driver: DriverParams, regen: bool,
          closed_loop: bool, v_target: np.ndarray, pedal: np.ndarray, brake: np.ndarray, speed_limit: np.ndarray,
          route: RouteProfile | None, v0: float, soc0: float) -> tuple[dict[str, np.ndarray], dict[str, float]]:
-    kv = kernel_vehicle(vehicle)
-    kd = kernel_driver(driver)
-    route_s, route_grade, route_elev = _route_arrays(route)
-    ocv_soc = np.asarray(vehicle.battery_ocv_soc_pct, dtype=np.float64) / 100.0
-    ocv_cell = np.asarray(vehicle.battery_ocv_cell_v, dtype=np.float64)
+    cfg = _kernel.KRun(regen=bool(regen), closed_loop=bool(closed_loop), sample_time_s=float(dt_out),
+                       n_sub=int(n_sub), initial_speed_mps=float(v0), initial_soc=float(soc0))
+    trace = _kernel.KTrace(v_target_mps=v_target, pedal_pct=pedal, brake_pct=brake, speed_limit_mps=speed_limit)
     out = np.empty((t.size, _kernel.N_CHANNELS))
     ledger = np.zeros(_kernel.N_LEDGER)
-    _kernel.run(kv, kd, bool(regen), bool(closed_loop), float(dt_out), int(n_sub), v_target, pedal, brake,
-                speed_limit, route_s, route_grade, route_elev, ocv_soc, ocv_cell, float(v0), float(soc0), out, ledger)
+    _kernel.run(kernel_vehicle(vehicle), kernel_driver(driver), cfg, trace, _kernel_route(route),
+                _cell_table(vehicle), out, ledger)
     columns = {"t_s": t.copy()}
     for name in COLUMNS[1:]:
         columns[name] = np.ascontiguousarray(out[:, _CHANNEL_OF[name]])
@@ -295,8 +298,7 @@ class DriveStream:
         self._regen = bool(regen)
         self._kv = kernel_vehicle(vehicle)
         self._kd = kernel_driver(driver)
-        self._ocv_soc = np.asarray(vehicle.battery_ocv_soc_pct, dtype=np.float64) / 100.0
-        self._ocv_cell = np.asarray(vehicle.battery_ocv_cell_v, dtype=np.float64)
+        self._table = _cell_table(vehicle)
         self._v = np.empty(4096)
         self._route = np.empty((3, 4096))
         self._out = np.empty((4096, _kernel.N_CHANNELS))
@@ -335,9 +337,9 @@ class DriveStream:
         n_new = np.size(v_target_mps)
         t_new = (self._n + np.arange(n_new)) * self.dt_out
         v = _check_trace("v_target_mps", v_target_mps, t_new, 0.0, None) if n_new else np.empty(0)
-        dist = _as_profile_array("distance_m", route_distance_m, None)
-        grade = _as_profile_array("grade_pct", route_grade_pct, dist.size)
-        elev = _as_profile_array("elevation_m", route_elevation_m, dist.size)
+        dist = as_profile_array("distance_m", route_distance_m, None)
+        grade = as_profile_array("grade_pct", route_grade_pct, dist.size)
+        elev = as_profile_array("elevation_m", route_elevation_m, dist.size)
         if dist.size:
             joined = np.concatenate([self._route[0, self._m - 1:self._m], dist])
             bad = np.flatnonzero(np.diff(joined) <= 0.0)
@@ -357,18 +359,17 @@ class DriveStream:
     def _advance(self, final: bool) -> int:
         n, m = self._n, self._m
         v = self._v[:n]
-        route_s, route_grade, route_elev = (np.ascontiguousarray(self._route[i, :m]) for i in range(3))
+        route = _kernel.KRoute(*(np.ascontiguousarray(self._route[i, :m]) for i in range(3)))
         self._out = self._grow(self._out, n, 0)
         zeros = np.zeros(1)
+        cfg = _kernel.KRun(regen=self._regen, closed_loop=True, sample_time_s=self.dt_out, n_sub=self.n_sub,
+                           initial_speed_mps=float(v[0]), initial_soc=self._soc0)
+        trace = _kernel.KTrace(v_target_mps=v, pedal_pct=zeros, brake_pct=zeros, speed_limit_mps=np.full(n, np.nan))
         if self._state is None:
-            self._state = np.empty(_kernel.N_STATE_FIXED + _kernel.delay_steps(self._kd, self.dt_out, self.n_sub))
-            _kernel.init_state(self._kv, self._kd, self._regen, True, self.dt_out, self.n_sub, v, zeros, zeros,
-                               route_s, route_grade, float(v[0]), self._soc0, self._state)
-        limit = np.full(n, np.nan)
-        self.samples_done = int(_kernel.run_steps(
-            self._kv, self._kd, self._regen, True, self.dt_out, self.n_sub, v, zeros, zeros, limit,
-            route_s, route_grade, route_elev, self._ocv_soc, self._ocv_cell, bool(final), self._state,
-            self._out, self._ledger))
+            self._state = np.empty(_kernel.N_STATE_FIXED + _kernel.delay_steps(self._kd, cfg))
+            _kernel.init_state(self._kv, self._kd, cfg, trace, route, self._state)
+        self.samples_done = int(_kernel.run_steps(self._kv, self._kd, cfg, trace, route, self._table, bool(final),
+                                                  self._state, self._out, self._ledger))
         return self.samples_done
 
     def finish(self, t_s: object = None) -> dict[str, np.ndarray]:

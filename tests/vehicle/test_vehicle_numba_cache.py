@@ -10,7 +10,7 @@ import vehicle
 
 _PROBE = """
 import json, numpy as np, vehicle
-from vehicle import _kernel
+import vehicle._kernel as _kernel
 p = vehicle.load_vehicle_params()
 t = np.arange(20) * 0.1
 vehicle.simulate_drive(t, np.full(20, 5.0), vehicle=p)
@@ -22,7 +22,10 @@ print(json.dumps({"hits": sum(stats.cache_hits.values()), "misses": sum(stats.ca
 
 def _probe(tmp_path):
     env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
-    # run from a neutral directory so the package comes from the (editable) install
+    # run from a neutral directory, with this checkout's package first on the path: the editable
+    # install may point at another worktree, whose kernel is not the one under test
+    root = str(Path(vehicle.__file__).resolve().parents[1])
+    env["PYTHONPATH"] = os.pathsep.join([root] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
     done = subprocess.run([sys.executable, "-c", _PROBE], cwd=tmp_path, env=env, capture_output=True, text=True,
                           timeout=300, check=True)
     return json.loads(done.stdout.strip().splitlines()[-1])
