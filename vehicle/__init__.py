@@ -15,18 +15,22 @@ from vehicle.parameters import (
     vehicle_params_from_dict,
 )
 from vehicle.physics import (
+    aero_drag_force_n,
+    grade_force_n,
     motor_loss_w,
     pedal_torque_request_nm,
     road_load_force_n,
+    rolling_resistance_force_n,
     top_speed_mps,
     torque_envelope_nm,
+    wheel_force_n,
 )
 from vehicle.route import RouteProfile
 from vehicle.simulate import (COLUMNS, ENERGY_TERMS, DriveStream, simulate_drive, simulate_drive_energy,
                               simulate_pedal)
 
 __all__ = [
-    "COLUMNS", "DEFAULT_VEHICLE", "ENERGY_TERMS", "DriveStream", "DriverParams", "DriverParamsError", "RouteProfile",
+    "COLUMNS", "aero_drag_force_n", "grade_force_n", "rolling_resistance_force_n", "wheel_force_n", "DEFAULT_VEHICLE", "ENERGY_TERMS", "DriveStream", "DriverParams", "DriverParamsError", "RouteProfile",
     "TraceError", "VehicleParams", "VehicleParamsError", "available_vehicles", "load_vehicle_params",
     "motor_loss_w", "pedal_torque_request_nm", "road_load_force_n", "simulate_drive", "simulate_drive_energy",
     "simulate_pedal", "top_speed_mps", "torque_envelope_nm", "vehicle_params_dict", "vehicle_params_from_dict",

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from vehicle.constants import RADPS_PER_RPM
 from vehicle.errors import VehicleParamsError
 
 DEFAULT_VEHICLE = "leaf_2011"
@@ -112,7 +113,7 @@ class VehicleParams:
     @property
     def motor_speed_max_radps(self) -> float:
         """Maximum motor speed, rad/s."""
-        return self.motor_speed_max_rpm * math.pi / 30.0
+        return self.motor_speed_max_rpm * RADPS_PER_RPM
 
     @property
     def base_speed_radps(self) -> float:

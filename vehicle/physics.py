@@ -1,4 +1,5 @@
-"""Public physics functions of the BEV: envelope, pedal map, road load, losses, top speed.
+"""Public physics functions of the BEV: envelope, pedal map, road load and its terms, wheel force,
+losses, top speed.
 
 They are thin vectorised wrappers around the scalar numba functions of ``vehicle/_kernel.py``,
 so the simulation and these functions share one implementation.
@@ -153,8 +154,16 @@ def motor_loss_w(torque_nm: object, omega_radps: object, vehicle: VehicleParams)
     return out.reshape(shape)
 
 
+def _broadcast_flat(**arrays: object) -> tuple[tuple[int, ...], list[np.ndarray]]:
+    """Broadcast the named arrays; returns the shape and each as a contiguous 1-D float64 array."""
+    values = np.broadcast_arrays(*(_float_array(name, a) for name, a in arrays.items()))
+    return values[0].shape, [np.ascontiguousarray(a.ravel()) for a in values]
+
+
 def road_load_force_n(speed_mps: object, grade_pct: object, vehicle: VehicleParams) -> np.ndarray:
     """Road load on a car moving forward: aero drag + rolling m g Crr cos(theta) + m g sin(theta).
+
+    The kernel's own function (the driver's inverse model uses it), element by element.
 
     Parameters
     ----------
@@ -166,11 +175,79 @@ def road_load_force_n(speed_mps: object, grade_pct: object, vehicle: VehiclePara
     -------
     ndarray of the broadcast shape, N
     """
-    v = _float_array("speed_mps", speed_mps)
-    theta = np.arctan(_float_array("grade_pct", grade_pct) / 100.0)
-    aero = 0.5 * vehicle.air_density_kg_per_m3 * vehicle.drag_coef * vehicle.frontal_area_m2 * v**2
-    mg = vehicle.mass_kg * GRAVITY_MPS2
-    return aero + mg * (vehicle.rolling_resist_coef * np.cos(theta) + np.sin(theta))
+    shape, (v, grade) = _broadcast_flat(speed_mps=speed_mps, grade_pct=grade_pct)
+    return _kernel.road_load_array(v, grade, kernel_vehicle(vehicle)).reshape(shape)
+
+
+def aero_drag_force_n(speed_mps: object, vehicle: VehicleParams) -> np.ndarray:
+    """Aerodynamic drag 1/2 rho c_d A v^2 on a car moving forward.
+
+    Parameters
+    ----------
+    speed_mps : array_like, m/s
+    vehicle : VehicleParams
+
+    Returns
+    -------
+    ndarray of the shape of ``speed_mps``, N
+    """
+    shape, (v,) = _broadcast_flat(speed_mps=speed_mps)
+    return _kernel.aero_drag_array(v, kernel_vehicle(vehicle)).reshape(shape)
+
+
+def rolling_resistance_force_n(speed_mps: object, grade_pct: object, vehicle: VehicleParams) -> np.ndarray:
+    """Rolling resistance m g Crr cos(theta) on a car moving forward.
+
+    The model's rolling resistance does not depend on the speed; ``speed_mps`` takes part in the
+    broadcast only, so that the road-load terms share one signature (a standing car has no
+    rolling loss, but its brakes or the hill hold take the load; see the energy ledger).
+
+    Parameters
+    ----------
+    speed_mps : array_like, m/s
+    grade_pct : array_like broadcastable with ``speed_mps``, %
+    vehicle : VehicleParams
+
+    Returns
+    -------
+    ndarray of the broadcast shape, N
+    """
+    shape, (_, grade) = _broadcast_flat(speed_mps=speed_mps, grade_pct=grade_pct)
+    return _kernel.rolling_resistance_array(grade, kernel_vehicle(vehicle)).reshape(shape)
+
+
+def grade_force_n(grade_pct: object, vehicle: VehicleParams) -> np.ndarray:
+    """Downhill component of the weight m g sin(theta), positive uphill.
+
+    Parameters
+    ----------
+    grade_pct : array_like, %
+    vehicle : VehicleParams
+
+    Returns
+    -------
+    ndarray of the shape of ``grade_pct``, N
+    """
+    shape, (grade,) = _broadcast_flat(grade_pct=grade_pct)
+    return _kernel.grade_force_array(grade, kernel_vehicle(vehicle)).reshape(shape)
+
+
+def wheel_force_n(torque_nm: object, vehicle: VehicleParams) -> np.ndarray:
+    """Tyre force from motor torque through the gear: T i eta / r when driving, T i / (eta r) when
+    braking (regen), the gear losses always against the power flow.
+
+    Parameters
+    ----------
+    torque_nm : array_like, Nm
+        Motor torque (negative: regen).
+    vehicle : VehicleParams
+
+    Returns
+    -------
+    ndarray of the shape of ``torque_nm``, N
+    """
+    shape, (torque,) = _broadcast_flat(torque_nm=torque_nm)
+    return _kernel.wheel_force_array(torque, kernel_vehicle(vehicle)).reshape(shape)
 
 
 def top_speed_mps(vehicle: VehicleParams) -> float:

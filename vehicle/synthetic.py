@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+from vehicle.constants import KMH_PER_MPS
 from vehicle.route import RouteProfile
 
 # (share of the segments, cruise speeds km/h, peak acceleration m/s^2, stop probability)
@@ -55,7 +56,7 @@ def synthetic_speed_trace(duration_s: float, dt_s: float = 0.1, seed: int = 0,
     while length < n_total:
         klass = _ROAD_CLASSES[names.index(rng.choice(names, p=shares / shares.sum()))]
         _, _, (v_lo, v_hi), accel, p_stop = klass
-        v_cruise = rng.uniform(v_lo, v_hi) / 3.6
+        v_cruise = rng.uniform(v_lo, v_hi) / KMH_PER_MPS  # a division, as before: * MPS_PER_KMH rounds differently
         a = accel * accel_scale * rng.uniform(0.7, 1.2)
         segment = [_ramp(v, v_cruise, a if v_cruise > v else 1.4 * a, dt_s)]
         cruise_s = rng.uniform(15.0, 90.0)

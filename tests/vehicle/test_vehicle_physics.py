@@ -121,3 +121,38 @@ def test_aero_helper_matches_kernel_coefficient(leaf):
     from vehicle.physics import kernel_vehicle
 
     assert kernel_vehicle(leaf).aero_n_per_mps2 * 900.0 == pytest.approx(float(aero_n(leaf, 30.0)))
+
+
+def test_road_load_terms_against_hand_calculation(compact):
+    """Aero, rolling and grade terms each match the textbook form; together the road load."""
+    v = np.array([0.0, 5.0, 20.0, 40.0])
+    grade = np.array([-8.0, 0.0, 3.0, 12.0])
+    theta = np.arctan(grade / 100.0)
+    mg = compact.mass_kg * G
+    aero = vehicle.aero_drag_force_n(v, compact)
+    rolling = vehicle.rolling_resistance_force_n(v, grade, compact)
+    climb = vehicle.grade_force_n(grade, compact)
+    # rel 1e-12: the same formulas, rounded in another order
+    assert aero == pytest.approx(aero_n(compact, v), rel=1e-12)
+    assert rolling == pytest.approx(mg * compact.rolling_resist_coef * np.cos(theta), rel=1e-12)
+    assert climb == pytest.approx(mg * np.sin(theta), rel=1e-12, abs=1e-9)
+    assert vehicle.road_load_force_n(v, grade, compact) == pytest.approx(aero + rolling + climb, rel=1e-12)
+    assert vehicle.road_load_force_n(v, grade, compact) == pytest.approx(road_load_n(compact, v, grade), rel=1e-12)
+
+
+def test_wheel_force_loses_gear_efficiency_against_the_power_flow(leaf):
+    """Driving: T i eta / r at the tyre; regen: T i / (eta r), so more tyre force per Nm."""
+    torque = np.array([[-200.0, -10.0], [0.0, 250.0]])
+    i, eta, r = leaf.gear_ratio, leaf.gear_efficiency, wheel_radius_m(leaf)
+    expected = np.where(torque >= 0.0, torque * i * eta / r, torque * i / (eta * r))
+    force = vehicle.wheel_force_n(torque, leaf)
+    assert force.shape == torque.shape
+    assert force == pytest.approx(expected, rel=1e-6)  # the hand-typed rolling radius, 1e-6
+    assert abs(force[0, 0]) > abs(vehicle.wheel_force_n(200.0, leaf))  # regen gets more force per Nm
+
+
+def test_physics_functions_name_the_bad_argument(leaf):
+    with pytest.raises(vehicle.TraceError, match="^torque_nm: 1 values are NaN"):
+        vehicle.wheel_force_n([1.0, np.nan], leaf)
+    with pytest.raises(vehicle.TraceError, match="^grade_pct"):
+        vehicle.rolling_resistance_force_n(1.0, [np.nan], leaf)
