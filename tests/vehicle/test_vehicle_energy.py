@@ -70,19 +70,43 @@ def test_regen_balance_with_blended_friction_brakes(leaf, drive):
     assert ledger["brake_j"] < 0.5 * plain["brake_j"]
 
 
-def test_ledger_closes_and_soc_follows_the_chemical_energy(leaf, drive):
+@pytest.mark.parametrize("regen", [False, True])
+def test_ledger_terms_against_hand_calculations(leaf, drive, regen):
+    """Each ledger term against an independent calculation from the route and the output columns.
+
+    (The ledger's sums, chemical = battery_loss + terminal and so on, hold by construction and
+    are not tested: they cannot fail.)
+    """
     t, v_target, route = drive
-    cols, e = simulate_drive_energy(t, v_target, route, vehicle=leaf)
+    cols, e = simulate_drive_energy(t, v_target, route, vehicle=leaf, regen=regen)
     assert set(e) == set(ENERGY_TERMS)
-    assert e["chemical_j"] == pytest.approx(e["battery_loss_j"] + e["terminal_j"], rel=1e-12)
-    assert e["terminal_j"] == pytest.approx(e["aux_j"] + e["motor_loss_j"] + e["mechanical_j"], rel=1e-12)
-    assert e["mechanical_j"] == pytest.approx(e["gear_loss_j"] + e["slip_loss_j"] + e["wheel_j"], rel=1e-12)
-    wheel = sum(e[k] for k in ("aero_j", "rolling_j", "potential_j", "kinetic_j", "brake_j"))
-    assert e["wheel_j"] == pytest.approx(wheel, rel=1e-9)
+    v, soc, power = cols["vx_mps"], cols["soc_pct"], cols["battery_power_w"]
+    meq = equivalent_mass_kg(leaf)
+    # potential = m g dh from the route's elevation profile (the kernel integrates m g sin(theta)
+    # over distance with the grade profile; on the 10 m grid of hills >= 600 m long the two
+    # differ by well under 0.2 %; measured 4e-5)
+    dh = float(route.elevation_at(cols["distance_m"][-1]) - route.elevation_at(0.0))
+    assert abs(dh) > 50.0  # the trace does climb or descend
+    assert e["potential_j"] == pytest.approx(leaf.mass_kg * G * dh, rel=2e-3)
+    # kinetic = 1/2 m_eq (v_end^2 - v_start^2); the ledger runs one internal step past the last
+    # sample: m_eq v a h < 1 kJ at most
+    assert e["kinetic_j"] == pytest.approx(0.5 * meq * (v[-1] ** 2 - v[0] ** 2), abs=1e3)
+    # aero = integral of 1/2 rho c_d A v^3 dt (trapezoid over the samples against the kernel's
+    # sub-step midpoints: 1e-4 is ample for a smooth speed; measured 6e-7)
+    assert e["aero_j"] == pytest.approx(_trapezoid(aero_n(leaf, v) * v), rel=1e-4)
+    # chemical = sum OCV(SOC) I dt with I solving OCV I - R I^2 = P from the sampled power; each
+    # row holds the first of ten sub-steps, so 1e-3 (measured 4e-5 with regen, 1e-6 without)
+    ocv = leaf.battery_cells_series * np.interp(soc, leaf.battery_ocv_soc_pct, leaf.battery_ocv_cell_v)
+    r = leaf.battery_resistance_ohm
+    current = 2.0 * power / (ocv + np.sqrt(ocv**2 - 4.0 * r * power))
+    assert e["chemical_j"] == pytest.approx(float(np.sum((ocv * current)[:-1]) * DT), rel=1e-3)
+    assert e["battery_loss_j"] == pytest.approx(float(np.sum((current**2 * r)[:-1]) * DT), rel=1e-3)
+    # aux over the run: the last sample's internal step (0.01 s) counts too
+    assert e["aux_j"] == pytest.approx(leaf.aux_power_w * (t[-1] - t[0] + 0.01), rel=1e-9)
     for name in ("battery_loss_j", "motor_loss_j", "gear_loss_j", "slip_loss_j", "aero_j", "rolling_j", "brake_j"):
         assert e[name] >= 0.0, name
-    # charge drawn x open-circuit voltage = chemical energy (SOC in %, capacity in Ah)
-    soc = cols["soc_pct"]
+    # charge drawn x open-circuit voltage = chemical energy (SOC in %, capacity in Ah); the OCV
+    # at the mean SOC stands for its average over the run, 1 %
     charge_as = (soc[0] - soc[-1]) / 100.0 * leaf.battery_capacity_ah * 3600.0
     ocv_mid = np.interp(0.5 * (soc[0] + soc[-1]), leaf.battery_ocv_soc_pct, leaf.battery_ocv_cell_v)
     assert charge_as * ocv_mid * leaf.battery_cells_series == pytest.approx(e["chemical_j"], rel=0.01)
