@@ -28,11 +28,11 @@ from pipeline.coverage.grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts,
 from pipeline.dataset.io import read_dataset
 from pipeline.errors import InputError
 from pipeline.outputs import staged_output, write_json
+from vehicle.constants import GRAVITY_MPS2, KMH_PER_MPS
 from vehicle.parameters import DEFAULT_VEHICLE
 
 _COLUMNS = ["pedal_pct", "omega_radps", "torque_nm", "vx_mps", "grade_pct"]
 MAX_GAPS_LISTED = 100  # coverage.json lists the largest gaps; `gaps_total` counts them all
-_GRAVITY_MPS2 = 9.81
 
 
 @dataclass
@@ -328,16 +328,16 @@ def suggest_manoeuvre(bounds: dict, centroid: list[float], vehicle) -> dict:
     ``speed_kmh`` [lo, hi], ``steady_grade_pct`` (None if not steady), ``flat_accel_mps2`` and
     a plain-language ``suggestion``.
     """
-    from vehicle.physics import road_load_force_n
+    from vehicle.physics import aero_drag_force_n, road_load_force_n, wheel_force_n
 
     r, i = vehicle.wheel_radius_m, vehicle.gear_ratio
     w_lo, w_hi = bounds["omega_radps"]
     v_lo, v_hi = max(w_lo, 0.0) * r / i, max(w_hi, 0.0) * r / i
     pedal_c, omega_c, torque_c = centroid
     v_c = max(omega_c, 0.0) * r / i
-    force = torque_c * i * vehicle.gear_efficiency / r if torque_c >= 0 else torque_c * i / (vehicle.gear_efficiency * r)
-    aero = float(road_load_force_n(v_c, 0.0, vehicle)) - vehicle.mass_kg * _GRAVITY_MPS2 * vehicle.rolling_resist_coef
-    q = (force - aero) / (vehicle.mass_kg * _GRAVITY_MPS2)
+    force = float(wheel_force_n(torque_c, vehicle))
+    aero = float(aero_drag_force_n(v_c, vehicle))
+    q = (force - aero) / (vehicle.mass_kg * GRAVITY_MPS2)
     crr = vehicle.rolling_resist_coef
     s = q / math.sqrt(1.0 + crr * crr)
     grade = None
@@ -351,20 +351,20 @@ def suggest_manoeuvre(bounds: dict, centroid: list[float], vehicle) -> dict:
     torque = bounds["torque_nm"]
     words = "pedal anywhere" if pedal[1] - pedal[0] >= 50.0 else _pedal_words(pedal_c)
     where = (f"{words} ({pedal[0]:g}-{pedal[1]:g} %) at {w_lo:g}-{w_hi:g} rad/s "
-             f"({v_lo * 3.6:.0f}-{v_hi * 3.6:.0f} km/h), {torque[0]:g}-{torque[1]:g} Nm")
+             f"({v_lo * KMH_PER_MPS:.0f}-{v_hi * KMH_PER_MPS:.0f} km/h), {torque[0]:g}-{torque[1]:g} Nm")
     base = vehicle.base_speed_radps
     if pedal_c >= 80.0 and omega_c < 0.5 * base:
         kind, what = "standing_start", "uphill start / kick-down from standstill"
     elif pedal_c >= 80.0:
-        kind, what = "kick_down", f"kick-down at about {v_c * 3.6:.0f} km/h (overtaking, motorway merge)"
+        kind, what = "kick_down", f"kick-down at about {v_c * KMH_PER_MPS:.0f} km/h (overtaking, motorway merge)"
     elif grade is not None and grade > 2.0:
-        kind, what = "climb", f"steady climb of about {grade:.0f} % at {v_c * 3.6:.0f} km/h"
+        kind, what = "climb", f"steady climb of about {grade:.0f} % at {v_c * KMH_PER_MPS:.0f} km/h"
     elif grade is not None and grade >= -2.0:
-        kind, what = "cruise", f"steady cruise at about {v_c * 3.6:.0f} km/h on a near-flat road"
+        kind, what = "cruise", f"steady cruise at about {v_c * KMH_PER_MPS:.0f} km/h on a near-flat road"
     elif grade is not None:
-        kind, what = "descent", f"holding {v_c * 3.6:.0f} km/h downhill on about {grade:.0f} %"
+        kind, what = "descent", f"holding {v_c * KMH_PER_MPS:.0f} km/h downhill on about {grade:.0f} %"
     else:
-        kind, what = "acceleration", f"hard acceleration through {v_c * 3.6:.0f} km/h ({accel:.1f} m/s² on the flat)"
-    return {"manoeuvre": kind, "speed_kmh": [round(v_lo * 3.6, 1), round(v_hi * 3.6, 1)],
+        kind, what = "acceleration", f"hard acceleration through {v_c * KMH_PER_MPS:.0f} km/h ({accel:.1f} m/s² on the flat)"
+    return {"manoeuvre": kind, "speed_kmh": [round(v_lo * KMH_PER_MPS, 1), round(v_hi * KMH_PER_MPS, 1)],
             "steady_grade_pct": None if grade is None else round(grade, 1),
             "flat_accel_mps2": round(accel, 2), "suggestion": f"{where}: {what}"}

@@ -7,6 +7,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from vehicle.constants import KMH_PER_MPS
+
 
 def dataset_figures(df: pd.DataFrame, out_dir: Path, *, title: str) -> list[str]:
     """Write timeseries.png (Fig. 5) and vx_omega.png (Fig. 6); returns the file names."""
@@ -17,8 +19,8 @@ def dataset_figures(df: pd.DataFrame, out_dir: Path, *, title: str) -> list[str]
 
     t = df["t_s"].to_numpy()
     fig, axes = plt.subplots(4, 1, figsize=(11, 9), sharex=True)
-    axes[0].plot(t, df["v_target_mps"] * 3.6, color="0.6", lw=0.8, label="target")
-    axes[0].plot(t, df["vx_mps"] * 3.6, color="C0", lw=0.8, label="V_x")
+    axes[0].plot(t, df["v_target_mps"] * KMH_PER_MPS, color="0.6", lw=0.8, label="target")
+    axes[0].plot(t, df["vx_mps"] * KMH_PER_MPS, color="C0", lw=0.8, label="V_x")
     axes[0].set_ylabel("speed (km/h)")
     axes[0].legend(loc="upper right", fontsize=8)
     axes[1].plot(t, df["pedal_pct"], color="C1", lw=0.6, label="accelerator S_D")
@@ -38,13 +40,13 @@ def dataset_figures(df: pd.DataFrame, out_dir: Path, *, title: str) -> list[str]
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(6.5, 5))
-    sc = ax.scatter(df["vx_mps"] * 3.6, df["omega_radps"], c=df["torque_nm"], s=1.5, cmap="viridis",
+    sc = ax.scatter(df["vx_mps"] * KMH_PER_MPS, df["omega_radps"], c=df["torque_nm"], s=1.5, cmap="viridis",
                     rasterized=True)
-    v = np.linspace(0.0, float(df["vx_mps"].max()) * 3.6, 50)
+    v = np.linspace(0.0, float(df["vx_mps"].max()) * KMH_PER_MPS, 50)
     moving = df["vx_mps"] > 1.0
     if moving.any():
         ratio = float(np.median(df.loc[moving, "omega_radps"] / df.loc[moving, "vx_mps"]))
-        ax.plot(v, v / 3.6 * ratio, color="k", lw=0.8, ls="--", label="no slip")
+        ax.plot(v, v / KMH_PER_MPS * ratio, color="k", lw=0.8, ls="--", label="no slip")
         ax.legend(loc="upper left", fontsize=8)
     fig.colorbar(sc, ax=ax, label="M_e (Nm)")
     ax.set_xlabel("V_x (km/h)")

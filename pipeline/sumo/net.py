@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.errors import InputError
+from vehicle.constants import KMH_PER_MPS
 
 PASSENGER = "passenger"
 
@@ -89,7 +90,7 @@ def _road_class(edge) -> str:
     cls = edge.getParam("road_class")
     if cls in ("urban", "suburban", "highway"):
         return cls
-    speed_kmh = edge.getSpeed() * 3.6
+    speed_kmh = edge.getSpeed() * KMH_PER_MPS
     return "urban" if speed_kmh <= 55 else "suburban" if speed_kmh <= 105 else "highway"
 
 

@@ -3,7 +3,7 @@ potential energy change, computed from the output columns by hand."""
 
 import numpy as np
 import pytest
-from vehicle_hand_calc import G, aero_n, equivalent_mass_kg, wheel_radius_m
+from tests.vehicle.vehicle_hand_calc import G, aero_n, equivalent_mass_kg, wheel_radius_m
 
 import vehicle
 from vehicle.simulate import ENERGY_TERMS, simulate_drive_energy

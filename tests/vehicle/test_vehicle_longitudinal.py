@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from vehicle_hand_calc import (
+from tests.vehicle.vehicle_hand_calc import (
     G,
     envelope_nm,
     equivalent_mass_kg,

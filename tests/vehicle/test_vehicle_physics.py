@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from vehicle_hand_calc import G, aero_n, envelope_nm, road_load_n, wheel_radius_m
+from tests.vehicle.vehicle_hand_calc import G, aero_n, envelope_nm, road_load_n, wheel_radius_m
 
 import vehicle
 from vehicle import pedal_torque_request_nm, top_speed_mps, torque_envelope_nm

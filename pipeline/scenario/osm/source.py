@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pipeline.errors import InputError
+from vehicle.constants import KMH_PER_MPS
 
 
 @dataclass(frozen=True)
@@ -63,7 +64,7 @@ def road_class(edge_type: str, speed_mps: float) -> str:
     `pipeline.sumo.net`'s fallback).
     """
     osm = next((part.split(".", 1)[1] for part in edge_type.split("|") if part.startswith("highway.")), "")
-    speed_kmh = speed_mps * 3.6
+    speed_kmh = speed_mps * KMH_PER_MPS
     if osm in ("motorway", "motorway_link") or (osm in ("trunk", "trunk_link") and speed_kmh >= 89.5):
         return "highway"
     return "urban" if speed_kmh <= 55.0 else "suburban" if speed_kmh <= 105.0 else "highway"
@@ -73,7 +74,7 @@ def type_file_text() -> str:
     """netconvert type file (-t) of `ROAD_TYPES`: highway types not listed are not imported."""
     lines = ["<types>"]
     for name, t in ROAD_TYPES.items():
-        lines.append(f'    <type id="highway.{name}" numLanes="{t.lanes}" speed="{t.speed_kmh / 3.6:.2f}" '
+        lines.append(f'    <type id="highway.{name}" numLanes="{t.lanes}" speed="{t.speed_kmh / KMH_PER_MPS:.2f}" '
                      f'priority="{t.priority}" oneway="{str(t.oneway).lower()}" disallow="{_DISALLOW}"/>')
     lines.append("</types>")
     return "\n".join(lines) + "\n"
