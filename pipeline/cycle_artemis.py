@@ -1,6 +1,37 @@
 """The Artemis-style cycle generator: micro-trips calibrated to the published CADC figures.
 
 Not the official speed tables (see :mod:`pipeline.cycles`).
+
+Two sets of targets, from two kinds of source:
+
+- the published figures of each CADC cycle, duration, distance and top speed (André 2004,
+  Sci. Total Environ. 334-335, 73-84): met by the calibration, exactly or to 1e-4;
+- the driving *character*, measured by us from the official speed tables at 1 Hz with the
+  acceleration by central difference, a_i = (v_{i+1} - v_{i-1}) / 2 s, "moving" = v > 2 m/s:
+
+  ============  ============  ===========  =========  =========  =====
+  cycle         steady share  accel std    RPA        min accel  stops
+  ============  ============  ===========  =========  =========  =====
+  urban         4 %           0.86 m/s2    0.30 m/s2  -2.8 m/s2  23
+  rural         12 %          0.59 m/s2    0.16 m/s2  -3.8 m/s2  4
+  motorway      16 %          0.51 m/s2    0.11 m/s2  -2.9 m/s2  2
+  ============  ============  ===========  =========  =========  =====
+
+  (steady share: moving time with abs(a) < 0.05 m/s2; accel std while moving; RPA, relative
+  positive acceleration: sum of v a dt over a > 0.1 m/s2 divided by the distance; a stop: a run
+  below 1 km/h after the vehicle has moved, so the standstill at the start does not count and
+  the one at the end does.) The shape parameters below are our own choices, tuned so that the
+  generated cycles land near these values for every seed.
+
+Real drivers never hold a speed flat: the speed wanders by a few km/h around the intended one
+with time scales of seconds to tens of seconds, and accelerations vary within a manoeuvre. A
+cruise control, as the generator used to make, gives steady shares of about 60 % and half the
+acceleration spread of the official tables. Here a band-limited random speed fluctuation
+(Gaussian-filtered white noise, two time scales, its amplitude slowly modulated so that calm and
+busy stretches alternate) is laid over a skeleton of micro-trips with closed-form ramps. Braking
+to a stop is harder than a change of cruise speed, as in the tables (peaks of -2.5 to -3.8 m/s2).
+A power limit of a compact BEV keeps every acceleration drivable, a short Hann window keeps the
+jerk human (a few m/s3).
 """
 
 from __future__ import annotations
@@ -12,6 +43,21 @@ import numpy as np
 
 from pipeline.cycles import _KMH, _NOTE, _SOURCE, CYCLE_NAMES, CycleTrace, _check_sample_time
 from pipeline.errors import InputError
+
+# --------------------------------------------------------------------------------------------
+# Drivability
+# --------------------------------------------------------------------------------------------
+
+# A compact BEV (Nissan Leaf: 80 kW, 280 Nm, 1520 kg) reaches about 2.8 m/s2 at low speed and
+# about 0.6 m/s2 net of road load at 130 km/h. Between the two a constant-power hyperbola:
+# a_max(v) = min(2.8, P/m / v), with the specific power derived from the 130 km/h figure.
+_ACCEL_LOW_SPEED_MPS2 = 2.8
+_ACCEL_POWER_W_PER_KG = 0.6 * 130.0 * _KMH  # 0.6 m/s2 at 130 km/h -> 21.7 W/kg at the wheels
+
+
+def _accel_limit_mps2(speed_mps):
+    return np.minimum(_ACCEL_LOW_SPEED_MPS2, _ACCEL_POWER_W_PER_KG / np.maximum(speed_mps, 1e-3))
+
 
 # --------------------------------------------------------------------------------------------
 # Artemis-style generator
@@ -36,34 +82,46 @@ class _CycleSpec:
     distance_m: float
     max_speed_kmh: float
     sections: tuple[_Section, ...]
-    # Shape parameters below are our own choices, not CADC figures. They give accelerations
-    # of 1.5-3 m/s2 from standstill falling to about 0.3-0.5 m/s2 at 130 km/h, decelerations
-    # of 1-1.6 m/s2 in town and a few tenths of m/s2 at motorway speed, as in measured driving;
-    # the smoothing takes a few tenths off the peaks.
+    # Shape parameters below are our own choices, not CADC figures (see the module docstring
+    # for the character values they are tuned to).
     stop_share: float  # fraction of the duration spent at standstill
-    accel_mps2: float = 2.4  # acceleration capability at standstill
-    accel_ref_mps: float = 9.0  # a(v) = accel_mps2 / (1 + v / accel_ref_mps)
-    decel_mps2: float = 1.6  # deceleration at standstill
-    decel_ref_mps: float = 20.0  # d(v) = decel_mps2 / (1 + v / decel_ref_mps)
-    fluct_mps: float = 0.4  # amplitude of the speed fluctuation while cruising
-    smooth_s: float = 3.0  # width of the jerk-limiting smoothing window
+    # ramps: a(v) = accel_mps2 * gain / (1 + v / accel_ref_mps), d(v) likewise with decel_*;
+    # a gain is drawn per ramp from the range of its kind
+    accel_mps2: float = 3.0  # acceleration at standstill (capped by the BEV limit)
+    accel_ref_mps: float = 9.0
+    accel_gain: tuple[float, float] = (0.6, 1.0)
+    decel_mps2: float = 4.0  # deceleration near standstill, braking to a stop
+    decel_ref_mps: float = 12.0
+    stop_gain: tuple[float, float] = (0.6, 1.0)  # braking to a stop
+    slow_gain: tuple[float, float] = (0.2, 0.5)  # a lower cruise speed
+    # speed fluctuation: std in km/h and Gaussian kernel width in s of a fast and a slow part
+    fast_kmh: float = 2.0
+    fast_s: float = 1.2
+    slow_kmh: float = 2.5
+    slow_s: float = 12.0
+    busy_spread: float = 0.3  # log-std of the slow amplitude modulation (calm / busy)
+    busy_s: float = 25.0  # its kernel width, s
+    smooth_s: float = 1.5  # width of the jerk-limiting Hann window
 
 
 _SPECS = {
     # durations 993 / 1082 / 1068 / 1068 s, distances 4.87 / 17.27 / 28.74 / 29.55 km, top
     # speeds 57.7 / 111.5 / 131.8 / 150.4 km/h: André (2004), Sci. Total Environ. 334-335.
+    # Urban: 23 stops in the official table, so 21-25 short micro-trips of several speed
+    # changes with short cruises, and a faster, larger fluctuation (accel std 0.86 m/s2).
     "artemis-urban": _CycleSpec(
         duration_s=993.0, distance_m=4870.0, max_speed_kmh=57.7,
-        sections=(_Section((10, 14), (1, 3), (0.22, 0.65), (8.0, 40.0), has_top=True),),
-        stop_share=0.26, accel_mps2=3.0, fluct_mps=0.3, smooth_s=2.5,
+        sections=(_Section((21, 25), (2, 4), (0.30, 0.75), (2.0, 12.0), has_top=True),),
+        stop_share=0.26, stop_gain=(0.45, 0.8), fast_kmh=3.0, fast_s=1.0, slow_s=8.0,
     ),
     "artemis-rural": _CycleSpec(
         duration_s=1082.0, distance_m=17270.0, max_speed_kmh=111.5,
         sections=(
             _Section((1, 2), (1, 3), (0.20, 0.40), (10.0, 40.0)),
-            _Section((2, 3), (3, 6), (0.40, 0.75), (30.0, 100.0), has_top=True),
+            _Section((2, 3), (4, 8), (0.40, 0.75), (20.0, 70.0), has_top=True),
         ),
-        stop_share=0.04, fluct_mps=0.5, smooth_s=3.5,
+        # the hardest braking of the official tables (-3.8 m/s2) is in the rural cycle
+        stop_share=0.04, decel_mps2=5.0, stop_gain=(0.75, 1.0), fast_kmh=3.0,
     ),
     "artemis-motorway130": _CycleSpec(
         duration_s=1068.0, distance_m=28740.0, max_speed_kmh=131.8,
@@ -71,7 +129,8 @@ _SPECS = {
             _Section((1, 1), (1, 2), (0.15, 0.40), (8.0, 25.0)),
             _Section((1, 1), (6, 9), (0.60, 0.93), (55.0, 170.0), has_top=True),
         ),
-        stop_share=0.02, fluct_mps=0.7, smooth_s=4.0,
+        # a smaller fast fluctuation: at motorway speed it weighs heavily in the RPA (0.11)
+        stop_share=0.02, stop_gain=(0.8, 1.0), fast_kmh=2.2,
     ),
     "artemis-motorway150": _CycleSpec(
         duration_s=1068.0, distance_m=29550.0, max_speed_kmh=150.4,
@@ -79,13 +138,16 @@ _SPECS = {
             _Section((1, 1), (1, 2), (0.13, 0.35), (8.0, 25.0)),
             _Section((1, 1), (6, 9), (0.52, 0.85), (55.0, 170.0), has_top=True),
         ),
-        stop_share=0.02, fluct_mps=0.7, smooth_s=4.0,
+        stop_share=0.02, stop_gain=(0.8, 1.0), fast_kmh=2.2,
     ),
 }
 
 _TOP = -1.0  # level marker of the cruise at the top speed
 _LEVEL_CAP = 0.93  # other cruise levels stay below this fraction of the top speed
 _CRUISE_FACTOR_MIN = 0.25  # cruises may shrink to a quarter of their drawn length, no more
+# The fluctuation fades in between these skeleton speeds, so that stops stay exact stops.
+_FLUCT_FROM_MPS, _FLUCT_FULL_MPS = 1.5, 6.0
+_FLUCT_BOUND = 0.5  # the fluctuation stays within this fraction of the skeleton speed
 
 
 @dataclass
@@ -95,16 +157,17 @@ class _Plan:
     stops_s: np.ndarray  # (n_trips + 1,) standstill before each trip and at the end
     trips: list[list[float]]  # per trip: level fractions (or _TOP)
     cruise_s: list[np.ndarray]  # per trip: nominal cruise durations, s
-    accel_gain: list[np.ndarray]  # per trip: rate multiplier of each of its n_levels + 1 ramps
-    fluct: list[np.ndarray]  # per trip: (n_levels, 3, 3) periods s, phases rad, weights
+    ramp_u: list[np.ndarray]  # per trip: position of each of its n_levels + 1 ramp gains, 0..1
+    fluct_mps: np.ndarray  # (n_knots,) speed fluctuation on a 1 s grid from 0 s, m/s
 
 
 def artemis_cycle(name: str, seed: int = 0, sample_time_s: float = 0.1) -> CycleTrace:
     """Generate an Artemis-style drive cycle.
 
-    The trace is built from seeded micro-trips, then calibrated deterministically: the top
-    speed is met exactly, the duration exactly (to the grid), and the distance by a bisection
-    on the scale of the cruise speeds, with the cruise durations adjusted to keep the duration.
+    The trace is built from seeded micro-trips with a seeded speed fluctuation, then calibrated
+    deterministically: the top speed is met exactly, the duration exactly (to the grid), and
+    the distance by a bisection on the scale of the cruise speeds, with the cruise durations
+    adjusted to keep the duration.
 
     Parameters
     ----------
@@ -149,8 +212,17 @@ def artemis_cycle(name: str, seed: int = 0, sample_time_s: float = 0.1) -> Cycle
     return CycleTrace(name, t_s, speed, None, metadata)
 
 
+def _filtered_noise(rng: np.random.Generator, n: int, width_s: float) -> np.ndarray:
+    """(n,) white noise on a 1 s grid through a Gaussian kernel of std width_s; unit variance."""
+    half = int(math.ceil(4.0 * width_s))
+    k = np.arange(-half, half + 1, dtype=float)
+    kernel = np.exp(-0.5 * (k / width_s) ** 2)
+    kernel /= math.sqrt(np.sum(kernel**2))
+    return np.convolve(rng.standard_normal(n + 2 * half), kernel, mode="valid")
+
+
 def _draw_plan(spec: _CycleSpec, rng: np.random.Generator) -> _Plan:
-    trips, cruise, gains, fluct = [], [], [], []
+    trips, cruise, ramp_u = [], [], []
     top_slots = []
     for section in spec.sections:
         for _ in range(rng.integers(section.trips[0], section.trips[1] + 1)):
@@ -159,12 +231,7 @@ def _draw_plan(spec: _CycleSpec, rng: np.random.Generator) -> _Plan:
                 top_slots.extend((len(trips), i) for i in range(n_levels))
             trips.append(list(rng.uniform(*section.level_frac, n_levels)))
             cruise.append(rng.uniform(*section.cruise_s, n_levels))
-            gains.append(rng.uniform(0.65, 1.0, n_levels + 1))
-            periods = rng.uniform(10.0, 40.0, (n_levels, 1, 3))
-            phases = rng.uniform(0.0, 2.0 * np.pi, (n_levels, 1, 3))
-            weights = rng.uniform(0.2, 1.0, (n_levels, 1, 3))
-            weights /= weights.sum(axis=2, keepdims=True)
-            fluct.append(np.concatenate([periods, phases, weights], axis=1))
+            ramp_u.append(rng.uniform(0.0, 1.0, n_levels + 1))
     trip_index, level_index = top_slots[rng.integers(len(top_slots))]
     trips[trip_index][level_index] = _TOP
     # Each stop is at least as long as the smoothing window plus 1 s, so that the trace is
@@ -175,7 +242,14 @@ def _draw_plan(spec: _CycleSpec, rng: np.random.Generator) -> _Plan:
     if spare_s < 0.0:  # pragma: no cover - guarded by the spec table
         raise RuntimeError("stop_share too small for the number of micro-trips")
     stops = stop_min_s + spare_s * weights / weights.sum()
-    return _Plan(stops, trips, cruise, gains, fluct)
+    # The fluctuation is a function of time over the whole cycle, drawn once: the calibration
+    # moves the phases, not the fluctuation, so the distance stays continuous in its scales.
+    n_knots = int(math.ceil(spec.duration_s)) + 2
+    fast = spec.fast_kmh * _KMH * _filtered_noise(rng, n_knots, spec.fast_s)
+    slow = spec.slow_kmh * _KMH * _filtered_noise(rng, n_knots, spec.slow_s)
+    busy = np.exp(spec.busy_spread * _filtered_noise(rng, n_knots, spec.busy_s)
+                  - 0.5 * spec.busy_spread**2)  # mean 1
+    return _Plan(stops, trips, cruise, ramp_u, busy * (fast + slow))
 
 
 def _levels_mps(spec: _CycleSpec, plan: _Plan, speed_factor: float) -> list[np.ndarray]:
@@ -188,20 +262,23 @@ def _levels_mps(spec: _CycleSpec, plan: _Plan, speed_factor: float) -> list[np.n
     return out
 
 
-def _ramp_time_s(spec: _CycleSpec, v0: float, v1: float, gain: float) -> float:
-    # dv/dt = a0 / (1 + v / v_ref)  =>  (v + v_ref)^2 = (v0 + v_ref)^2 + 2 v_ref a0 t
+def _ramp_rate(spec: _CycleSpec, v0: float, v1: float, u: float) -> tuple[float, float]:
+    """(v_ref, signed rate at standstill) of a ramp from v0 to v1 with gain position u."""
     if v1 >= v0:
-        ref, rate = spec.accel_ref_mps, spec.accel_mps2 * gain
-    else:
-        ref, rate = spec.decel_ref_mps, spec.decel_mps2 * gain
-    return abs((v1 + ref) ** 2 - (v0 + ref) ** 2) / (2.0 * ref * rate)
+        lo, hi = spec.accel_gain
+        return spec.accel_ref_mps, spec.accel_mps2 * (lo + (hi - lo) * u)
+    lo, hi = spec.stop_gain if v1 == 0.0 else spec.slow_gain
+    return spec.decel_ref_mps, -spec.decel_mps2 * (lo + (hi - lo) * u)
 
 
-def _ramp_speed(spec: _CycleSpec, v0: float, v1: float, gain: float, tau: np.ndarray):
-    if v1 >= v0:
-        ref, rate = spec.accel_ref_mps, spec.accel_mps2 * gain
-    else:
-        ref, rate = spec.decel_ref_mps, -spec.decel_mps2 * gain
+def _ramp_time_s(spec: _CycleSpec, v0: float, v1: float, u: float) -> float:
+    # dv/dt = r0 / (1 + v / v_ref)  =>  (v + v_ref)^2 = (v0 + v_ref)^2 + 2 v_ref r0 t
+    ref, rate = _ramp_rate(spec, v0, v1, u)
+    return abs((v1 + ref) ** 2 - (v0 + ref) ** 2) / (2.0 * ref * abs(rate))
+
+
+def _ramp_speed(spec: _CycleSpec, v0: float, v1: float, u: float, tau: np.ndarray):
+    ref, rate = _ramp_rate(spec, v0, v1, u)
     square = np.maximum((v0 + ref) ** 2 + 2.0 * ref * rate * tau, 0.0)
     lo, hi = min(v0, v1), max(v0, v1)
     return np.clip(np.sqrt(square) - ref, lo, hi)
@@ -214,14 +291,12 @@ def _phases(spec, plan, speed_factor, cruise_factor):
         phases.append(("stop", plan.stops_s[trip], None))
         v = 0.0
         for i, level in enumerate(levels):
-            gain = plan.accel_gain[trip][i]
-            phases.append(("ramp", _ramp_time_s(spec, v, level, gain), (v, level, gain)))
-            duration = cruise_factor * plan.cruise_s[trip][i]
-            is_top = plan.trips[trip][i] == _TOP
-            phases.append(("cruise", duration, (level, plan.fluct[trip][i], is_top)))
+            u = plan.ramp_u[trip][i]
+            phases.append(("ramp", _ramp_time_s(spec, v, level, u), (v, level, u)))
+            phases.append(("cruise", cruise_factor * plan.cruise_s[trip][i], level))
             v = level
-        gain = plan.accel_gain[trip][-1]
-        phases.append(("ramp", _ramp_time_s(spec, v, 0.0, gain), (v, 0.0, gain)))
+        u = plan.ramp_u[trip][-1]
+        phases.append(("ramp", _ramp_time_s(spec, v, 0.0, u), (v, 0.0, u)))
     phases.append(("stop", plan.stops_s[-1], None))
     return phases
 
@@ -233,6 +308,17 @@ def _cruise_factor(spec: _CycleSpec, plan: _Plan, speed_factor: float) -> float:
     return (spec.duration_s - sum(fixed)) / nominal
 
 
+def _limit_accel(v: np.ndarray, dt: float) -> np.ndarray:
+    """The target speed, followed no faster than the BEV can accelerate (see _accel_limit_mps2)."""
+    out = v.tolist()
+    low, power = _ACCEL_LOW_SPEED_MPS2 * dt, _ACCEL_POWER_W_PER_KG * dt
+    prev = out[0]
+    for i in range(1, len(out)):
+        cap = prev + (min(low, power / prev) if prev > 1e-3 else low)
+        prev = out[i] = min(out[i], cap)
+    return np.asarray(out)
+
+
 def _render(spec, plan, speed_factor, cruise_factor, dt) -> np.ndarray:
     n = int(math.floor(spec.duration_s / dt + 1e-9)) + 1
     t = np.arange(n) * dt
@@ -240,18 +326,18 @@ def _render(spec, plan, speed_factor, cruise_factor, dt) -> np.ndarray:
     start = 0.0
     for kind, duration, payload in _phases(spec, plan, speed_factor, cruise_factor):
         i0, i1 = np.searchsorted(t, [start - 1e-9, start + duration - 1e-9])
-        tau = t[i0:i1] - start
         if kind == "ramp":
-            v[i0:i1] = _ramp_speed(spec, *payload, tau)
+            v[i0:i1] = _ramp_speed(spec, *payload, t[i0:i1] - start)
         elif kind == "cruise":
-            level, (periods, phase, weights), is_top = payload
-            wave = np.sum(weights[:, None] * np.sin(
-                2.0 * np.pi * tau[None, :] / periods[:, None] + phase[:, None]), axis=0)
-            taper = np.sin(np.pi * tau / duration) ** 2
-            # the top cruise only dips below the top speed, so that the top speed is its level
-            wave = -0.5 * (1.0 + wave) if is_top else wave
-            v[i0:i1] = level + spec.fluct_mps * taper * wave
+            v[i0:i1] = payload
         start += duration
+    # the fluctuation, faded in above walking pace; a smoothstep keeps the fade free of kinks
+    x = np.clip((v - _FLUCT_FROM_MPS) / (_FLUCT_FULL_MPS - _FLUCT_FROM_MPS), 0.0, 1.0)
+    fluct = np.interp(t, np.arange(plan.fluct_mps.size, dtype=float), plan.fluct_mps)
+    # soft bound at half the skeleton speed: a slow cruise is not driven through a stop
+    bound = np.maximum(_FLUCT_BOUND * v, 1e-9)
+    v = np.maximum(v + x * x * (3.0 - 2.0 * x) * bound * np.tanh(fluct / bound), 0.0)
+    v = _limit_accel(v, dt)
     # A normalised Hann window limits the jerk (about 2 * a / width) and, as the trace is at
     # rest at both ends for longer than the window, keeps the distance and the rest phases.
     width = max(int(round(spec.smooth_s / dt)) | 1, 3)

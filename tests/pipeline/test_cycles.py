@@ -58,16 +58,23 @@ def test_artemis_cycle_grid_rest_and_no_grade(name):
 @pytest.mark.parametrize("seed", (0, 1))
 @pytest.mark.parametrize("name", CYCLE_NAMES)
 def test_artemis_cycle_is_followable(name, seed):
-    """Accelerations <= 3 m/s2 and falling with speed, decelerations <= 3 m/s2, jerk bounded."""
+    """Drivable by a compact BEV, with a human jerk.
+
+    Accelerations within a Leaf-class limit (about 2.8 m/s2 at low speed, falling to about
+    0.6 m/s2 at 130 km/h); braking up to 5 m/s2 on the 0.1 s grid, well inside the brake's
+    ~8 m/s2 (the official tables brake at up to -3.8 m/s2 at 1 Hz); jerk mostly a few m/s3.
+    """
     trace = cycle(name, seed)
     v = trace.speed_mps
     accel = np.diff(v) / 0.1
     jerk = np.diff(accel) / 0.1
     v_mid = 0.5 * (v[1:] + v[:-1])
     assert accel.max() <= 3.0
-    assert accel.min() >= -3.0
-    assert np.abs(jerk).max() <= 3.0
+    assert accel.min() >= -5.0
+    assert np.abs(jerk).max() <= 10.0
+    assert np.percentile(np.abs(jerk), 99) <= 5.0
     assert accel[v_mid > 100 / 3.6].max(initial=0.0) <= 0.8  # weak acceleration at speed
+    assert accel[v_mid > 130 / 3.6].max(initial=0.0) <= 0.7
 
 
 def test_artemis_cycles_have_their_character():
@@ -79,6 +86,50 @@ def test_artemis_cycles_have_their_character():
     motorway = cycle("artemis-motorway130").speed_mps
     assert np.mean(motorway > 90 / 3.6) > 0.6
     assert np.mean(motorway == 0.0) < 0.03
+
+
+# Driving character measured by us from the official CADC speed tables at 1 Hz: steady share
+# of the moving time in %, accel std while moving m/s2, RPA m/s2, min accel m/s2, stops.
+OFFICIAL_CHARACTER = {
+    "artemis-urban": (4.0, 0.86, 0.30, -2.8, 23),
+    "artemis-rural": (12.0, 0.59, 0.16, -3.8, 4),
+    "artemis-motorway130": (16.0, 0.51, 0.11, -2.9, 2),
+    "artemis-motorway150": (16.0, 0.51, 0.11, -2.9, 2),
+}
+
+
+def character(trace):
+    """(steady share %, accel std m/s2, RPA m/s2, min accel m/s2, stops) at 1 Hz.
+
+    Acceleration by central difference a_i = (v_{i+1} - v_{i-1}) / 2 s; moving = v > 2 m/s;
+    steady = moving with abs(a) < 0.05 m/s2; RPA = sum of v a dt over a > 0.1 m/s2 divided by
+    the distance; a stop = a run of v < 1 km/h after the vehicle has moved (the standstill at
+    the start does not count, the one at the end does).
+    """
+    v = trace.speed_mps[::int(round(1.0 / trace.sample_time_s))]
+    a = np.zeros_like(v)
+    a[1:-1] = (v[2:] - v[:-2]) / 2.0
+    moving = v > 2.0
+    positive = a > 0.1
+    still = v < 1.0 / 3.6
+    stop_starts = still & ~np.r_[True, still[:-1]] & (np.cumsum(~still) > 0)
+    return (100.0 * np.mean(np.abs(a[moving]) < 0.05), float(np.std(a[moving])),
+            float(np.sum(v[positive] * a[positive]) / np.sum(v)), float(a.min()),
+            int(stop_starts.sum()))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("name", CYCLE_NAMES)
+def test_artemis_cycle_drives_like_the_official_tables(name, seed):
+    """Not a cruise control: steady share within 5 points of the official, accel std, RPA,
+    hardest braking and number of stops within 25 %."""
+    steady, std, rpa, a_min, stops = character(cycle(name, seed))
+    o_steady, o_std, o_rpa, o_min, o_stops = OFFICIAL_CHARACTER[name]
+    assert steady == pytest.approx(o_steady, abs=5.0)
+    assert std == pytest.approx(o_std, rel=0.25)
+    assert rpa == pytest.approx(o_rpa, rel=0.25)
+    assert a_min == pytest.approx(o_min, rel=0.25)
+    assert stops == pytest.approx(o_stops, rel=0.25)
 
 
 @pytest.mark.parametrize("name", CYCLE_NAMES)
