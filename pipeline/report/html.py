@@ -121,6 +121,33 @@ def _check(ok: bool | None) -> str:
     return '<span class="ok">✓</span>' if ok else '<span class="bad">✗</span>'
 
 
+def _realism_section(lap: dict | None, cycles: dict) -> str:
+    """RDE dynamics per speed bin and human-likeness of the lap and the cycles (their summaries)."""
+    runs = [("lap", lap)] + sorted(cycles.items())
+    rows = []
+    for name, summary in runs:
+        block = (summary or {}).get("realism")
+        if not block:
+            continue
+        dyn, hum = block["dynamics"], block["human"]
+        cells = "".join(
+            f"<td>{_fmt(dyn[b]['va_pos95_m2ps3'], 1)} / {_fmt(dyn[b]['va_pos95_max_m2ps3'], 1)}<br>"
+            f"{_fmt(dyn[b]['rpa_mps2'], 3)} / {_fmt(dyn[b]['rpa_min_mps2'], 3)} {_check(dyn[b]['valid'])}</td>"
+            for b in ("urban", "rural", "motorway"))
+        rows.append(f"<tr><td>{html.escape(name)}</td>{cells}<td>{_fmt(hum['steady_share_pct'], 1, ' %')}</td>"
+                    f"<td>{_fmt(hum['accel_std_mps2'], 2)}</td><td>{_fmt(hum['stops_per_km'], 2)}</td>"
+                    f"<td>{_check(block['trip']['valid'])}</td></tr>")
+    if not rows:
+        return "<section><h2>Realism</h2><p class='note'>No realism figures in this run.</p></section>"
+    head = ("<tr><th>data</th><th>urban: v·a_pos[95] / max (m²/s³), RPA / min (m/s²)</th><th>rural</th>"
+            "<th>motorway</th><th>steady share</th><th>accel std (m/s²)</th><th>stops per km</th>"
+            "<th>valid RDE trip</th></tr>")
+    return ("<section><h2>Realism</h2><p>EU RDE dynamics (Reg. (EU) 2017/1151 Annex IIIA, App. 7a as amended "
+            "by (EU) 2018/1832) of the BEV's speed at 1 Hz, and how steady it is (share of the moving time "
+            "with |a| &lt; 0.05 m/s²; real-world cycles: 4-16 %).</p><table>" + head + "".join(rows)
+            + "</table></section>")
+
+
 def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
     if not metrics:
         return "<p class='note'>No identification in this run.</p>"
@@ -210,6 +237,7 @@ def build_report(run_dir: str | Path) -> Path:
         _img_file(lap_dir / "vx_omega.png", "Figure 6: V_x against ω")
     parts.append("<section><h2>Dataset</h2><div class='figs'>" + (figs or "<p class='note'>No dataset figures.</p>")
                  + "</div></section>")
+    parts.append(_realism_section(lap, cycles))
     # coverage
     if cov:
         gaps = "".join(f"<tr><td>{g['rank']}</td><td>{g['size_bins']}</td><td>{html.escape(g['suggestion'])}</td></tr>"

@@ -56,16 +56,31 @@ class TrafficParams:
 
 @dataclass(frozen=True)
 class EgoStyle:
-    """How briskly the ego launches (scenario.toml [ego]): drawn anew at every stop.
+    """How the ego drives (scenario.toml [ego]); the SUMO worker's `_HumanEgo` applies it.
 
-    A share of launches (and every on-ramp merge) asks for `accel_sporty_mps2`, more than a
-    compact BEV can give at low speed, so the driver floors the pedal; the others draw a calm
-    maximum acceleration from `accel_calm_mps2` (a range).
+    Defaults calibrated on rwd_loop (seeds 0-3) to the EU RDE dynamics windows (Reg. (EU)
+    2017/1151 Annex IIIA App. 7a as amended by (EU) 2018/1832), whose v·a_pos[95] and RPA limits
+    bound the 95 % of real-world driving (they were set from the JRC's real-world data):
+    - desired speed: a driver's factor on the limit, mean 1.0 with 4 % spread between drivers and
+      3 % between roads (about ±2 km/h at 50 km/h, ±5 km/h at 130 km/h, narrower than SUMO's
+      default speedDev 0.1 for passenger cars; capped at 12 % over);
+    - acceleration episodes: an ordinary start asks for 1.4-2.4 m/s² (typical launches of
+      passenger cars lie at 1.5-2.5 m/s²), capped by a specific power of 8-16 m²/s³, a brisk
+      tenth 16-26 m²/s³ (the motorway RDE limit of v·a_pos[95] is about 28 m²/s³);
+    - kick-downs: 12 % of starts and higher limits, and every on-ramp merge, ask for 5 m/s², more
+      than a compact BEV gives at low speed, so the pedal reaches 100 % there.
     """
 
-    sporty_share: float = 0.3
-    accel_sporty_mps2: float = 5.5
-    accel_calm_mps2: tuple[float, float] = (2.2, 3.2)
+    sporty_share: float = 0.12
+    accel_sporty_mps2: float = 5.0
+    accel_calm_mps2: tuple[float, float] = (1.4, 2.4)
+    power_calm_m2ps3: tuple[float, float] = (8.0, 16.0)
+    power_brisk_share: float = 0.1
+    power_brisk_m2ps3: tuple[float, float] = (16.0, 26.0)
+    speed_factor_mean: float = 1.0
+    speed_factor_driver_sd: float = 0.04
+    speed_factor_road_sd: float = 0.03
+    speed_factor_max: float = 1.12
 
 
 @dataclass(frozen=True)
@@ -162,18 +177,7 @@ def load_scenario(directory: Path) -> Scenario:
                          f"{', '.join(TrafficParams.__dataclass_fields__)}")
     run_cfg = config.get("run", {})
     ego_cfg = config.get("ego", {})
-    calm = ego_cfg.get("accel_calm_mps2", list(EgoStyle.accel_calm_mps2))
-    if (not isinstance(calm, list) or len(calm) != 2 or not all(isinstance(v, (int, float)) for v in calm)
-            or not 0 < calm[0] <= calm[1]):
-        raise InputError(f"{where} [ego]: field accel_calm_mps2 = {calm!r}; expected [low, high] with "
-                         "0 < low <= high")
-    style = EgoStyle(
-        sporty_share=_number(ego_cfg, "sporty_share", EgoStyle.sporty_share, f"{where} [ego]"),
-        accel_sporty_mps2=_number(ego_cfg, "accel_sporty_mps2", EgoStyle.accel_sporty_mps2,
-                                  f"{where} [ego]", strictly=True),
-        accel_calm_mps2=(float(calm[0]), float(calm[1])))
-    if style.sporty_share > 1.0:
-        raise InputError(f"{where} [ego]: field sporty_share = {style.sporty_share}; expected 0..1")
+    style = _ego_style(ego_cfg, f"{where} [ego]")
     return Scenario(
         name=str(config.get("name", directory.name)),
         directory=directory,
@@ -186,6 +190,30 @@ def load_scenario(directory: Path) -> Scenario:
         depart_pos_m=_number(route_cfg, "depart_pos_m", 20.0, f"{where} [route]"),
         sources=sources,
     )
+
+
+def _ego_style(cfg: dict, where: str) -> EgoStyle:
+    """[ego]: numbers, [low, high] ranges for the tuple fields; shares in 0..1."""
+    if not isinstance(cfg, dict):
+        raise InputError(f"{where}: expected a table")
+    fields = EgoStyle.__dataclass_fields__
+    unknown = sorted(set(cfg) - set(fields) - {"vtype"})
+    if unknown:
+        raise InputError(f"{where}: unknown field {unknown[0]}; expected one of vtype, {', '.join(fields)}")
+    values = {}
+    for name, fld in fields.items():
+        if isinstance(fld.default, tuple):
+            rng = cfg.get(name, list(fld.default))
+            if (not isinstance(rng, list) or len(rng) != 2
+                    or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in rng)
+                    or not 0 < rng[0] <= rng[1]):
+                raise InputError(f"{where}: field {name} = {rng!r}; expected [low, high] with 0 < low <= high")
+            values[name] = (float(rng[0]), float(rng[1]))
+        else:
+            values[name] = _number(cfg, name, fld.default, where, strictly=name.endswith(("_mps2", "_max")))
+            if name.endswith("_share") and values[name] > 1.0:
+                raise InputError(f"{where}: field {name} = {values[name]}; expected 0..1")
+    return EgoStyle(**values)
 
 
 # --------------------------------------------------------------------------------------------

@@ -25,10 +25,12 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.errors import InputError
+from vehicle.constants import MPS_PER_KMH
 from pipeline.outputs import toml_value
 from pipeline.scenario.manoeuvres import ManoeuvrePlan
+from pipeline.scenario.model import EgoStyle
 
-KMH = 1.0 / 3.6
+
 
 
 @dataclass(frozen=True)
@@ -116,7 +118,7 @@ class _Net:
         return nid
 
     def edge(self, eid, a, b, *, speed_kmh, lanes, road_class, shape=None, priority=None):
-        self.edges.append(dict(id=eid, a=a, b=b, speed=speed_kmh * KMH, lanes=lanes,
+        self.edges.append(dict(id=eid, a=a, b=b, speed=speed_kmh * MPS_PER_KMH, lanes=lanes,
                                road_class=road_class, shape=shape, priority=priority))
         return eid
 
@@ -483,6 +485,13 @@ def write_sources(net: _Net, directory: Path) -> None:
     (directory / "edges.edg.xml").write_text("\n".join(lines) + "\n")
 
 
+def ego_style_lines(style: EgoStyle, vtype: str = "ego") -> list[str]:
+    """The [ego] table's lines (every field, so a scenario says how its ego drives)."""
+    return [f"vtype = {toml_value(vtype)}",
+            *(f"{k} = {toml_value(list(v) if isinstance(v, tuple) else v)}"
+              for k, v in dataclasses.asdict(style).items())]
+
+
 def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Net,
                        gap_plan: ManoeuvrePlan | None = None) -> str:
     """The scenario.toml of a generated loop: what made it, traffic, ego and run settings."""
@@ -526,12 +535,10 @@ def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Ne
         "trip_length_m = 2500.0",
         "",
         "[ego]",
-        'vtype = "ego"',
-        "# launch style, drawn anew at every stop: a share of sporty launches (and every on-ramp",
-        "# merge) asks for more than a compact BEV gives at low speed, so the pedal hits 100 %",
-        "sporty_share = 0.3",
-        "accel_sporty_mps2 = 5.5",
-        "accel_calm_mps2 = [2.2, 3.2]",
+        "# how the ego drives: desired speed around the limit (per driver and per road),",
+        "# acceleration episodes capped by a specific power v*a, rare kick-downs (and every",
+        "# on-ramp merge) at full pedal; see pipeline.scenario.model.EgoStyle for the sources",
+        *ego_style_lines(EgoStyle()),
         "",
         "[run]",
         "step_length_s = 0.1",
@@ -548,15 +555,22 @@ def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Ne
 
 VTYPES_XML = """<?xml version="1.0" encoding="UTF-8"?>
 <!-- Vehicle types. The ego: EIDM (the SUMO maintainers' recommendation for realistic
-     acceleration profiles) with a brisk driver so that a compact BEV needs full pedal at times;
-     estimation errors off (SUMO_NOTES: EIDM's default errors let the ego exceed the limit) and
-     speedFactor exactly 1. Background: Krauss family with driver imperfection; KraussPS trucks
-     and buses feel the slope (accel 1.2, sigma 0.2 so they do not crawl on 8 % climbs). -->
+     acceleration profiles; Salles et al. 2020, "Extending the Intelligent Driver Model in SUMO")
+     with a human's imperfection: estimation errors of the own speed (sigmaerror), the gap
+     (sigmagap) and the leader's speed (sigmaleader) as Wiener processes that persist 3 s
+     (driving, tPersDrive) and 10 s (estimation, tPersEstimate), reaction time 0.5 s (treaction;
+     EIDM models it inside the model, so the action step stays the simulation step). Calibrated
+     on rwd_loop to the RDE dynamics windows: with these errors and the [ego] defaults the
+     steady share (|a| < 0.05 m/s2 at 1 Hz) is 18-23 % on seeds 0-3, from 76 % without errors.
+     Its desired speed and acceleration are set by the run from [ego] of scenario.toml. Background: Krauss family with driver imperfection;
+     KraussPS trucks and buses feel the slope (accel 1.2, sigma 0.2 so they do not crawl on 8 %
+     climbs). -->
 <additional>
     <vType id="ego" vClass="passenger" carFollowModel="EIDM" length="4.45" width="1.77"
-           accel="2.9" decel="4.0" emergencyDecel="9.0" maxSpeed="41.7" speedFactor="1.0"
-           speedDev="0" tau="1.1" minGap="2.0" sigma="0" sigmaerror="0" sigmagap="0"
-           sigmaleader="0" lcAssertive="1.3" lcSpeedGain="2.0"
+           accel="2.0" decel="3.5" emergencyDecel="9.0" maxSpeed="41.7" speedFactor="1.0"
+           speedDev="0" tau="1.1" minGap="2.0" sigma="0" sigmaerror="0.2" sigmagap="0.1"
+           sigmaleader="0.02" tPersDrive="3" tPersEstimate="10" treaction="0.5"
+           lcAssertive="1.3" lcSpeedGain="2.0"
            lcKeepRight="0.5" color="1,0,0"/>
     <vTypeDistribution id="background">
         <vType id="car" vClass="passenger" carFollowModel="Krauss" accel="2.6" decel="4.5"

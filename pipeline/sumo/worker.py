@@ -42,6 +42,7 @@ from dataclasses import dataclass
 from pipeline.errors import InputError, SimulationError
 
 RED_STATES = set("rRyYu")
+KICK_DOWN_LIMIT_MAX_MPS = 100.0 / 3.6 + 0.5  # limits up to 100 km/h: roads where people kick down
 
 
 @dataclass(frozen=True)
@@ -60,7 +61,7 @@ class RunRequest:
     ego_vtype: str = "ego"
     ego_max_speed_mps: float | None = None
     ego_accel_mps2: float | None = None  # fixed maximum acceleration (overrides ego_style)
-    ego_style: dict | None = None  # {"sporty_share", "accel_sporty_mps2", "accel_calm_mps2"}
+    ego_style: dict | None = None  # the fields of pipeline.scenario.model.EgoStyle
     events: tuple = ()  # gap-filling manoeuvres (pipeline.coverage.gapfill.place_events), by at_m
     record_demand: bool = False
     progress_every_s: float = 50.0
@@ -263,6 +264,61 @@ R_SPEED, R_ACCEL, R_XYZ, R_DISTANCE, R_SLOPE, R_ROUTE_INDEX, R_LANE_INDEX, R_LEA
 LEADER_RANGE_M = 250.0  # the leader is looked for this far ahead (trace column leader_gap_m)
 
 
+class _HumanEgo:
+    """How a person drives the ego (the fields of `EgoStyle`, drawn from the worker's seeded rng).
+
+    - Desired speed: SUMO's speed factor, a driver's own factor (drawn once a lap) plus a road's
+      (drawn at every change of the posted limit), capped at `speed_factor_max`.
+    - Acceleration: drawn per episode (a start, a higher limit, the end of a manoeuvre) as a
+      maximum acceleration and a specific power v·a (m²/s³): the cap `min(a, P / v)` is set
+      each second, so accelerations get gentler with speed as people's do (the RDE limits on
+      v·a_pos[95] come from that fact). A kick-down episode (`sporty_share` of starts and higher
+      limits, every on-ramp merge) asks for `accel_sporty_mps2` without a power cap: full pedal.
+    The fluctuation around the desired speed is EIDM's own (estimation and driving errors of the
+    vType, with their persistence times).
+    """
+
+    def __init__(self, *, veh, style: dict, rng: random.Random, max_speed_mps: float | None):
+        self.veh, self.style, self.rng = veh, style, rng
+        self.max_speed_mps = max_speed_mps or 1e9
+        self.driver_factor = rng.gauss(style["speed_factor_mean"], style["speed_factor_driver_sd"])
+        self.accel_mps2, self.power_m2ps3, self.cap = 0.0, math.inf, -1.0
+        self.episode(kick_down=False)
+
+    def draw_accel(self) -> float:
+        return self.rng.uniform(*self.style["accel_calm_mps2"])
+
+    def episode(self, *, kick_down: bool, may_kick_down: bool = True) -> None:
+        st, rng = self.style, self.rng
+        if kick_down or (rng.random() < st["sporty_share"] and may_kick_down):
+            self.accel_mps2, self.power_m2ps3 = st["accel_sporty_mps2"], math.inf
+        else:
+            self.accel_mps2 = self.draw_accel()
+            brisk = rng.random() < st["power_brisk_share"]
+            self.power_m2ps3 = rng.uniform(*(st["power_brisk_m2ps3"] if brisk else st["power_calm_m2ps3"]))
+        self.cap = -1.0  # set anew at the next keep_accel
+
+    def new_road(self, limit_mps: float, previous_limit_mps: float, *, merging: bool = False) -> None:
+        if abs(limit_mps - previous_limit_mps) < 0.5:
+            return
+        st = self.style
+        factor = self.driver_factor + self.rng.gauss(0.0, st["speed_factor_road_sd"])
+        factor = min(max(factor, 2.0 - st["speed_factor_max"]), st["speed_factor_max"],
+                     self.max_speed_mps / max(limit_mps, 1.0))
+        self.veh.setSpeedFactor("ego", factor)
+        if limit_mps > previous_limit_mps + 0.5:  # a higher limit: a new acceleration
+            # kick-downs leaving a town or overtaking on a rural road; on a motorway only the
+            # merge itself (at 30+ m/s a kick-down's v·a would break the RDE motorway window)
+            rural = limit_mps <= KICK_DOWN_LIMIT_MAX_MPS
+            self.episode(kick_down=merging, may_kick_down=rural)
+
+    def keep_accel(self, speed_mps: float) -> None:
+        cap = min(self.accel_mps2, self.power_m2ps3 / max(speed_mps, 4.0))
+        if abs(cap - self.cap) > 0.02:
+            self.veh.setAccel("ego", cap)
+            self.cap = cap
+
+
 def ego_reader(vehicle):
     """read() -> the ego's row (R_* order) with plain getters (libsumo raises once it has left).
 
@@ -330,16 +386,13 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     style_rng = random.Random(req.seed * 7919 + 1)
     style = req.ego_style if req.ego_accel_mps2 is None else None
     ramps = [bool(e.get("on_ramp", "ramp_on" in e["id"])) for e in edges]
+    human = _HumanEgo(veh=sim.vehicle, style=style, rng=style_rng, max_speed_mps=req.ego_max_speed_mps) \
+        if style else None
 
-    def launch_accel(on_ramp: bool) -> float:
-        if on_ramp or style_rng.random() < style["sporty_share"]:
-            return style["accel_sporty_mps2"]
-        return style_rng.uniform(*style["accel_calm_mps2"])
-
-    if style:
-        sim.vehicle.setAccel("ego", launch_accel(False))
     stopped_steps = 0
     last_ramp = False
+    last_k = -1
+    human_every = max(1, int(round(1.0 / req.step_length_s)))  # the acceleration cap follows the speed each second
     events = list(req.events)
     event, event_phase, event_t0 = None, "", 0.0
     events_done = events_skipped = 0
@@ -406,12 +459,21 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
         k = ev[R_ROUTE_INDEX]
         leader = ev[R_LEADER]
         add_leader_speed(get_speed(leader[0]) if leader else nan)
-        if style:
+        if human is not None:
             stopped_steps = stopped_steps + 1 if speed < 0.1 else 0
             on_ramp = ramps[k]
-            if stopped_steps == 10 or (on_ramp and not last_ramp):
-                veh.setAccel("ego", launch_accel(on_ramp))
+            if stopped_steps == 10:
+                human.episode(kick_down=False)
+            elif on_ramp and not last_ramp:
+                human.episode(kick_down=True)  # merging: full pedal
+            if k != last_k:
+                # the motorway after an on-ramp goes on with the merge's kick-down
+                human.new_road(speed_by_index[k], speed_by_index[last_k] if last_k >= 0 else 0.0,
+                               merging=on_ramp or last_ramp)
+                last_k = k
             last_ramp = on_ramp
+            if event is None and step % human_every == 0:
+                human.keep_accel(speed)
         at_red = False
         if speed < 0.1:
             if stop_tls is None:  # a stop begins: which signal is ahead (one route walk a stop)
@@ -448,12 +510,12 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
                 if event_phase == "slow" and (speed <= event["from_mps"] + 0.5
                                               or now - event_t0 > event["duration_s"] + 10.0):
                     veh.setSpeed("ego", -1.0)
-                    veh.setAccel("ego", event.get("accel_mps2") or launch_accel(False) if style else
-                                 event.get("accel_mps2", req.ego_accel_mps2 or 2.6))
+                    veh.setAccel("ego", event.get("accel_mps2") or (human.draw_accel() if human else
+                                 req.ego_accel_mps2 or 2.6))
                     event_phase, event_t0 = "go", now
                 elif event_phase == "go" and (speed >= speed_by_index[k] - 1.0 or now - event_t0 > 60.0):
-                    if style:
-                        veh.setAccel("ego", launch_accel(False))
+                    if human is not None:
+                        human.episode(kick_down=False)
                     elif req.ego_accel_mps2:
                         veh.setAccel("ego", req.ego_accel_mps2)
                     event = None

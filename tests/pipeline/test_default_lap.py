@@ -50,3 +50,20 @@ def test_motorway_cycle_reaches_less_than_the_route(lap, tmp_path):
     assert mw["pedal_max_pct"] < summary["pedal_max_pct"]
     assert mw["torque_max_nm"] < summary["torque_max_nm"]
     assert mw["tracking_rmse_mps"] < 1.0
+
+
+def test_the_ego_drives_as_people_do_by_the_rde_yardsticks(lap):
+    """Human-like driving: RDE dynamics valid in every speed bin, speed never held flat for long."""
+    summary, _ = lap
+    realism = summary["realism"]
+    for name in ("urban", "rural", "motorway"):
+        b = realism["dynamics"][name]
+        assert b["valid"], (name, b)
+        assert b["va_pos95_m2ps3"] <= b["va_pos95_max_m2ps3"] and b["rpa_mps2"] >= b["rpa_min_mps2"]
+    human = realism["human"]
+    # the cruise-control ego of before held |a| < 0.05 m/s2 for 76 % of its moving time;
+    # real-world cycles 4-16 %
+    assert human["steady_share_pct"] < 25.0
+    # people drive near the limit, some over it: a few percent of the time more than 10 % over
+    assert 0.5 < human["above_limit_share_pct"] < 15.0
+    assert summary["tracking_rmse_mps"] < 0.5

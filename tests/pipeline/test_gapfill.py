@@ -30,8 +30,10 @@ def test_one_round_of_gap_filling_raises_coverage(base):
     summary = generate(sc, 1, root / "filled", fill_gaps=root / "cov" / "coverage.json")
     assert summary["gap_filling"]["events_done"] >= 3
     assert summary["tracking_rmse_mps"] < 1.0
-    cov1 = coverage([root / "filled" / "dataset.parquet"], root / "cov1", figures=False)
-    assert cov1["coverage_pct"] > cov0["coverage_pct"] + 2.0
+    # the filled lap visits bins the lap did not: together they cover clearly more
+    both = coverage([root / "lap" / "dataset.parquet", root / "filled" / "dataset.parquet"], root / "cov1",
+                    figures=False)
+    assert both["coverage_pct"] > cov0["coverage_pct"] + 2.0
 
 
 def test_plan_is_deterministic_and_events_sit_where_the_limit_allows(base):

@@ -40,7 +40,8 @@ def test_every_stage_wrote_its_outputs(short_run):
 def test_report_has_every_section_and_no_external_resource(short_run):
     out, _ = short_run
     page = (out / "report.html").read_text()
-    for heading in ("Headline", "Results against the paper", "Route", "Dataset", "Coverage", "Identification"):
+    for heading in ("Headline", "Results against the paper", "Route", "Dataset", "Realism", "Coverage",
+                    "Identification"):
         assert f"<h2>{heading}</h2>" in page
     assert "No lap trace" not in page and "No coverage analysis" not in page
     assert len(re.findall(r'src="data:image/png;base64,', page)) >= 8

@@ -5,6 +5,8 @@ import json
 import numpy as np
 import pandas as pd
 import pyarrow.parquet as pq
+
+from pipeline.scenario.model import EgoStyle
 import pytest
 
 from pipeline.cli import main
@@ -35,8 +37,12 @@ def test_trace_columns_units_and_summary(short_runs):
     assert df["distance_m"].is_monotonic_increasing
     assert 110.0 < df["z_m"].min() and df["z_m"].max() < 140.0  # the city sits at ~115-125 m
     assert df["grade_pct"].abs().max() < 3.0  # the city is almost flat
-    # speed within the posted limit times the ego's speedFactor (exactly 1.0, speedDev 0)
-    assert (df["speed_mps"] <= df["speed_limit_mps"] * 1.0 + 0.15).all()
+    # the ego's desired speed is the limit times its speed factor (at most speed_factor_max);
+    # EIDM's estimation error of the own speed (sigmaerror 0.2) lets it overshoot at times, as
+    # people do in 30 zones, but rarely by more than a third
+    ratio = df["speed_mps"] / df["speed_limit_mps"]
+    assert ratio.median() < EgoStyle().speed_factor_max and ratio.quantile(0.99) < 1.35
+    assert (ratio > 1.02).any(), "some drive a little over the limit"
     meta = pq.read_schema(path / "trace.parquet").metadata
     assert meta[b"source"] == b"rwd_loop" and meta[b"seed"] == b"0"
     assert meta[b"content_hash"].decode() == summary["trace_hash"]

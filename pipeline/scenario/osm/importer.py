@@ -40,7 +40,7 @@ from pipeline.scenario.osm.source import (SPEED_LIMIT_NONE_MPS, fill_elevation, 
                                  type_file_text, write_with_elevation)
 from pipeline.outputs import evtorque_version, file_sha256, staged_output, write_json
 from pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
-from pipeline.scenario.procedural import VTYPES_XML
+from pipeline.scenario.procedural import VTYPES_XML, ego_style_lines
 from pipeline.sumo.env import sumo_binary, sumo_env
 
 OSM_NETCONVERT_OPTIONS = (
@@ -167,10 +167,7 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
         *(f"{k} = {toml_value(float(v))}" for k, v in traffic.items()),
         "",
         "[ego]",
-        'vtype = "ego"',
-        f"sporty_share = {style.sporty_share!r}",
-        f"accel_sporty_mps2 = {style.accel_sporty_mps2!r}",
-        f"accel_calm_mps2 = {toml_value(list(style.accel_calm_mps2))}",
+        *ego_style_lines(style),
         "",
         "[run]",
         "step_length_s = 0.1",
