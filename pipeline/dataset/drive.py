@@ -116,17 +116,5 @@ def dataset_summary(df: pd.DataFrame) -> dict:
         "tracking_rmse_mps": float(np.sqrt(np.mean(err ** 2))),
         "road_class_share": {c: round(float(share.get(c, 0.0)), 4) for c in ROAD_CLASS_CATEGORIES
                              if share.get(c, 0.0) > 0},
-        "realism": _realism(df),
     }
 
-
-def _realism(df: pd.DataFrame) -> dict | None:
-    """The RDE and human-likeness figures of the BEV's own speed (None below 60 s of data)."""
-    from pipeline.realism import realism_figures
-
-    t = df["t_s"].to_numpy(dtype=np.float64)
-    if len(t) < 2 or t[-1] - t[0] < 60.0:
-        return None
-    return realism_figures(t, df["vx_mps"].to_numpy(dtype=np.float64),
-                           elevation_m=df["elevation_m"].to_numpy(dtype=np.float64),
-                           speed_limit_mps=df["speed_limit_mps"].to_numpy(dtype=np.float64))

@@ -25,6 +25,19 @@ def _vehicle(name_or_path):
     return load_vehicle_params(name_or_path or DEFAULT_VEHICLE)
 
 
+def _realism(df) -> dict | None:
+    """The RDE and human-likeness figures of the BEV's own speed (None below the minimum of data)."""
+    from pipeline.realism import realism_figures
+    from pipeline.realism.files import MIN_DURATION_S
+
+    t = df["t_s"].to_numpy(dtype=float)
+    if len(t) < 2 or t[-1] - t[0] < MIN_DURATION_S:
+        return None
+    return realism_figures(t, df["vx_mps"].to_numpy(dtype=float),
+                           elevation_m=df["elevation_m"].to_numpy(dtype=float),
+                           speed_limit_mps=df["speed_limit_mps"].to_numpy(dtype=float))
+
+
 def _warm_vehicle(params) -> None:
     """Load the compiled BEV kernel (numba cache) on a short trace."""
     import numpy as np
@@ -71,6 +84,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     sc = built.scenario
     df = drive.finish(trace)
     summary = dataset_summary(df)
+    summary["realism"] = _realism(df)
     tsum = trace_summary(trace, stats)
     for key in ("traffic_light_stops", "teleports", "collisions"):
         summary[key] = tsum[key]
@@ -110,6 +124,7 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
     params = _vehicle(vehicle)
     df = dataset_from_cycle(trace, params, regen=regen)
     summary = dataset_summary(df)
+    summary["realism"] = _realism(df)
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
                    vehicle=str(vehicle or DEFAULT_VEHICLE), regen=bool(regen),
                    cycle_metadata=trace.metadata)
