@@ -51,18 +51,20 @@ def cmd_scenario(args) -> int:
               f"{info['signals_on_route']} signals on the route, max grade {info['max_abs_grade_pct']:.1f} %")
         return 0
     if args.action == "new":
-        from pipeline.scenario.procedural import LoopParams, write_loop_scenario
+        from pipeline.scenario.procedural import (PROFILE_DESCRIPTIONS, LoopParams, profile_params,
+                                                  write_loop_scenario)
 
         fields = {k: v for k, v in vars(args).items() if k in LoopParams.__dataclass_fields__ and v is not None}
+        params = profile_params(args.profile, **fields)
         plan = None
         if args.fill_gaps:
             from pipeline.coverage.gapfill import load_gaps, plan_manoeuvres, scenario_adjustments
 
             gaps = load_gaps(args.fill_gaps)
-            plan = plan_manoeuvres(gaps, seed=fields.get("seed", 0))
-            fields = {**scenario_adjustments(gaps, LoopParams(**fields)), **fields}
-        params = LoopParams(**fields)
-        out = write_loop_scenario(Path(args.target), params, gap_plan=plan)
+            plan = plan_manoeuvres(gaps, seed=params.seed)
+            params = profile_params(args.profile, **{**scenario_adjustments(gaps, params), **fields})
+        description = PROFILE_DESCRIPTIONS[args.profile].format(seed=params.seed)
+        out = write_loop_scenario(Path(args.target), params, gap_plan=plan, description=description)
         built = sc.build_scenario(sc.load_scenario(out))
         info = built.route_info()
         print(f"wrote scenario {out} (seed {params.seed}): lap {info['length_m'] / 1000:.1f} km, "
@@ -287,11 +289,19 @@ def build_parser() -> argparse.ArgumentParser:
     a.set_defaults(func=cmd_scenario)
     a = acts.add_parser("new", help="write a new procedural closed-loop scenario")
     a.add_argument("target", metavar="DIR")
-    from pipeline.scenario.procedural import LoopParams
+    from pipeline.scenario.procedural import PROFILES, LoopParams
 
+    a.add_argument("--profile", choices=sorted(PROFILES), default="paper",
+                   help="parameter set: paper (the default lap, rwd_loop) or rde (a valid EU RDE trip, "
+                   "rde_loop); the options below override it")
     for name, fld in LoopParams.__dataclass_fields__.items():
-        a.add_argument(f"--{name.replace('_', '-')}", dest=name, type=type(fld.default), default=None,
-                       help=f"default {fld.default}")
+        kind = type(fld.default)
+        if kind is tuple:
+            a.add_argument(f"--{name.replace('_', '-')}", dest=name, type=int, nargs="+", default=None,
+                           help=f"default {' '.join(map(str, fld.default))}")
+        else:
+            a.add_argument(f"--{name.replace('_', '-')}", dest=name, type=kind, default=None,
+                           help=f"default {fld.default}")
     a.add_argument("--fill-gaps", metavar="COVERAGE.json", help="add manoeuvres (and steeper motorway "
                    "climbs) that close the gaps of a coverage analysis")
     a.set_defaults(func=cmd_scenario)

@@ -53,6 +53,11 @@ class LoopParams:
     density_urban_veh_per_km_lane: float = 14.0
     density_suburban_veh_per_km_lane: float = 5.0
     density_highway_veh_per_km_lane: float = 10.0
+    # posted limits of the rural stretches, one drawn per stretch (repeat a value to weight it)
+    rural_limits_kmh: tuple[int, ...] = (100, 100, 80, 70)
+
+    def __post_init__(self):
+        object.__setattr__(self, "rural_limits_kmh", tuple(self.rural_limits_kmh))
 
     def validate(self, source: str = "generator parameters") -> None:
         checks = [
@@ -71,12 +76,44 @@ class LoopParams:
             ("unrestricted_km", self.unrestricted_km >= 0.0, ">= 0"),
             ("interchange_spacing_km", self.interchange_spacing_km >= 2.0, ">= 2"),
         ]
+        checks.append(("rural_limits_kmh", len(self.rural_limits_kmh) > 0 and all(
+            isinstance(v, int) and 30 <= v <= 130 for v in self.rural_limits_kmh),
+            "a list of whole km/h in 30..130"))
         for key in ("urban", "suburban", "highway"):
             value = getattr(self, f"density_{key}_veh_per_km_lane")
             checks.append((f"density_{key}_veh_per_km_lane", 0.0 <= value <= 80.0, "0..80"))
         for name, ok, expected in checks:
             if not ok:
                 raise InputError(f"{source}: {name} = {getattr(self, name, '')!s}; expected {expected}")
+
+
+# Named parameter sets of `scenario new --profile`; options given beside a profile override it.
+# "paper": LoopParams' defaults, the lap of Alhanouti & Gauterin (2024) (sumo_scenarios/rwd_loop):
+#   motorway to the car's top speed through an unrestricted section.
+# "rde": a lap that is a valid trip of the EU Real Driving Emissions test (Regulation (EU)
+#   2017/1151, Annex IIIA points 6.3-6.9, as amended by (EU) 2018/1832): distance shares urban
+#   29-44 / rural 23-43 / motorway 23-43 % by instantaneous speed, 90-120 min, no speed above
+#   145 km/h (so no unrestricted section), positive elevation gain < 1,200 m / 100 km. Rural
+#   stretches mostly 70-80 km/h (the rural bin is 60-90 km/h; a 100 km/h road is driven in the
+#   motorway bin); a longer city share than the paper's lap. Calibrated with generator seed 11
+#   (sumo_scenarios/rde_loop): lap seeds 0-3 give shares 34-36 / 29-33 / 33-35 %, 96-98 min.
+PROFILES: dict[str, dict] = {
+    "paper": {},
+    "rde": dict(lap_length_km=88.0, urban_share=0.24, highway_share=0.28, signals=40,
+                unrestricted_km=0.0, elevation_max_m=380.0, rural_limits_kmh=(100, 80, 80, 70)),
+}
+PROFILE_DESCRIPTIONS = {
+    "paper": "procedural closed loop, seed {seed}: city grid, suburbs, rural hills, motorway",
+    "rde": ("procedural closed loop shaped as an EU RDE trip, seed {seed}: city grid with "
+            "signals, rural hills at 70-100 km/h, motorway at 120/130 km/h, about 95 min"),
+}
+
+
+def profile_params(profile: str, **overrides) -> LoopParams:
+    """LoopParams of a named profile (see PROFILES), with some fields overridden."""
+    if profile not in PROFILES:
+        raise InputError(f"--profile {profile}: unknown profile; expected one of {', '.join(PROFILES)}")
+    return LoopParams(**{**PROFILES[profile], **overrides})
 
 
 # A quick 20 km loop with every ingredient (tests, demos): a whole lap takes about a second.
@@ -318,7 +355,7 @@ def generate_loop(params: LoopParams) -> _Net:
         elif abs(u1 - (village_u - 700.0)) < 1.0 or abs(u0 - (village_u + 700.0)) < 1.0:
             segs.append((u0, u1, 80, "suburban"))
         else:
-            segs.append((u0, u1, rng.choice((100, 100, 80, 70)), "suburban"))
+            segs.append((u0, u1, rng.choice(params.rural_limits_kmh), "suburban"))
     segs.sort()
     segs = [s for s in segs if s[1] - s[0] > 50.0]
     prev = "r0"
@@ -605,8 +642,7 @@ def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None
         raise InputError(f"{directory}: folder exists and is not empty; expected a new folder")
     net = generate_loop(params)
     name = name or directory.name
-    description = description or (f"procedural closed loop, seed {params.seed}: city grid, "
-                                   "suburbs, rural hills, motorway")
+    description = description or PROFILE_DESCRIPTIONS["paper"].format(seed=params.seed)
     tmp = directory.with_name(directory.name + ".tmp-new")
     if tmp.exists():
         shutil.rmtree(tmp)

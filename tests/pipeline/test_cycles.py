@@ -9,6 +9,9 @@ import pytest
 from pipeline.cycles.csv_file import _pchip
 from pipeline.cycles import CYCLE_NAMES, CycleTrace, artemis_cycle, load_cycle_csv, resolve_cycle
 from pipeline.errors import InputError
+from pipeline.realism.grid import acceleration_mps2, resample_1hz
+from pipeline.realism.human import count_stops, human_figures
+from pipeline.realism.rde import bin_dynamics
 
 # Published CADC figures (André 2004, Sci. Total Environ. 334-335): duration s, distance m,
 # top speed km/h.
@@ -99,23 +102,16 @@ OFFICIAL_CHARACTER = {
 
 
 def character(trace):
-    """(steady share %, accel std m/s2, RPA m/s2, min accel m/s2, stops) at 1 Hz.
+    """(steady share %, accel std m/s2, RPA m/s2, min accel m/s2, stops), from the realism stage.
 
-    Acceleration by central difference a_i = (v_{i+1} - v_{i-1}) / 2 s; moving = v > 2 m/s;
-    steady = moving with abs(a) < 0.05 m/s2; RPA = sum of v a dt over a > 0.1 m/s2 divided by
-    the distance; a stop = a run of v < 1 km/h after the vehicle has moved (the standstill at
-    the start does not count, the one at the end does).
+    Its 1 Hz grid and central-difference acceleration (RDE Appendix 7a); RPA over the whole
+    cycle (one bin holding every point); stops as :func:`pipeline.realism.human.count_stops`.
     """
-    v = trace.speed_mps[::int(round(1.0 / trace.sample_time_s))]
-    a = np.zeros_like(v)
-    a[1:-1] = (v[2:] - v[:-2]) / 2.0
-    moving = v > 2.0
-    positive = a > 0.1
-    still = v < 1.0 / 3.6
-    stop_starts = still & ~np.r_[True, still[:-1]] & (np.cumsum(~still) > 0)
-    return (100.0 * np.mean(np.abs(a[moving]) < 0.05), float(np.std(a[moving])),
-            float(np.sum(v[positive] * a[positive]) / np.sum(v)), float(a.min()),
-            int(stop_starts.sum()))
+    _, v = resample_1hz(trace.t_s, trace.speed_mps)
+    a = acceleration_mps2(v)
+    human = human_figures(v, a)
+    return (human["steady_share_pct"], human["accel_std_mps2"], bin_dynamics(v, a)["rpa_mps2"],
+            human["accel_min_mps2"], count_stops(v))
 
 
 @pytest.mark.parametrize("seed", SEEDS)

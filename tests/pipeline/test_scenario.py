@@ -1,6 +1,7 @@
 """The default scenario and the generator: sources, build, route closure, elevation, bad input."""
 
 import json
+import shutil
 import tomllib
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -10,9 +11,9 @@ import pytest
 
 from pipeline.cli import main
 from pipeline.errors import InputError
-from pipeline.scenario.model import build_scenario, load_scenario, resolve_scenario
+from pipeline.scenario.model import SCENARIO_ROOT, build_scenario, load_scenario, resolve_scenario
 from pipeline.scenario.procedural import SMALL_LOOP as SMALL
-from pipeline.scenario.procedural import LoopParams, write_loop_scenario
+from pipeline.scenario.procedural import LoopParams, profile_params, write_loop_scenario
 
 
 def _node_z(directory: Path) -> np.ndarray:
@@ -20,13 +21,54 @@ def _node_z(directory: Path) -> np.ndarray:
     return np.array([float(n.get("z")) for n in root.iter("node")])
 
 
-def test_rwd_loop_is_what_the_generator_writes_for_its_recorded_parameters(rwd_copy, tmp_path):
-    config = tomllib.loads((rwd_copy / "scenario.toml").read_text())
+@pytest.mark.parametrize("name", ["rwd_loop", "rde_loop"])
+def test_builtin_loop_is_what_the_generator_writes_for_its_recorded_parameters(name, tmp_path):
+    source = SCENARIO_ROOT / name
+    config = tomllib.loads((source / "scenario.toml").read_text())
     params = LoopParams(**config["generator"])
-    again = write_loop_scenario(tmp_path / "again", params, name="rwd_loop",
+    again = write_loop_scenario(tmp_path / "again", params, name=name,
                                 description=config["description"])
-    for name in ("nodes.nod.xml", "edges.edg.xml", "vtypes.add.xml", "scenario.toml"):
-        assert (again / name).read_bytes() == (rwd_copy / name).read_bytes(), name
+    for file in ("nodes.nod.xml", "edges.edg.xml", "vtypes.add.xml", "scenario.toml"):
+        assert (again / file).read_bytes() == (source / file).read_bytes(), file
+
+
+def test_rde_loop_is_the_rde_profile_and_has_no_unrestricted_motorway(tmp_path):
+    """rde_loop = `scenario new --profile rde --seed 11`; posted limits at most 130 km/h (RDE:
+    nothing above 145 km/h), rural stretches mostly in the rural bin, a hilly lap."""
+    config = tomllib.loads((SCENARIO_ROOT / "rde_loop" / "scenario.toml").read_text())
+    assert LoopParams(**config["generator"]) == profile_params("rde", seed=11)
+    copy = tmp_path / "rde_loop"
+    shutil.copytree(SCENARIO_ROOT / "rde_loop", copy, ignore=shutil.ignore_patterns("build", ".*"))
+    info = build_scenario(load_scenario(copy)).route_info()
+    assert info["edges"][0]["id"] == info["edges"][-1]["id"]
+    assert 80_000 <= info["length_m"] <= 100_000
+    speeds_kmh = {round(e["speed_mps"] * 3.6) for e in info["edges"]}
+    assert max(speeds_kmh) == 130 and {30, 50, 70, 80, 100, 120}.issubset(speeds_kmh)
+    z = np.array(info["profile_elevation_m"])
+    assert z.max() - z.min() > 200.0 and 5.0 <= info["max_abs_grade_pct"] <= 8.5
+    assert info["signals_on_route"] >= 30
+
+
+def test_scenario_new_profiles_and_their_overrides(tmp_path):
+    assert profile_params("paper") == LoopParams()
+    assert profile_params("rde", signals=12).signals == 12
+    assert profile_params("rde").unrestricted_km == 0.0
+    with pytest.raises(InputError, match="unknown profile"):
+        profile_params("autobahn")
+    with pytest.raises(InputError, match="rural_limits_kmh"):
+        LoopParams(rural_limits_kmh=(100, 250)).validate()
+    options = [f"--{k.replace('_', '-')}={v}" for k, v in SMALL.items()]
+    out = tmp_path / "small_rde"
+    assert main(["scenario", "new", str(out), "--profile", "rde", "--seed", "3", *options,
+                 "--rural-limits-kmh", "70", "80"]) == 0
+    config = tomllib.loads((out / "scenario.toml").read_text())
+    assert config["generator"]["rural_limits_kmh"] == [70, 80]
+    assert config["generator"]["unrestricted_km"] == SMALL["unrestricted_km"]  # option beats profile
+    assert config["generator"]["signals"] == SMALL["signals"]
+    assert "RDE" in config["description"]
+    edges = ET.parse(out / "edges.edg.xml").getroot()
+    rural = {round(float(e.get("speed")) * 3.6) for e in edges.iter("edge") if e.get("id").startswith("rural")}
+    assert rural <= {50, 70, 80}  # the village at 50, the rest drawn from the given limits
 
 
 def test_rwd_loop_builds_into_a_closed_paper_like_lap(rwd_copy):
