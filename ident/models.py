@@ -290,9 +290,19 @@ class NarxModel(RegressorModel):
         is accepted only if the loss over all rows falls).
     restarts : int
         Initialisations (seeds drawn from ``seed``) that each get the one-step stage; the
-        free-run stages continue from the one with the best validation free-run fit, >= 1.
+        free-run stages continue from the one with the best selection free-run fit (see select_with_train), >= 1.
     n_threads : int
         Torch intra-op threads during fit (1 or 2 on these machines); restored afterwards.
+    select_with_train : bool
+        Choose among restarts and checkpoints by the mean free-run fit over the validation
+        *and* the training experiments (each counts once), not the validation ones alone.
+        Validation cycles rarely reach every regime of a training lap (full-pedal launches at
+        the motor's maximum moment, say); a weight set whose free run oscillates there must
+        not win on validation data that never go there. Measured on rwd_loop seed 0 with the
+        Artemis-style validation cycles and 3 restarts: validation-only selection picked
+        weights whose lap free run oscillated in one kick-down launch (lap 97.5 %, 66 Nm
+        maximum error; validation 98.7-98.9 %); with the lap counted, lap 98.3 %, 6.3 Nm
+        (validation 98.0-98.4 %). With 5 restarts both chose the same weights.
 
     Attributes
     ----------
@@ -325,6 +335,7 @@ class NarxModel(RegressorModel):
         batches=1,
         restarts=1,
         n_threads=1,
+        select_with_train=True,
     ):
         self.na = na
         self.nb = nb
@@ -342,6 +353,7 @@ class NarxModel(RegressorModel):
         self.batches = batches
         self.restarts = restarts
         self.n_threads = n_threads
+        self.select_with_train = select_with_train
 
     def get_params(self) -> dict:
         """Hyperparameters as given to the constructor (sequences as lists)."""
@@ -363,6 +375,7 @@ class NarxModel(RegressorModel):
             "batches": self.batches,
             "restarts": self.restarts,
             "n_threads": self.n_threads,
+            "select_with_train": self.select_with_train,
         }
 
     def _check_hyperparameters(self) -> None:
@@ -391,8 +404,9 @@ class NarxModel(RegressorModel):
                 f"free_run_iters: got {list(iters)!r}; expected one integer >= 0 or one per "
                 f"horizon ({len(hs)})"
             )
-        if not isinstance(self.one_step_feedback, (bool, np.bool_)):
-            raise IdentError(f"one_step_feedback: got {self.one_step_feedback!r}; expected a bool")
+        for name in ("one_step_feedback", "select_with_train"):
+            if not isinstance(getattr(self, name), (bool, np.bool_)):
+                raise IdentError(f"{name}: got {getattr(self, name)!r}; expected a bool")
         wd = self.weight_decay
         if isinstance(wd, bool) or not isinstance(wd, (int, float)) or not (
                 np.isfinite(wd) and wd >= 0):
@@ -405,7 +419,7 @@ class NarxModel(RegressorModel):
         *,
         progress=None,
     ) -> "NarxModel":
-        """Train on one or several datasets; early stopping on the validation free-run fit.
+        """Train on one or several datasets; early stopping on the free-run fit (see select_with_train).
 
         Parameters
         ----------
@@ -436,6 +450,8 @@ class NarxModel(RegressorModel):
         self.arx_params_ = NetParams(offset, linear, np.zeros((d, 0)), np.zeros(0), np.zeros(0))
         train_seqs = [self._normalised(it) for it in items]
         val_seqs = [self._normalised(it) for it in val_items]
+        if self.select_with_train and validation is not None:
+            val_seqs = val_seqs + train_seqs
         self.params_, self.history_ = training.train_narx(
             self.arx_params_,
             rows=(x, target),

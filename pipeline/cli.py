@@ -142,7 +142,7 @@ def cmd_train(args) -> int:
 
 
 def _train_progress(stage: str, val_fit_pct: float) -> None:
-    print(f"[train] NARX {stage}: validation free-run fit {val_fit_pct:.2f} %", flush=True)
+    print(f"[train] NARX {stage}: selection free-run fit {val_fit_pct:.2f} %", flush=True)
 
 
 def cmd_evaluate(args) -> int:

@@ -36,7 +36,7 @@ MODEL_KEYS = {"arx": "linear", "narx": "narx"}
 # - 15 sigmoid units instead of the paper's 10: with 10 the validation free-run fit stayed at
 #   97.8-98.4 %, with 15 it reaches 98.9-99.4 % (what remains is at low speed, where creep
 #   torque and the gear-lash rate limit sit in a narrow band of motor speed);
-# - 3 restarts of the one-step stage: single starts ended between 98.3 and 99.2 % on the
+# - restarts of the one-step stage (3 then; 5 now, see below): single starts ended between 98.3 and 99.2 % on the
 #   validation cycle depending on the seed, the best of three in 98.9-99.4 % (seeds 0-3);
 # - 2 interleaved batches in the one-step stage halve its time at the same loss.
 # On the real SUMO lap (rwd_loop, seed 0; validation artemis-motorway130 and -urban) three pedal
@@ -44,7 +44,12 @@ MODEL_KEYS = {"arx": "linear", "narx": "narx"}
 # over up to ~0.8 s, and the free-run fit stayed at 98.1 % (train) / 96.6 % (motorway). Eight
 # pedal samples and three of each speed reach 99.4 % / 98.8 % with max |error| 2.1 Nm
 # (nb=(8,3,3)); 30 units with the short memory reached 99.7 / 98.9 % but trained in 230 s.
-# Two torch threads (the machine's two cores; same results) keep training near 2 minutes.
+# With the human ego (issue 13) the lap holds fewer full-pedal launches, and 3 restarts with
+# seed 0 all ended at 97.3-97.4 % selection fit: the chosen one oscillated in the free run of
+# one kick-down launch (lap 97.5 %, 66 Nm maximum error; seeds 1 and 2 reached 99.4 %). Five
+# restarts (the first three are the same draws) reach lap 99.43 %, urban / rural / motorway130
+# 99.51 / 99.36 / 99.22 %, at most 2.1 Nm, for about 40 s more.
+# Two torch threads (the machine's two cores; same results) keep training near 2-3 minutes.
 # Every key can be overridden through train(**options).
 DEFAULT_OPTIONS = {
     "na": 2,
@@ -52,7 +57,7 @@ DEFAULT_OPTIONS = {
     "nk": 0,
     "units": 15,
     "seed": 0,
-    "restarts": 3,
+    "restarts": 5,
     "one_step_iters": 200,
     "batches": 2,
     "horizons": (20, 100),

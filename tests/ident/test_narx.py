@@ -37,6 +37,22 @@ def test_same_seed_same_weights_other_seed_other_weights(narx_data):
     assert len(fits) == 2 and a.history_["checks"][0]["val_fit_pct"] == max(fits)
 
 
+def test_weights_are_chosen_on_the_free_run_of_validation_and_training_data(narx_data):
+    """select_with_train (default): the chosen weights are the best mean free-run fit over the
+    validation and the training experiments; without it, over the validation ones alone."""
+    train, val = narx_data
+    kw = dict(na=2, nb=2, nk=1, units=3, one_step_iters=30, horizons=(20,), free_run_iters=10,
+              restarts=2)
+    both = NarxModel(**kw).fit(train, val)
+    w = both.window_
+    fits = [fit_pct(d.y[w:], both.simulate(d)[w:]) for d in (val, train)]
+    assert both.history_["best"]["val_fit_pct"] == pytest.approx(np.mean(fits), abs=1e-6)
+    only = NarxModel(select_with_train=False, **kw).fit(train, val)
+    assert only.history_["best"]["val_fit_pct"] == pytest.approx(
+        fit_pct(val.y[w:], only.simulate(val)[w:]), abs=1e-6)
+    assert only.get_params()["select_with_train"] is False
+
+
 def test_untrained_narx_starts_as_the_arx_model(narx_data):
     """init_draws=0 with feedback: the issue's literal initialisation (ARX + zero output layer)."""
     train, _ = narx_data
@@ -99,6 +115,8 @@ def test_unfitted_and_bad_hyperparameters(narx_data):
         NarxModel(batches=0).fit(train)
     with pytest.raises(IdentError, match=r"one_step_feedback: got 'yes'; expected a bool"):
         NarxModel(one_step_feedback="yes").fit(train)
+    with pytest.raises(IdentError, match=r"select_with_train: got 1; expected a bool"):
+        NarxModel(select_with_train=1).fit(train)
     short = type(val)(val.u[:2], val.y[:2], "tiny", input_names=val.input_names,
                       output_name=val.output_name)
     with pytest.raises(IdentError, match=r"dataset 'tiny': 2 samples"):
