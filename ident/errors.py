@@ -15,3 +15,7 @@ class NotFittedError(IdentError):
 
 class ModelFormatError(IdentError):
     """A model directory is missing, incomplete or written by another format version."""
+
+
+class ExportError(IdentError):
+    """An export could not be built: its output folder is missing, or no (or a failing) C compiler."""

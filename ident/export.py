@@ -108,12 +108,29 @@ def export_c(model, out_path, prefix: str = "evt_narx") -> tuple[Path, Path]:
     -------
     (source path, header path)
     """
-    _check_model(model)
-    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", prefix):
-        raise IdentError(f"prefix: got {prefix!r}; expected a C identifier")
     out_path = Path(out_path)
     if out_path.suffix != ".c":
         out_path = out_path.with_name(out_path.name + ".c")
+    header = out_path.with_suffix(".h")
+    h, c = c_sources(model, prefix, out_path.name)
+    _atomic_write(header, h)
+    _atomic_write(out_path, c)
+    return out_path, header
+
+
+def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
+    """Text of the C99 header and source of :func:`export_c` (the header is named like
+    ``source_name`` with the suffix ``.h``); the state lives in a caller-owned struct, so any
+    number of models run side by side.
+
+    Returns
+    -------
+    (header text, source text)
+    """
+    _check_model(model)
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", prefix):
+        raise IdentError(f"prefix: got {prefix!r}; expected a C identifier")
+    out_path = Path(source_name)
     header = out_path.with_suffix(".h")
     o, s, p = model.orders_, model.scaler_, model.params_
     n_in, na, units, d = o.n_inputs, o.na, p.units, o.n_regressors
@@ -222,6 +239,4 @@ double {prefix}_step({prefix}_state *s, const double u[{up}_N_INPUTS])
     return y_n * y_std + y_mean;
 }}
 """
-    _atomic_write(header, h)
-    _atomic_write(out_path, c)
-    return out_path, header
+    return h, c

@@ -156,11 +156,14 @@ def cmd_evaluate(args) -> int:
 def cmd_export(args) -> int:
     from pipeline.jobs.identify import export
 
-    result = export(args.model, args.format, args.out)
-    print(f"exported {args.format} -> {args.out}")
-    for key, value in (result or {}).items():
+    result = export(args.model, args.format, args.out, source_only=args.source_only)
+    print(f"exported {args.format} -> {', '.join(result['files'])}")
+    for key, value in result.items():
         if key != "files":
             print(f"  {key}: {json.dumps(value)}")
+    if result.get("source_only"):
+        print("  source-only FMU: no binaries; build sources/ into binaries/<platform>/"
+              f"{result['model_identifier']}.so (or .dylib, .dll) with a C99 compiler (see README, FMU)")
     return 0
 
 
@@ -183,6 +186,9 @@ def cmd_run(args) -> int:
     print(f"  cycles: {', '.join(str(out / 'cycles' / n) for n in summary['cycles'])}")
     print(f"  coverage: {out / 'coverage'} ({summary['coverage_pct']:.1f} % of the reachable bins)")
     print(f"  model: {out / 'model'}")
+    fmu = summary["fmu"]
+    print(f"  FMU: {fmu['path']} (FMI {fmu['fmi_version']} co-simulation, GUID {fmu['guid']}, "
+          + (f"binaries {', '.join(fmu['platforms'])})" if fmu["platforms"] else "sources only: no C compiler)"))
     print(f"  report: {summary['report']}")
     _print_metrics(out / "model", summary["metrics"])
     print(f"  summary: {out / 'run.json'}")
@@ -387,10 +393,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("run_dir")
     p.set_defaults(func=cmd_report)
 
-    p = sub.add_parser("export", help="export a trained model as C99 source or JSON weights")
+    p = sub.add_parser("export", help="export a trained model as C99 source, JSON weights or an FMU")
     p.add_argument("--model", required=True)
-    p.add_argument("--format", choices=["c", "json"], required=True)
-    p.add_argument("--out", required=True)
+    p.add_argument("--format", required=True, metavar="c|json|fmu",
+                   help="c: C99 source + header; json: weights; fmu: FMI 2.0 co-simulation unit")
+    p.add_argument("--out", required=True, help="the .c, .json or .fmu file (fmu: its folder must exist)")
+    p.add_argument("--source-only", action="store_true", help="fmu: sources only, no binaries "
+                   "(when there is no C compiler; $CC, else cc, gcc or clang builds them)")
     p.set_defaults(func=cmd_export)
     return parser
 

@@ -9,6 +9,7 @@ written under a temporary name and renamed, so nothing half-written is left behi
 from __future__ import annotations
 
 import inspect
+import json
 import os
 import time
 from pathlib import Path
@@ -20,14 +21,20 @@ import ident.plots as plots
 from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
 from ident.errors import IdentError
 from ident.export import export_c, export_json
+from ident.fmu import export_fmu
 from ident.metrics import evaluate_model
 from ident.models import ArxModel, NarxModel
 from ident.persist import MODEL_FILE, load_model, save_model
 from pipeline.dataset.io import read_dataset
+from pipeline.dataset.schema import DATASET_COLUMNS
 from pipeline.errors import InputError
 from pipeline.outputs import slug, staged_output, write_json
 
 MODEL_KEYS = {"arx": "linear", "narx": "narx"}
+FORMATS = ("c", "json", "fmu")
+# The FMU of the NARX that `evtorque run` writes into the training output (model/narx.fmu);
+# train() removes one an earlier run left, so it never sits beside another model.
+FMU_FILE = "narx.fmu"
 # Defaults of the torque model, chosen on a 5,000 s synthetic lap (city, rural, highway to top
 # speed, hills) and the Artemis-style cycles made with vehicle.simulate_drive (bench/train.py):
 # - orders: the pedal map acts through gradient limits, two anti-jerk lags and the motor lag
@@ -249,7 +256,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
         + [d.provenance("validation") for d in val_sets] + [d.provenance("test") for d in test_sets],
         "options": {"inputs": list(inputs), "output": output, **narx_opts},
     }
-    with staged_output(out_dir, owned=("linear", "narx", "metrics.json", "figures")) as tmp:
+    with staged_output(out_dir, owned=("linear", "narx", "metrics.json", "figures", FMU_FILE)) as tmp:
         fig_dir = tmp / "figures" if make_figures else None
         models = {"linear": arx, "narx": narx}
         metrics, figures = _metrics_for(models, groups, fig_dir)
@@ -350,25 +357,41 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True) -> dict:
     return _clean(doc)
 
 
-def export(model_dir, fmt: str, out_path, *, model: str = "narx") -> dict:
-    """Export a saved model as C99 source + header (``fmt='c'``) or JSON weights (``'json'``).
+def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: bool = False,
+           compiler=None) -> dict:
+    """Export a saved model as C99 source + header (``fmt='c'``), JSON weights (``'json'``) or an
+    FMI 2.0 co-simulation FMU (``'fmu'``, see :func:`ident.fmu.export_fmu`).
 
     Parameters
     ----------
     model_dir : path
         A training output directory or one model directory.
-    fmt : {'c', 'json'}
+    fmt : {'c', 'json', 'fmu'}
     out_path : path
-        The ``.c`` file (the header goes beside it) or the JSON file.
+        The ``.c`` file (the header goes beside it), the JSON file or the ``.fmu`` file (its
+        folder must exist).
     model : {'narx', 'linear'}
         Which model of a training output directory to export.
+    source_only : bool
+        fmu: sources only, no binaries (needs no C compiler).
+    compiler : str, optional
+        fmu: the C compiler command (default ``$CC``, else cc, gcc or clang).
 
     Returns
     -------
-    dict with ``format``, ``model``, ``files``.
+    dict with ``format``, ``model``, ``files``; for fmu also ``guid``, ``platforms``,
+    ``source_only`` and the other keys of :func:`ident.fmu.export_fmu`.
+
+    Raises
+    ------
+    InputError
+        Unknown format, missing, untrained or corrupted model directory, an output folder that
+        does not exist, no or a failing C compiler.
     """
-    if fmt not in ("c", "json"):
-        raise InputError(f"format: got {fmt!r}; expected 'c' or 'json'")
+    if fmt not in FORMATS:
+        raise InputError(f"format: got {fmt!r}; expected one of {', '.join(map(repr, FORMATS))}")
+    if source_only and fmt != "fmu":
+        raise InputError(f"source_only: applies to format 'fmu' only; got format {fmt!r}")
     models = _load_models(model_dir)
     if model not in models:
         if len(models) == 1:
@@ -376,9 +399,38 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx") -> dict:
         else:
             raise InputError(f"model: got {model!r}; expected one of {sorted(models)}")
     chosen = models[model]
-    if fmt == "c":
-        files = [str(p) for p in export_c(chosen, out_path)]
-    else:
-        files = [str(export_json(chosen, out_path))]
+    extra = {}
+    try:
+        if fmt == "c":
+            files = [str(p) for p in export_c(chosen, out_path)]
+        elif fmt == "json":
+            files = [str(export_json(chosen, out_path))]
+        else:
+            extra = export_fmu(chosen, out_path, source_only=source_only, compiler=compiler,
+                               metrics=_saved_metrics(Path(model_dir), model),
+                               variable_descriptions=_column_meanings())
+            files = [extra.pop("path")]
+    except IdentError as exc:
+        raise InputError(str(exc)) from None
     return {"format": fmt, "model": model, "model_dir": str(model_dir), "files": files,
-            "structure": chosen.structure()}
+            "structure": chosen.structure(), **extra}
+
+
+def _saved_metrics(model_dir: Path, model_key: str) -> dict | None:
+    """The metrics of one model from the training's metrics.json (in the training output or
+    beside a single model directory), None if there is none."""
+    for path in (model_dir / "metrics.json", model_dir.parent / "metrics.json"):
+        if path.is_file():
+            try:
+                doc = json.loads(path.read_text())
+            except (OSError, json.JSONDecodeError) as exc:
+                raise InputError(f"{path}: not readable JSON ({exc}); expected the metrics written "
+                                 "by evtorque train") from None
+            block = doc.get(model_key) if isinstance(doc, dict) else None
+            return block if isinstance(block, dict) else None
+    return None
+
+
+def _column_meanings() -> dict[str, str]:
+    """Description per dataset column (the contract's meaning without its unit)."""
+    return {name: text.split(", ", 1)[-1] for name, text in DATASET_COLUMNS.items()}

@@ -88,7 +88,7 @@ def test_export_c_and_json(trained, tmp_path):
     assert [p.rsplit("/", 1)[1] for p in res["files"]] == ["torque.c", "torque.h"]
     res = export(out, "json", tmp_path / "w.json", model="linear")
     assert json.loads((tmp_path / "w.json").read_text())["structure"]["kind"] == "arx"
-    with pytest.raises(InputError, match=r"format: got 'onnx'; expected 'c' or 'json'"):
+    with pytest.raises(InputError, match=r"format: got 'onnx'; expected one of 'c', 'json', 'fmu'"):
         export(out, "onnx", tmp_path / "w.onnx")
 
 

@@ -1,0 +1,414 @@
+"""Export of a fitted model as an FMI 2.0 co-simulation FMU (Functional Mock-up Unit).
+
+The FMU is a zip archive: ``modelDescription.xml`` (the inputs and the output with their units,
+the sample time as the communication step, a GUID from the model's content, the provenance in
+the description), ``sources/`` (the model's C export of :mod:`ident.export`, the FMI 2.0
+interface ``evtorque_fmu.c`` and a self-written ``fmi2_api.h``; any C99 compiler builds them),
+``binaries/<platform>/`` (compiled here with the machine's C compiler unless ``source_only``)
+and ``documentation/provenance.json``.
+
+Timing: the model is a sampled system. ``fmi2DoStep(t, h)`` with ``h = k * sample_time_s``
+runs ``k`` samples with the inputs set before the call held; the output after the step is the
+model output of the last of them (the moment to apply over the next interval). It starts at
+rest: inputs, output and their history 0.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+import uuid
+import zipfile
+from datetime import datetime, timezone
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+from ident.errors import ExportError, IdentError
+from ident.export import _check_model, c_sources, model_document
+
+FMI_VERSION = "2.0"
+# Bumped when the FMU's interface (variables, value references, timing) changes: it enters the GUID.
+FMU_LAYOUT_VERSION = 1
+_C_DIR = Path(__file__).with_name("fmi2")
+_INTERFACE_FILES = ("fmi2_api.h", "evtorque_fmu.c")
+CONFIG_HEADER = "evtorque_fmu_config.h"
+# The GUID namespace of evtorque FMUs (uuid5 of the content hash within it).
+_GUID_NAMESPACE = uuid.uuid5(uuid.NAMESPACE_URL, "https://evtorque/fmu")
+# Unit of a variable from the suffix of its name (the house's SI suffixes), with the exponents
+# of the SI base units for modelDescription.xml.
+UNITS = {
+    "pct": ("%", {"factor": "0.01"}),
+    "radps": ("rad/s", {"rad": "1", "s": "-1"}),
+    "mps": ("m/s", {"m": "1", "s": "-1"}),
+    "mps2": ("m/s2", {"m": "1", "s": "-2"}),
+    "nm": ("N.m", {"kg": "1", "m": "2", "s": "-2"}),
+    "w": ("W", {"kg": "1", "m": "2", "s": "-3"}),
+    "m": ("m", {"m": "1"}),
+    "s": ("s", {"s": "1"}),
+}
+_ZIP_TIME = (1980, 1, 1, 0, 0, 0)  # fixed member times: the same contents give the same members
+_COMPILERS = ("cc", "gcc", "clang")
+
+
+def unit_of(name: str) -> tuple[str, dict] | None:
+    """(unit name, base-unit exponents) of a variable named with an SI suffix, else None."""
+    return UNITS.get(name.rsplit("_", 1)[-1].lower()) if "_" in name else None
+
+
+def platform_folder() -> tuple[str, str]:
+    """(binaries folder, shared-library suffix) of this machine, as FMI 2.0 names them."""
+    bits = "64" if sys.maxsize > 2**32 else "32"
+    machine = platform.machine().lower()
+    if sys.platform.startswith("linux") and machine in ("x86_64", "amd64", "i386", "i686"):
+        return f"linux{bits}", ".so"
+    if sys.platform == "darwin":
+        return f"darwin{bits}", ".dylib"
+    if sys.platform == "win32":
+        return f"win{bits}", ".dll"
+    raise ExportError(f"platform {sys.platform}/{machine}: FMI 2.0 names no binaries folder for it; "
+                      "expected linux, darwin or win32 on x86 (or a source-only FMU: --source-only)")
+
+
+def content_sha256(model) -> str:
+    """SHA-256 of what the model computes (structure, normalisation, weights, channels, sample
+    time) and of the FMU layout version: the same model gives the same hash, bit for bit."""
+    _check_model(model)
+    doc = {
+        "model": model_document(model),
+        "inputs": list(model.input_names_),
+        "output": model.output_name_,
+        "sample_time_s": model.sample_time_s_,
+        "fmu_layout_version": FMU_LAYOUT_VERSION,
+    }
+    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
+
+
+def fmu_guid(model) -> str:
+    """The FMU's GUID, ``{...}``: a name-based UUID of :func:`content_sha256`."""
+    return "{" + str(uuid.uuid5(_GUID_NAMESPACE, content_sha256(model))) + "}"
+
+
+def model_identifier(out_path) -> str:
+    """The modelIdentifier (and shared-library name) from the file name: ``narx.fmu`` -> ``narx``."""
+    stem = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in Path(out_path).stem)
+    return stem if stem and not stem[0].isdigit() else f"_{stem}"
+
+
+def describe_model(model, metrics: dict | None = None) -> str:
+    """One paragraph for modelDescription.xml: what the model is, its data and its figures.
+
+    Parameters
+    ----------
+    model : fitted ArxModel or NarxModel (``provenance_`` of a loaded model is used if there)
+    metrics : dict, optional
+        Per dataset name the metrics block of ``metrics.json`` (``fit_sim_pct``,
+        ``max_abs_err_nm``, ...).
+    """
+    s = model.structure()
+    text = (f"{s['kind'].upper()} model of {model.output_name_} from "
+            f"{', '.join(model.input_names_)} (evtorque): orders na={s['na']}, nb={s['nb']}, "
+            f"nk={s['nk']}, {s['units']} sigmoid units, {s['n_params']} parameters; sample time "
+            f"{model.sample_time_s_:g} s, the communication step a multiple of it; starts at rest "
+            "(inputs and output 0).")
+    datasets = (getattr(model, "provenance_", None) or {}).get("datasets") or []
+    by_role: dict[str, list[str]] = {}
+    for d in datasets:
+        if isinstance(d, dict):
+            tag = f"{d.get('name')} (content hash {str(d.get('content_hash'))[:12]}, {d.get('samples')} samples)"
+            by_role.setdefault(str(d.get("role", "data")), []).append(tag)
+    for role, tags in by_role.items():
+        text += f" {'Trained' if role == 'train' else role.capitalize()} on: {'; '.join(tags)}."
+    if metrics:
+        figures = []
+        for name, m in metrics.items():
+            if isinstance(m, dict) and m.get("fit_sim_pct") is not None:
+                err = m.get("max_abs_err_nm")
+                figures.append(f"{name} {m['fit_sim_pct']:.2f} %"
+                               + (f" (max |error| {err:.2f})" if err is not None else ""))
+        if figures:
+            text += f" Free-run fit: {'; '.join(figures)}."
+    return text
+
+
+def model_description_xml(model, *, identifier: str, guid: str, description: str,
+                          generation_tool: str, generation_date: str,
+                          variable_descriptions: dict | None = None) -> str:
+    """The ``modelDescription.xml`` text (FMI 2.0, co-simulation)."""
+    names = [*model.input_names_, model.output_name_]
+    notes = variable_descriptions or {}
+    root = ET.Element("fmiModelDescription", {
+        "fmiVersion": FMI_VERSION,
+        "modelName": identifier,
+        "guid": guid,
+        "description": description,
+        "generationTool": generation_tool,
+        "generationDateAndTime": generation_date,
+        "variableNamingConvention": "flat",
+        "numberOfEventIndicators": "0",
+    })
+    cs = ET.SubElement(root, "CoSimulation", {
+        "modelIdentifier": identifier,
+        "needsExecutionTool": "false",
+        "canHandleVariableCommunicationStepSize": "false",
+        "canInterpolateInputs": "false",
+        "maxOutputDerivativeOrder": "0",
+        "canRunAsynchronuously": "false",
+        "canBeInstantiatedOnlyOncePerProcess": "false",
+        "canNotUseMemoryManagementFunctions": "false",
+        "canGetAndSetFMUstate": "false",
+        "canSerializeFMUstate": "false",
+        "providesDirectionalDerivative": "false",
+    })
+    files = ET.SubElement(cs, "SourceFiles")
+    for name in ("evtorque_fmu.c", f"{identifier}_model.c"):
+        ET.SubElement(files, "File", {"name": name})
+    units = {}
+    for name in names:
+        if (found := unit_of(name)) is not None:
+            units[found[0]] = found[1]
+    if units:
+        defs = ET.SubElement(root, "UnitDefinitions")
+        for unit, base in units.items():
+            ET.SubElement(ET.SubElement(defs, "Unit", {"name": unit}), "BaseUnit", base)
+    cats = ET.SubElement(root, "LogCategories")
+    ET.SubElement(cats, "Category", {"name": "logStatusError",
+                                     "description": "refused calls and steps (always logged)"})
+    ET.SubElement(cats, "Category", {"name": "logAll", "description": "instantiation, reset"})
+    ET.SubElement(root, "DefaultExperiment", {"startTime": "0",
+                                              "stepSize": repr(float(model.sample_time_s_))})
+    variables = ET.SubElement(root, "ModelVariables")
+    for vr, name in enumerate(names):
+        is_input = vr < len(model.input_names_)
+        attrs = {"name": name, "valueReference": str(vr),
+                 "causality": "input" if is_input else "output",
+                 "variability": "continuous" if is_input else "discrete"}
+        if not is_input:
+            attrs["initial"] = "calculated"
+        if notes.get(name):
+            attrs["description"] = notes[name]
+        real = {"start": "0"} if is_input else {}
+        if (found := unit_of(name)) is not None:
+            real["unit"] = found[0]
+        ET.SubElement(ET.SubElement(variables, "ScalarVariable", attrs), "Real", real)
+    structure = ET.SubElement(root, "ModelStructure")
+    out_index = str(len(names))  # 1-based index of the output among ModelVariables
+    # the output changes only in fmi2DoStep: no direct dependency on the inputs
+    ET.SubElement(ET.SubElement(structure, "Outputs"), "Unknown",
+                  {"index": out_index, "dependencies": ""})
+    ET.SubElement(ET.SubElement(structure, "InitialUnknowns"), "Unknown",
+                  {"index": out_index, "dependencies": ""})
+    ET.indent(root, space="  ")
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _config_header(model, identifier: str, guid: str) -> str:
+    prefix = f"{identifier}_model"
+    up = prefix.upper()
+    names = ", ".join(json.dumps(n) for n in (*model.input_names_, model.output_name_))
+    return f"""/* {CONFIG_HEADER}: generated by evtorque; binds evtorque_fmu.c to the model export. */
+#ifndef EVTORQUE_FMU_CONFIG_H
+#define EVTORQUE_FMU_CONFIG_H
+#include "{prefix}.h"
+#define EVT_FMU_GUID "{guid}"
+#define EVT_FMU_N_INPUTS {up}_N_INPUTS
+#define EVT_FMU_SAMPLE_TIME_S {up}_SAMPLE_TIME_S
+#define EVT_FMU_STATE {prefix}_state
+#define EVT_FMU_INIT {prefix}_init
+#define EVT_FMU_STEP {prefix}_step
+#define EVT_FMU_VARIABLE_NAMES {{{names}}}
+#endif
+"""
+
+
+def find_compiler(compiler=None) -> list[str] | None:
+    """The C compiler command: ``compiler`` (a command line), else ``$CC``, else the first of
+    cc, gcc, clang on PATH; None if there is none.
+
+    Raises
+    ------
+    ExportError
+        ``compiler`` or ``$CC`` names a program that is not there.
+    """
+    given, origin = (compiler, "compiler") if compiler else (os.environ.get("CC"), "CC")
+    if given:
+        argv = shlex.split(str(given))
+        if not argv or shutil.which(argv[0]) is None:
+            raise ExportError(f"{origin}: {given!r} is not a program on PATH; expected a C compiler")
+        return argv
+    for name in _COMPILERS:
+        if (path := shutil.which(name)) is not None:
+            return [path]
+    return None
+
+
+def _compile(argv: list[str], sources: Path, library: Path) -> None:
+    cmd = [*argv, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-I", str(sources),
+           "-o", str(library), *(str(sources / f) for f in sorted(os.listdir(sources))
+                                 if f.endswith(".c")), "-lm"]
+    try:
+        run = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        raise ExportError(f"C compiler {shlex.join(argv)}: could not run ({exc}); expected a "
+                          "working C99 compiler") from None
+    if run.returncode != 0 or not library.is_file():
+        lines = [ln.strip() for ln in (run.stderr + run.stdout).splitlines() if ln.strip()]
+        first = next((ln for ln in lines if "error" in ln.lower()), lines[0] if lines else "no message")
+        raise ExportError(f"C compiler {shlex.join(argv)}: exit status {run.returncode} building "
+                          f"{library.name}: {first}")
+
+
+def export_fmu(model, out_path, *, source_only: bool = False, compiler=None,
+               metrics: dict | None = None, variable_descriptions: dict | None = None,
+               generation_tool: str | None = None, generation_date: str | None = None) -> dict:
+    """Write an FMI 2.0 co-simulation FMU of a fitted model.
+
+    Parameters
+    ----------
+    model : ArxModel or NarxModel
+        A fitted model (its inputs and output become the FMU's variables).
+    out_path : path-like
+        The ``.fmu`` file (the suffix is added if missing); its folder must exist. Written under
+        a temporary name in that folder and renamed: nothing half-written is left.
+    source_only : bool
+        No binaries, only ``sources/`` (no compiler needed).
+    compiler : str, optional
+        C compiler command line (default ``$CC``, else cc, gcc or clang on PATH).
+    metrics : dict, optional
+        Per dataset the metrics block of ``metrics.json``, for the description.
+    variable_descriptions : dict, optional
+        Description per variable name.
+    generation_tool, generation_date : str, optional
+        Defaults: ``evtorque <version>`` and now (UTC, ISO 8601).
+
+    Returns
+    -------
+    dict with ``path``, ``guid``, ``content_sha256``, ``fmi_version``, ``model_identifier``,
+    ``platforms`` (binaries folders; empty if source-only), ``source_only``, ``compiler``,
+    ``sample_time_s``.
+
+    Raises
+    ------
+    NotFittedError
+        The model is not fitted.
+    ExportError
+        The folder of ``out_path`` is missing, no C compiler (and not ``source_only``), or the
+        compiler failed.
+    """
+    _check_model(model)
+    out = Path(out_path)
+    if out.suffix != ".fmu":
+        out = out.with_name(out.name + ".fmu")
+    if not out.parent.is_dir():
+        raise ExportError(f"out: folder {out.parent} does not exist; expected an existing folder "
+                          f"for {out.name}")
+    if out.is_dir():
+        raise ExportError(f"out: {out} is a folder; expected a .fmu file name")
+    argv = None
+    folder = suffix = None
+    if not source_only:
+        folder, suffix = platform_folder()
+        argv = find_compiler(compiler)
+        if argv is None:
+            raise ExportError(f"C compiler: none found (CC unset, none of {', '.join(_COMPILERS)} on "
+                              f"PATH); expected one to build binaries/{folder} (or a source-only "
+                              "FMU: --source-only)")
+    identifier = model_identifier(out)
+    guid, sha = fmu_guid(model), content_sha256(model)
+    if generation_tool is None:
+        from ident.persist import software_versions
+
+        generation_tool = f"evtorque {software_versions()['evtorque'] or 'unknown'}"
+    date = generation_date or datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    description = describe_model(model, metrics)
+    xml = model_description_xml(model, identifier=identifier, guid=guid, description=description,
+                                generation_tool=generation_tool, generation_date=date,
+                                variable_descriptions=variable_descriptions)
+    prefix = f"{identifier}_model"
+    header, source = c_sources(model, prefix, f"{prefix}.c")
+    members = {"modelDescription.xml": xml.encode(),
+               f"sources/{prefix}.h": header.encode(), f"sources/{prefix}.c": source.encode(),
+               f"sources/{CONFIG_HEADER}": _config_header(model, identifier, guid).encode()}
+    for name in _INTERFACE_FILES:
+        members[f"sources/{name}"] = (_C_DIR / name).read_bytes()
+    members["documentation/provenance.json"] = (json.dumps({
+        "guid": guid, "content_sha256": sha, "description": description,
+        "structure": model.structure(), "provenance": getattr(model, "provenance_", None) or {},
+        "metrics": metrics or {}, "generation_tool": generation_tool,
+        "generation_date": date}, indent=2, default=str) + "\n").encode()
+    with tempfile.TemporaryDirectory(prefix="evtorque-fmu-") as build:
+        if argv is not None:
+            src = Path(build) / "sources"
+            src.mkdir()
+            for name, data in members.items():
+                if name.startswith("sources/"):
+                    (src / name.split("/", 1)[1]).write_bytes(data)
+            library = Path(build) / f"{identifier}{suffix}"
+            _compile(argv, src, library)
+            members[f"binaries/{folder}/{identifier}{suffix}"] = library.read_bytes()
+        _write_zip(out, members)
+    return {"path": str(out), "guid": guid, "content_sha256": sha, "fmi_version": FMI_VERSION,
+            "model_identifier": identifier, "platforms": [folder] if argv is not None else [],
+            "source_only": argv is None, "compiler": shlex.join(argv) if argv else None,
+            "sample_time_s": model.sample_time_s_}
+
+
+def _write_zip(out: Path, members: dict[str, bytes]) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.tmp-", dir=out.parent)
+    try:
+        with os.fdopen(fd, "wb") as f, zipfile.ZipFile(f, "w", zipfile.ZIP_DEFLATED) as zf:
+            for name in sorted(members):
+                info = zipfile.ZipInfo(name, date_time=_ZIP_TIME)
+                info.compress_type = zipfile.ZIP_DEFLATED
+                info.external_attr = (0o755 if name.startswith("binaries/") else 0o644) << 16
+                zf.writestr(info, members[name])
+        os.replace(tmp, out)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def read_fmu_info(path) -> dict:
+    """What an FMU says of itself: ``guid``, ``fmi_version``, ``model_identifier``,
+    ``step_size_s``, ``generation_tool``, ``generation_date``, ``description``, ``platforms``
+    (binaries folders with a file), ``sources`` (file names), ``variables`` (name, causality,
+    unit).
+
+    Raises
+    ------
+    IdentError
+        Not a zip archive or no readable ``modelDescription.xml``.
+    """
+    path = Path(path)
+    try:
+        with zipfile.ZipFile(path) as zf:
+            names = zf.namelist()
+            root = ET.fromstring(zf.read("modelDescription.xml"))
+    except (OSError, KeyError, zipfile.BadZipFile, ET.ParseError) as exc:
+        raise IdentError(f"{path}: not a readable FMU ({exc}); expected a zip archive with "
+                         "modelDescription.xml") from None
+    cs = root.find("CoSimulation")
+    exp = root.find("DefaultExperiment")
+    step = exp.get("stepSize") if exp is not None else None
+    return {
+        "path": str(path),
+        "guid": root.get("guid"),
+        "fmi_version": root.get("fmiVersion"),
+        "model_identifier": cs.get("modelIdentifier") if cs is not None else None,
+        "step_size_s": float(step) if step is not None else None,
+        "generation_tool": root.get("generationTool"),
+        "generation_date": root.get("generationDateAndTime"),
+        "description": root.get("description"),
+        "platforms": sorted({n.split("/")[1] for n in names
+                             if n.startswith("binaries/") and n.count("/") >= 2 and not n.endswith("/")}),
+        "sources": sorted(n.split("/", 1)[1] for n in names if n.startswith("sources/") and not n.endswith("/")),
+        "variables": [{"name": v.get("name"), "causality": v.get("causality"),
+                       "unit": next((t.get("unit") for t in v), None)}
+                      for v in root.iter("ScalarVariable")],
+    }

@@ -1,0 +1,302 @@
+"""The FMI 2.0 co-simulation FMU: FMPy accepts and runs it, and it computes the Python free run.
+
+The recorded data are a segment of a real lap (the small procedural loop through SUMO, the
+driver and the BEV). The FMU starts at rest, so its reference is the Python free run from rest:
+``simulate`` on the segment behind ``window_`` samples of zeros.
+"""
+
+import json
+import re
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import fmi2Error
+from fmpy.simulation import instantiate_fmu
+from fmpy.validation import validate_fmu
+
+from ident.data import IdentData
+from ident.fmu import find_compiler, fmu_guid, read_fmu_info
+from ident.persist import load_model
+from pipeline.cli import main
+from pipeline.errors import InputError
+from pipeline.jobs.identify import export, read_ident_dataset, train
+
+SMALL = dict(na=2, nb=(3, 2, 2), nk=0, units=4, one_step_iters=40, horizons=(20,), free_run_iters=5,
+             restarts=1, figures=False)
+
+
+def _need_compiler():
+    if find_compiler() is None:
+        pytest.skip("no C compiler (CC, cc, gcc or clang): the FMU's binaries cannot be built here")
+
+
+@pytest.fixture(scope="module")
+def lap(small_scenario, tmp_path_factory):
+    """400 s of a recorded lap: dataset.parquet and its identification data."""
+    from pipeline.jobs.generate import generate
+
+    out = tmp_path_factory.mktemp("lap") / "lap"
+    generate(small_scenario, 0, out, duration_s=400.0)
+    path = out / "dataset.parquet"
+    return path, read_ident_dataset(path).data
+
+
+@pytest.fixture(scope="module")
+def trained(lap, tmp_path_factory):
+    out = tmp_path_factory.mktemp("model") / "model"
+    train([lap[0]], [], out, **SMALL)
+    return out, load_model(out / "narx")
+
+
+@pytest.fixture(scope="module")
+def fmu(trained, tmp_path_factory):
+    _need_compiler()
+    path = tmp_path_factory.mktemp("fmu") / "narx.fmu"
+    return export(trained[0], "fmu", path), path
+
+
+def python_from_rest(model, u):
+    """The Python free run from rest over inputs u of shape (n_samples, n_inputs)."""
+    w = model.window_
+    data = IdentData(np.vstack([np.zeros((w, u.shape[1])), u]), np.zeros(w + u.shape[0]), "rest",
+                     input_names=model.input_names_, output_name=model.output_name_,
+                     sample_time_s=model.sample_time_s_)
+    return model.simulate(data)[w:]
+
+
+def _signals(u, ts, names):
+    return np.array([(i * ts, *row) for i, row in enumerate(u)],
+                    dtype=[("time", np.float64)] + [(n, np.float64) for n in names])
+
+
+class _Slave:
+    """One FMPy instance with a logger that keeps the FMU's messages."""
+
+    def __init__(self, unzipdir, md):
+        self.messages = []
+        self.fmu = instantiate_fmu(unzipdir, md, "CoSimulation", logger=self._log)
+
+    def _log(self, component, instance, status, category, message):
+        self.messages.append((status, message.decode()))
+
+    def start(self):
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+
+def test_fmu_passes_fmpy_validation_and_describes_the_model(fmu, trained, lap):
+    result, path = fmu
+    _, model = trained
+    assert validate_fmu(str(path)) == []
+    md = read_model_description(str(path))
+    inputs = [(v.name, v.unit, v.valueReference) for v in md.modelVariables if v.causality == "input"]
+    outputs = [(v.name, v.unit, v.valueReference) for v in md.modelVariables if v.causality == "output"]
+    assert inputs == [("pedal_pct", "%", 0), ("omega_radps", "rad/s", 1), ("vx_mps", "m/s", 2)]
+    assert outputs == [("torque_nm", "N.m", 3)]
+    assert {u.name for u in md.unitDefinitions} == {"%", "rad/s", "m/s", "N.m"}
+    assert md.defaultExperiment.stepSize == str(model.sample_time_s_) == "0.1"
+    assert md.coSimulation.canHandleVariableCommunicationStepSize is False
+    assert md.guid == result["guid"] == fmu_guid(model)
+    assert md.generationTool.startswith("evtorque ") and md.generationDateAndTime.endswith("Z")
+    # provenance: the training dataset by name and content hash, and its free-run fit
+    train_set = model.provenance_["datasets"][0]
+    metrics = json.loads((trained[0] / "metrics.json").read_text())["narx"]["train"]
+    assert f"Trained on: {train_set['name']} (content hash {train_set['content_hash'][:12]}" in md.description
+    assert f"Free-run fit: train {metrics['fit_sim_pct']:.2f} %" in md.description
+    info = read_fmu_info(path)
+    assert info["platforms"] == ["linux64"] and result["platforms"] == ["linux64"]
+    assert {"narx_model.c", "narx_model.h", "evtorque_fmu.c", "fmi2_api.h"} <= set(info["sources"])
+    with zipfile.ZipFile(path) as zf:
+        doc = json.loads(zf.read("documentation/provenance.json"))
+    assert doc["guid"] == md.guid and doc["metrics"]["train"] == metrics
+
+
+def test_guid_follows_the_model_content(fmu, trained, tmp_path):
+    result, _ = fmu
+    again = export(trained[0], "fmu", tmp_path / "again.fmu")
+    linear = export(trained[0], "fmu", tmp_path / "linear.fmu", model="linear")
+    assert again["guid"] == result["guid"]  # same weights, same GUID
+    assert linear["guid"] != result["guid"]
+
+
+def test_fmpy_over_a_recorded_lap_segment_gives_the_python_free_run(fmu, trained, lap):
+    _, path = fmu
+    _, model = trained
+    data = lap[1]
+    u = data.u[:1500]  # from the start of the lap: the car at rest, as the FMU starts
+    ts = model.sample_time_s_
+    res = simulate_fmu(str(path), input=_signals(u, ts, data.input_names), stop_time=len(u) * ts,
+                       output_interval=ts)
+    ref = python_from_rest(model, u)
+    assert res["time"][1] == pytest.approx(ts) and len(res) == len(u) + 1
+    assert res["torque_nm"][0] == 0.0  # at rest before the first step
+    assert np.ptp(ref) > 50.0  # a real drive: the moment moves by tens of Nm
+    # after the step from t_k: the output of sample k (inputs at t_k)
+    assert np.max(np.abs(res["torque_nm"][1:] - ref)) < 1e-9
+
+
+def test_two_instances_in_one_process_are_independent(fmu, trained, lap):
+    _, path = fmu
+    _, model = trained
+    md = read_model_description(str(path))
+    unzipdir = extract(str(path))
+    try:
+        a, b = _Slave(unzipdir, md), _Slave(unzipdir, md)
+        ua, ub = lap[1].u[:600], lap[1].u[2000:2600]
+        for s in (a, b):
+            s.start()
+        ya, yb = [], []
+        ts = model.sample_time_s_
+        for k in range(len(ua)):  # interleaved: any shared state would mix the two runs
+            for s, u, out in ((a, ua, ya), (b, ub, yb)):
+                s.fmu.setReal([0, 1, 2], list(u[k]))
+                s.fmu.doStep(k * ts, ts)
+                out.append(s.fmu.getReal([3])[0])
+        assert np.max(np.abs(np.array(ya) - python_from_rest(model, ua))) < 1e-9
+        assert np.max(np.abs(np.array(yb) - python_from_rest(model, ub))) < 1e-9
+        for s in (a, b):
+            s.fmu.terminate()
+            s.fmu.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def test_reset_gives_the_same_run_again(fmu, trained, lap):
+    _, path = fmu
+    _, model = trained
+    md = read_model_description(str(path))
+    unzipdir = extract(str(path))
+    try:
+        s = _Slave(unzipdir, md)
+        u, ts = lap[1].u[100:400], model.sample_time_s_
+        runs = []
+        for _ in range(2):
+            s.start()
+            assert s.fmu.getReal([3]) == [0.0]
+            run = []
+            for k, row in enumerate(u):
+                s.fmu.setReal([0, 1, 2], list(row))
+                s.fmu.doStep(k * ts, ts)
+                run.append(s.fmu.getReal([3])[0])
+            runs.append(run)
+            s.fmu.reset()
+        assert runs[0] == runs[1]
+        assert np.max(np.abs(np.array(runs[0]) - python_from_rest(model, u))) < 1e-9
+        s.fmu.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def test_step_of_k_samples_holds_the_inputs_and_other_steps_are_refused(fmu, trained, lap):
+    _, path = fmu
+    _, model = trained
+    md = read_model_description(str(path))
+    unzipdir = extract(str(path))
+    ts = model.sample_time_s_
+    try:
+        s = _Slave(unzipdir, md)
+        s.start()
+        u = lap[1].u[:200]
+        out = []
+        for k, row in enumerate(u):  # three samples per communication step
+            s.fmu.setReal([0, 1, 2], list(row))
+            s.fmu.doStep(3 * k * ts, 3 * ts)
+            out.append(s.fmu.getReal([3])[0])
+        held = python_from_rest(model, np.repeat(u, 3, axis=0))[2::3]
+        assert np.max(np.abs(np.array(out) - held)) < 1e-9
+        with pytest.raises(FMICallException) as refused:
+            s.fmu.doStep(3 * len(u) * ts, 1.5 * ts)
+        assert refused.value.status == fmi2Error
+        assert [(status, m) for status, m in s.messages if "not a multiple" in m] == [(
+            fmi2Error, "fmi2DoStep: communicationStepSize 0.15000000000000002 s is not a multiple of the "
+            "sample time; expected k * 0.10000000000000001 s with an integer k >= 1")]
+        s.fmu.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def test_source_only_needs_no_compiler_and_its_sources_build_the_fmu(trained, lap, tmp_path, monkeypatch):
+    _, model = trained
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.setenv("PATH", str(tmp_path / "empty"))  # no cc, gcc or clang
+    with pytest.raises(InputError, match=r"C compiler: none found .*--source-only"):
+        export(trained[0], "fmu", tmp_path / "narx.fmu")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+    result = export(trained[0], "fmu", tmp_path / "narx.fmu", source_only=True)
+    assert result["source_only"] is True and result["platforms"] == []
+    monkeypatch.undo()
+    path = tmp_path / "narx.fmu"
+    assert validate_fmu(str(path)) == []
+    with zipfile.ZipFile(path) as zf:
+        assert not [n for n in zf.namelist() if n.startswith("binaries/")]
+    # the sources are all another platform needs: build them as a user would, then run
+    _need_compiler()
+    unzipdir = extract(str(path))
+    try:
+        src, lib = Path(unzipdir) / "sources", Path(unzipdir) / "binaries" / "linux64" / "narx.so"
+        lib.parent.mkdir(parents=True)
+        subprocess.run([*find_compiler(), "-std=c99", "-O2", "-fPIC", "-shared", "-o", str(lib),
+                        str(src / "evtorque_fmu.c"), str(src / "narx_model.c"), "-lm"], check=True,
+                       capture_output=True)
+        u = lap[1].u[:300]
+        ts = model.sample_time_s_
+        res = simulate_fmu(unzipdir, input=_signals(u, ts, model.input_names_), stop_time=len(u) * ts,
+                           output_interval=ts)
+        assert np.max(np.abs(res["torque_nm"][1:] - python_from_rest(model, u))) < 1e-9
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def test_cli_writes_the_fmu_and_says_where(trained, tmp_path, capsys):
+    _need_compiler()
+    out = tmp_path / "bench.fmu"
+    assert main(["export", "--model", str(trained[0]), "--format", "fmu", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    guid = read_fmu_info(out)["guid"]
+    assert f"exported fmu -> {out}" in printed and f'guid: "{guid}"' in printed
+
+
+@pytest.mark.parametrize("case", ["untrained", "corrupted", "format", "missing folder", "compiler fails"])
+def test_bad_input_is_one_line_exit_2_and_leaves_nothing(case, trained, tmp_path, capsys, monkeypatch):
+    model_dir, out_dir = trained[0], tmp_path / "out"
+    out_dir.mkdir()
+    out = out_dir / "narx.fmu"
+    fmt = "fmu"
+    expected = {
+        "untrained": r"empty: no model.json",
+        "corrupted": r"weights.safetensors: sha256 differs",
+        "format": r"format: got 'onnx'; expected one of 'c', 'json', 'fmu'",
+        "missing folder": r"out: folder .*nowhere does not exist",
+        "compiler fails": r"C compiler false: exit status 1 building narx.so",
+    }[case]
+    if case == "untrained":
+        model_dir = tmp_path / "empty"
+        model_dir.mkdir()
+    elif case == "corrupted":
+        model_dir = tmp_path / "broken"
+        shutil.copytree(trained[0] / "narx", model_dir)
+        weights = model_dir / "weights.safetensors"
+        data = bytearray(weights.read_bytes())
+        data[-1] ^= 0xFF
+        weights.write_bytes(bytes(data))
+    elif case == "format":
+        fmt = "onnx"
+    elif case == "missing folder":
+        out = out_dir / "nowhere" / "narx.fmu"
+    else:
+        _need_compiler()
+        out.write_bytes(b"an earlier FMU")  # must survive the failed export untouched
+        monkeypatch.setenv("CC", "false")
+    before = {p.name: p.read_bytes() for p in out_dir.iterdir()}
+    assert main(["export", "--model", str(model_dir), "--format", fmt, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and err.startswith("evtorque: error: ")
+    assert re.search(expected, err), err
+    assert {p.name: p.read_bytes() for p in out_dir.iterdir()} == before  # no .fmu, no temporary
