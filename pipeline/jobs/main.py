@@ -2,8 +2,9 @@
 
 Default lap (rwd_loop, seed 0) -> dataset; the four Artemis-style cycles -> datasets; coverage of
 the lap against the motorway cycle; linear ARX and NARX trained on the lap and validated on the
-cycles (motorway150, beyond the lap's coverage, held out); report.html and a run.json with the
-headline numbers.
+cycles (motorway150, beyond the lap's coverage, held out); the NARX as an FMI 2.0 co-simulation
+FMU, model/narx.fmu (sources only if the machine has no C compiler); report.html and a run.json
+with the headline numbers.
 """
 
 from __future__ import annotations
@@ -50,6 +51,12 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     test = [out / "cycles" / name / "dataset.parquet" for name in cycles if name in HELD_OUT_CYCLES]
     metrics = train([out / "lap" / "dataset.parquet"], val or test, out / "model", test_paths=test if val else (),
                     progress=train_progress, **(train_options or {}))
+    say("FMU: the NARX as an FMI 2.0 co-simulation unit")
+    from ident.fmu import find_compiler
+    from pipeline.jobs.identify import FMU_FILE, export
+
+    # without a C compiler the unit still carries its sources (and run.json says so)
+    fmu = export(out / "model", "fmu", out / "model" / FMU_FILE, source_only=find_compiler() is None)
     say("report")
     from pipeline.report.html import build_report
 
@@ -64,6 +71,7 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
                    for n, s in cycle_summaries.items()},
         "metrics": {model: metrics.get(model) for model in ("linear", "narx")},
         "train_wall_s": metrics.get("train_wall_s"),
+        "fmu": {k: fmu[k] for k in ("guid", "fmi_version", "platforms", "source_only")} | {"path": fmu["files"][0]},
         "wall_s": round(time.perf_counter() - wall0, 3),
     }
     write_json(out / "run.json", summary)

@@ -16,7 +16,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ident.errors import IdentError
+from ident.fmu import read_fmu_info
 from pipeline.errors import InputError
+from pipeline.jobs.identify import FMU_FILE
 
 # The paper's figures (Alhanouti & Gauterin 2024, WEVJ 15(3) 103): sections 3-4.
 PAPER = {
@@ -195,6 +198,29 @@ def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
     return table + "".join(blocks) + (f"<p class='note'>training wall time {wall:.1f} s</p>" if wall else "")
 
 
+def _fmu_paragraph(run: Path, path: Path) -> str:
+    """Where the test-bench FMU is and what it says of itself (its modelDescription.xml)."""
+    rel = html.escape(str(path.relative_to(run)))
+    if not path.exists():
+        return f"<p class='note' id='fmu'>No FMU ({rel}) in this run.</p>"
+    try:
+        info = read_fmu_info(path)
+    except IdentError as exc:
+        return f"<p class='bad' id='fmu'>FMU {rel}: {html.escape(str(exc))}</p>"
+    built = (f"binaries for {', '.join(info['platforms'])}" if info["platforms"]
+             else "sources only (no C compiler was found: build sources/ to run it)")
+    return (f"<p id='fmu'>Test-bench FMU (FMI {html.escape(str(info['fmi_version']))} co-simulation): "
+            f"<code>{rel}</code> ({html.escape(str(path.resolve()))}), GUID <code>{html.escape(str(info['guid']))}"
+            f"</code>, communication step {_fmt(info['step_size_s'], 3, ' s')} (or a multiple), {built}; "
+            f"made by {html.escape(str(info['generation_tool']))} at {html.escape(str(info['generation_date']))}. "
+            f"{_variables(info, 'input')} in, {_variables(info, 'output')} out.</p>")
+
+
+def _variables(info: dict, causality: str) -> str:
+    return ", ".join(html.escape(f"{v['name']} ({v['unit']})" if v["unit"] else str(v["name"]))
+                     for v in info["variables"] if v["causality"] == causality)
+
+
 def build_report(run_dir: str | Path) -> Path:
     """Write run_dir/report.html from the stage outputs in run_dir; returns its path."""
     run = Path(run_dir)
@@ -258,12 +284,15 @@ def build_report(run_dir: str | Path) -> Path:
     else:
         parts.append("<section><h2>Coverage</h2><p class='note'>No coverage analysis in this run.</p></section>")
     # identification
+    fmu = _fmu_paragraph(run, model_dir / FMU_FILE)
     if metrics:
         figs = "".join(_img_file(model_dir / f, Path(f).stem.replace("_", " ")) for f in metrics.get("figures", [])
                        if "narx" in f or "train_linear" in f)
         parts.append(f"<section><h2>Identification</h2><p>NARX structure: "
                      f"{html.escape(json.dumps(metrics.get('structure', {}).get('narx', {})))}</p>"
-                     f"<div class='figs'>{figs}</div></section>")
+                     f"{fmu}<div class='figs'>{figs}</div></section>")
+    elif (model_dir / FMU_FILE).exists():
+        parts.append(f"<section><h2>Identification</h2>{fmu}</section>")
     title = "evtorque run report"
     page = (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{title}</title>"
             f"<style>{STYLE}</style></head><body><header><h1>{title}</h1><p>{html.escape(str(run.resolve()))} — "

@@ -5,6 +5,7 @@ import re
 
 import pytest
 
+from ident.fmu import read_fmu_info
 from pipeline.errors import InputError
 from pipeline.jobs.main import run_main_job
 from pipeline.report.html import build_report
@@ -29,12 +30,23 @@ def test_every_stage_wrote_its_outputs(short_run):
     assert any(stage.startswith("free run") for stage, _ in summary["_checks"])
     for rel in ("lap/dataset.parquet", "lap/trace.parquet", "lap/timeseries.png",
                 "cycles/artemis-urban/dataset.parquet", "cycles/artemis-motorway130/dataset.parquet",
-                "coverage/coverage.json", "model/metrics.json", "model/narx", "report.html", "run.json"):
+                "coverage/coverage.json", "model/metrics.json", "model/narx", "model/narx.fmu", "report.html",
+                "run.json"):
         assert (out / rel).exists(), rel
     on_disk = json.loads((out / "run.json").read_text())
     assert on_disk["lap"]["samples"] == summary["lap"]["samples"] > 1000
     assert set(on_disk["metrics"]) == {"linear", "narx"}
     assert "artemis-motorway130" in on_disk["metrics"]["narx"]
+
+
+def test_the_fmu_beside_the_model_is_in_run_json_and_the_report(short_run):
+    out, summary = short_run
+    info = read_fmu_info(out / "model" / "narx.fmu")
+    assert summary["fmu"]["path"] == str(out / "model" / "narx.fmu")
+    assert summary["fmu"]["guid"] == info["guid"] and info["fmi_version"] == "2.0"
+    assert summary["fmu"]["platforms"] == info["platforms"]
+    assert summary["_stages"][-2].startswith("FMU")
+    assert f"GUID <code>{info['guid']}</code>" in (out / "report.html").read_text()
 
 
 def test_report_has_every_section_and_no_external_resource(short_run):

@@ -1,0 +1,53 @@
+"""report.html says where the run's test-bench FMU is and which one it is (its GUID)."""
+
+import re
+import shutil
+
+import pytest
+
+from ident.fmu import find_compiler, read_fmu_info
+from pipeline.jobs.generate import cycle
+from pipeline.jobs.identify import FMU_FILE, export, train
+from pipeline.report.html import build_report
+
+QUICK = dict(na=1, nb=1, nk=0, units=2, one_step_iters=20, horizons=(20,), free_run_iters=3, restarts=1,
+             figures=False)
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    """A run folder with one cycle and a model trained on it (no lap, no coverage)."""
+    run = tmp_path_factory.mktemp("run") / "run"
+    cycle("artemis-urban", run / "cycles" / "artemis-urban")
+    train([run / "cycles" / "artemis-urban" / "dataset.parquet"], [], run / "model", **QUICK)
+    return run
+
+
+def _fmu_paragraph(page: str) -> str:
+    found = re.search(r"<p[^>]*id='fmu'>(.*?)</p>", page)
+    assert found, "no FMU paragraph"
+    return found.group(1)
+
+
+def test_report_names_the_fmu_path_and_guid(run_dir):
+    if find_compiler() is None:
+        pytest.skip("no C compiler (CC, cc, gcc or clang): the FMU's binaries cannot be built here")
+    export(run_dir / "model", "fmu", run_dir / "model" / FMU_FILE)
+    info = read_fmu_info(run_dir / "model" / FMU_FILE)
+    text = _fmu_paragraph(build_report(run_dir).read_text())
+    assert "<code>model/narx.fmu</code>" in text and str((run_dir / "model" / FMU_FILE).resolve()) in text
+    assert f"GUID <code>{info['guid']}</code>" in text
+    assert "binaries for linux64" in text and "communication step 0.100 s" in text
+    assert "pedal_pct (%), omega_radps (rad/s), vx_mps (m/s) in, torque_nm (N.m) out" in text
+
+
+def test_report_of_a_source_only_a_missing_and_a_broken_fmu(run_dir, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(run_dir, run)
+    fmu = run / "model" / FMU_FILE
+    fmu.unlink(missing_ok=True)
+    assert "No FMU (model/narx.fmu) in this run." in _fmu_paragraph(build_report(run).read_text())
+    export(run / "model", "fmu", fmu, source_only=True)
+    assert "sources only" in _fmu_paragraph(build_report(run).read_text())
+    fmu.write_text("not a zip")
+    assert "not a readable FMU" in _fmu_paragraph(build_report(run).read_text())
