@@ -7,6 +7,7 @@ imported only when a NARX model is trained.
 from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, DEFAULT_SAMPLE_TIME_S, IdentData
 from ident.errors import IdentError, ModelFormatError, NotFittedError
 from ident.export import export_c, export_json
+from ident.fmu import export_fmu
 from ident.metrics import (
     evaluate_model,
     fit_pct,
@@ -34,6 +35,7 @@ __all__ = [
     "Scaler",
     "evaluate_model",
     "export_c",
+    "export_fmu",
     "export_json",
     "fit_pct",
     "load_model",

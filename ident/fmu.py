@@ -19,6 +19,7 @@ import hashlib
 import json
 import os
 import platform
+import re
 import shlex
 import shutil
 import subprocess
@@ -97,7 +98,7 @@ def fmu_guid(model) -> str:
 
 def model_identifier(out_path) -> str:
     """The modelIdentifier (and shared-library name) from the file name: ``narx.fmu`` -> ``narx``."""
-    stem = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in Path(out_path).stem)
+    stem = re.sub(r"[^A-Za-z0-9_]", "_", Path(out_path).stem)
     return stem if stem and not stem[0].isdigit() else f"_{stem}"
 
 
@@ -114,7 +115,8 @@ def describe_model(model, metrics: dict | None = None) -> str:
     s = model.structure()
     text = (f"{s['kind'].upper()} model of {model.output_name_} from "
             f"{', '.join(model.input_names_)} (evtorque): orders na={s['na']}, nb={s['nb']}, "
-            f"nk={s['nk']}, {s['units']} sigmoid units, {s['n_params']} parameters; sample time "
+            f"nk={s['nk']}, " + (f"{s['units']} sigmoid units, " if s["units"] else "")
+            + f"{s['n_params']} parameters; sample time "
             f"{model.sample_time_s_:g} s, the communication step a multiple of it; starts at rest "
             "(inputs and output 0).")
     datasets = (getattr(model, "provenance_", None) or {}).get("datasets") or []
@@ -131,7 +133,7 @@ def describe_model(model, metrics: dict | None = None) -> str:
             if isinstance(m, dict) and m.get("fit_sim_pct") is not None:
                 err = m.get("max_abs_err_nm")
                 figures.append(f"{name} {m['fit_sim_pct']:.2f} %"
-                               + (f" (max |error| {err:.2f})" if err is not None else ""))
+                               + (f" (max |error| {err:.2f} Nm)" if err is not None else ""))
         if figures:
             text += f" Free-run fit: {'; '.join(figures)}."
     return text
@@ -303,13 +305,13 @@ def export_fmu(model, out_path, *, source_only: bool = False, compiler=None,
     """
     _check_model(model)
     out = Path(out_path)
+    if out.is_dir():
+        raise ExportError(f"out: {out} is a folder; expected a .fmu file name")
     if out.suffix != ".fmu":
         out = out.with_name(out.name + ".fmu")
     if not out.parent.is_dir():
         raise ExportError(f"out: folder {out.parent} does not exist; expected an existing folder "
                           f"for {out.name}")
-    if out.is_dir():
-        raise ExportError(f"out: {out} is a folder; expected a .fmu file name")
     argv = None
     folder = suffix = None
     if not source_only:
@@ -368,6 +370,9 @@ def _write_zip(out: Path, members: dict[str, bytes]) -> None:
                 info.compress_type = zipfile.ZIP_DEFLATED
                 info.external_attr = (0o755 if name.startswith("binaries/") else 0o644) << 16
                 zf.writestr(info, members[name])
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would keep the unit from its users
         os.replace(tmp, out)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

@@ -75,12 +75,21 @@ def _signals(u, ts, names):
                     dtype=[("time", np.float64)] + [(n, np.float64) for n in names])
 
 
+@pytest.fixture(scope="module")
+def unzipped(fmu):
+    """(folder of the extracted FMU, its model description) for instances made in the tests."""
+    path = str(fmu[1])
+    folder = extract(path)
+    yield folder, read_model_description(path)
+    shutil.rmtree(folder, ignore_errors=True)
+
+
 class _Slave:
     """One FMPy instance with a logger that keeps the FMU's messages."""
 
-    def __init__(self, unzipdir, md):
+    def __init__(self, unzipped):
         self.messages = []
-        self.fmu = instantiate_fmu(unzipdir, md, "CoSimulation", logger=self._log)
+        self.fmu = instantiate_fmu(*unzipped, "CoSimulation", logger=self._log)
 
     def _log(self, component, instance, status, category, message):
         self.messages.append((status, message.decode()))
@@ -89,6 +98,17 @@ class _Slave:
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
+
+    def step(self, row, t, h) -> float:
+        """Set the inputs, step from t by h, return the output."""
+        self.fmu.setReal([0, 1, 2], list(row))
+        self.fmu.doStep(t, h)
+        return self.fmu.getReal([3])[0]
+
+    def run(self, u, ts, k=1) -> np.ndarray:
+        """From initialization over the rows of u, one communication step of k samples each."""
+        self.start()
+        return np.array([self.step(row, i * k * ts, k * ts) for i, row in enumerate(u)])
 
 
 def test_fmu_passes_fmpy_validation_and_describes_the_model(fmu, trained, lap):
@@ -142,84 +162,56 @@ def test_fmpy_over_a_recorded_lap_segment_gives_the_python_free_run(fmu, trained
     assert np.max(np.abs(res["torque_nm"][1:] - ref)) < 1e-9
 
 
-def test_two_instances_in_one_process_are_independent(fmu, trained, lap):
-    _, path = fmu
+def test_two_instances_in_one_process_are_independent(unzipped, trained, lap):
     _, model = trained
-    md = read_model_description(str(path))
-    unzipdir = extract(str(path))
-    try:
-        a, b = _Slave(unzipdir, md), _Slave(unzipdir, md)
-        ua, ub = lap[1].u[:600], lap[1].u[2000:2600]
-        for s in (a, b):
-            s.start()
-        ya, yb = [], []
-        ts = model.sample_time_s_
-        for k in range(len(ua)):  # interleaved: any shared state would mix the two runs
-            for s, u, out in ((a, ua, ya), (b, ub, yb)):
-                s.fmu.setReal([0, 1, 2], list(u[k]))
-                s.fmu.doStep(k * ts, ts)
-                out.append(s.fmu.getReal([3])[0])
-        assert np.max(np.abs(np.array(ya) - python_from_rest(model, ua))) < 1e-9
-        assert np.max(np.abs(np.array(yb) - python_from_rest(model, ub))) < 1e-9
-        for s in (a, b):
-            s.fmu.terminate()
-            s.fmu.freeInstance()
-    finally:
-        shutil.rmtree(unzipdir, ignore_errors=True)
-
-
-def test_reset_gives_the_same_run_again(fmu, trained, lap):
-    _, path = fmu
-    _, model = trained
-    md = read_model_description(str(path))
-    unzipdir = extract(str(path))
-    try:
-        s = _Slave(unzipdir, md)
-        u, ts = lap[1].u[100:400], model.sample_time_s_
-        runs = []
-        for _ in range(2):
-            s.start()
-            assert s.fmu.getReal([3]) == [0.0]
-            run = []
-            for k, row in enumerate(u):
-                s.fmu.setReal([0, 1, 2], list(row))
-                s.fmu.doStep(k * ts, ts)
-                run.append(s.fmu.getReal([3])[0])
-            runs.append(run)
-            s.fmu.reset()
-        assert runs[0] == runs[1]
-        assert np.max(np.abs(np.array(runs[0]) - python_from_rest(model, u))) < 1e-9
-        s.fmu.freeInstance()
-    finally:
-        shutil.rmtree(unzipdir, ignore_errors=True)
-
-
-def test_step_of_k_samples_holds_the_inputs_and_other_steps_are_refused(fmu, trained, lap):
-    _, path = fmu
-    _, model = trained
-    md = read_model_description(str(path))
-    unzipdir = extract(str(path))
     ts = model.sample_time_s_
-    try:
-        s = _Slave(unzipdir, md)
-        s.start()
-        u = lap[1].u[:200]
-        out = []
-        for k, row in enumerate(u):  # three samples per communication step
-            s.fmu.setReal([0, 1, 2], list(row))
-            s.fmu.doStep(3 * k * ts, 3 * ts)
-            out.append(s.fmu.getReal([3])[0])
-        held = python_from_rest(model, np.repeat(u, 3, axis=0))[2::3]
-        assert np.max(np.abs(np.array(out) - held)) < 1e-9
-        with pytest.raises(FMICallException) as refused:
-            s.fmu.doStep(3 * len(u) * ts, 1.5 * ts)
-        assert refused.value.status == fmi2Error
-        assert [(status, m) for status, m in s.messages if "not a multiple" in m] == [(
-            fmi2Error, "fmi2DoStep: communicationStepSize 0.15000000000000002 s is not a multiple of the "
-            "sample time; expected k * 0.10000000000000001 s with an integer k >= 1")]
+    a, b = _Slave(unzipped), _Slave(unzipped)  # one shared library, two instances
+    ua, ub = lap[1].u[:600], lap[1].u[2000:2600]
+    a.start()
+    b.start()
+    # interleaved: any state shared between instances would mix the two runs
+    ya = np.empty(len(ua))
+    yb = np.empty(len(ub))
+    for k in range(len(ua)):
+        ya[k] = a.step(ua[k], k * ts, ts)
+        yb[k] = b.step(ub[k], k * ts, ts)
+    assert np.max(np.abs(ya - python_from_rest(model, ua))) < 1e-9
+    assert np.max(np.abs(yb - python_from_rest(model, ub))) < 1e-9
+    for s in (a, b):
+        s.fmu.terminate()
         s.fmu.freeInstance()
-    finally:
-        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def test_reset_gives_the_same_run_again(unzipped, trained, lap):
+    _, model = trained
+    s = _Slave(unzipped)
+    u = lap[1].u[100:400]
+    first = s.run(u, model.sample_time_s_)
+    s.fmu.reset()
+    s.start()
+    assert s.fmu.getReal([3]) == [0.0]  # back at rest
+    s.fmu.reset()
+    again = s.run(u, model.sample_time_s_)
+    assert np.array_equal(first, again)
+    assert np.max(np.abs(first - python_from_rest(model, u))) < 1e-9
+    s.fmu.freeInstance()
+
+
+def test_step_of_k_samples_holds_the_inputs_and_other_steps_are_refused(unzipped, trained, lap):
+    _, model = trained
+    ts = model.sample_time_s_
+    s = _Slave(unzipped)
+    u = lap[1].u[:200]
+    out = s.run(u, ts, k=3)  # three samples per communication step
+    held = python_from_rest(model, np.repeat(u, 3, axis=0))[2::3]
+    assert np.max(np.abs(out - held)) < 1e-9
+    with pytest.raises(FMICallException) as refused:
+        s.fmu.doStep(3 * len(u) * ts, 1.5 * ts)
+    assert refused.value.status == fmi2Error
+    assert [(status, m) for status, m in s.messages if "not a multiple" in m] == [(
+        fmi2Error, "fmi2DoStep: communicationStepSize 0.15000000000000002 s is not a multiple of the "
+        "sample time; expected k * 0.10000000000000001 s with an integer k >= 1")]
+    s.fmu.freeInstance()
 
 
 def test_source_only_needs_no_compiler_and_its_sources_build_the_fmu(trained, lap, tmp_path, monkeypatch):
