@@ -407,7 +407,7 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
             files = [str(export_json(chosen, out_path))]
         else:
             extra = export_fmu(chosen, out_path, source_only=source_only, compiler=compiler,
-                               metrics=_saved_metrics(Path(model_dir), model),
+                               metrics=_saved_metrics(Path(model_dir), model, chosen),
                                variable_descriptions=_column_meanings())
             files = [extra.pop("path")]
     except IdentError as exc:
@@ -416,19 +416,23 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
             "structure": chosen.structure(), **extra}
 
 
-def _saved_metrics(model_dir: Path, model_key: str) -> dict | None:
-    """The metrics of one model from the training's metrics.json (in the training output or
-    beside a single model directory), None if there is none."""
-    for path in (model_dir / "metrics.json", model_dir.parent / "metrics.json"):
-        if path.is_file():
-            try:
-                doc = json.loads(path.read_text())
-            except (OSError, json.JSONDecodeError) as exc:
-                raise InputError(f"{path}: not readable JSON ({exc}); expected the metrics written "
-                                 "by evtorque train") from None
-            block = doc.get(model_key) if isinstance(doc, dict) else None
-            return block if isinstance(block, dict) else None
-    return None
+def _saved_metrics(model_dir: Path, model_key: str, model) -> dict | None:
+    """The metrics of one model from its training's metrics.json (in the training output, or
+    beside a single model directory); None if there is none or it is another training's (its
+    datasets differ from the model's provenance)."""
+    single = (model_dir / MODEL_FILE).is_file()
+    path = (model_dir.parent if single else model_dir) / "metrics.json"
+    if not path.is_file():
+        return None
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise InputError(f"{path}: not readable JSON ({exc}); expected the metrics written by "
+                         "evtorque train") from None
+    if not isinstance(doc, dict) or doc.get("datasets") != (model.provenance_ or {}).get("datasets"):
+        return None
+    block = doc.get(model_key)
+    return block if isinstance(block, dict) else None
 
 
 def _column_meanings() -> dict[str, str]:

@@ -208,7 +208,7 @@ def _fmu_paragraph(run: Path, path: Path) -> str:
     except IdentError as exc:
         return f"<p class='bad' id='fmu'>FMU {rel}: {html.escape(str(exc))}</p>"
     built = (f"binaries for {', '.join(info['platforms'])}" if info["platforms"]
-             else "sources only (no C compiler was found: build sources/ to run it)")
+             else "sources only, no binaries (build sources/ with a C99 compiler to run it)")
     return (f"<p id='fmu'>Test-bench FMU (FMI {html.escape(str(info['fmi_version']))} co-simulation): "
             f"<code>{rel}</code> ({html.escape(str(path.resolve()))}), GUID <code>{html.escape(str(info['guid']))}"
             f"</code>, communication step {_fmt(info['step_size_s'], 3, ' s')} (or a multiple), {built}; "

@@ -142,8 +142,11 @@ def test_guid_follows_the_model_content(fmu, trained, tmp_path):
     result, _ = fmu
     again = export(trained[0], "fmu", tmp_path / "again.fmu")
     linear = export(trained[0], "fmu", tmp_path / "linear.fmu", model="linear")
-    assert again["guid"] == result["guid"]  # same weights, same GUID
+    single = export(trained[0] / "narx", "fmu", tmp_path / "single.fmu")  # the model directory alone
+    assert again["guid"] == result["guid"] == single["guid"]  # same weights, same GUID
     assert linear["guid"] != result["guid"]
+    # the training's metrics are found beside a single model directory too
+    assert read_fmu_info(tmp_path / "single.fmu")["description"] == read_fmu_info(fmu[1])["description"]
 
 
 def test_fmpy_over_a_recorded_lap_segment_gives_the_python_free_run(fmu, trained, lap):
