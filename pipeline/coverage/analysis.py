@@ -24,14 +24,16 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.coverage.grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts, bin_means, check_bin_width,
-                                    label_components, make_grid, nearest_source, reachable_region)
+                                    label_components, make_grid, nearest_source, pedal_map_range,
+                                    reachable_region)
+from pipeline.coverage.reach import KINDS, DriverReach, driver_reach, reach_summary, road_envelope
 from pipeline.dataset.io import read_dataset
 from pipeline.errors import InputError
 from pipeline.outputs import staged_output, write_json
 from vehicle.constants import GRAVITY_MPS2, KMH_PER_MPS
 from vehicle.parameters import DEFAULT_VEHICLE
 
-_COLUMNS = ["pedal_pct", "omega_radps", "torque_nm", "vx_mps", "grade_pct"]
+_COLUMNS = ["pedal_pct", "omega_radps", "torque_nm", "vx_mps", "grade_pct", "speed_limit_mps"]
 MAX_GAPS_LISTED = 100  # coverage.json lists the largest gaps; `gaps_total` counts them all
 
 
@@ -44,6 +46,7 @@ class CoverageData:
     values: np.ndarray
     vx_mps: np.ndarray
     grade_pct: np.ndarray
+    speed_limit_mps: np.ndarray | None = None
     samples_dropped: int = 0
 
 
@@ -57,6 +60,7 @@ class CoverageResult:
     counts: list[np.ndarray]
     union: np.ndarray
     gap_labels: np.ndarray
+    driver: DriverReach | None = None
     summary: dict = field(default_factory=dict)
 
 
@@ -143,7 +147,8 @@ def load_coverage_data(path) -> CoverageData:
         raise InputError(f"{path}: no row with finite pedal_pct, omega_radps and torque_nm; expected numbers")
     vx = np.where(np.isfinite(cols["vx_mps"]), cols["vx_mps"], np.nan)[ok]
     return CoverageData(name=ds.name, path=str(path), values=values[ok], vx_mps=vx,
-                        grade_pct=cols["grade_pct"][ok], samples_dropped=int((~ok).sum()))
+                        grade_pct=cols["grade_pct"][ok], speed_limit_mps=cols["speed_limit_mps"][ok],
+                        samples_dropped=int((~ok).sum()))
 
 
 def _unique_names(data: list[CoverageData]) -> list[CoverageData]:
@@ -172,17 +177,27 @@ def analyse_coverage(data: list[CoverageData], vehicle, widths: tuple[float, flo
     # negative-torque bins are reachable only where data visit them (regen was on)
     negative = (grid.edges[2][:-1] < 0.0)[None, None, :]
     reach = reach | (union & negative)
-    gap_mask = reach & ~union
+    # how a driver reaches each bin on the roads the data drove; the gaps are of the bins a
+    # manoeuvre can reach, the others are listed apart (needs_another_road)
+    from vehicle import top_speed_mps
+
+    roads = road_envelope([d.grade_pct for d in data], [d.vx_mps for d in data],
+                          [d.speed_limit_mps if d.speed_limit_mps is not None else np.full(len(d.values), np.nan)
+                           for d in data], top_speed_mps=float(top_speed_mps(vehicle)))
+    t_min, t_max, _ = pedal_map_range(grid, vehicle)
+    driver = driver_reach(grid, reach, t_min, t_max, vehicle, roads, top_speed_mps=float(top_speed_mps(vehicle)),
+                          min_dwell_samples=min_dwell_samples)
+    gap_mask = driver.drivable & ~union
     labels, n_gaps = label_components(gap_mask)
     result = CoverageResult(grid=grid, reachable=reach, visited=visited, counts=counts, union=union,
-                            gap_labels=labels)
+                            gap_labels=labels, driver=driver)
     all_values = np.concatenate([d.values for d in data])
     op = {"vx_mps": bin_means(all_values, np.concatenate([d.vx_mps for d in data]), grid),
           "grade_pct": bin_means(all_values, np.concatenate([d.grade_pct for d in data]), grid)}
-    gaps = _describe_gaps(labels, n_gaps, grid, union, op, vehicle)
+    gaps = _describe_gaps(labels, n_gaps, grid, union, op, vehicle, driver)
     per_ds = []
     for d, c, v in zip(data, counts, visited):
-        own_labels, n_own = label_components(reach & ~v)
+        own_labels, n_own = label_components(driver.drivable & ~v)
         own_sizes = np.bincount(own_labels[own_labels > 0]) if n_own else np.zeros(1, int)
         per_ds.append({
             "name": d.name, "path": d.path, "samples": int(len(d.values)), "samples_dropped": d.samples_dropped,
@@ -204,8 +219,10 @@ def analyse_coverage(data: list[CoverageData], vehicle, widths: tuple[float, flo
         **head,
         "pedal_max_pct": max(d["pedal_max_pct"] for d in per_ds),
         "torque_max_nm": max(d["torque_max_nm"] for d in per_ds),
+        "driver_reach": reach_summary(driver, union),
         "gaps_total": int(n_gaps),
         "gaps": gaps[:MAX_GAPS_LISTED],
+        "needs_another_road": _needs_road_regions(driver, union, grid),
         "datasets": per_ds,
     }
     if len(data) > 1:
@@ -259,7 +276,41 @@ def compare_visited(data: list[CoverageData], visited: list[np.ndarray], reach: 
 
 
 # ---- gaps and what would reach them ---------------------------------------------------------
-def _describe_gaps(labels, n_gaps, grid: CoverageGrid, union, op: dict, vehicle) -> list[dict]:
+def _needs_road_regions(driver: DriverReach, union, grid: CoverageGrid) -> list[dict]:
+    """Unvisited bins no road of the data holds, as connected regions with the road they need."""
+    labels, n = label_components(driver.needs_road & ~union)
+    if n == 0:
+        return []
+    idx = np.indices(grid.shape)
+    sizes = np.bincount(labels.ravel(), minlength=n + 1)[1:]
+    out = []
+    for k in np.lexsort((np.arange(n), -sizes))[:MAX_GAPS_LISTED]:
+        members = labels == k + 1
+        bounds = {name: [round(float(grid.edges[a][idx[a][members].min()]), 6),
+                         round(float(grid.edges[a][idx[a][members].max() + 1]), 6)] for a, name in enumerate(AXES)}
+        grades = driver.grade_pct[members]
+        speeds = driver.speed_needed_kmh[members]
+        need = {"size_bins": int(sizes[k]), "bounds": bounds,
+                "grade_needed_pct": [round(float(np.nanmin(grades)), 1), round(float(np.nanmax(grades)), 1)]
+                if np.isfinite(grades).any() else None,
+                "bins_without_any_road": int((~np.isfinite(grades)).sum()),
+                "speed_limit_needed_kmh": round(float(np.nanmin(speeds)), 0) if np.isfinite(speeds).any() else None}
+        w = bounds["omega_radps"]
+        what = (f"a grade of {need['grade_needed_pct'][0]:g} to {need['grade_needed_pct'][1]:g} %"
+                if need["grade_needed_pct"] else "no road within +-30 % grade")
+        if need["speed_limit_needed_kmh"]:
+            what += f", or a limit of at least {need['speed_limit_needed_kmh']:g} km/h"
+        if need["bins_without_any_road"]:
+            what += f"; {need['bins_without_any_road']} bins beyond the top-speed limiter or any grade"
+        need["suggestion"] = (f"{bounds['pedal_pct'][0]:g}-{bounds['pedal_pct'][1]:g} % pedal at "
+                              f"{w[0]:g}-{w[1]:g} rad/s, {bounds['torque_nm'][0]:g}-{bounds['torque_nm'][1]:g} Nm: "
+                              f"needs another road ({what})")
+        out.append(need)
+    return out
+
+
+def _describe_gaps(labels, n_gaps, grid: CoverageGrid, union, op: dict, vehicle,
+                   driver: DriverReach | None = None) -> list[dict]:
     if n_gaps == 0:
         return []
     flat = labels.ravel()
@@ -300,8 +351,19 @@ def _describe_gaps(labels, n_gaps, grid: CoverageGrid, union, op: dict, vehicle)
         gap = {"rank": len(gaps) + 1, "size_bins": int(sizes[k]), "bounds": bounds,
                "centroid": {name: round(c, 3) for name, c in zip(AXES, centroid)}, "nearest_visited": nearest}
         gap.update(suggest_manoeuvre(bounds, centroid, vehicle))
+        if driver is not None:
+            gap["reach"] = _gap_reach(driver, members.reshape(grid.shape))
         gaps.append(gap)
     return gaps
+
+
+def _gap_reach(driver: DriverReach, members: np.ndarray) -> dict:
+    """How the gap's bins are held: bins per kind, the median acceleration and road grade."""
+    kinds = driver.kind[members]
+    a = driver.accel_mps2[members]
+    g = driver.grade_pct[members]
+    return {**{f"{name}_bins": int((kinds == code).sum()) for code, name in enumerate(KINDS) if name != "needs_road"},
+            "accel_mps2": round(float(np.median(a)), 3), "grade_pct": round(float(np.median(g)), 2)}
 
 
 def _pedal_words(pedal_pct: float) -> str:

@@ -144,6 +144,23 @@ def _sub_points(edges: np.ndarray, lo: float, hi: float, n_sub: int) -> tuple[np
     return np.where(valid[:, None], pts, lo), valid
 
 
+def pedal_map_range(grid: CoverageGrid, vehicle, *, n_sub: int = 8):
+    """Lowest and highest steady-state map moment over each (pedal, omega) bin.
+
+    Returns
+    -------
+    t_min, t_max : arrays of shape (n_pedal_bins, n_omega_bins), Nm
+    inside : bool array of that shape, the bin overlaps the physical domain
+    """
+    from vehicle.physics import pedal_torque_request_nm
+
+    p_pts, p_ok = _sub_points(grid.edges[0], 0.0, 100.0, n_sub)
+    w_pts, w_ok = _sub_points(grid.edges[1], 0.0, vehicle.motor_speed_max_radps, n_sub)
+    # request on every (pedal point, omega point): shape (n_p, n_sub+1, n_w, n_sub+1)
+    req = pedal_torque_request_nm(p_pts[:, :, None, None], w_pts[None, None, :, :], vehicle)
+    return req.min(axis=(1, 3)), req.max(axis=(1, 3)), p_ok[:, None] & w_ok[None, :]
+
+
 def reachable_region(grid: CoverageGrid, vehicle, *, n_sub: int = 8) -> np.ndarray:
     """Bins the steady-state pedal map can reach (regen off); bool array of shape grid.shape.
 
@@ -154,14 +171,7 @@ def reachable_region(grid: CoverageGrid, vehicle, *, n_sub: int = 8) -> np.ndarr
     n_sub : int
         Sub-grid intervals per bin and axis for the min / max of the map over a bin.
     """
-    from vehicle.physics import pedal_torque_request_nm
-
-    p_pts, p_ok = _sub_points(grid.edges[0], 0.0, 100.0, n_sub)
-    w_pts, w_ok = _sub_points(grid.edges[1], 0.0, vehicle.motor_speed_max_radps, n_sub)
-    # request on every (pedal point, omega point): shape (n_p, n_sub+1, n_w, n_sub+1)
-    req = pedal_torque_request_nm(p_pts[:, :, None, None], w_pts[None, None, :, :], vehicle)
-    t_min = req.min(axis=(1, 3))
-    t_max = req.max(axis=(1, 3))
+    t_min, t_max, inside = pedal_map_range(grid, vehicle, n_sub=n_sub)
     te = grid.edges[2]
     t_lo = te[:-1][None, None, :]
     t_hi = te[1:][None, None, :]
@@ -172,7 +182,7 @@ def reachable_region(grid: CoverageGrid, vehicle, *, n_sub: int = 8) -> np.ndarr
     # (T_peak = 200 Nm and a bin [200, 210)) is not reachable; 0 Nm itself (dead band) is
     lower_ok = (t_max[:, :, None] > t_lo) | ((t_lo <= 0.0) & (t_max[:, :, None] >= t_lo))
     reach = upper_ok & lower_ok
-    reach &= (p_ok[:, None] & w_ok[None, :])[:, :, None]
+    reach &= inside[:, :, None]
     # regen off: no bin below 0 Nm (edges pass through 0; the tolerance absorbs rounding)
     reach &= (te[:-1] >= -1e-9 * (te[1] - te[0]))[None, None, :]
     return reach

@@ -162,12 +162,26 @@ def coverage_markdown(summary: dict, *, max_gaps: int = 8) -> str:
         lines += ["", "| A | B | only A | only B | both |", "| --- | --- | ---: | ---: | ---: |"]
         for c in summary["comparison"]:
             lines.append(f"| {c['a']} | {c['b']} | {c['only_a_bins']} | {c['only_b_bins']} | {c['both_bins']} |")
+    dr = summary.get("driver_reach")
+    if dr:
+        lines += ["", "## Reachable by a driver", "",
+                  f"On the roads the data drove (grades {dr['roads']['grade_min_pct']:g} to "
+                  f"{dr['roads']['grade_max_pct']:g} %, up to {dr['roads']['speed_max_kmh']:g} km/h"
+                  + (", generic roads: the data drove nowhere" if dr["roads"]["generic"] else "")
+                  + f"), holding a bin for the dwell allows |a| <= {dr['a_hold_mps2']:.2f} m/s²: "
+                  f"{dr['steady_bins']} bins steady, {dr['accelerate_bins']} accelerating, "
+                  f"{dr['decelerate_bins']} decelerating, {dr['needs_road_bins']} need another road. "
+                  f"Coverage of the {dr['drivable_bins']} drivable bins: {dr['coverage_drivable_pct']:.1f} %."]
     gaps = summary["gaps"][:max_gaps]
     lines += ["", f"## Largest gaps ({summary['gaps_total']} in all)", ""]
     if not gaps:
-        lines.append("No gap: every reachable bin is visited.")
+        lines.append("No gap: every drivable bin is visited.")
     for g in gaps:
         lines.append(f"{g['rank']}. {g['size_bins']} bins: {g['suggestion']}")
+    needs = summary.get("needs_another_road") or []
+    if needs:
+        lines += ["", "## Needs another road (not gaps a manoeuvre can close)", ""]
+        lines += [f"- {n['size_bins']} bins: {n['suggestion']}" for n in needs[:max_gaps]]
     figs = summary.get("figures") or []
     if figs:
         lines += ["", "## Figures", ""] + [f"![{Path(f).stem}]({f})" for f in figs]
