@@ -58,11 +58,12 @@ def cmd_scenario(args) -> int:
         params = profile_params(args.profile, **fields)
         plan = None
         if args.fill_gaps:
-            from pipeline.coverage.gapfill import load_gaps, plan_manoeuvres, scenario_adjustments
+            from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres, scenario_adjustments
+            from vehicle.parameters import load_vehicle_params
 
-            gaps = load_gaps(args.fill_gaps)
-            plan = plan_manoeuvres(gaps, seed=params.seed)
-            params = profile_params(args.profile, **{**scenario_adjustments(gaps, params), **fields})
+            doc = load_coverage_doc(args.fill_gaps)
+            plan = plan_manoeuvres(doc, load_vehicle_params(doc["vehicle"]), seed=params.seed)
+            params = profile_params(args.profile, **{**scenario_adjustments(doc, params), **fields})
         description = PROFILE_DESCRIPTIONS[args.profile].format(seed=params.seed)
         out = write_loop_scenario(Path(args.target), params, gap_plan=plan, description=description)
         built = sc.build_scenario(sc.load_scenario(out))
@@ -88,6 +89,17 @@ def cmd_scenario(args) -> int:
 def cmd_generate(args) -> int:
     from pipeline.jobs.generate import generate
 
+    if args.rounds is not None or args.target_pct is not None:
+        summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration,
+                           regen=args.regen, plots=args.plots, fill_gaps=args.fill_gaps, rounds=args.rounds,
+                           target_pct=args.target_pct, say=lambda text: print(f"[fill-gaps] {text}", flush=True))
+        print(f"wrote {Path(args.out) / 'summary.json'}")
+        for e in summary["rounds"]:
+            done = "" if e["round"] == 0 else (f"; manoeuvres {e['events_done']} done, {e['events_failed']} failed, "
+                                               f"{e['events_skipped']} skipped")
+            print(f"  round {e['round']}: drivable bins {e['coverage_drivable_pct']:.1f} %, 3-D {e['coverage_pct']:.1f} %, "
+                  f"S_D-omega {e['coverage_2d_pct']:.1f} %{done}")
+        return 0
     bar, update = _lap_progress(args.scenario)
     try:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration,
@@ -336,7 +348,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True)
     p.add_argument("--duration", type=float, default=None, help="stop after this many simulated seconds")
     p.add_argument("--fill-gaps", metavar="COVERAGE.json", help="drive manoeuvres that close the gaps "
-                   "of a coverage analysis (kick-downs, re-accelerations, easing off at speed)")
+                   "of a coverage analysis (accelerations and kick-downs, lift-offs, holds, crawling, the limiter)")
+    p.add_argument("--rounds", type=int, help="gap filling in rounds: coverage -> plan -> lap -> coverage, "
+                   "at most this many (outputs in round_<k>/)")
+    p.add_argument("--target-pct", type=float, help="stop the rounds once this share of the drivable bins "
+                   "is visited, %%")
     _vehicle_options(p)
     p.set_defaults(func=cmd_generate)
 

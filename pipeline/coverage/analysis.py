@@ -223,6 +223,7 @@ def analyse_coverage(data: list[CoverageData], vehicle, widths: tuple[float, flo
         "gaps_total": int(n_gaps),
         "gaps": gaps[:MAX_GAPS_LISTED],
         "needs_another_road": _needs_road_regions(driver, union, grid),
+        "unvisited_drivable": _unvisited_drivable(driver, union, grid),
         "datasets": per_ds,
     }
     if len(data) > 1:
@@ -276,6 +277,17 @@ def compare_visited(data: list[CoverageData], visited: list[np.ndarray], reach: 
 
 
 # ---- gaps and what would reach them ---------------------------------------------------------
+def _unvisited_drivable(driver: DriverReach, union, grid: CoverageGrid) -> dict:
+    """Every unvisited bin a driver can reach, at its centre, with how it is held: what the
+    gap-filling planner works from."""
+    idx = np.nonzero(driver.drivable & ~union)
+    c = [grid.centres(a)[idx[a]] for a in range(3)]
+    rows = [[round(float(p), 3), round(float(w), 3), round(float(t), 3), KINDS[int(kd)], round(float(a), 3),
+             round(float(g), 2)]
+            for p, w, t, kd, a, g in zip(*c, driver.kind[idx], driver.accel_mps2[idx], driver.grade_pct[idx])]
+    return {"columns": ["pedal_pct", "omega_radps", "torque_nm", "kind", "accel_mps2", "grade_pct"], "rows": rows}
+
+
 def _needs_road_regions(driver: DriverReach, union, grid: CoverageGrid) -> list[dict]:
     """Unvisited bins no road of the data holds, as connected regions with the road they need."""
     labels, n = label_components(driver.needs_road & ~union)

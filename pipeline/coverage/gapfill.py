@@ -1,85 +1,192 @@
-"""Closing coverage gaps: turn the gaps of a coverage.json into manoeuvres of the SUMO ego.
+"""Closing coverage gaps: turn the unvisited drivable bins of a coverage.json into ego manoeuvres.
 
-What reaches a gap, by its kind (coverage's `manoeuvre` and `flat_accel_mps2`, the moment of the
-gap's centre expressed as an acceleration on a flat road):
-- moment above what steady driving needs (climbs, kick-downs, standing starts): the ego is slowed
-  to the gap's lower speed on a free road and then re-accelerates with a maximum acceleration
-  drawn from what the gap's moments stand for (up to more than the car can give: full pedal);
-- light pedal at speed (cruise, descent): the ego eases off slowly from above the gap's speed
-  range to its lower end, so the driver holds a partial pedal below the road load;
-- standing starts also raise the share of sporty launches.
-Each event fires at a distance along the route where the posted limit is high enough, spread
-over the lap; `scenario new --fill-gaps` bakes the same plan into a scenario's [gap_filling].
+The coverage analysis says for every unvisited bin a driver can reach how it is held on the
+roads the data drove (`pipeline.coverage.reach`: steady, accelerating or decelerating, with the
+acceleration and the road grade). Bins are grouped into manoeuvres, each a speed programme of
+the SUMO ego (`pipeline.scenario.manoeuvres`):
+
+- ``accelerate``: slowed (or stopped) below a speed band, then through it at the acceleration
+  that puts the moment into the bins (kick-downs where it exceeds what the car gives, which
+  means full pedal; part-pedal accelerations in every speed band: leaving a town, overtaking on
+  a rural road, merging). On a flat stretch when the flat road holds the bins, else on a climb of
+  the grade the analysis found;
+- ``decelerate``: from above a speed band down through it at a gentle rate, the driver holding a
+  part pedal below the road load (lift-off and tip-in at speed, climbs that slow the car);
+- ``hold``: a steady speed for a while on a stretch of the grade the bins need (cruise at mid
+  and high speed, climbs and descents where the scenario has them);
+- ``crawl``: stop-and-go below 15 km/h on a town road, as in a queue (creep, gear lash);
+- ``limiter``: full pedal against the top-speed limiter where the posted limit allows it.
+
+Groups are formed per speed band and acceleration level (per speed and grade for holds), the
+largest first, at most `MAX_EVENTS` a lap; `place_events` then finds each a stretch of the route.
+`scenario new --fill-gaps` bakes the same plan into a scenario's [gap_filling].
 """
 
 from __future__ import annotations
 
 import json
+import math
 import random
+from collections import defaultdict
 from pathlib import Path
 
 
 from pipeline.errors import InputError
 from pipeline.scenario.manoeuvres import Manoeuvre, ManoeuvrePlan
-from vehicle.constants import MPS_PER_KMH
 
-MAX_EVENTS = 40
+MAX_EVENTS = 60
+CRAWL_MAX_MPS = 15.0 / 3.6        # stop-and-go in queues: below 15 km/h
+BAND_RADPS = 100.0                # speed bands of the accelerate / decelerate groups
+HOLD_BAND_RADPS = 50.0
+ACCEL_LEVEL_MPS2 = 0.4            # acceleration levels of a group
+FULL_PEDAL_PCT = 95.0
+KICK_DOWN_MPS2 = 6.0              # asked of a full-pedal manoeuvre: more than any car here gives
+HOLD_S = 6.0
+_REQUIRED = ("bin_width", "grid", "vehicle", "gaps", "unvisited_drivable", "driver_reach")
 
 
-def load_gaps(path: str | Path) -> list[dict]:
+def load_coverage_doc(path: str | Path, *, vehicle_name: str | None = None) -> dict:
+    """A coverage.json of `evtorque coverage`, checked: what the planner needs is there, and of
+    the same vehicle when ``vehicle_name`` is given (bins of another car are other bins)."""
     path = Path(path)
     try:
         doc = json.loads(path.read_text())
     except FileNotFoundError:
         raise InputError(f"{path}: file not found; expected a coverage.json from evtorque coverage") from None
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}: not valid JSON ({exc.msg} at line {exc.lineno})") from None
-    gaps = doc.get("gaps") if isinstance(doc, dict) else None
-    if not isinstance(gaps, list):
-        raise InputError(f"{path}: field 'gaps' missing; expected a coverage.json from evtorque coverage")
-    for i, gap in enumerate(gaps):
-        for key in ("size_bins", "speed_kmh", "flat_accel_mps2", "manoeuvre"):
-            if key not in gap:
-                raise InputError(f"{path}: gaps[{i}].{key} missing; expected the keys of evtorque coverage")
-    return gaps
+    except (IsADirectoryError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"{path}: not a coverage.json ({type(exc).__name__}); expected the JSON of "
+                         "evtorque coverage") from None
+    if not isinstance(doc, dict):
+        raise InputError(f"{path}: not a coverage.json (a {type(doc).__name__}); expected the JSON of evtorque coverage")
+    for key in _REQUIRED:
+        if key not in doc:
+            raise InputError(f"{path}: field '{key}' missing; expected a coverage.json of this evtorque version "
+                             "(run evtorque coverage again)")
+    ud = doc["unvisited_drivable"]
+    if not isinstance(ud, dict) or ud.get("columns") != ["pedal_pct", "omega_radps", "torque_nm", "kind",
+                                                         "accel_mps2", "grade_pct"] \
+            or not isinstance(ud.get("rows"), list):
+        raise InputError(f"{path}: field 'unvisited_drivable' is not the table evtorque coverage writes")
+    if vehicle_name is not None and doc["vehicle"] != vehicle_name:
+        raise InputError(f"{path}: coverage of vehicle {doc['vehicle']!r}; expected one of {vehicle_name!r} "
+                         "(the car this lap drives)")
+    return doc
 
 
-def plan_manoeuvres(gaps: list[dict], *, seed: int, max_events: int = MAX_EVENTS) -> ManoeuvrePlan:
-    """Manoeuvre kinds and speeds for the gaps (largest first); no route positions yet."""
+def _level(value: float, step: float) -> int:
+    return int(math.floor(value / step + 0.5))
+
+
+def plan_manoeuvres(doc: dict, vehicle, *, seed: int, max_events: int = MAX_EVENTS) -> ManoeuvrePlan:
+    """Manoeuvres for the unvisited drivable bins of a coverage document (largest groups first)."""
+    from vehicle import top_speed_mps
+    from vehicle.physics import road_load_force_n, torque_envelope_nm, wheel_force_n
+
     rng = random.Random(seed * 104729 + 17)
-    total = sum(max(int(g["size_bins"]), 1) for g in gaps) or 1
+    rows = doc["unvisited_drivable"]["rows"]
+    a_hold = float(doc["driver_reach"]["a_hold_mps2"])
+    r_i = vehicle.wheel_radius_m / vehicle.gear_ratio
+    top = float(top_speed_mps(vehicle))
+    groups: dict[tuple, list] = defaultdict(list)
+    for pedal, omega, torque, kind, accel, grade in rows:
+        v = omega * r_i
+        if v < CRAWL_MAX_MPS and kind != "decelerate":
+            groups[("crawl",)].append(v)
+        elif v >= 0.96 * top and pedal >= 50.0:
+            groups[("limiter",)].append(v)
+        elif kind == "steady":
+            groups[("hold", _level(omega, HOLD_BAND_RADPS), _level(grade, 1.0))].append(v)
+        elif kind == "accelerate":
+            a_flat = (float(wheel_force_n(torque, vehicle)) - float(road_load_force_n(v, 0.0, vehicle))) \
+                / vehicle.mass_equivalent_kg
+            full = pedal >= FULL_PEDAL_PCT
+            # on a flat road; faster than a_hold a passage leaves fewer samples than the dwell in
+            # the bin, so the manoeuvre passes twice (visits add up); bins that only a climb would
+            # hold for the dwell in one passage are listed by the analysis with that climb
+            passes = 1 if a_flat <= a_hold else 2
+            key = ("accelerate", int(omega // BAND_RADPS), "full" if full else _level(a_flat, ACCEL_LEVEL_MPS2), passes)
+            groups[key].append(v)
+        elif kind == "decelerate":
+            groups[("decelerate", int(omega // BAND_RADPS), _level(-accel, 0.3), _level(grade, 2.0))].append(v)
+    ranked = sorted(groups.items(), key=lambda kv: (-len(kv[1]), str(kv[0])))
+
+    def full_accel(v):  # what full pedal gives on the flat at v (the ego asks a little more)
+        env = float(torque_envelope_nm(v / r_i, vehicle))
+        return (float(wheel_force_n(env, vehicle)) - float(road_load_force_n(v, 0.0, vehicle))) \
+            / vehicle.mass_equivalent_kg + 0.2
+
     events: list[Manoeuvre] = []
-    standing = 0
-    for gap in gaps:
-        share = max(int(g_size := gap["size_bins"]), 1) / total
-        n = max(1, int(round(share * max_events))) if g_size >= 2 else 0
-        v_lo, v_hi = (float(v) * MPS_PER_KMH for v in gap["speed_kmh"])
-        if gap["manoeuvre"] == "standing_start" or v_hi < 4.0:
-            standing += n
-            continue
-        for _ in range(n):
-            if len(events) >= max_events:
-                break
-            v_from = max(rng.uniform(v_lo, v_hi - 0.3 * (v_hi - v_lo)), 3.0)
-            if gap["flat_accel_mps2"] > 0.2:
-                accel = min(4.8, max(0.6, rng.uniform(0.8, 2.2) * float(gap["flat_accel_mps2"])))
-                lo = max(v_from + 6.0, min(v_hi, v_from + 14.0))
-                events.append(Manoeuvre("reaccelerate", from_mps=round(v_from, 2), accel_mps2=round(accel, 2),
-                                        min_limit_mps=round(lo, 2), max_limit_mps=round(v_from + 25.0, 2)))
-            else:
-                lo = max(v_from + 4.0, min(v_hi, v_from + 10.0))
-                events.append(Manoeuvre("ease", from_mps=round(v_from, 2), rate_mps2=0.25,
-                                        min_limit_mps=round(lo, 2), max_limit_mps=round(v_from + 20.0, 2)))
-    sporty_share = min(0.8, 0.3 + 0.02 * standing)
-    return ManoeuvrePlan(tuple(events), round(sporty_share, 3), len(gaps))
+    for key, speeds in ranked:
+        if len(events) >= max_events:
+            break
+        events += _manoeuvres_for(key, speeds, rng, r_i=r_i, top=top, full_accel=full_accel)
+    return ManoeuvrePlan(tuple(events[:max_events]), None, len(doc["gaps"]))
 
 
-def scenario_adjustments(gaps: list[dict], params) -> dict:
-    """Generator parameters that help with gaps no manoeuvre reaches on the given roads.
+def _manoeuvres_for(key: tuple, speeds: list[float], rng: random.Random, *, r_i: float, top: float,
+                    full_accel) -> list[Manoeuvre]:
+    kind, n = key[0], len(speeds)
+    if kind == "crawl":
+        out = []
+        for _ in range(min(3, 1 + n // 20)):
+            phases = [(0.0, 1.5, 2.0)]
+            for _ in range(4):
+                phases += [(rng.uniform(1.5, 4.0), rng.uniform(0.3, 1.2), rng.uniform(0.5, 2.0)),
+                           (rng.uniform(0.0, 1.0), rng.uniform(0.5, 1.2), rng.uniform(0.0, 1.5))]
+            out.append(Manoeuvre("crawl", _rounded(phases), min_limit_mps=30 / 3.6, max_limit_mps=50 / 3.6 + 0.1,
+                                 length_m=250.0, target_bins=n))
+        return out
+    if kind == "limiter":
+        # up to the limiter at what the car still gives there, then held: full pedal against it
+        return [Manoeuvre("limiter", ((top, 0.3, 20.0),), min_limit_mps=top, length_m=top * 60.0, target_bins=n)]
+    if kind == "hold":
+        v = max(sum(speeds) / n, CRAWL_MAX_MPS)
+        g = float(key[2])
+        return [Manoeuvre("hold", _rounded([(v, 1.2, HOLD_S)]), min_limit_mps=v + 0.5, grade_min_pct=g - 0.75,
+                          grade_max_pct=g + 0.75, length_m=v * (HOLD_S + 4.0) + 100.0, target_bins=n)]
+    band, level = key[1], key[2]
+    v_lo, v_hi = band * BAND_RADPS * r_i, (band + 1) * BAND_RADPS * r_i
+    if kind == "accelerate":
+        passes = key[3]
+        v0 = max(0.0, v_lo - 1.5)
+        v1 = min(v_hi + 1.0, top)
+        a = min(KICK_DOWN_MPS2, full_accel(0.5 * (v0 + v1))) if level == "full" else max(0.3, level * ACCEL_LEVEL_MPS2)
+        start = (0.0, 2.0, 1.5) if v0 < 1.0 else (v0, 1.5, 1.0)
+        phases = [start, (v1, a, 0.5)] * passes
+        length = passes * ((v1 ** 2 - v0 ** 2) / (2.0 * min(a, 3.0)) + 30.0 * max(v0, 5.0) / 5.0) + 100.0
+        return [Manoeuvre("accelerate", _rounded(phases), min_limit_mps=v1 + 0.5, grade_min_pct=-1.5,
+                          grade_max_pct=1.5, length_m=length, target_bins=n)]
+    grade_level = key[3]
+    g_lo, g_hi = (-1.5, 1.5) if grade_level == 0 else (2.0 * grade_level - 1.0, 2.0 * grade_level + 1.5)
+    # decelerate: from above the band down through it
+    rate = max(0.15, level * 0.3)
+    v1, v0 = min(v_hi + 1.0, top), max(v_lo - 0.5, 0.0)
+    length = v1 * 3.0 + (v1 ** 2 - v0 ** 2) / (2.0 * rate) + 100.0
+    return [Manoeuvre("decelerate", _rounded([(v1, 1.2, 1.0), (v0, rate, 0.5)]), min_limit_mps=v1 + 0.5,
+                      grade_min_pct=g_lo, grade_max_pct=g_hi, length_m=length, target_bins=n)]
 
-    Moderate pedal at motorway speed on a climb: steeper motorway grades (up to 6 %).
+
+def _rounded(phases) -> tuple:
+    return tuple((round(a, 2), round(b, 3), round(c, 2)) for a, b, c in phases)
+
+
+def scenario_adjustments(doc: dict, params) -> dict:
+    """Generator parameters that help with bins no road of the scenario holds.
+
+    Bins that need a climb steeper than the motorway's at motorway speed: steeper motorway
+    grades (up to 6 %).
     """
-    fast_climbs = sum(g["size_bins"] for g in gaps if g["manoeuvre"] == "climb" and g["speed_kmh"][1] > 90.0)
+    fast_climbs = sum(n["size_bins"] for n in doc.get("needs_another_road", [])
+                      if n.get("grade_needed_pct") and n["grade_needed_pct"][0] > 0
+                      and n["bounds"]["omega_radps"][0] * params_r_over_i(doc) > 25.0)
     if fast_climbs >= 10:
         return {"highway_max_grade_pct": min(6.0, params.highway_max_grade_pct + 1.5)}
     return {}
+
+
+def params_r_over_i(doc: dict) -> float:
+    """r / i of the coverage's car, from its vehicle name (the planner's speeds from omega)."""
+    from vehicle.parameters import load_vehicle_params
+
+    car = load_vehicle_params(doc["vehicle"])
+    return car.wheel_radius_m / car.gear_ratio

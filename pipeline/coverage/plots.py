@@ -186,3 +186,30 @@ def coverage_markdown(summary: dict, *, max_gaps: int = 8) -> str:
     if figs:
         lines += ["", "## Figures", ""] + [f"![{Path(f).stem}]({f})" for f in figs]
     return "\n".join(lines) + "\n"
+
+
+def coverage_rounds_figure(history: list[dict], path: Path, *, target_pct: float | None = None) -> Path:
+    """Coverage against gap-filling round: drivable bins, all reachable 3-D bins, (S_D, ω) cells."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rounds = [e["round"] for e in history]
+    fig, ax = plt.subplots(figsize=(6.5, 4.0))
+    for key, label in (("coverage_drivable_pct", "drivable 3-D bins"), ("coverage_pct", "reachable 3-D bins"),
+                       ("coverage_2d_pct", "(S_D, ω) cells")):
+        ax.plot(rounds, [e[key] for e in history], marker="o", label=label)
+    if target_pct is not None:
+        ax.axhline(target_pct, color="0.4", ls="--", lw=1.0, label=f"target {target_pct:g} %")
+    ax.set_xticks(rounds)
+    ax.set_xlabel("gap-filling round (0: the given data)")
+    ax.set_ylabel("coverage (%)")
+    ax.set_ylim(0.0, 100.0)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right")
+    ax.set_title("Coverage by round")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

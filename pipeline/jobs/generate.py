@@ -13,6 +13,7 @@ from pathlib import Path
 
 from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
 from pipeline.dataset.io import write_dataset
+from pipeline.errors import InputError
 from pipeline.outputs import staged_output, write_json, write_table
 from pipeline.scenario.model import build_scenario, resolve_scenario
 from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
@@ -51,26 +52,50 @@ def _warm_vehicle(params) -> None:
 
 def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: str | Path | None = None,
              duration_s: float | None = None, regen: bool = False, progress=None,
-             plots: bool = False, fill_gaps: str | Path | None = None, overlap: bool = True) -> dict:
+             plots: bool = False, fill_gaps: str | Path | None = None, rounds: int | None = None,
+             target_pct: float | None = None, overlap: bool = True, say=None) -> dict:
     """Run the scenario with `seed`, drive the BEV after the ego, write the outputs.
 
     The SUMO ego's maximum speed is the car's top speed, so SUMO never asks for more than the car
     can do flat out. Same scenario sources, seed and parameters give the same bytes.
-    fill_gaps: a coverage.json whose gaps become ego manoeuvres (pipeline.coverage.gapfill).
+    fill_gaps: a coverage.json whose unvisited drivable bins become ego manoeuvres
+    (pipeline.coverage.gapfill). With ``rounds`` (and optionally ``target_pct``): gap filling in
+    rounds, see :func:`generate_rounds`.
     overlap: drive the BEV on the trace's chunks while SUMO drives on (a second core does the
     BEV); False drives it once SUMO is done (one core a job: what a batch on every core wants).
     The dataset is the same either way, bit for bit.
     """
-    from vehicle import top_speed_mps
-
+    if rounds is not None or target_pct is not None:
+        if fill_gaps is None:
+            raise InputError("rounds / target_pct: given without fill_gaps; expected --fill-gaps COVERAGE.json")
+        return generate_rounds(scenario, seed, out_dir, fill_gaps, rounds=1 if rounds is None else rounds,
+                               target_pct=target_pct, vehicle=vehicle, duration_s=duration_s, regen=regen,
+                               say=say, plots=plots, overlap=overlap)
     wall0 = time.perf_counter()
     params = _vehicle(vehicle)
     plan = None
     if fill_gaps is not None:
-        from pipeline.coverage.gapfill import load_gaps, plan_manoeuvres
+        from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
 
-        plan = plan_manoeuvres(load_gaps(fill_gaps), seed=seed)
+        plan = plan_manoeuvres(load_coverage_doc(fill_gaps, vehicle_name=params.name), params, seed=seed)
     built = build_scenario(resolve_scenario(scenario))
+    lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
+                     progress=progress, overlap=overlap, plan_source=str(fill_gaps) if fill_gaps else None)
+    with staged_output(out_dir) as stage:
+        summary = _write_lap(stage, lap, plots=plots)
+        summary["wall_s"] = round(time.perf_counter() - wall0, 3)
+        write_json(stage / "summary.json", summary)
+    return summary
+
+
+def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source) -> dict:
+    """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
+    from pipeline.scenario.manoeuvres import ManoeuvrePlan
+    from vehicle import top_speed_mps
+
+    if plan is None and built.scenario.config.get("gap_filling"):  # baked in by scenario new --fill-gaps
+        plan = ManoeuvrePlan.from_dict(built.scenario.config["gap_filling"],
+                                       where=f"scenario {built.scenario.name}: [gap_filling]")
     # the BEV kernel loads in a thread while SUMO starts, then drives each chunk of the trace as
     # it arrives (SUMO runs on in its own process): the lap's BEV run is done when SUMO is
     warm = threading.Thread(target=_warm_vehicle, args=(params,), daemon=True)
@@ -89,29 +114,158 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     for key in ("traffic_light_stops", "teleports", "collisions"):
         summary[key] = tsum[key]
     summary["road_class_share"] = tsum["road_class_share"]
-    if stats["gap_events_planned"]:
-        summary["gap_filling"] = {"events_planned": stats["gap_events_planned"],
-                                  "events_done": stats["gap_events_done"],
-                                  "events_skipped": stats["gap_events_skipped"],
-                                  "from": str(fill_gaps) if fill_gaps else "scenario [gap_filling]"}
+    if plan is not None:
+        summary["gap_filling"] = _manoeuvre_report(plan, stats, summary["duration_s"], plan_source)
     summary.update(scenario=sc.name, seed=int(seed), vehicle=str(vehicle or DEFAULT_VEHICLE),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
     common = {"source": sc.name, "seed": str(int(seed)), "sample_time_s": str(sc.step_length_s),
               "gap_plan": json.dumps(plan.as_dict() if plan else None, sort_keys=True),
               "scenario": json.dumps(sc.config, sort_keys=True, default=str),
               "scenario_sources_hash": built.sources_hash}
-    with staged_output(out_dir) as stage:
-        summary["trace_hash"] = write_table(trace, stage / "trace.parquet", {
-            **common, "kind": "sumo-ego-trace", "columns": TRACE_COLUMNS})
-        summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet",
-                                                {**common, "regen": str(bool(regen))}, params)
-        if plots:
-            from pipeline.report.figures import dataset_figures
+    return {"trace": trace, "df": df, "summary": summary, "common": common, "params": params,
+            "regen": regen, "title": f"{sc.name}, seed {seed}"}
 
-            summary["figures"] = dataset_figures(df, stage, title=f"{sc.name}, seed {seed}")
-        summary["wall_s"] = round(time.perf_counter() - wall0, 3)
+
+def _write_lap(stage: Path, lap: dict, *, plots: bool) -> dict:
+    summary, common = lap["summary"], lap["common"]
+    summary["trace_hash"] = write_table(lap["trace"], stage / "trace.parquet", {
+        **common, "kind": "sumo-ego-trace", "columns": TRACE_COLUMNS})
+    summary["dataset_hash"] = write_dataset(lap["df"], stage / "dataset.parquet",
+                                            {**common, "regen": str(bool(lap["regen"]))}, lap["params"])
+    if plots:
+        from pipeline.report.figures import dataset_figures
+
+        summary["figures"] = dataset_figures(lap["df"], stage, title=lap["title"])
+    return summary
+
+
+def _manoeuvre_report(plan, stats: dict, lap_s: float, plan_source: str | None) -> dict:
+    """Manoeuvres planned, placed, done, failed (SUMO could not carry them out) and skipped, and
+    the lap time each kind took."""
+    log = stats.get("manoeuvre_log", [])
+    by_kind: dict[str, dict] = {}
+    for kind, _at, t0, t1, status in log:
+        k = by_kind.setdefault(kind, {"done": 0, "failed": 0, "skipped": 0, "time_s": 0.0})
+        k["done" if status == "done" else "failed" if status == "failed" else "skipped"] += 1
+        if t0 is not None and t1 is not None:
+            k["time_s"] += t1 - t0
+    for k in by_kind.values():
+        k["time_s"] = round(k["time_s"], 1)
+        k["lap_time_share_pct"] = round(100.0 * k["time_s"] / lap_s, 2) if lap_s else 0.0
+    return {"events_planned": len(plan.events), "events_placed": stats["gap_events_planned"],
+            "events_done": stats["gap_events_done"], "events_failed": stats.get("gap_events_failed", 0),
+            "events_skipped": stats["gap_events_skipped"], "by_kind": dict(sorted(by_kind.items())),
+            "from": plan_source or "scenario [gap_filling]"}
+
+
+MAX_ROUNDS = 10
+
+
+def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_gaps: str | Path, *,
+                    rounds: int, target_pct: float | None = None, vehicle: str | Path | None = None,
+                    duration_s: float | None = None, regen: bool = False, say=None, plots: bool = False,
+                    overlap: bool = True) -> dict:
+    """Gap filling in rounds: coverage -> plan -> lap -> coverage, until ``target_pct`` or ``rounds``.
+
+    The coverage.json (of `evtorque coverage`) names the datasets it is of; every round plans
+    manoeuvres for the bins still unvisited by those datasets and the rounds before, drives a lap
+    with them (``round_<k>/``: dataset.parquet, trace.parquet, summary.json) and analyses the
+    coverage of all of them together (``round_<k>/coverage/``, same bins as the given file).
+    ``target_pct`` is the coverage of the drivable bins (`coverage.json: driver_reach`) at which
+    to stop. Writes ``summary.json`` with every round's coverage, manoeuvres done / failed and
+    added lap time, and ``coverage_rounds.png``. ``say``: called with a line per round.
+    """
+    from pipeline.coverage.analysis import coverage
+    from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
+
+    wall0 = time.perf_counter()
+    if isinstance(rounds, bool) or not isinstance(rounds, int) or not 1 <= rounds <= MAX_ROUNDS:
+        raise InputError(f"rounds: got {rounds!r}; expected a whole number of rounds, 1..{MAX_ROUNDS}")
+    if target_pct is not None:
+        try:
+            target_pct = float(target_pct)
+        except (TypeError, ValueError):
+            raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %") from None
+        if not 0.0 < target_pct <= 100.0:
+            raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %")
+    params = _vehicle(vehicle)
+    fill_gaps = Path(fill_gaps)
+    doc = load_coverage_doc(fill_gaps, vehicle_name=params.name)
+    widths = doc["bin_width"]
+    base = [_dataset_path(d["path"], fill_gaps) for d in doc["datasets"]]
+    built = build_scenario(resolve_scenario(scenario))
+    history = [_round_entry(0, doc)]
+    base_s = _base_lap_s(base, built.scenario.name, seed)
+    paths = list(base)
+    with staged_output(out_dir) as stage:
+        for r in range(1, rounds + 1):
+            if target_pct is not None and history[-1]["coverage_drivable_pct"] >= target_pct:
+                break
+            if say:
+                say(f"round {r}/{rounds}: {len(doc['unvisited_drivable']['rows'])} drivable bins unvisited, "
+                    f"coverage {history[-1]['coverage_drivable_pct']:.1f} %")
+            plan = plan_manoeuvres(doc, params, seed=seed * 1000 + r)
+            lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
+                             progress=None, overlap=overlap, plan_source=str(fill_gaps) if r == 1 else f"round {r - 1}")
+            rdir = stage / f"round_{r}"
+            rdir.mkdir()
+            lap_summary = _write_lap(rdir, lap, plots=plots)
+            write_json(rdir / "summary.json", lap_summary)
+            paths.append(rdir / "dataset.parquet")
+            doc = coverage(paths, rdir / "coverage", vehicle=params, pedal_bin_pct=widths["pedal_pct"],
+                           omega_bin_radps=widths["omega_radps"], torque_bin_nm=widths["torque_nm"],
+                           min_dwell_samples=doc["min_dwell_samples"], figures=False)
+            entry = _round_entry(r, doc)
+            gf = lap_summary["gap_filling"]
+            entry.update({k: gf[k] for k in ("events_planned", "events_placed", "events_done", "events_failed",
+                                             "events_skipped", "by_kind")},
+                         duration_s=lap_summary["duration_s"], tracking_rmse_mps=lap_summary["tracking_rmse_mps"],
+                         added_lap_time_s=None if base_s is None else round(lap_summary["duration_s"] - base_s, 1),
+                         dataset=f"round_{r}/dataset.parquet")
+            history.append(entry)
+        from pipeline.coverage.plots import coverage_rounds_figure
+
+        figure = coverage_rounds_figure(history, stage / "coverage_rounds.png", target_pct=target_pct)
+        summary = {"scenario": built.scenario.name, "seed": int(seed), "vehicle": str(vehicle or DEFAULT_VEHICLE),
+                   "from": str(fill_gaps), "rounds_requested": rounds, "target_pct": target_pct,
+                   "rounds_done": len(history) - 1, "rounds": history,
+                   "target_reached": None if target_pct is None else history[-1]["coverage_drivable_pct"] >= target_pct,
+                   "datasets": [e["dataset"] for e in history[1:]], "figures": [figure.name],
+                   "wall_s": round(time.perf_counter() - wall0, 3)}
         write_json(stage / "summary.json", summary)
     return summary
+
+
+def _dataset_path(path: str, coverage_json: Path) -> Path:
+    p = Path(path)
+    p = p if p.is_absolute() else coverage_json.parent / p
+    if not p.is_file():
+        raise InputError(f"{coverage_json}: dataset {path} of the coverage is not there; expected the "
+                         "datasets the coverage was made of")
+    return p
+
+
+def _base_lap_s(paths, scenario_name: str, seed: int) -> float | None:
+    """Duration of the datasets' own lap of this scenario and seed (the lap without manoeuvres)."""
+    from pipeline.outputs import read_metadata
+
+    for p in paths:
+        meta = read_metadata(p)
+        if meta.get("source") == scenario_name and meta.get("seed") == str(int(seed)) \
+                and meta.get("gap_plan") in (None, "null"):
+            import pyarrow.parquet as pq
+
+            n = pq.ParquetFile(p).metadata.num_rows
+            return round(n * float(meta.get("sample_time_s", 0.1)), 1)
+    return None
+
+
+def _round_entry(r: int, doc: dict) -> dict:
+    dr = doc["driver_reach"]
+    return {"round": r, "coverage_pct": doc["coverage_pct"],
+            "coverage_drivable_pct": dr["coverage_drivable_pct"],
+            "coverage_2d_pct": doc["coverage_2d"]["pedal_pct-omega_radps"]["coverage_pct"],
+            "needs_road_bins": dr["needs_road_bins"], "unvisited_drivable_bins": len(doc["unvisited_drivable"]["rows"])}
 
 
 def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None = None, seed: int = 0,

@@ -584,7 +584,7 @@ def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Ne
     if gap_plan:
         out += ["", "[gap_filling]",
                 "# manoeuvres that close coverage gaps (from `scenario new --fill-gaps coverage.json`)",
-                f"sporty_share = {gap_plan.sporty_share!r}",
+                *([f"sporty_share = {gap_plan.sporty_share!r}"] if gap_plan.sporty_share is not None else []),
                 f"gaps_used = {gap_plan.gaps_used!r}",
                 "events = [", *(f"    {toml_value(e.as_dict())}," for e in gap_plan.events), "]"]
     return "\n".join(out) + "\n"

@@ -60,7 +60,7 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
                                        where=f"scenario {built.scenario.name}: [gap_filling]")
     events = place_events(plan, built.route_info(), seed=seed) if plan else ()
     req = make_request(built, seed, duration_s=duration_s, events=events, **ego)
-    if plan:
+    if plan and plan.sporty_share is not None:
         req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan.sporty_share})
     result = run_trace(req, progress=progress, on_rows=on_rows)
     info = req.route_info

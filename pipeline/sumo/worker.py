@@ -43,6 +43,13 @@ from pipeline.errors import InputError, SimulationError
 
 RED_STATES = set("rRyYu")
 KICK_DOWN_LIMIT_MAX_MPS = 100.0 / 3.6 + 0.5  # limits up to 100 km/h: roads where people kick down
+# gap-filling manoeuvres (pipeline.scenario.manoeuvres): the acceleration cap while one runs (its
+# own rates decide), and when one counts as failed: the ego further than BLOCKED_MPS below the
+# commanded speed for BLOCKED_S; one not fired within TRIGGER_WINDOW_M of its point is skipped
+MANOEUVRE_ACCEL_MPS2 = 6.0
+BLOCKED_MPS = 2.0
+BLOCKED_S = 4.0
+TRIGGER_WINDOW_M = 1500.0
 
 
 @dataclass(frozen=True)
@@ -319,6 +326,38 @@ class _HumanEgo:
             self.cap = cap
 
 
+class _Programme:
+    """A manoeuvre's speed programme (`pipeline.scenario.manoeuvres`), one command a step.
+
+    Phases (to_mps, rate_mps2, hold_s) from the ego's speed at the trigger: the commanded speed
+    ramps to each target at its rate and is held there; ``step`` says "done" after the last hold,
+    "failed" when the ego stayed `BLOCKED_MPS` below the command for `BLOCKED_S` (a leader, a
+    red light: SUMO's safety checks stay on), else None.
+    """
+
+    def __init__(self, event: dict, v0_mps: float, t0_s: float, dt_s: float):
+        self.event, self.phases, self.i = event, event["phases"], 0
+        self.v_cmd, self.v_sent, self.hold_left = float(v0_mps), -1.0, None
+        self.t0, self.dt, self.blocked_s = t0_s, dt_s, 0.0
+
+    def step(self, speed_mps: float) -> str | None:
+        to, rate, hold = self.phases[self.i]
+        if self.hold_left is None:
+            dv = rate * self.dt
+            if abs(to - self.v_cmd) <= dv:
+                self.v_cmd, self.hold_left = to, hold
+            else:
+                self.v_cmd += dv if to > self.v_cmd else -dv
+        else:
+            self.hold_left -= self.dt
+            if self.hold_left <= 1e-9:
+                self.i, self.hold_left = self.i + 1, None
+                if self.i == len(self.phases):
+                    return "done"
+        self.blocked_s = self.blocked_s + self.dt if speed_mps < self.v_cmd - BLOCKED_MPS else 0.0
+        return "failed" if self.blocked_s > BLOCKED_S else None
+
+
 def ego_reader(vehicle):
     """read() -> the ego's row (R_* order) with plain getters (libsumo raises once it has left).
 
@@ -394,8 +433,9 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     last_k = -1
     human_every = max(1, int(round(1.0 / req.step_length_s)))  # the acceleration cap follows the speed each second
     events = list(req.events)
-    event, event_phase, event_t0 = None, "", 0.0
-    events_done = events_skipped = 0
+    programme = None
+    events_done = events_skipped = events_failed = 0
+    manoeuvre_log: list[tuple] = []
     bubble = _Bubble(sim, info, req.traffic, rng)
     if req.record_demand:
         bubble.demand_log = []
@@ -472,7 +512,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
                                merging=on_ramp or last_ramp)
                 last_k = k
             last_ramp = on_ramp
-            if event is None and step % human_every == 0:
+            if programme is None and step % human_every == 0:
                 human.keep_accel(speed)
         at_red = False
         if speed < 0.1:
@@ -495,31 +535,32 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
             ego_pos = bubble.start_list[k] + veh.getLanePosition("ego") if not veh.getRoadID("ego").startswith(":") \
                 else bubble.start_list[min(k + 1, len(edges) - 1)]
             max_vehicles = max(max_vehicles, bubble.update(now, ego_pos) + 1)
-            if event is None and events and ego_pos >= events[0]["at_m"]:
+            if programme is None and events and ego_pos >= events[0]["at_m"]:
                 e0 = events[0]
-                if ego_pos > e0["at_m"] + 2000.0:
+                if ego_pos > e0["at_m"] + TRIGGER_WINDOW_M:
                     events.pop(0)
                     events_skipped += 1
-                elif speed >= e0["from_mps"] + 3.0 and e0["min_limit_mps"] - 0.1 <= speed_by_index[k] \
-                        <= e0.get("max_limit_mps", 1e9):
-                    event, event_phase, event_t0 = events.pop(0), "slow", now
-                    rate = e0.get("rate_mps2", 1.2)
-                    event["duration_s"] = (speed - e0["from_mps"]) / rate
-                    veh.slowDown("ego", e0["from_mps"], event["duration_s"])
-            elif event is not None:
-                if event_phase == "slow" and (speed <= event["from_mps"] + 0.5
-                                              or now - event_t0 > event["duration_s"] + 10.0):
-                    veh.setSpeed("ego", -1.0)
-                    veh.setAccel("ego", event.get("accel_mps2") or (human.draw_accel() if human else
-                                 req.ego_accel_mps2 or 2.6))
-                    event_phase, event_t0 = "go", now
-                elif event_phase == "go" and (speed >= speed_by_index[k] - 1.0 or now - event_t0 > 60.0):
-                    if human is not None:
-                        human.episode(kick_down=False)
-                    elif req.ego_accel_mps2:
-                        veh.setAccel("ego", req.ego_accel_mps2)
-                    event = None
-                    events_done += 1
+                    manoeuvre_log.append((e0["kind"], e0["at_m"], now, now, "skipped"))
+                elif e0["min_limit_mps"] - 0.1 <= speed_by_index[k] <= e0.get("max_limit_mps", 1e9):
+                    programme = _Programme(events.pop(0), speed, now, dt)
+                    veh.setAccel("ego", MANOEUVRE_ACCEL_MPS2)
+        if programme is not None:
+            status = programme.step(speed)
+            if status is None:
+                if programme.v_cmd != programme.v_sent:
+                    veh.setSpeed("ego", programme.v_cmd)
+                    programme.v_sent = programme.v_cmd
+            else:
+                veh.setSpeed("ego", -1.0)
+                if human is not None:
+                    human.episode(kick_down=False)
+                else:
+                    veh.setAccel("ego", req.ego_accel_mps2 or 2.6)
+                e = programme.event
+                manoeuvre_log.append((e["kind"], e["at_m"], programme.t0, simulation.getTime(), status))
+                events_done += status == "done"
+                events_failed += status == "failed"
+                programme = None
         if step % report_every == 0:
             channel.put(("progress", (simulation.getTime(), ev[R_DISTANCE])))
         if len(rows) >= chunk_rows:
@@ -532,13 +573,19 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     if req.duration_s is None and not arrived:
         raise SimulationError(f"ego did not finish the lap within max_duration_s={req.max_duration_s:.0f} s "
                               f"(at {ev[R_DISTANCE]:.0f} m of {info['length_m']:.0f} m)")
+    if programme is not None:  # still running when the lap (or --duration) ended: not done
+        e = programme.event
+        manoeuvre_log.append((e["kind"], e["at_m"], programme.t0, programme.t0, "unfinished"))
+        events_skipped += 1
     stats = {
         "arrived": arrived,
         "teleports": teleports,
         "collisions": collisions,
         "traffic_light_stops": red_events,
         "gap_events_done": events_done,
+        "gap_events_failed": events_failed,
         "gap_events_skipped": events_skipped + len(events),
+        "manoeuvre_log": manoeuvre_log + [(e["kind"], e["at_m"], None, None, "not reached") for e in events],
         "background_inserted": bubble.inserted,
         "background_removed_behind": bubble.removed_behind,
         "max_vehicles": max_vehicles,

@@ -1,17 +1,19 @@
-"""Gap filling: coverage gaps -> ego manoeuvres -> a dataset that covers more."""
+"""Gap filling: unvisited drivable bins -> ego manoeuvres -> laps that cover more, in rounds."""
 
 import json
 import tomllib
 
+import numpy as np
 import pytest
 
 from pipeline.cli import main
 from pipeline.coverage.analysis import coverage
+from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
 from pipeline.errors import InputError
-from pipeline.coverage.gapfill import load_gaps, plan_manoeuvres
-from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
 from pipeline.jobs.generate import generate
+from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
 from pipeline.scenario.model import build_scenario, load_scenario
+from vehicle import load_vehicle_params
 
 
 @pytest.fixture(scope="module")
@@ -25,34 +27,76 @@ def base(tmp_path_factory):
     return root, sc, cov
 
 
-def test_one_round_of_gap_filling_raises_coverage(base):
-    root, sc, cov0 = base
-    summary = generate(sc, 1, root / "filled", fill_gaps=root / "cov" / "coverage.json")
-    assert summary["gap_filling"]["events_done"] >= 3
-    assert summary["tracking_rmse_mps"] < 1.0
-    # the filled lap visits bins the lap did not: together they cover clearly more
-    both = coverage([root / "lap" / "dataset.parquet", root / "filled" / "dataset.parquet"], root / "cov1",
-                    figures=False)
-    assert both["coverage_pct"] > cov0["coverage_pct"] + 2.0
-
-
-def test_plan_is_deterministic_and_events_sit_where_the_limit_allows(base):
+@pytest.fixture(scope="module")
+def rounds(base):
     root, sc, _ = base
-    gaps = load_gaps(root / "cov" / "coverage.json")
-    plan = plan_manoeuvres(gaps, seed=3)
-    assert plan == plan_manoeuvres(gaps, seed=3)
+    return generate(sc, 1, root / "rounds", fill_gaps=root / "cov" / "coverage.json", rounds=2)
+
+
+def test_rounds_raise_coverage_and_report_every_round(base, rounds):
+    root, _, cov0 = base
+    hist = rounds["rounds"]
+    assert [e["round"] for e in hist] == [0, 1, 2] and rounds["rounds_done"] == 2
+    assert hist[0]["coverage_drivable_pct"] == cov0["driver_reach"]["coverage_drivable_pct"]
+    # each round visits bins the data before it did not
+    assert hist[1]["coverage_drivable_pct"] > hist[0]["coverage_drivable_pct"] + 5.0
+    assert hist[2]["coverage_drivable_pct"] > hist[1]["coverage_drivable_pct"]
+    assert hist[2]["coverage_2d_pct"] > hist[0]["coverage_2d_pct"]
+    for e in hist[1:]:
+        assert e["events_done"] >= 3
+        assert e["events_done"] + e["events_failed"] + e["events_skipped"] == e["events_placed"] <= e["events_planned"]
+        assert sum(k["done"] for k in e["by_kind"].values()) == e["events_done"]
+        assert e["tracking_rmse_mps"] < 1.0
+        assert e["added_lap_time_s"] is not None
+        assert 0.0 < sum(k["lap_time_share_pct"] for k in e["by_kind"].values()) < 60.0
+    out = root / "rounds"
+    assert json.loads((out / "summary.json").read_text())["rounds"] == json.loads(json.dumps(hist))
+    assert (out / "coverage_rounds.png").read_bytes()[:4] == b"\x89PNG"
+    # the round's coverage is of the given data and every round so far
+    c2 = json.loads((out / "round_2" / "coverage" / "coverage.json").read_text())
+    assert len(c2["datasets"]) == 3 and c2["coverage_pct"] == hist[2]["coverage_pct"]
+    lap2 = json.loads((out / "round_2" / "summary.json").read_text())
+    assert lap2["gap_filling"]["from"] == "round 1"
+
+
+def test_target_stops_the_rounds(base, tmp_path, rounds):
+    root, sc, _ = base
+    target = rounds["rounds"][1]["coverage_drivable_pct"] - 0.5  # reached after round 1
+    s = generate(sc, 1, tmp_path / "t", fill_gaps=root / "cov" / "coverage.json", rounds=3, target_pct=target)
+    assert s["rounds_done"] == 1 and s["target_reached"] is True
+    assert not (tmp_path / "t" / "round_2").exists()
+
+
+def test_plan_covers_every_kind_and_events_sit_where_limit_and_grade_allow(base):
+    root, sc, _ = base
+    doc = load_coverage_doc(root / "cov" / "coverage.json")
+    car = load_vehicle_params("leaf_2011")
+    plan = plan_manoeuvres(doc, car, seed=3)
+    assert plan == plan_manoeuvres(doc, car, seed=3)
     assert ManoeuvrePlan.from_dict(plan.as_dict()) == plan  # the form scenario.toml stores
+    kinds = {e.kind for e in plan.events}
+    assert {"accelerate", "crawl"} <= kinds
+    assert sum(e.target_bins for e in plan.events if e.kind == "accelerate") > 0
+    for e in plan.events:
+        if e.kind == "crawl":  # stop-and-go below 15 km/h
+            assert max(p[0] for p in e.phases) < 15 / 3.6
+        if e.kind == "accelerate":
+            assert e.phases[-1][0] <= e.min_limit_mps  # never above the posted limit
     info = build_scenario(load_scenario(sc)).route_info()
     events = place_events(plan, info, seed=3)
     assert events and [e["at_m"] for e in events] == sorted(e["at_m"] for e in events)
-    starts, pos = {}, 0.0
+    assert all(b["at_m"] - a["at_m"] > 700.0 for a, b in zip(events, events[1:]))
+    starts, pos = [], 0.0
     for e in info["edges"]:
-        starts[e["id"]] = (pos, pos + e["length_m"], e["speed_mps"])
+        starts.append((pos, pos + e["length_m"], e["speed_mps"]))
         pos += e["length_m"]
+    d = np.asarray(info["profile_distance_m"])
+    grade = 100.0 * np.diff(info["profile_elevation_m"]) / np.maximum(np.diff(d), 1e-6)
     for ev in events:
-        limit = next(v for a, b, v in starts.values() if a <= ev["at_m"] < b)
+        limit = next(v for a, b, v in starts if a <= ev["at_m"] < b)
         assert ev["min_limit_mps"] - 0.1 <= limit <= ev["max_limit_mps"]
-        assert ev["from_mps"] < limit
+        g = float(np.interp(ev["at_m"], d[:-1], grade))
+        assert ev["grade_min_pct"] - 0.5 <= g <= ev["grade_max_pct"] + 0.5
 
 
 def test_scenario_new_bakes_the_plan_into_the_scenario(base, tmp_path):
@@ -69,12 +113,29 @@ def test_scenario_new_bakes_the_plan_into_the_scenario(base, tmp_path):
     assert summary["gap_filling"]["events_done"] >= 1
 
 
-def test_bad_coverage_file(tmp_path):
+def test_bad_coverage_file_and_round_options(base, tmp_path, capsys):
+    root, sc, _ = base
     with pytest.raises(InputError, match="not found"):
-        load_gaps(tmp_path / "none.json")
+        load_coverage_doc(tmp_path / "none.json")
     (tmp_path / "x.json").write_text("{")
-    with pytest.raises(InputError, match="not valid JSON"):
-        load_gaps(tmp_path / "x.json")
-    (tmp_path / "y.json").write_text(json.dumps({"gaps": [{"size_bins": 3}]}))
-    with pytest.raises(InputError, match=r"gaps\[0\]\.speed_kmh missing"):
-        load_gaps(tmp_path / "y.json")
+    with pytest.raises(InputError, match="not a coverage.json"):
+        load_coverage_doc(tmp_path / "x.json")
+    (tmp_path / "y.json").write_text(json.dumps({"gaps": []}))
+    with pytest.raises(InputError, match="field 'bin_width' missing"):
+        load_coverage_doc(tmp_path / "y.json")
+    cov = root / "cov" / "coverage.json"
+    with pytest.raises(InputError, match="coverage of vehicle 'leaf_2011'; expected one of 'compact_150kw'"):
+        load_coverage_doc(cov, vehicle_name="compact_150kw")
+    for argv, words in ((["--rounds", "0"], "rounds: got 0"), (["--rounds", "-2"], "rounds: got -2"),
+                        (["--rounds", "2", "--target-pct", "0"], "target_pct: got 0.0"),
+                        (["--rounds", "2", "--target-pct", "101"], "target_pct: got 101.0"),
+                        (["--fill-gaps", str(cov), "--rounds", "1", "--vehicle", "compact_150kw"], "vehicle 'leaf_2011'")):
+        out = tmp_path / f"o{len(words)}"
+        fill = [] if "--fill-gaps" in argv else ["--fill-gaps", str(cov)]
+        assert main(["generate", "--scenario", str(sc), "--seed", "1", "--out", str(out), *fill, *argv]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and words in err[0], err
+        assert not out.exists()
+    assert main(["generate", "--scenario", str(sc), "--seed", "1", "--out", str(tmp_path / "n"),
+                 "--rounds", "2"]) == 2
+    assert "without fill_gaps" in capsys.readouterr().err
