@@ -187,7 +187,7 @@ def cmd_run(args) -> int:
     bar, update = _lap_progress(DEFAULT_SCENARIO)
     try:
         summary = run_main_job(out, progress=update, stage=lambda name: print(f"[evtorque run] {name}", flush=True),
-                               train_progress=_train_progress)
+                               train_progress=_train_progress, fill_rounds=args.fill_rounds)
     finally:
         bar.close()
     lap = summary["lap"]
@@ -197,6 +197,11 @@ def cmd_run(args) -> int:
           f"torque max {lap['torque_max_nm']:.0f} Nm, tracking RMSE {lap['tracking_rmse_mps']:.2f} m/s)")
     print(f"  cycles: {', '.join(str(out / 'cycles' / n) for n in summary['cycles'])}")
     print(f"  coverage: {out / 'coverage'} ({summary['coverage_pct']:.1f} % of the reachable bins)")
+    tc = summary.get("training_coverage")
+    if tc:
+        print(f"  training data (lap + {len(tc['rounds'])} gap-filled laps): {tc['coverage_drivable_pct']:.1f} % of the "
+              f"drivable bins, {tc['coverage_2d_pct']:.1f} % of the (S_D, omega) cells (lap alone "
+              f"{tc['lap_only']['coverage_drivable_pct']:.1f} / {tc['lap_only']['coverage_2d_pct']:.1f} %)")
     print(f"  model: {out / 'model'}")
     fmu = summary["fmu"]
     print(f"  FMU: {fmu['path']} (FMI {fmu['fmi_version']} co-simulation, GUID {fmu['guid']}, "
@@ -295,6 +300,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="main job on the built-in defaults")
     p.add_argument("--out", default="runs/default", help="output folder (default runs/default)")
+    p.add_argument("--fill-rounds", type=int, default=3, metavar="N",
+                   help="gap-filling rounds whose manoeuvres join the training data (default 3; 0: the lap alone)")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("scenario", help="list, build, create or import scenarios")

@@ -47,6 +47,8 @@ class DatasetFile:
                              "expected a number of seconds") from None
         if "t_s" in self.frame and len(self.frame) >= 2:
             steps = np.diff(self.frame["t_s"].to_numpy(dtype=np.float64))
+            if SEGMENT_COLUMN in self.frame:  # the grid is even inside each segment
+                steps = steps[np.diff(self.frame[SEGMENT_COLUMN].to_numpy()) == 0]
             dt = float(np.median(steps))
             even = np.isclose(steps, dt, rtol=1e-6, atol=1e-9)
             if not (np.isfinite(steps).all() and dt > 0 and even.all()):
@@ -55,6 +57,11 @@ class DatasetFile:
                                  f"{bad + 1}, median {dt:g} s); expected a uniform time grid")
             sample_time_s = dt
         return sample_time_s
+
+
+# A dataset may hold several experiments (stretches cut from laps): rows with one value of this
+# column are one experiment on an even time grid; identification never joins two.
+SEGMENT_COLUMN = "segment"
 
 
 def _not_parquet(path: Path, exc: Exception) -> InputError:

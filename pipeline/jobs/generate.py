@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 
 from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
-from pipeline.dataset.io import write_dataset
+from pipeline.dataset.io import SEGMENT_COLUMN, write_dataset
 from pipeline.errors import InputError
 from pipeline.outputs import staged_output, write_json, write_table
 from pipeline.scenario.model import build_scenario, resolve_scenario
@@ -155,7 +155,38 @@ def _manoeuvre_report(plan, stats: dict, lap_s: float, plan_source: str | None) 
     return {"events_planned": len(plan.events), "events_placed": stats["gap_events_planned"],
             "events_done": stats["gap_events_done"], "events_failed": stats.get("gap_events_failed", 0),
             "events_skipped": stats["gap_events_skipped"], "by_kind": dict(sorted(by_kind.items())),
-            "from": plan_source or "scenario [gap_filling]"}
+            "from": plan_source or "scenario [gap_filling]",
+            "log": [{"kind": kind, "at_m": at, "t_start_s": t0, "t_end_s": t1, "status": status}
+                    for kind, at, t0, t1, status in log]}
+
+
+SEGMENT_BEFORE_S = 10.0   # a manoeuvre's stretch starts this long before it (the approach) ...
+SEGMENT_AFTER_S = 5.0     # ... and ends this long after it (back to normal driving)
+
+
+def manoeuvre_segments(df, log: list[dict]):
+    """The stretches of a filled lap around its manoeuvres that were carried out, as one table
+    with a ``segment`` column (overlapping stretches merged), or None without any."""
+    import numpy as np
+
+    t = df["t_s"].to_numpy(dtype=float)
+    spans = sorted((e["t_start_s"] - SEGMENT_BEFORE_S, e["t_end_s"] + SEGMENT_AFTER_S) for e in log
+                   if e["status"] == "done")
+    merged: list[list[float]] = []
+    for a, b in spans:
+        if merged and a <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], b)
+        else:
+            merged.append([a, b])
+    seg = np.full(len(t), -1, dtype=np.int32)
+    for k, (a, b) in enumerate(merged):
+        seg[(t >= a) & (t <= b)] = k
+    keep = seg >= 0
+    if not keep.any():
+        return None
+    out = df.loc[keep].reset_index(drop=True)
+    out[SEGMENT_COLUMN] = seg[keep]
+    return out
 
 
 MAX_ROUNDS = 10
@@ -210,6 +241,11 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
             rdir = stage / f"round_{r}"
             rdir.mkdir()
             lap_summary = _write_lap(rdir, lap, plots=plots)
+            segments = manoeuvre_segments(lap["df"], lap_summary["gap_filling"]["log"])
+            if segments is not None:  # the stretches that hold the manoeuvres: compact training data
+                lap_summary["gap_filling"]["segments_samples"] = int(len(segments))
+                write_dataset(segments, rdir / "manoeuvres.parquet", {**lap["common"], "regen": str(bool(regen)),
+                                                                     "segments": "manoeuvre stretches"}, params)
             write_json(rdir / "summary.json", lap_summary)
             paths.append(rdir / "dataset.parquet")
             doc = coverage(paths, rdir / "coverage", vehicle=params, pedal_bin_pct=widths["pedal_pct"],
@@ -221,7 +257,8 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                                              "events_skipped", "by_kind")},
                          duration_s=lap_summary["duration_s"], tracking_rmse_mps=lap_summary["tracking_rmse_mps"],
                          added_lap_time_s=None if base_s is None else round(lap_summary["duration_s"] - base_s, 1),
-                         dataset=f"round_{r}/dataset.parquet")
+                         dataset=f"round_{r}/dataset.parquet",
+                         segments=f"round_{r}/manoeuvres.parquet" if segments is not None else None)
             history.append(entry)
         from pipeline.coverage.plots import coverage_rounds_figure
 

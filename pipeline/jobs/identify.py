@@ -25,7 +25,7 @@ from ident.fmu import export_fmu
 from ident.metrics import evaluate_model
 from ident.models import ArxModel, NarxModel
 from ident.persist import MODEL_FILE, load_model, save_model
-from pipeline.dataset.io import read_dataset
+from pipeline.dataset.io import SEGMENT_COLUMN, read_dataset
 from pipeline.dataset.schema import DATASET_COLUMNS
 from pipeline.errors import InputError
 from pipeline.outputs import slug, staged_output, write_json
@@ -77,29 +77,41 @@ _NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters)
 
 # ----------------------------------------------------------------------------- datasets
 class _Dataset:
-    """One dataset file: the identification data and its provenance."""
+    """One dataset file: its identification data (one experiment, or one per segment) and its
+    provenance."""
 
-    def __init__(self, data: IdentData, path: Path, content_hash):
-        self.data = data
+    def __init__(self, parts: list[IdentData], path: Path, content_hash, name: str):
+        self.parts = parts
         self.path = path
         self.content_hash = content_hash
+        self.name = name
+
+    @property
+    def data(self) -> IdentData:
+        """The experiment of a file that holds one (figures are drawn of those only)."""
+        return self.parts[0]
 
     def provenance(self, role: str) -> dict:
-        return {
-            "name": self.data.name,
+        out = {
+            "name": self.name,
             "role": role,
             "path": str(self.path),
             "content_hash": self.content_hash,
-            "samples": self.data.n_samples,
+            "samples": sum(p.n_samples for p in self.parts),
         }
+        if len(self.parts) > 1:
+            out["segments"] = len(self.parts)
+        return out
 
 
 def read_ident_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
                        output: str = DEFAULT_OUTPUT) -> _Dataset:
-    """Read one dataset file (`pipeline.dataset.io.read_dataset`) into an :class:`ident.IdentData`.
+    """Read one dataset file (`pipeline.dataset.io.read_dataset`) into :class:`ident.IdentData`.
 
     The name is the file's ``source`` metadata (else the name of its folder, else the file
     stem), the sample time comes from ``t_s`` (else the ``sample_time_s`` metadata, else 0.1 s).
+    A file with a ``segment`` column holds one experiment per segment (stretches cut from laps);
+    they are never joined.
 
     Raises
     ------
@@ -107,17 +119,25 @@ def read_ident_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
         Missing or unreadable file, missing column, NaN values or an uneven time grid.
     """
     columns = list(dict.fromkeys([*inputs, output]))
-    probe = read_dataset(path, columns, optional=["t_s"], numeric=columns)
+    probe = read_dataset(path, columns, optional=["t_s", SEGMENT_COLUMN], numeric=columns)
     frame = probe.frame
     sample_time_s = probe.sample_time_s()
-    try:
-        data = IdentData(frame[list(inputs)].to_numpy(dtype=np.float64),
-                         frame[output].to_numpy(dtype=np.float64), probe.name,
-                         input_names=tuple(inputs), output_name=output,
-                         sample_time_s=round(sample_time_s, 9))
-    except IdentError as exc:
-        raise InputError(f"{probe.path}: {exc}") from None
-    return _Dataset(data, probe.path, probe.content_hash)
+    if SEGMENT_COLUMN in frame:
+        seg = frame[SEGMENT_COLUMN].to_numpy()
+        cuts = np.flatnonzero(np.diff(seg) != 0) + 1
+        pieces = [(f"{probe.name}[{seg[a]}]", a, b) for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(seg)])]
+    else:
+        pieces = [(probe.name, 0, len(frame))]
+    u_all = frame[list(inputs)].to_numpy(dtype=np.float64)
+    y_all = frame[output].to_numpy(dtype=np.float64)
+    parts = []
+    for name, a, b in pieces:
+        try:
+            parts.append(IdentData(u_all[a:b], y_all[a:b], name, input_names=tuple(inputs), output_name=output,
+                                   sample_time_s=round(sample_time_s, 9)))
+        except IdentError as exc:
+            raise InputError(f"{probe.path}: {exc}") from None
+    return _Dataset(parts, probe.path, probe.content_hash, probe.name)
 
 
 def _unique_names(datasets: list[_Dataset], reserved: set[str]) -> list[str]:
@@ -125,7 +145,7 @@ def _unique_names(datasets: list[_Dataset], reserved: set[str]) -> list[str]:
     seen = set(reserved)
     names = []
     for d in datasets:
-        base, name, k = d.data.name, d.data.name, 2
+        base, name, k = d.name, d.name, 2
         while name in seen:
             name, k = f"{base}#{k}", k + 1
         seen.add(name)
@@ -162,17 +182,36 @@ def _figures(model_key: str, model, name: str, ds: _Dataset, sim: np.ndarray,
     return [str(Path("figures") / p.name) for p in made]
 
 
+def _error_map_of_parts(model, name: str, parts: list[IdentData], sims: list[np.ndarray], fig_dir: Path) -> list[str]:
+    """Figure 11 (error over S_D and ω) of a group with segmented data: all parts pooled."""
+    cols = parts[0].input_names
+    if "pedal_pct" not in cols or "omega_radps" not in cols or not all(np.isfinite(s).all() for s in sims):
+        return []
+    w = model.window_
+    pedal = np.concatenate([p.u[w:, cols.index("pedal_pct")] for p in parts])
+    omega = np.concatenate([p.u[w:, cols.index("omega_radps")] for p in parts])
+    err = np.concatenate([s[w:] - p.y[w:] for p, s in zip(parts, sims)])
+    path = plots.plot_error_map(pedal, omega, err, fig_dir / f"error_map_{slug(name)}_narx.png",
+                                title=f"NARX, {name}:")
+    return [str(Path("figures") / path.name)]
+
+
 def _metrics_for(models: dict, sets: dict[str, list[_Dataset]], fig_dir: Path | None):
     """Per model key, per dataset key: the metrics block; figures if fig_dir is given."""
     out, figures = {}, []
     for key, model in models.items():
         out[key] = {}
         for name, group in sets.items():
-            block, sims = evaluate_model(model, [g.data for g in group])
+            block, sims = evaluate_model(model, [p for g in group for p in g.parts])
             out[key][name] = block
+            if fig_dir is not None and key == "narx" and any(len(g.parts) > 1 for g in group) \
+                    and not name.startswith("train:"):
+                figures += _error_map_of_parts(model, name, [p for g in group for p in g.parts], sims, fig_dir)
             if fig_dir is not None and not name.startswith("train:"):  # "train" has them
-                for i, (g, sim) in enumerate(zip(group, sims)):
-                    fig_name = name if len(group) == 1 else f"{name}_{i + 1}_{g.data.name}"
+                whole = [(g, sim) for g, sim in zip(group, sims) if len(g.parts) == 1] \
+                    if all(len(g.parts) == 1 for g in group) else []
+                for i, (g, sim) in enumerate(whole):
+                    fig_name = name if len(group) == 1 else f"{name}_{i + 1}_{g.name}"
                     figures += _figures(key, model, fig_name, g, sim, fig_dir)
     return out, figures
 
@@ -242,9 +281,10 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
     t0 = time.perf_counter()
     try:
         arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"])
-        arx.fit([d.data for d in train_sets])
+        arx.fit([p for d in train_sets for p in d.parts])
         narx = NarxModel(**narx_opts)
-        narx.fit([d.data for d in train_sets], [d.data for d in val_sets] or None, progress=progress)
+        narx.fit([p for d in train_sets for p in d.parts], [p for d in val_sets for p in d.parts] or None,
+                 progress=progress)
     except IdentError as exc:
         raise InputError(str(exc)) from None
     train_wall_s = time.perf_counter() - t0

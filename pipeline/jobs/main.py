@@ -1,8 +1,9 @@
 """`evtorque run`: the main job on the built-in defaults, end to end.
 
 Default lap (rwd_loop, seed 0) -> dataset; the four Artemis-style cycles -> datasets; coverage of
-the lap against the motorway cycle; linear ARX and NARX trained on the lap and validated on the
-cycles (motorway150, beyond the lap's coverage, held out); the NARX as an FMI 2.0 co-simulation
+the lap against the motorway cycle; gap filling in rounds (coverage_lap/, gapfill/round_<k>/,
+coverage_train/: the lap and its filled laps); linear ARX and NARX trained on the lap plus the
+filled laps' manoeuvre stretches and validated on the cycles (motorway150 held out); the NARX as an FMI 2.0 co-simulation
 FMU, model/narx.fmu (sources only if the machine has no C compiler); report.html and a run.json
 with the headline numbers.
 """
@@ -18,14 +19,16 @@ from pipeline.outputs import write_json
 from pipeline.scenario.model import DEFAULT_SCENARIO
 
 HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
+FILL_ROUNDS = 3  # gap-filling rounds of the main job (issue 14: at most 3 on rwd_loop seed 0)
 
 
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
                  cycles=CYCLE_NAMES, duration_s: float | None = None, train_options: dict | None = None,
-                 progress=None, stage=None, train_progress=None) -> dict:
+                 fill_rounds: int = FILL_ROUNDS, progress=None, stage=None, train_progress=None) -> dict:
     """Run every stage into `out_dir`; returns the run summary (also written to run.json).
 
-    `stage(name)` is called as each stage starts (for progress display).
+    ``fill_rounds``: rounds of gap filling whose manoeuvre stretches join the training data (0:
+    train on the lap alone). `stage(name)` is called as each stage starts (for progress display).
     """
     out = Path(out_dir)
     wall0 = time.perf_counter()
@@ -42,6 +45,19 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     compare = [out / "lap" / "dataset.parquet"] + [out / "cycles" / n / "dataset.parquet" for n in cycles
                                                    if n == "artemis-motorway130"]
     cov = coverage(compare, out / "coverage")
+    train_paths = [out / "lap" / "dataset.parquet"]
+    fill = None
+    if fill_rounds:
+        say(f"gap filling: coverage of the lap, then up to {fill_rounds} rounds of manoeuvres")
+        from pipeline.jobs.generate import generate_rounds
+
+        coverage(train_paths, out / "coverage_lap")
+        fill = generate_rounds(scenario, seed, out / "gapfill", out / "coverage_lap" / "coverage.json",
+                               rounds=fill_rounds, duration_s=duration_s)
+        # the filled laps' stretches around their manoeuvres (the rest is the lap again)
+        train_paths += [out / "gapfill" / e["segments"] for e in fill["rounds"][1:] if e.get("segments")]
+        train_cov = coverage([out / "lap" / "dataset.parquet"]
+                             + [out / "gapfill" / e["dataset"] for e in fill["rounds"][1:]], out / "coverage_train")
     say("identification: linear ARX and NARX")
     from pipeline.jobs.identify import train
 
@@ -49,7 +65,7 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     # extrapolation and is reported, but does not choose the weights (it picked worse ones)
     val = [out / "cycles" / name / "dataset.parquet" for name in cycles if name not in HELD_OUT_CYCLES]
     test = [out / "cycles" / name / "dataset.parquet" for name in cycles if name in HELD_OUT_CYCLES]
-    metrics = train([out / "lap" / "dataset.parquet"], val or test, out / "model", test_paths=test if val else (),
+    metrics = train(train_paths, val or test, out / "model", test_paths=test if val else (),
                     progress=train_progress, **(train_options or {}))
     say("FMU: the NARX as an FMI 2.0 co-simulation unit")
     from ident.fmu import find_compiler
@@ -65,6 +81,16 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
         "out_dir": str(out),
         "report": str(report),
         "coverage_pct": cov["coverage_pct"],
+        "training_coverage": None if fill is None else {
+            "coverage_pct": train_cov["coverage_pct"],
+            "coverage_drivable_pct": train_cov["driver_reach"]["coverage_drivable_pct"],
+            "coverage_2d_pct": train_cov["coverage_2d"]["pedal_pct-omega_radps"]["coverage_pct"],
+            "needs_road_bins": train_cov["driver_reach"]["needs_road_bins"],
+            "lap_only": {"coverage_pct": fill["rounds"][0]["coverage_pct"],
+                         "coverage_drivable_pct": fill["rounds"][0]["coverage_drivable_pct"],
+                         "coverage_2d_pct": fill["rounds"][0]["coverage_2d_pct"]},
+            "rounds": [{k: e.get(k) for k in ("round", "coverage_drivable_pct", "coverage_2d_pct", "events_done",
+                                              "events_failed", "added_lap_time_s")} for e in fill["rounds"][1:]]},
         "lap": {k: lap[k] for k in ("samples", "duration_s", "distance_m", "pedal_max_pct", "torque_max_nm",
                                     "omega_max_radps", "tracking_rmse_mps", "traffic_light_stops")},
         "cycles": {n: {k: s[k] for k in ("samples", "pedal_max_pct", "torque_max_nm")}

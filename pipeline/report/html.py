@@ -198,6 +198,34 @@ def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
     return table + "".join(blocks) + (f"<p class='note'>training wall time {wall:.1f} s</p>" if wall else "")
 
 
+def _gap_filling_section(run: Path) -> str:
+    """Gap filling in rounds: coverage by round, the gap maps before (the lap) and after (lap +
+    filled laps), what needs another road; empty when the run had none."""
+    fill = _load_json(run / "gapfill" / "summary.json")
+    before = _load_json(run / "coverage_lap" / "coverage.json")
+    after = _load_json(run / "coverage_train" / "coverage.json")
+    if not (fill and before and after):
+        return ""
+    rows = "".join(
+        f"<tr><td>{e['round']}</td><td>{e['coverage_drivable_pct']:.1f} %</td><td>{e['coverage_pct']:.1f} %</td>"
+        f"<td>{e['coverage_2d_pct']:.1f} %</td><td>{e.get('events_done', '–')}</td><td>{e.get('events_failed', '–')}</td>"
+        f"<td>{_fmt(e.get('added_lap_time_s'), 0, ' s')}</td></tr>" for e in fill["rounds"])
+    needs = "".join(f"<li>{html.escape(n['suggestion'])}</li>" for n in after.get("needs_another_road", [])[:6])
+    figs = _img_file(run / "gapfill" / "coverage_rounds.png", "Coverage by gap-filling round")
+    for name, cap in (("gapmap_pedal_pct-omega_radps.png", "S_D–ω"), ("gapmap_omega_radps-torque_nm.png", "ω–M_e")):
+        figs += _img_file(run / "coverage_lap" / name, f"Gap map {cap}, before: the lap")
+        figs += _img_file(run / "coverage_train" / name, f"Gap map {cap}, after: the lap and its gap-filled laps")
+    dr = after["driver_reach"]
+    return (f"<section><h2>Gap filling</h2><p>{fill['rounds_done']} rounds of manoeuvres planned on the lap's roads "
+            f"(the training data: the lap plus the filled laps' manoeuvre stretches). Of the "
+            f"{dr['drivable_bins']} bins a driver can hold on these roads, {dr['coverage_drivable_pct']:.1f} % are "
+            f"visited; {dr['needs_road_bins']} reachable bins need another road.</p>"
+            "<table><tr><th>round</th><th>drivable bins</th><th>reachable 3-D bins</th><th>(S_D, ω) cells</th>"
+            f"<th>manoeuvres done</th><th>failed</th><th>added lap time</th></tr>{rows}</table>"
+            + (f"<p>Needs another road:</p><ul>{needs}</ul>" if needs else "")
+            + f"<div class='figs'>{figs}</div></section>")
+
+
 def _fmu_paragraph(run: Path, path: Path) -> str:
     """Where the test-bench FMU is and what it says of itself (its modelDescription.xml)."""
     rel = html.escape(str(path.relative_to(run)))
@@ -283,6 +311,7 @@ def build_report(run_dir: str | Path) -> Path:
                      f"<th>what would reach it</th></tr>{gaps}</table><div class='figs'>{figs}</div></section>")
     else:
         parts.append("<section><h2>Coverage</h2><p class='note'>No coverage analysis in this run.</p></section>")
+    parts.append(_gap_filling_section(run))
     # identification
     fmu = _fmu_paragraph(run, model_dir / FMU_FILE)
     if metrics:

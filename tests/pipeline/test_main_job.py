@@ -39,6 +39,27 @@ def test_every_stage_wrote_its_outputs(short_run):
     assert "artemis-motorway130" in on_disk["metrics"]["narx"]
 
 
+def test_the_main_job_fills_the_gaps_and_trains_on_the_manoeuvre_stretches(short_run):
+    out, summary = short_run
+    tc = summary["training_coverage"]
+    assert len(tc["rounds"]) == 3 and all(r["events_done"] >= 1 for r in tc["rounds"])
+    assert tc["coverage_drivable_pct"] > tc["lap_only"]["coverage_drivable_pct"] + 5.0
+    assert tc["coverage_2d_pct"] > tc["lap_only"]["coverage_2d_pct"]
+    train_cov = json.loads((out / "coverage_train" / "coverage.json").read_text())
+    assert len(train_cov["datasets"]) == 4 and train_cov["coverage_pct"] == tc["coverage_pct"]
+    model = json.loads((out / "model" / "narx" / "model.json").read_text())
+    trained = [d for d in model["provenance"]["datasets"] if d["role"] == "train"]
+    assert len(trained) == 4 and all(d.get("segments", 0) >= 1 for d in trained[1:])
+    # the stretches are a fraction of the filled laps
+    for r in (1, 2, 3):
+        lap = json.loads((out / "gapfill" / f"round_{r}" / "summary.json").read_text())
+        assert 0 < lap["gap_filling"]["segments_samples"] < lap["samples"]
+    page = (out / "report.html").read_text()
+    section = page.split("<h2>Gap filling</h2>", 1)[1].split("</section>", 1)[0]
+    assert section.count("<tr>") == 5 and "before: the lap" in section and "after: the lap and its" in section
+    assert any("error_map_train_narx" in f for f in json.loads((out / "model" / "metrics.json").read_text())["figures"])
+
+
 def test_the_fmu_beside_the_model_is_in_run_json_and_the_report(short_run):
     out, summary = short_run
     info = read_fmu_info(out / "model" / "narx.fmu")
@@ -53,7 +74,7 @@ def test_report_has_every_section_and_no_external_resource(short_run):
     out, _ = short_run
     page = (out / "report.html").read_text()
     for heading in ("Headline", "Results against the paper", "Route", "Dataset", "Realism", "Coverage",
-                    "Identification"):
+                    "Gap filling", "Identification"):
         assert f"<h2>{heading}</h2>" in page
     assert "No lap trace" not in page and "No coverage analysis" not in page
     assert len(re.findall(r'src="data:image/png;base64,', page)) >= 8
