@@ -300,8 +300,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="main job on the built-in defaults")
     p.add_argument("--out", default="runs/default", help="output folder (default runs/default)")
-    p.add_argument("--fill-rounds", type=int, default=3, metavar="N",
-                   help="gap-filling rounds whose manoeuvres join the training data (default 3; 0: the lap alone)")
+    p.add_argument("--fill-rounds", type=int, default=0, metavar="N",
+                   help="gap-filling rounds whose manoeuvre stretches join the training data (default 0: the lap "
+                   "alone; 3 covers about 78 %% of the drivable bins but trains several times longer)")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("scenario", help="list, build, create or import scenarios")

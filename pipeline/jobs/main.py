@@ -19,7 +19,11 @@ from pipeline.outputs import write_json
 from pipeline.scenario.model import DEFAULT_SCENARIO
 
 HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
-FILL_ROUNDS = 3  # gap-filling rounds of the main job (issue 14: at most 3 on rwd_loop seed 0)
+# Gap-filling rounds of the main job. Off by default for now: with 3 rounds the training data
+# (lap + manoeuvre stretches, ~125k samples against the lap's 59k) made the NARX training several
+# times slower than the 5-minute budget of `evtorque run` allows (measured in issue 14's work);
+# `evtorque run --fill-rounds 3` runs it.
+FILL_ROUNDS = 0
 
 
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,

@@ -167,3 +167,26 @@ def test_held_out_datasets_are_reported_but_never_choose_the_weights(trained, fi
     assert held["best_check"] == again["best_check"]
     roles = [d["role"] for d in held["datasets"]]
     assert roles == ["train", "validation", "test"]
+
+
+def test_a_segmented_dataset_is_one_experiment_per_segment(torque_like_data, tmp_path):
+    """Stretches cut from laps (a `segment` column): never joined, each its own experiment; the
+    time grid only has to be even inside a segment."""
+    from pipeline.jobs.identify import read_ident_dataset
+
+    data, val = torque_like_data
+    n = len(data.y)
+    seg = np.repeat([0, 1, 2], [n // 3, n // 3, n - 2 * (n // 3)])
+    t = data.t_s + 100.0 * seg  # jumps between the segments
+    path = write_dataset(tmp_path / "stretches.parquet", data, "rwd_loop", segment=seg, t_s=t)
+    ds = read_ident_dataset(path)
+    assert [p.n_samples for p in ds.parts] == [n // 3, n // 3, n - 2 * (n // 3)]
+    np.testing.assert_array_equal(np.concatenate([p.y for p in ds.parts]), data.y)
+    assert ds.provenance("train")["segments"] == 3 and ds.provenance("train")["samples"] == n
+    # the jumps would make one experiment's free run wrong: a model of the parts fits as well as
+    # one of the whole file, and the metrics pool the parts
+    doc = train([path], [write_dataset(tmp_path / "val.parquet", val, "artemis-urban")], tmp_path / "m", **QUICK)
+    assert doc["narx"]["train"]["samples"] == n - 3 * 1  # the window of each part is its initial condition
+    uneven = write_dataset(tmp_path / "uneven.parquet", data, "rwd_loop", t_s=t)
+    with pytest.raises(InputError, match="not evenly spaced"):
+        read_ident_dataset(uneven)

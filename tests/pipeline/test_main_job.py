@@ -18,7 +18,8 @@ def short_run(tmp_path_factory, small_scenario):
     summary = run_main_job(out, scenario=small_scenario, cycles=("artemis-urban", "artemis-motorway130"),
                            train_options={"units": 3, "one_step_iters": 40, "horizons": (20, 100),
                                           "free_run_iters": 6, "check_every": 3, "patience": 1},
-                           stage=stages.append, train_progress=lambda stage, fit: checks.append((stage, fit)))
+                           fill_rounds=3, stage=stages.append,
+                           train_progress=lambda stage, fit: checks.append((stage, fit)))
     summary["_checks"], summary["_stages"] = checks, stages
     return out, summary
 
