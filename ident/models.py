@@ -27,10 +27,23 @@ from ident.regressors import (
 )
 
 
+# Training rows (samples with a complete regressor window, over all training datasets) needed per
+# fitted parameter. Fewer make a fit that reproduces its data and nothing else (10 rows for 287
+# parameters fitted "100 %"). Ten per parameter is the classic rule of thumb for networks (Baum &
+# Haussler 1989, "What size net gives valid generalization?", Neural Computation 1(1): about W/eps
+# examples for W weights and error rate eps; eps = 0.1 gives 10 W); the default model (287
+# parameters) has 59,000 rows on the default lap, about 200 per parameter.
+MIN_ROWS_PER_PARAM = 10
+
+
 class RegressorModel:
     """What ARX and NARX share: orders, normalisation, regressors and numpy inference."""
 
     kind = "base"
+
+    def _planned_params(self, orders: Orders) -> int:
+        """Parameters a fit with these orders will have (offset + linear part)."""
+        return 1 + orders.n_regressors
 
     def _check_fitted(self, action: str) -> None:
         if not hasattr(self, "params_"):
@@ -67,6 +80,14 @@ class RegressorModel:
         self.orders_ = Orders.from_spec(self.na, self.nb, self.nk, items[0].n_inputs)
         for d in items:
             check_length(d, self.orders_)
+        rows = sum(d.n_samples - self.orders_.window for d in items)
+        params = self._planned_params(self.orders_)
+        if rows < MIN_ROWS_PER_PARAM * params:
+            raise IdentError(
+                f"{argname}: {rows} training rows for {params} parameters ({self.kind}, "
+                f"{self.orders_.describe()}); expected at least {MIN_ROWS_PER_PARAM} per parameter "
+                f"({MIN_ROWS_PER_PARAM * params} rows: longer or more datasets, or a smaller model)"
+            )
         self.input_names_ = items[0].input_names
         self.output_name_ = items[0].output_name
         self.sample_time_s_ = items[0].sample_time_s
@@ -354,6 +375,11 @@ class NarxModel(RegressorModel):
         self.restarts = restarts
         self.n_threads = n_threads
         self.select_with_train = select_with_train
+
+    def _planned_params(self, orders: Orders) -> int:
+        """Offset + linear part + hidden layer (weights and biases) + output weights."""
+        d = orders.n_regressors
+        return 1 + d + int(self.units) * (d + 2)
 
     def get_params(self) -> dict:
         """Hyperparameters as given to the constructor (sequences as lists)."""

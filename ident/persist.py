@@ -1,6 +1,11 @@
 """Model directories: ``model.json`` (structure, orders, normalisation, provenance) and
 ``weights.safetensors`` (float64 weights). Written to a temporary directory and renamed, so a
 reader never sees half a model.
+
+The model is validated as a whole when it is read: ``weights_sha256`` covers the weights and
+``model_sha256`` the JSON itself (every key but that one, canonical form), so a hand-edited
+normalisation (``u_std = [0, 0, 0]``) is refused instead of giving NaN metrics; the numbers
+that are read are checked too (finite, positive spreads, lengths that match the inputs).
 """
 
 from __future__ import annotations
@@ -23,7 +28,8 @@ from ident.network import NetParams
 from ident.regressors import Orders, Scaler
 
 FORMAT_NAME = "evtorque-ident-model"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: model_sha256 over model.json
+MODEL_HASH_KEY = "model_sha256"
 MODEL_FILE = "model.json"
 WEIGHTS_FILE = "weights.safetensors"
 _KINDS = {"arx": ArxModel, "narx": NarxModel}
@@ -68,6 +74,12 @@ def _jsonable(obj):
     if isinstance(obj, np.ndarray):
         return _jsonable(obj.tolist())
     return obj
+
+
+def _doc_sha256(doc: dict) -> str:
+    """SHA-256 of a model document without its own hash key (sorted keys, no whitespace)."""
+    body = {k: v for k, v in doc.items() if k != MODEL_HASH_KEY}
+    return hashlib.sha256(json.dumps(body, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
 def replace_dir(tmp: Path, target: Path) -> None:
@@ -132,7 +144,9 @@ def save_model(model: RegressorModel, directory, provenance: dict | None = None)
             "training": _jsonable(getattr(model, "history_", {})),
             "fit_wall_s": float(getattr(model, "fit_wall_s_", float("nan"))),
         }
-        (tmp / MODEL_FILE).write_text(json.dumps(_jsonable(doc), indent=2) + "\n")
+        doc = json.loads(json.dumps(_jsonable(doc)))  # the values exactly as a reader sees them
+        doc[MODEL_HASH_KEY] = _doc_sha256(doc)
+        (tmp / MODEL_FILE).write_text(json.dumps(doc, indent=2) + "\n")
         replace_dir(tmp, directory)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -173,6 +187,11 @@ def load_model(directory) -> ArxModel | NarxModel:
             f"{path}: format_version {doc.get('format_version')!r}; expected {FORMAT_VERSION} "
             "(retrain or use the evtorque version that wrote it)"
         )
+    if doc.get(MODEL_HASH_KEY) != _doc_sha256(doc):
+        raise ModelFormatError(
+            f"{path}: {MODEL_HASH_KEY} does not match the file's content (edited after it was saved?); "
+            "expected model.json as save_model wrote it (retrain, or restore the file)"
+        )
     kind = doc.get("kind")
     if kind not in _KINDS:
         raise ModelFormatError(f"{path}: kind {kind!r}; expected one of {sorted(_KINDS)}")
@@ -210,9 +229,33 @@ def load_model(directory) -> ArxModel | NarxModel:
             f"{path}: incomplete or inconsistent model ({exc!r}); expected a model saved by "
             "save_model"
         ) from None
+    _check_numbers(path, model)
     if model.params_.linear.shape[0] != model.orders_.n_regressors:
         raise ModelFormatError(
             f"{weights}: linear has {model.params_.linear.shape[0]} weights; expected "
             f"{model.orders_.n_regressors} for {model.orders_.describe()}"
         )
     return model
+
+
+def _check_numbers(path: Path, model) -> None:
+    """The normalisation and sample time of a loaded model are usable numbers."""
+    s = model.scaler_
+    n_in = len(model.input_names_)
+    checks = (
+        ("normalisation.u_mean", s.u_mean, np.isfinite(s.u_mean).all() and s.u_mean.shape == (n_in,),
+         f"{n_in} finite numbers"),
+        ("normalisation.u_std", s.u_std, (np.isfinite(s.u_std) & (s.u_std > 0)).all() and s.u_std.shape == (n_in,),
+         f"{n_in} numbers > 0"),
+        ("normalisation.y_mean", s.y_mean, np.isfinite(s.y_mean), "a finite number"),
+        ("normalisation.y_std", s.y_std, np.isfinite(s.y_std) and s.y_std > 0, "a number > 0"),
+        ("sample_time_s", model.sample_time_s_, np.isfinite(model.sample_time_s_) and model.sample_time_s_ > 0,
+         "a number > 0"),
+    )
+    for name, value, ok, expected in checks:
+        if not ok:
+            shown = value.tolist() if isinstance(value, np.ndarray) else value
+            raise ModelFormatError(f"{path}: {name} = {shown!r}; expected {expected}")
+    for name, arr in model.params_.arrays().items():
+        if not np.isfinite(arr).all():
+            raise ModelFormatError(f"{path}: weights {name} hold non-finite values; expected finite weights")

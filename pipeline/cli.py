@@ -1,7 +1,9 @@
 """The `evtorque` command line: parses arguments and calls library functions.
 
 Only this module prints, exits and configures logging. Bad input (InputError and the packages'
-own ValueError subclasses) ends with one line on stderr and exit status 2.
+own ValueError subclasses, and argparse's own complaints) ends with one line on stderr and exit
+status 2; a simulation that ran but failed (SimulationError, a failed physics check) with one
+line and exit status 1.
 """
 
 from __future__ import annotations
@@ -35,6 +37,13 @@ def _lap_progress(scenario: str):
     return _progress_bar(built.route_info()["length_m"], "m", f"SUMO {built.scenario.name}")
 
 
+class _OneLineParser(argparse.ArgumentParser):
+    """argparse's errors as one line (no usage block): what was wrong and where --help is."""
+
+    def error(self, message: str):
+        self.exit(2, f"evtorque: error: {message} (see: {self.prog} --help)\n")
+
+
 # ---- commands -------------------------------------------------------------------------------
 def cmd_scenario(args) -> int:
     from pipeline.scenario import model as sc
@@ -64,7 +73,8 @@ def cmd_scenario(args) -> int:
             plan = plan_manoeuvres(gaps, seed=params.seed)
             params = profile_params(args.profile, **{**scenario_adjustments(gaps, params), **fields})
         description = PROFILE_DESCRIPTIONS[args.profile].format(seed=params.seed)
-        out = write_loop_scenario(Path(args.target), params, gap_plan=plan, description=description)
+        out = write_loop_scenario(Path(args.target), params, gap_plan=plan, description=description,
+                                  overwrite=args.overwrite)
         built = sc.build_scenario(sc.load_scenario(out))
         info = built.route_info()
         print(f"wrote scenario {out} (seed {params.seed}): lap {info['length_m'] / 1000:.1f} km, "
@@ -75,12 +85,15 @@ def cmd_scenario(args) -> int:
 
         result = import_osm(args.osm, args.via, args.target, heightmap=args.heightmap, flat=args.flat,
                             density=args.density, path=args.path, snap_max_m=args.snap_max_m,
-                            seed=args.seed, overwrite=args.overwrite,
+                            seed=args.seed, overwrite=args.overwrite, max_grade_pct=args.max_grade_pct,
                             progress=lambda text: print(f"[import] {text}", flush=True))
         print(f"wrote scenario {args.target}: lap {result['route_length_m'] / 1000:.1f} km through "
               f"{len(result['waypoints'])} waypoints, {result['signals_on_route']} signals on the route, "
               f"elevation {result['elevation_min_m']:.0f}-{result['elevation_max_m']:.0f} m "
               f"({result['elevation_source']})")
+        cleaning = result.get("elevation_cleaning")
+        if cleaning:
+            print(f"  elevation cleaned: {cleaning['summary']}")
         return 0
     raise InputError(f"scenario: unknown action {args.action!r}")
 
@@ -91,9 +104,11 @@ def cmd_generate(args) -> int:
     bar, update = _lap_progress(args.scenario)
     try:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration,
-                           regen=args.regen, progress=update, plots=args.plots, fill_gaps=args.fill_gaps)
+                           regen=args.regen, progress=update, plots=args.plots, fill_gaps=args.fill_gaps,
+                           accept_infeasible=args.accept_infeasible, overwrite=args.overwrite)
     finally:
         bar.close()
+    _print_physics(summary["physics"])
     _print_summary(Path(args.out), summary, ("samples", "duration_s", "distance_m", "elevation_min_m",
                                              "elevation_max_m", "pedal_max_pct", "torque_max_nm",
                                              "omega_max_radps", "tracking_rmse_mps",
@@ -107,7 +122,8 @@ def cmd_cycle(args) -> int:
     csv = {k: v for k, v in (("time_column", args.time_column), ("speed_column", args.speed_column),
                              ("unit", args.unit), ("grade_column", args.grade_column)) if v is not None}
     summary = cycle(args.cycle, args.out, vehicle=args.vehicle, seed=args.seed, regen=args.regen,
-                    plots=args.plots, **csv)
+                    plots=args.plots, accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, **csv)
+    _print_physics(summary["physics"])
     _print_summary(Path(args.out), summary, ("samples", "duration_s", "distance_m", "vx_max_mps",
                                              "pedal_max_pct", "torque_max_nm", "tracking_rmse_mps",
                                              "wall_s"))
@@ -119,7 +135,7 @@ def cmd_coverage(args) -> int:
 
     result = coverage(args.datasets, args.out, vehicle=args.vehicle, pedal_bin_pct=args.pedal_bin,
                       omega_bin_radps=args.omega_bin, torque_bin_nm=args.torque_bin,
-                      min_dwell_samples=args.min_dwell)
+                      min_dwell_samples=args.min_dwell, overwrite=args.overwrite)
     out = Path(args.out)
     print(f"wrote {out / 'coverage.json'}, {out / 'coverage.md'} and figures")
     print(f"  3-D coverage: {result['coverage_pct']:.1f} % of {result['reachable_bins']} reachable bins "
@@ -136,7 +152,7 @@ def cmd_train(args) -> int:
     from pipeline.jobs.identify import train
 
     metrics = train(args.data, args.val or [], args.out, test_paths=args.test or [], seed=args.seed,
-                    progress=_train_progress)
+                    progress=_train_progress, overwrite=args.overwrite)
     _print_metrics(Path(args.out), metrics)
     return 0
 
@@ -148,7 +164,7 @@ def _train_progress(stage: str, val_fit_pct: float) -> None:
 def cmd_evaluate(args) -> int:
     from pipeline.jobs.identify import evaluate
 
-    metrics = evaluate(args.model, args.data, args.out)
+    metrics = evaluate(args.model, args.data, args.out, overwrite=args.overwrite)
     _print_metrics(Path(args.out), metrics)
     return 0
 
@@ -156,7 +172,7 @@ def cmd_evaluate(args) -> int:
 def cmd_export(args) -> int:
     from pipeline.jobs.identify import export
 
-    result = export(args.model, args.format, args.out, source_only=args.source_only)
+    result = export(args.model, args.format, args.out, source_only=args.source_only, overwrite=args.overwrite)
     print(f"exported {args.format} -> {', '.join(result['files'])}")
     for key, value in result.items():
         if key != "files":
@@ -175,7 +191,7 @@ def cmd_run(args) -> int:
     bar, update = _lap_progress(DEFAULT_SCENARIO)
     try:
         summary = run_main_job(out, progress=update, stage=lambda name: print(f"[evtorque run] {name}", flush=True),
-                               train_progress=_train_progress)
+                               train_progress=_train_progress, overwrite=args.overwrite)
     finally:
         bar.close()
     lap = summary["lap"]
@@ -237,7 +253,7 @@ def cmd_batch(args) -> int:
 def cmd_realism(args) -> int:
     from pipeline.realism.files import realism_job
 
-    result = realism_job(args.files, args.out)
+    result = realism_job(args.files, args.out, overwrite=args.overwrite)
     if args.out:
         print(f"wrote {Path(args.out) / 'realism.json'} and {', '.join(result['figures'])}")
     for name, block in result["realism"].items():
@@ -267,6 +283,16 @@ def _print_metrics(out: Path, metrics: dict) -> None:
                       f"max|err| {f['max_abs_err_nm']} Nm  r {r}")
 
 
+def _print_physics(check: dict) -> None:
+    ratio = check["distance_ratio"]
+    print(f"  physics check: {'passed' if check['ok'] else 'FAILED, accepted (--accept-infeasible)'}: "
+          f"tracking RMSE {check['tracking_rmse_mps']:.2f} m/s, longest {check['limits']['behind_speed_mps']:g} m/s "
+          f"behind {check['behind_longest_s']:.1f} s, distance {'n/a' if ratio is None else f'{100 * ratio:.2f} %'} "
+          "of the target's")
+    for line in check["failures"]:
+        print(f"evtorque: warning: physics check: {line}", file=sys.stderr)
+
+
 def _print_summary(out: Path, summary: dict, keys) -> None:
     for child in sorted(out.iterdir()):
         if not child.name.startswith("."):
@@ -277,12 +303,13 @@ def _print_summary(out: Path, summary: dict, keys) -> None:
 
 # ---- parser ---------------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="evtorque", description="BEV driving datasets from SUMO "
-                                     "and NARX identification of the motor torque demand")
+    parser = _OneLineParser(prog="evtorque", description="BEV driving datasets from SUMO "
+                            "and NARX identification of the motor torque demand")
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("run", help="main job on the built-in defaults")
     p.add_argument("--out", default="runs/default", help="output folder (default runs/default)")
+    _overwrite_option(p)
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("scenario", help="list, build, create or import scenarios")
@@ -310,6 +337,7 @@ def build_parser() -> argparse.ArgumentParser:
                            help=f"default {fld.default}")
     a.add_argument("--fill-gaps", metavar="COVERAGE.json", help="add manoeuvres (and steeper motorway "
                    "climbs) that close the gaps of a coverage analysis")
+    _overwrite_option(a)
     a.set_defaults(func=cmd_scenario)
     a = acts.add_parser("import", help="a closed lap on an OpenStreetMap extract with elevation")
     a.add_argument("--osm", required=True, metavar="FILE.osm[.gz]", help="the OpenStreetMap extract")
@@ -326,7 +354,9 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--snap-max-m", type=float, default=200.0,
                    help="farthest a waypoint may be from a road, m (default 200)")
     a.add_argument("--seed", type=int, default=0, help="seed of the signal offsets")
-    a.add_argument("--overwrite", action="store_true", help="replace an existing folder")
+    a.add_argument("--max-grade-pct", type=float, default=None, help="grade limit of every road class, %% "
+                   "(default: the limits by class of pipeline.scenario.grades); for a network of steeper real roads")
+    _overwrite_option(a)
     a.add_argument("target", metavar="DIR")
     a.set_defaults(func=cmd_scenario)
 
@@ -338,6 +368,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fill-gaps", metavar="COVERAGE.json", help="drive manoeuvres that close the gaps "
                    "of a coverage analysis (kick-downs, re-accelerations, easing off at speed)")
     _vehicle_options(p)
+    _physics_option(p)
+    _overwrite_option(p)
     p.set_defaults(func=cmd_generate)
 
     p = sub.add_parser("cycle", help="drive a drive cycle -> dataset.parquet, summary.json")
@@ -350,6 +382,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--unit", choices=["km/h", "m/s", "mph"])
     p.add_argument("--grade-column")
     _vehicle_options(p)
+    _physics_option(p)
+    _overwrite_option(p)
     p.set_defaults(func=cmd_cycle)
 
     p = sub.add_parser("coverage", help="operating-point coverage and gaps -> coverage.json, figures")
@@ -360,6 +394,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--omega-bin", type=float, default=25.0, help="motor speed bin width, rad/s (default 25)")
     p.add_argument("--torque-bin", type=float, default=10.0, help="moment bin width, Nm (default 10)")
     p.add_argument("--min-dwell", type=int, default=3, help="samples for a bin to count as visited")
+    _overwrite_option(p)
     p.set_defaults(func=cmd_coverage)
 
     p = sub.add_parser("train", help="fit linear ARX and NARX -> model files, metrics.json")
@@ -369,12 +404,14 @@ def build_parser() -> argparse.ArgumentParser:
                    "used to choose weights")
     p.add_argument("--out", required=True)
     p.add_argument("--seed", type=int, default=0)
+    _overwrite_option(p)
     p.set_defaults(func=cmd_train)
 
     p = sub.add_parser("evaluate", help="run a trained model on datasets -> metrics.json, figures")
     p.add_argument("--model", required=True)
     p.add_argument("--data", nargs="+", required=True)
     p.add_argument("--out", required=True)
+    _overwrite_option(p)
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("batch", help="run a batch of jobs (local process pool or a Dask cluster)")
@@ -387,6 +424,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("realism", help="EU RDE trip and dynamics figures and human-likeness of traces")
     p.add_argument("files", nargs="+", metavar="FILE", help="dataset.parquet, trace.parquet or drive-cycle CSV")
     p.add_argument("--out", default=None, help="folder for realism.json and safd.png (default: print only)")
+    _overwrite_option(p)
     p.set_defaults(func=cmd_realism)
 
     p = sub.add_parser("report", help="rebuild report.html of a run folder")
@@ -400,8 +438,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="the .c, .json or .fmu file (fmu: its folder must exist)")
     p.add_argument("--source-only", action="store_true", help="fmu: sources only, no binaries "
                    "(when there is no C compiler; $CC, else cc, gcc or clang builds them)")
+    p.add_argument("--overwrite", action="store_true", help="replace a file at --out that an earlier export "
+                   "did not write")
     p.set_defaults(func=cmd_export)
     return parser
+
+
+def _overwrite_option(p) -> None:
+    p.add_argument("--overwrite", action="store_true", help="replace an output folder that holds other "
+                   "files than an earlier output of this command (that one is replaced without it)")
+
+
+def _physics_option(p) -> None:
+    p.add_argument("--accept-infeasible", action="store_true", help="write the outputs even if the physics "
+                   "check fails (the summary says so); without it such a run exits 1 and writes nothing")
 
 
 def _vehicle_options(p) -> None:
@@ -421,15 +471,24 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except bad_input as exc:
-        print(f"evtorque: error: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}",
-              file=sys.stderr)
+        print(f"evtorque: error: {_first_line(exc)}", file=sys.stderr)
         return 2
     except SimulationError as exc:
-        print(f"evtorque: simulation failed: {exc}", file=sys.stderr)
+        print(f"evtorque: simulation failed: {_first_line(exc)}", file=sys.stderr)
         return 1
+    except OSError as exc:  # a path the checks did not foresee (a full disk, a vanished file)
+        if exc.filename is None:
+            raise
+        print(f"evtorque: error: {exc.filename}: {exc.strerror or type(exc).__name__}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("evtorque: interrupted", file=sys.stderr)
         return 130
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
 
 
 if __name__ == "__main__":

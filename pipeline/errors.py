@@ -1,7 +1,12 @@
-"""Exceptions of the pipeline layer.
+"""Exceptions of the pipeline layer, and the one check of an input file's path.
 
-Library code raises these; only ``pipeline/cli.py`` turns them into one stderr line and exit 2.
+Library code raises these; only ``pipeline/cli.py`` turns them into one stderr line and exit 2
+(InputError) or 1 (SimulationError).
 """
+
+import os
+import stat
+from pathlib import Path
 
 
 class InputError(ValueError):
@@ -13,3 +18,22 @@ class InputError(ValueError):
 
 class SimulationError(RuntimeError):
     """A simulation ran but produced an unacceptable result (ego teleport, collision, ...)."""
+
+
+def check_input_file(path, expected: str) -> Path:
+    """`path` as a Path if it is a regular file that can be read; else InputError saying what it
+    is (no such file, a directory, a FIFO, a device or a socket, unreadable) and what was expected."""
+    path = Path(path)
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file (not found); expected {expected}") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot be read ({exc.strerror}); expected {expected}") from None
+    if not stat.S_ISREG(mode):
+        what = ("a directory" if stat.S_ISDIR(mode) else "a FIFO (named pipe)" if stat.S_ISFIFO(mode)
+                else "a socket" if stat.S_ISSOCK(mode) else "a device")
+        raise InputError(f"{path}: is {what}; expected {expected}")
+    if not os.access(path, os.R_OK):
+        raise InputError(f"{path}: cannot be read (permission denied); expected {expected}")
+    return path

@@ -1,8 +1,11 @@
 """Output folders and Parquet tables that are never left half-written.
 
-`staged_output(out_dir)` yields a hidden staging folder beside the outputs; on success every file
-in it is renamed into `out_dir` (rename is atomic on one file system), on any exception the
-staging folder is removed and, if `out_dir` did not exist before, `out_dir` too.
+`check_output_dir` is the one rule for every command's output folder (new, empty or an earlier
+output of the same command, which is replaced as a whole; anything else only with overwrite).
+`staged_output(out_dir, kind)` yields a hidden staging folder inside the output folder; on success
+its files replace the folder's content (rename is atomic on one file system), on any exception
+the staging folder is removed and the earlier content stays; `replacing_output` does the same for
+a job that writes its folder stage by stage.
 `write_table` writes a Parquet file whose key-value metadata records what made it, including a
 content hash over the column data, so the same inputs give the same bytes.
 """
@@ -24,7 +27,6 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from ident.persist import replace_dir
 from pipeline.errors import InputError
 
 
@@ -35,43 +37,196 @@ def evtorque_version() -> str:
         return "0+unknown"
 
 
-@contextlib.contextmanager
-def staged_output(out_dir: str | os.PathLike, owned: tuple[str, ...] = ()):
-    """A staging folder inside `out_dir` whose files are renamed into `out_dir` on success.
+# ---- output folders -------------------------------------------------------------------------
+# The one rule for every command's --out: a folder that is new, empty, or an earlier output of the
+# same kind of command is written, and an earlier output is replaced as a whole (nothing of it
+# stays beside the new files); a folder that holds anything else is refused unless `overwrite`
+# (--overwrite), which replaces it as a whole too. An earlier output is recognised by the JSON
+# summary that command writes and one key only it has.
+OUTPUT_MARKERS: dict[str, tuple[str, str]] = {
+    "dataset": ("summary.json", "samples"),  # generate and cycle
+    "coverage": ("coverage.json", "reachable_bins"),
+    "train": ("metrics.json", "best_check"),
+    "evaluate": ("metrics.json", "model_dir"),
+    "realism": ("realism.json", "realism"),
+    "import": ("import.json", "osm_sha256"),
+    "new": ("scenario.toml", "generator"),  # a procedural scenario folder ([generator] table)
+    "run": ("run.json", "report"),
+}
+_PREVIOUS = ".previous-"  # hidden folder inside out_dir holding an earlier output while it is replaced
 
-    `owned`: names this kind of output writes; those an earlier run left that this run did not
-    make (figures of a run with figures on) are removed, so `out_dir` never mixes two runs.
+
+def earlier_output(out_dir: Path, kind: str) -> bool:
+    """Whether `out_dir` holds an earlier output of `kind` (its summary file with its key)."""
+    name, key = OUTPUT_MARKERS[kind]
+    path = Path(out_dir) / name
+    if not path.is_file():
+        return False
+    try:
+        text = path.read_text()
+        if name.endswith(".toml"):
+            import tomllib
+
+            doc = tomllib.loads(text)
+        else:
+            doc = json.loads(text)
+    except (OSError, UnicodeDecodeError, ValueError):
+        return False
+    return isinstance(doc, dict) and key in doc
+
+
+def _visible(out_dir: Path) -> list[Path]:
+    return sorted(p for p in out_dir.iterdir() if not p.name.startswith((".staging-", _PREVIOUS)))
+
+
+def check_output_dir(out_dir, kind: str, *, overwrite: bool = False, inputs=()) -> Path:
+    """`out_dir` as a Path once it may be written (the rule above); InputError naming it otherwise.
+
+    Called by every job before its long work, and again by `staged_output`. `inputs`: files
+    the job reads; an output folder that holds one of them is refused (replacing it would delete
+    the input). The nearest existing folder up the path must let us create a folder in it.
     """
-    out_dir = Path(out_dir)
-    if out_dir.exists() and not out_dir.is_dir():
-        raise InputError(f"{out_dir}: exists and is not a directory; expected an output directory")
-    existed = out_dir.exists()
-    out_dir.mkdir(parents=True, exist_ok=True)
-    stage = Path(tempfile.mkdtemp(prefix=".staging-", dir=out_dir))
+    if kind not in OUTPUT_MARKERS:
+        raise ValueError(f"kind: {kind!r}; expected one of {', '.join(OUTPUT_MARKERS)}")
+    text = os.fspath(out_dir) if isinstance(out_dir, (str, os.PathLike)) else None
+    if not text or not text.strip():
+        raise InputError(f"output folder {out_dir!r}: empty; expected the path of a folder for the outputs")
+    out = Path(text)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: exists and is not a folder; expected an output folder")
+    full = out.resolve()
+    cwd = Path.cwd().resolve()
+    protected = {cwd, *cwd.parents, Path.home().resolve(), *Path.home().resolve().parents}
+    if full in protected:
+        raise InputError(f"{out}: is the current folder, the home folder or one above them; expected "
+                         "a folder of its own for the outputs")
+    for item in inputs:
+        p = Path(item).resolve()
+        if p == full or full in p.parents:
+            raise InputError(f"{out}: holds the input {item}; expected an output folder apart from the "
+                             "inputs (replacing it would delete them)")
+    if out.is_dir():
+        try:
+            others = _visible(out)
+        except OSError as exc:
+            raise InputError(f"{out}: cannot be read ({exc.strerror}); expected a writable output folder") from None
+        if others and not overwrite and not earlier_output(out, kind):
+            raise InputError(f"{out}: holds other files (first: {others[0].name}); expected a new or "
+                             f"empty folder or an earlier {kind} output (--overwrite replaces it as a whole)")
+    check_writable(out)
+    return out
+
+
+def check_writable(out: Path) -> None:
+    """Create and remove a probe folder in `out` or its nearest existing parent (InputError if
+    that fails: a read-only folder, /proc, a path through a file)."""
+    base = out.absolute()
+    while not base.exists():
+        base = base.parent
+    if not base.is_dir():
+        raise InputError(f"{out}: {base} is not a folder; expected an output folder path")
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix=".evtorque-probe-", dir=base))
+    except OSError as exc:
+        raise InputError(f"{out}: cannot write in {base} ({exc.strerror or type(exc).__name__}); "
+                         "expected a writable folder") from None
+
+
+@contextlib.contextmanager
+def staged_output(out_dir: str | os.PathLike, kind: str, *, overwrite: bool = False, inputs=()):
+    """A staging folder inside `out_dir` whose files replace the folder's content on success.
+
+    `out_dir` is checked by `check_output_dir` (kind, overwrite, inputs). On success the earlier
+    content (if any) is set aside, the staged files are renamed into place (rename is atomic on
+    one file system) and the earlier content is removed: the folder then holds this run's files
+    and nothing else. On any exception the staging folder is removed, the earlier content stays
+    as it was, and a folder that did not exist before is removed too.
+    """
+    out = check_output_dir(out_dir, kind, overwrite=overwrite, inputs=inputs)
+    existed = out.exists()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        stage = Path(tempfile.mkdtemp(prefix=".staging-", dir=out))
+    except OSError as exc:
+        if not existed:
+            shutil.rmtree(out, ignore_errors=True)
+        raise InputError(f"{out}: cannot be written ({exc.strerror or type(exc).__name__}); expected a "
+                         "writable output folder") from None
     try:
         yield stage
-        made = set()
-        for child in sorted(stage.iterdir()):
-            made.add(child.name)
-            target = out_dir / child.name
-            if target.is_dir() and not target.is_symlink():
-                replace_dir(child, target)
-            else:
-                os.replace(child, target)
-        for name in owned:
-            stale = out_dir / name
-            if name not in made and stale.is_dir() and not stale.is_symlink():
-                shutil.rmtree(stale)
-            elif name not in made and stale.exists():
-                stale.unlink()
+        _swap_in(out, stage)
     except BaseException:
         shutil.rmtree(stage, ignore_errors=True)
         if not existed:
-            shutil.rmtree(out_dir, ignore_errors=True)
+            shutil.rmtree(out, ignore_errors=True)
         raise
     finally:
         if stage.exists():
             shutil.rmtree(stage, ignore_errors=True)
+
+
+def _swap_in(out: Path, stage: Path) -> None:
+    """Replace the visible content of `out` by the children of `stage` (set aside, move, drop)."""
+    old = [p.name for p in _visible(out)]
+    previous = Path(tempfile.mkdtemp(prefix=_PREVIOUS, dir=out)) if old else None
+    moved: list[str] = []
+    placed: list[str] = []
+    try:
+        for name in old:
+            os.replace(out / name, previous / name)
+            moved.append(name)
+        for child in sorted(stage.iterdir()):
+            os.replace(child, out / child.name)
+            placed.append(child.name)
+    except BaseException:  # put the earlier content back as it was
+        for name in placed:
+            _remove(out / name)
+        for name in moved:
+            os.replace(previous / name, out / name)
+        raise
+    finally:
+        if previous is not None:
+            shutil.rmtree(previous, ignore_errors=True)
+
+
+def _remove(path: Path) -> None:
+    if path.is_dir() and not path.is_symlink():
+        shutil.rmtree(path)
+    else:
+        path.unlink()
+
+
+@contextlib.contextmanager
+def replacing_output(out_dir: str | os.PathLike, kind: str, *, overwrite: bool = False, inputs=()):
+    """For jobs that write into `out_dir` stage by stage (the main job): the earlier content is
+    set aside in a hidden folder inside it first; on success it is removed, on failure what this
+    run wrote is removed and the earlier content put back."""
+    out = check_output_dir(out_dir, kind, overwrite=overwrite, inputs=inputs)
+    existed = out.exists()
+    previous, old = None, []
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        old = _visible(out)
+        previous = Path(tempfile.mkdtemp(prefix=_PREVIOUS, dir=out)) if old else None
+        for child in old:
+            os.replace(child, previous / child.name)
+    except OSError as exc:
+        raise InputError(f"{out}: cannot be written ({exc.strerror or type(exc).__name__}); expected a "
+                         "writable output folder") from None
+    try:
+        yield out
+    except BaseException:
+        if not existed:
+            shutil.rmtree(out, ignore_errors=True)
+        else:
+            for child in _visible(out):
+                _remove(child)
+            for child in old:
+                os.replace(previous / child.name, child)
+        raise
+    finally:
+        if previous is not None and previous.exists():
+            shutil.rmtree(previous, ignore_errors=True)
 
 
 def slug(name: str, empty: str = "data") -> str:

@@ -349,6 +349,13 @@ def load_vehicle_params(name_or_path: str | Path = DEFAULT_VEHICLE) -> VehiclePa
             doc = tomllib.load(fh)
     except FileNotFoundError:
         raise VehicleParamsError(f"{path}: file not found; expected a vehicle parameter TOML file") from None
+    except IsADirectoryError:
+        raise VehicleParamsError(f"{path}: is a directory; expected a vehicle parameter TOML file") from None
+    except OSError as exc:
+        raise VehicleParamsError(f"{path}: cannot be read ({exc.strerror}); expected a vehicle parameter "
+                                 "TOML file") from None
+    except UnicodeDecodeError:
+        raise VehicleParamsError(f"{path}: not UTF-8 text; expected a vehicle parameter TOML file") from None
     except tomllib.TOMLDecodeError as exc:
         raise VehicleParamsError(f"{path}: not valid TOML ({exc}); expected a vehicle parameter file") from None
     return vehicle_params_from_dict(_flatten(str(path), doc), source=str(path))

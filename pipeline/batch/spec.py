@@ -62,6 +62,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pipeline.errors import InputError
+from pipeline.limits import BATCH_JOBS_MAX, SEED_MAX, check_duration
 from pipeline.outputs import slug
 from vehicle.parameters import DEFAULT_VEHICLE
 
@@ -186,6 +187,9 @@ def load_batch(batch_toml: str | Path) -> Batch:
             if key not in entry:
                 raise InputError(f"{ctx}: key {key!r} missing; expected it for kind {kind!r}")
         for job, refs in _expand(kind, name, index, entry, ctx, path.parent, vehicle):
+            if len(jobs) >= BATCH_JOBS_MAX:
+                raise InputError(f"{ctx}: more than {BATCH_JOBS_MAX} jobs in the batch; expected at most "
+                                 f"{BATCH_JOBS_MAX} (pipeline.limits; split it into several batches)")
             if job.name in jobs:
                 raise InputError(f"{ctx}: job name {job.name!r} made twice; expected unique "
                                  "scenarios, cycles, seeds and vehicles")
@@ -240,14 +244,16 @@ def _seeds(entry: dict, ctx: str) -> list[int]:
     value = entry.get("seeds", 0)
     if isinstance(value, dict):
         first, count = value.get("first", 0), value.get("count")
-        if set(value) - {"first", "count"} or not (_is_int(first) and first >= 0) \
-                or not (_is_int(count) and count >= 1):
-            raise InputError(f"{ctx}: seeds = {value!r}; expected {{first = N, count = M}} with M >= 1")
+        if set(value) - {"first", "count"} or not (_is_int(first) and 0 <= first <= SEED_MAX) \
+                or not (_is_int(count) and 1 <= count <= BATCH_JOBS_MAX and first + count - 1 <= SEED_MAX):
+            raise InputError(f"{ctx}: seeds = {value!r}; expected {{first = N, count = M}} with 1 <= M <= "
+                             f"{BATCH_JOBS_MAX} (pipeline.limits) and seeds up to {SEED_MAX}")
         return list(range(first, first + count))
     items = [value] if _is_int(value) else value
-    if not isinstance(items, list) or not items or not all(_is_int(v) and v >= 0 for v in items):
-        raise InputError(f"{ctx}: seeds = {value!r}; expected an integer >= 0, a list of them or "
-                         "{first = N, count = M}")
+    if not isinstance(items, list) or not items or len(items) > BATCH_JOBS_MAX \
+            or not all(_is_int(v) and 0 <= v <= SEED_MAX for v in items):
+        raise InputError(f"{ctx}: seeds = {value!r}; expected an integer in 0..{SEED_MAX}, a list of at most "
+                         f"{BATCH_JOBS_MAX} of them or {{first = N, count = M}}")
     if len(set(items)) != len(items):
         raise InputError(f"{ctx}: seeds = {value!r} lists a seed twice; expected distinct seeds")
     return [int(v) for v in items]
@@ -305,11 +311,7 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
         refs = {}
         if kind == "generate":
             items = _str_list(entry, "scenarios", ctx)
-            duration = entry.get("duration_s")
-            if duration is not None and (isinstance(duration, bool) or not isinstance(duration, (int, float))
-                                         or not duration > 0):
-                raise InputError(f"{ctx}: duration_s = {duration!r}; expected a number of seconds > 0")
-            common["duration_s"] = None if duration is None else float(duration)
+            common["duration_s"] = check_duration(entry.get("duration_s"), f"{ctx}: duration_s")
             if "fill_gaps" in entry:
                 refs["fill_gaps"] = _str_list(entry, "fill_gaps", ctx)
                 if len(refs["fill_gaps"]) != 1:
@@ -340,7 +342,7 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
     if kind == "coverage":
         from pipeline.coverage.analysis import coverage
 
-        options = _table(entry, "options", ctx, _keywords(coverage, drop={"vehicle"}))
+        options = _table(entry, "options", ctx, _keywords(coverage, drop={"vehicle", "overwrite"}))
         vehicle = entry.get("vehicle", default_vehicle or DEFAULT_VEHICLE)
         if not isinstance(vehicle, str) or not vehicle:
             raise InputError(f"{ctx}: vehicle = {vehicle!r}; expected a vehicle name or .toml file")

@@ -27,7 +27,7 @@ from pipeline.coverage.grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts,
                                     label_components, make_grid, nearest_source, reachable_region)
 from pipeline.dataset.io import read_dataset
 from pipeline.errors import InputError
-from pipeline.outputs import staged_output, write_json
+from pipeline.outputs import check_output_dir, staged_output, write_json
 from vehicle.constants import GRAVITY_MPS2, KMH_PER_MPS
 from vehicle.parameters import DEFAULT_VEHICLE
 
@@ -63,7 +63,7 @@ class CoverageResult:
 # ---- public entry point ---------------------------------------------------------------------
 def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: float = 5.0,
              omega_bin_radps: float = 25.0, torque_bin_nm: float = 10.0, min_dwell_samples: int = 3,
-             figures: bool = True) -> dict:
+             figures: bool = True, overwrite: bool = False) -> dict:
     """Coverage analysis of one or several datasets; writes coverage.json, coverage.md, figures.
 
     Parameters
@@ -72,7 +72,9 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
         Dataset Parquet files (spec columns; pedal_pct, omega_radps, torque_nm, vx_mps and
         grade_pct are used).
     out_dir : path
-        Output folder; written through a staging folder, so nothing half-written is left.
+        Output folder; written through a staging folder, so nothing half-written is left. New,
+        empty or an earlier coverage output (replaced as a whole); any other folder only with
+        `overwrite`.
     vehicle : str, Path or vehicle.VehicleParams
         Vehicle whose pedal map and envelope define the reachable region.
     pedal_bin_pct, omega_bin_radps, torque_bin_nm : float > 0
@@ -102,12 +104,15 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
     paths = [dataset_paths] if isinstance(dataset_paths, (str, Path)) else list(dataset_paths)
     if not paths:
         raise InputError("dataset_paths: got no dataset; expected at least one dataset.parquet")
+    check_output_dir(out_dir, "coverage", overwrite=overwrite, inputs=paths)
     params = _vehicle_params(vehicle)
     data = _unique_names([load_coverage_data(p) for p in paths])
+    for d in data:
+        check_physical_range(d, params)
     result = analyse_coverage(data, params, widths, min_dwell_samples=int(min_dwell_samples))
     summary = result.summary
     summary["vehicle"] = params.name
-    with staged_output(out_dir) as stage:
+    with staged_output(out_dir, "coverage", overwrite=overwrite, inputs=paths) as stage:
         names = []
         if figures:
             from pipeline.coverage.plots import coverage_figures
@@ -144,6 +149,25 @@ def load_coverage_data(path) -> CoverageData:
     vx = np.where(np.isfinite(cols["vx_mps"]), cols["vx_mps"], np.nan)[ok]
     return CoverageData(name=ds.name, path=str(path), values=values[ok], vx_mps=vx,
                         grade_pct=cols["grade_pct"][ok], samples_dropped=int((~ok).sum()))
+
+
+OUTLIER_FACTOR = 1.5  # beyond 1.5 x the vehicle's own maxima a sample is no drive of it
+
+
+def check_physical_range(d: CoverageData, vehicle) -> None:
+    """InputError naming the first sample outside what the vehicle can do (pedal 0..100 %, motor
+    speed and moment within 1.5 x its maxima): one outlier would stretch the grid to it."""
+    limits = (("pedal_pct", -0.5, 100.5, "%"),
+              ("omega_radps", -OUTLIER_FACTOR * vehicle.motor_speed_max_radps,
+               OUTLIER_FACTOR * vehicle.motor_speed_max_radps, "rad/s"),
+              ("torque_nm", -OUTLIER_FACTOR * vehicle.motor_torque_peak_nm,
+               OUTLIER_FACTOR * vehicle.motor_torque_peak_nm, "Nm"))
+    for axis, (name, lo, hi, unit) in enumerate(limits):
+        bad = (d.values[:, axis] < lo) | (d.values[:, axis] > hi)
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            raise InputError(f"{d.path}: column {name}, sample {row} = {d.values[row, axis]:g} {unit}; expected "
+                             f"{lo:g}..{hi:g} {unit} (the vehicle {vehicle.name}'s range)")
 
 
 def _unique_names(data: list[CoverageData]) -> list[CoverageData]:

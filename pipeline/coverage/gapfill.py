@@ -19,7 +19,7 @@ import random
 from pathlib import Path
 
 
-from pipeline.errors import InputError
+from pipeline.errors import InputError, check_input_file
 from pipeline.scenario.manoeuvres import Manoeuvre, ManoeuvrePlan
 from vehicle.constants import MPS_PER_KMH
 
@@ -27,17 +27,19 @@ MAX_EVENTS = 40
 
 
 def load_gaps(path: str | Path) -> list[dict]:
-    path = Path(path)
+    path = check_input_file(path, "a coverage.json from evtorque coverage")
     try:
         doc = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise InputError(f"{path}: file not found; expected a coverage.json from evtorque coverage") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not text; expected a coverage.json from evtorque coverage") from None
     except json.JSONDecodeError as exc:
         raise InputError(f"{path}: not valid JSON ({exc.msg} at line {exc.lineno})") from None
     gaps = doc.get("gaps") if isinstance(doc, dict) else None
     if not isinstance(gaps, list):
         raise InputError(f"{path}: field 'gaps' missing; expected a coverage.json from evtorque coverage")
     for i, gap in enumerate(gaps):
+        if not isinstance(gap, dict):
+            raise InputError(f"{path}: gaps[{i}] is {type(gap).__name__}; expected an object from evtorque coverage")
         for key in ("size_bins", "speed_kmh", "flat_accel_mps2", "manoeuvre"):
             if key not in gap:
                 raise InputError(f"{path}: gaps[{i}].{key} missing; expected the keys of evtorque coverage")

@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pipeline.errors import InputError
+from pipeline.limits import COVERAGE_BINS_MAX
 
 AXES = ("pedal_pct", "omega_radps", "torque_nm")
 AXIS_LABELS = {"pedal_pct": "S_D (%)", "omega_radps": "ω (rad/s)", "torque_nm": "M_e (Nm)"}
@@ -70,12 +71,12 @@ def check_bin_width(name: str, value: float) -> float:
     return width
 
 
-def _axis_edges(width: float, lo_data: float, hi_data: float, hi_default: float) -> np.ndarray:
-    """Edges anchored at 0: from 0 (or below, if data go negative) to past the default top."""
+def _axis_span(width: float, lo_data: float, hi_data: float, hi_default: float) -> tuple[float, int]:
+    """(lowest edge, bins) of an axis anchored at 0: from 0 (or below, if data go negative) to past
+    the default top."""
     lo = min(0.0, math.floor(lo_data / width) * width) if math.isfinite(lo_data) else 0.0
     hi = max(hi_default, hi_data) if math.isfinite(hi_data) else hi_default
-    n = max(1, math.ceil(round((hi - lo) / width, 9)))
-    return lo + width * np.arange(n + 1, dtype=float)
+    return lo, max(1, math.ceil(round((hi - lo) / width, 9)))
 
 
 def make_grid(widths: tuple[float, float, float], tops: tuple[float, float, float],
@@ -92,7 +93,13 @@ def make_grid(widths: tuple[float, float, float], tops: tuple[float, float, floa
     """
     lo = np.full(3, np.nan) if data_min is None else np.asarray(data_min, float)
     hi = np.full(3, np.nan) if data_max is None else np.asarray(data_max, float)
-    return CoverageGrid(tuple(_axis_edges(w, lo[a], hi[a], t) for a, (w, t) in enumerate(zip(widths, tops))))
+    spans = [_axis_span(w, lo[a], hi[a], t) for a, (w, t) in enumerate(zip(widths, tops))]
+    total = math.prod(n for _, n in spans)
+    if total > COVERAGE_BINS_MAX:
+        raise InputError(f"bin widths {widths[0]:g} %, {widths[1]:g} rad/s, {widths[2]:g} Nm: a grid of "
+                         f"{' x '.join(str(n) for _, n in spans)} = {total:.3g} bins; expected at most "
+                         f"{COVERAGE_BINS_MAX:,} (wider bins; the defaults 5 %, 25 rad/s, 10 Nm give about 25,000)")
+    return CoverageGrid(tuple(first + w * np.arange(n + 1, dtype=float) for (first, n), w in zip(spans, widths)))
 
 
 def _flat_bin_index(values: np.ndarray, grid: CoverageGrid) -> np.ndarray:

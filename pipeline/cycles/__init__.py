@@ -39,7 +39,7 @@ def resolve_cycle(name_or_path, *, seed: int = 0, sample_time_s: float = 0.1,
             raise InputError(f"cycle {text!r}: {', '.join(sorted(csv_options))} apply only to CSV "
                              "files; expected no CSV options with a built-in cycle")
         return artemis_cycle(text, seed=seed, sample_time_s=sample_time_s)
-    if not Path(text).is_file():
+    if not Path(text).exists():
         raise InputError(f"cycle {text!r}: not a built-in cycle and no such file; expected one of "
                          f"{', '.join(CYCLE_NAMES)} or the path of a CSV file")
     return load_cycle_csv(text, sample_time_s=sample_time_s, **csv_options)

@@ -10,8 +10,9 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.cycles.base import GRADE_MAX_PCT, SPEED_MAX_KMH, CycleTrace, check_sample_time
+from pipeline.errors import InputError, check_input_file
+from pipeline.limits import DURATION_MAX_S
 from vehicle.constants import MPS_PER_KMH, MPS_PER_MPH
-from pipeline.errors import InputError
 
 # --------------------------------------------------------------------------------------------
 # CSV import
@@ -176,9 +177,7 @@ def load_cycle_csv(path, *, time_column: str | None = None, speed_column: str | 
     check_sample_time(sample_time_s)
     if unit is not None and unit not in _TO_MPS:
         raise InputError(f"unit: {unit!r}; expected one of 'km/h', 'm/s', 'mph'")
-    if not path.is_file():
-        what = "is a directory" if path.is_dir() else "no such file"
-        raise InputError(f"{path}: {what}; expected a CSV file with a time and a speed column")
+    check_input_file(path, "a CSV file with a time and a speed column")
     header, rows, sep = _read_rows(path)
 
     i_time, i_speed, i_grade = _choose_columns(path, header, time_column, speed_column,
@@ -210,6 +209,11 @@ def load_cycle_csv(path, *, time_column: str | None = None, speed_column: str | 
     _check_values(path, [header[i] for i in columns], line_nos, values, t_s, speed, speed_unit)
 
     span_s = t_s[-1] - t_s[0]
+    if span_s > DURATION_MAX_S:
+        r = _first(t_s - t_s[0] > DURATION_MAX_S)
+        raise InputError(f"{_at(path, line_nos[r], header[i_time])} time {values[r, 0]:g} makes the cycle span "
+                         f"{span_s:g} s; expected at most {DURATION_MAX_S:g} s (a day of driving; check the "
+                         "time unit)")
     n = int(math.floor(span_s / sample_time_s + 1e-9)) + 1
     if n < 2:
         raise InputError(f"{path}: column {header[i_time]!r} spans {span_s:g} s; expected at "

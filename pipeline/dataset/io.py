@@ -17,7 +17,7 @@ import pandas as pd
 import pyarrow.parquet as pq
 
 from pipeline.dataset.schema import DATASET_COLUMNS
-from pipeline.errors import InputError
+from pipeline.errors import InputError, check_input_file
 from pipeline.outputs import decode_metadata, write_table
 
 
@@ -69,11 +69,7 @@ def read_dataset(path: str | Path, columns: Sequence[str] | None = None, *, opti
     `optional`: columns read too where the file has them; `numeric`: columns that must hold
     numbers. Raises InputError with one line naming the file.
     """
-    path = Path(path)
-    if path.is_dir():
-        raise InputError(f"{path}: is a directory; expected a dataset.parquet file")
-    if not path.is_file():
-        raise InputError(f"{path}: no such file; expected a dataset.parquet file")
+    path = check_input_file(path, "a dataset.parquet file")
     try:
         schema = pq.read_schema(path)
     except Exception as exc:  # pyarrow raises several types for a file that is not Parquet

@@ -11,9 +11,14 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
+
+from pipeline.cycles.base import CYCLE_NAMES
+from pipeline.dataset.checks import enforce, physics_check
 from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
 from pipeline.dataset.io import write_dataset
-from pipeline.outputs import staged_output, write_json, write_table
+from pipeline.limits import check_duration, check_seed
+from pipeline.outputs import check_output_dir, staged_output, write_json, write_table
 from pipeline.scenario.model import build_scenario, resolve_scenario
 from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
 from vehicle.parameters import DEFAULT_VEHICLE
@@ -23,6 +28,18 @@ def _vehicle(name_or_path):
     from vehicle import load_vehicle_params
 
     return load_vehicle_params(name_or_path or DEFAULT_VEHICLE)
+
+
+def _lap_place(trace):
+    """Row index -> where the SUMO ego was (edge, class, distance into the lap)."""
+    edges, classes = trace["edge"].astype(str).to_numpy(), trace["road_class"].astype(str).to_numpy()
+    dist = trace["distance_m"].to_numpy(dtype=float)
+
+    def place(k: int) -> str:
+        k = min(max(k, 0), len(edges) - 1)
+        return f"edge {edges[k]!r} ({classes[k]}, {dist[k] / 1000:.2f} km into the lap)"
+
+    return place
 
 
 def _realism(df) -> dict | None:
@@ -40,8 +57,6 @@ def _realism(df) -> dict | None:
 
 def _warm_vehicle(params) -> None:
     """Load the compiled BEV kernel (numba cache) on a short trace."""
-    import numpy as np
-
     from vehicle import DriveStream
 
     stream = DriveStream(0.1, vehicle=params)
@@ -51,7 +66,8 @@ def _warm_vehicle(params) -> None:
 
 def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: str | Path | None = None,
              duration_s: float | None = None, regen: bool = False, progress=None,
-             plots: bool = False, fill_gaps: str | Path | None = None, overlap: bool = True) -> dict:
+             plots: bool = False, fill_gaps: str | Path | None = None, overlap: bool = True,
+             accept_infeasible: bool = False, overwrite: bool = False) -> dict:
     """Run the scenario with `seed`, drive the BEV after the ego, write the outputs.
 
     The SUMO ego's maximum speed is the car's top speed, so SUMO never asks for more than the car
@@ -60,10 +76,18 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     overlap: drive the BEV on the trace's chunks while SUMO drives on (a second core does the
     BEV); False drives it once SUMO is done (one core a job: what a batch on every core wants).
     The dataset is the same either way, bit for bit.
+    The result is checked against physics (`pipeline.dataset.checks`): a run that fails raises
+    SimulationError and writes nothing, unless `accept_infeasible` (then the summary says so).
+    out_dir: new, empty or an earlier generate/cycle output (replaced as a whole); any other
+    folder only with `overwrite` (`pipeline.outputs.check_output_dir`).
     """
     from vehicle import top_speed_mps
 
     wall0 = time.perf_counter()
+    seed = check_seed(seed)
+    duration_s = check_duration(duration_s)
+    inputs = [fill_gaps] if fill_gaps is not None else []
+    check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
     params = _vehicle(vehicle)
     plan = None
     if fill_gaps is not None:
@@ -96,11 +120,16 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
                                   "from": str(fill_gaps) if fill_gaps else "scenario [gap_filling]"}
     summary.update(scenario=sc.name, seed=int(seed), vehicle=str(vehicle or DEFAULT_VEHICLE),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
+    sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
+    summary["physics"] = enforce(physics_check(df, target_distance_m=sumo_m, place=_lap_place(trace),
+                                               grade_override_pct=sc.config.get("network", {}).get("max_grade_pct")),
+                                 accept_infeasible=accept_infeasible, what=f"{sc.name} seed {seed}")
+    summary["lap_completed"] = bool(summary["lap_completed"] and summary["physics"]["ok"])
     common = {"source": sc.name, "seed": str(int(seed)), "sample_time_s": str(sc.step_length_s),
               "gap_plan": json.dumps(plan.as_dict() if plan else None, sort_keys=True),
               "scenario": json.dumps(sc.config, sort_keys=True, default=str),
               "scenario_sources_hash": built.sources_hash}
-    with staged_output(out_dir) as stage:
+    with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary["trace_hash"] = write_table(trace, stage / "trace.parquet", {
             **common, "kind": "sumo-ego-trace", "columns": TRACE_COLUMNS})
         summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet",
@@ -115,20 +144,33 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
 
 
 def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None = None, seed: int = 0,
-          regen: bool = False, plots: bool = False, **csv_options) -> dict:
-    """Drive a drive cycle with the driver + BEV and write dataset.parquet and summary.json."""
+          regen: bool = False, plots: bool = False, accept_infeasible: bool = False, overwrite: bool = False,
+          **csv_options) -> dict:
+    """Drive a drive cycle with the driver + BEV and write dataset.parquet and summary.json.
+
+    Checked against physics and written as `generate` is (accept_infeasible, overwrite).
+    """
     from pipeline.cycles import resolve_cycle
 
     wall0 = time.perf_counter()
+    seed = check_seed(seed)
+    inputs = [] if str(name_or_path) in CYCLE_NAMES else [name_or_path]
+    check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
     trace = resolve_cycle(name_or_path, seed=seed, **csv_options)
     params = _vehicle(vehicle)
     df = dataset_from_cycle(trace, params, regen=regen)
     summary = dataset_summary(df)
+    target_m = np.concatenate([[0.0], np.cumsum(0.5 * (trace.speed_mps[1:] + trace.speed_mps[:-1])
+                                                 * np.diff(trace.t_s))])
+    summary["physics"] = enforce(physics_check(
+        df, target_distance_m=float(target_m[-1]),
+        place=lambda k: f"{target_m[min(k, len(target_m) - 1)] / 1000:.2f} km into the cycle"),
+        accept_infeasible=accept_infeasible, what=f"cycle {trace.name}")
     summary["realism"] = _realism(df)
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
                    vehicle=str(vehicle or DEFAULT_VEHICLE), regen=bool(regen),
                    cycle_metadata=trace.metadata)
-    with staged_output(out_dir) as stage:
+    with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet", {
             "source": trace.name, "seed": str(int(seed)), "sample_time_s": str(trace.sample_time_s),
             "cycle": json.dumps(trace.metadata, sort_keys=True, default=str), "scenario": "null",

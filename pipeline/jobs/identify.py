@@ -28,12 +28,12 @@ from ident.persist import MODEL_FILE, load_model, save_model
 from pipeline.dataset.io import read_dataset
 from pipeline.dataset.schema import DATASET_COLUMNS
 from pipeline.errors import InputError
-from pipeline.outputs import slug, staged_output, write_json
+from pipeline.outputs import check_output_dir, slug, staged_output, write_json
 
 MODEL_KEYS = {"arx": "linear", "narx": "narx"}
 FORMATS = ("c", "json", "fmu")
 # The FMU of the NARX that `evtorque run` writes into the training output (model/narx.fmu);
-# train() removes one an earlier run left, so it never sits beside another model.
+# train() replaces its output folder as a whole, so an earlier one never sits beside another model.
 FMU_FILE = "narx.fmu"
 # Defaults of the torque model, chosen on a 5,000 s synthetic lap (city, rural, highway to top
 # speed, hills) and the Artemis-style cycles made with vehicle.simulate_drive (bench/train.py):
@@ -178,7 +178,7 @@ def _metrics_for(models: dict, sets: dict[str, list[_Dataset]], fig_dir: Path | 
 
 
 # ----------------------------------------------------------------------------- jobs
-def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
+def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = False, **options) -> dict:
     """Train the linear ARX and the NARX model on dataset files; write models and metrics.
 
     Parameters
@@ -190,7 +190,8 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
         (may be empty).
     out_dir : path
         Output directory: ``linear/`` and ``narx/`` model directories, ``metrics.json``,
-        ``figures/``.
+        ``figures/``. New, empty or an earlier training output (replaced as a whole); any other
+        folder only with `overwrite`.
     test_paths : path or sequence of paths
         Held-out datasets: reported like the validation ones, never used to choose weights
         (a case outside the training data's coverage belongs here, not among the validation
@@ -235,6 +236,8 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
     if not train_paths:
         raise InputError("train_paths: no dataset given; expected at least one Parquet file")
     out_dir = Path(out_dir)
+    all_paths = train_paths + val_paths + test_paths
+    check_output_dir(out_dir, "train", overwrite=overwrite, inputs=all_paths)
     train_sets = [read_ident_dataset(p, inputs, output) for p in train_paths]
     val_sets = [read_ident_dataset(p, inputs, output) for p in val_paths]
     test_sets = [read_ident_dataset(p, inputs, output) for p in test_paths]
@@ -261,7 +264,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
         + [d.provenance("validation") for d in val_sets] + [d.provenance("test") for d in test_sets],
         "options": {"inputs": list(inputs), "output": output, **narx_opts},
     }
-    with staged_output(out_dir, owned=("linear", "narx", "metrics.json", "figures", FMU_FILE)) as tmp:
+    with staged_output(out_dir, "train", overwrite=overwrite, inputs=all_paths) as tmp:
         fig_dir = tmp / "figures" if make_figures else None
         models = {"linear": arx, "narx": narx}
         metrics, figures = _metrics_for(models, groups, fig_dir)
@@ -315,7 +318,7 @@ def _load_models(model_dir) -> dict:
     return models
 
 
-def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True) -> dict:
+def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True, overwrite: bool = False) -> dict:
     """Run saved models on dataset files; write ``metrics.json`` and figures to ``out_dir``.
 
     Parameters
@@ -341,10 +344,11 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True) -> dict:
     paths = _paths(data_paths)
     if not paths:
         raise InputError("data_paths: no dataset given; expected at least one Parquet file")
+    check_output_dir(out_dir, "evaluate", overwrite=overwrite, inputs=[*paths, model_dir])
     sets = [read_ident_dataset(p, ref.input_names_, ref.output_name_) for p in paths]
     t0 = time.perf_counter()
     groups = {name: [d] for name, d in zip(_unique_names(sets, set()), sets)}
-    with staged_output(out_dir, owned=("metrics.json", "figures")) as tmp:
+    with staged_output(out_dir, "evaluate", overwrite=overwrite, inputs=[*paths, model_dir]) as tmp:
         try:
             metrics, figs = _metrics_for(models, groups, tmp / "figures" if figures else None)
         except IdentError as exc:
@@ -363,7 +367,7 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True) -> dict:
 
 
 def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: bool = False,
-           compiler=None) -> dict:
+           compiler=None, overwrite: bool = False) -> dict:
     """Export a saved model as C99 source + header (``fmt='c'``), JSON weights (``'json'``) or an
     FMI 2.0 co-simulation FMU (``'fmu'``, see :func:`ident.fmu.export_fmu`).
 
@@ -374,7 +378,8 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
     fmt : {'c', 'json', 'fmu'}
     out_path : path
         The ``.c`` file (the header goes beside it), the JSON file or the ``.fmu`` file (its
-        folder must exist).
+        folder must exist). A file there that an earlier export wrote is replaced; any other
+        only with `overwrite`.
     model : {'narx', 'linear'}
         Which model of a training output directory to export.
     source_only : bool
@@ -397,6 +402,7 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
         raise InputError(f"format: got {fmt!r}; expected one of {', '.join(map(repr, FORMATS))}")
     if source_only and fmt != "fmu":
         raise InputError(f"source_only: applies to format 'fmu' only; got format {fmt!r}")
+    _check_export_target(out_path, fmt, overwrite)
     models = _load_models(model_dir)
     if model not in models:
         if len(models) == 1:
@@ -419,6 +425,57 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
         raise InputError(str(exc)) from None
     return {"format": fmt, "model": model, "model_dir": str(model_dir), "files": files,
             "structure": chosen.structure(), **extra}
+
+
+def _export_files(out_path, fmt: str) -> list[Path]:
+    """The files an export to `out_path` writes (the suffix is added as export_c / export_fmu do)."""
+    out = Path(out_path)
+    if fmt == "c":
+        source = out if out.suffix == ".c" else out.with_name(out.name + ".c")
+        return [source, source.with_suffix(".h")]
+    if fmt == "fmu":
+        return [out if out.suffix == ".fmu" else out.with_name(out.name + ".fmu")]
+    return [out]
+
+
+def _written_by_export(path: Path) -> bool:
+    """Whether `path` is a file an earlier evtorque export wrote (its own marks)."""
+    try:
+        if path.suffix == ".fmu":
+            import zipfile
+
+            with zipfile.ZipFile(path) as zf:
+                text = zf.read("modelDescription.xml").decode("utf-8", "replace")
+            return 'generationTool="evtorque' in text
+        with open(path, encoding="utf-8") as fh:
+            head = fh.read(4096)
+        if path.suffix in (".c", ".h"):
+            first = head.splitlines()[0] if head else ""
+            return "generated by evtorque" in first or "(evtorque export)" in first
+        return json.loads(Path(path).read_text()).get("format") == "evtorque-ident-weights"
+    except (OSError, ValueError, KeyError, AttributeError, UnicodeDecodeError):
+        return False
+    except Exception:  # zipfile.BadZipFile and the like: not ours
+        return False
+
+
+def _check_export_target(out_path, fmt: str, overwrite: bool) -> None:
+    """The export's files may be written: --out names a file (not a folder) in a writable folder,
+    and what is there already came from an earlier export (or `overwrite`)."""
+    from pipeline.outputs import check_writable
+
+    text = os.fspath(out_path) if isinstance(out_path, (str, os.PathLike)) else ""
+    if not text.strip():
+        raise InputError(f"out: {out_path!r} is empty; expected a file name for the {fmt} export")
+    out = Path(text)
+    if out.is_dir():
+        raise InputError(f"{out}: is a folder; expected a file name for the {fmt} export (e.g. "
+                         f"{out / ('narx.fmu' if fmt == 'fmu' else 'narx_torque.' + fmt)})")
+    for path in _export_files(out, fmt):
+        if path.exists() and (not path.is_file() or not (overwrite or _written_by_export(path))):
+            raise InputError(f"{path}: exists and was not written by evtorque export; expected a new file "
+                             "name or an earlier export (--overwrite replaces it)")
+    check_writable(out.parent)
 
 
 def _saved_metrics(model_dir: Path, model_key: str, model) -> dict | None:

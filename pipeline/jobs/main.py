@@ -14,7 +14,7 @@ from pathlib import Path
 
 from pipeline.cycles import CYCLE_NAMES
 from pipeline.jobs.generate import cycle, generate
-from pipeline.outputs import write_json
+from pipeline.outputs import replacing_output, write_json
 from pipeline.scenario.model import DEFAULT_SCENARIO
 
 HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
@@ -22,12 +22,21 @@ HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
 
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
                  cycles=CYCLE_NAMES, duration_s: float | None = None, train_options: dict | None = None,
-                 progress=None, stage=None, train_progress=None) -> dict:
+                 progress=None, stage=None, train_progress=None, overwrite: bool = False) -> dict:
     """Run every stage into `out_dir`; returns the run summary (also written to run.json).
 
-    `stage(name)` is called as each stage starts (for progress display).
+    `stage(name)` is called as each stage starts (for progress display). `out_dir` is new, empty
+    or an earlier run (replaced as a whole; on failure it is put back); any other folder only
+    with `overwrite` (`pipeline.outputs.replacing_output`).
     """
-    out = Path(out_dir)
+    with replacing_output(out_dir, "run", overwrite=overwrite) as out:
+        return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
+                           train_options=train_options, progress=progress, stage=stage,
+                           train_progress=train_progress)
+
+
+def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, progress, stage,
+                train_progress) -> dict:
     wall0 = time.perf_counter()
     say = stage or (lambda name: None)
     say("SUMO lap -> driver + BEV dataset")

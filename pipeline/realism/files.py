@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.errors import InputError
+from pipeline.errors import InputError, check_input_file
 from pipeline.realism import realism_figures
 
 MIN_DURATION_S = 60.0
@@ -56,9 +56,7 @@ def read_speed_trace(path) -> SpeedTrace:
         One line naming the file: not a Parquet or CSV file, no time or speed column, NaN
         speeds (how many, first time), time not strictly increasing, less than 60 s of data.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: no such file; {_EXPECTED}")
+    path = check_input_file(path, _EXPECTED.removeprefix("expected "))
     suffix = path.suffix.lower()
     if suffix == ".parquet":
         trace = _read_parquet(path)
@@ -78,7 +76,7 @@ def realism_of_file(path) -> dict:
                            speed_limit_mps=trace.speed_limit_mps)
 
 
-def realism_job(paths, out_dir=None) -> dict:
+def realism_job(paths, out_dir=None, *, overwrite: bool = False) -> dict:
     """Realism figures of every file; with ``out_dir``, write realism.json and safd.png.
 
     Parameters
@@ -86,7 +84,8 @@ def realism_job(paths, out_dir=None) -> dict:
     paths : sequence of str or Path
         dataset.parquet, trace.parquet or cycle CSV files.
     out_dir : str or Path, optional
-        Output folder; created if needed, written through a staging folder.
+        Output folder; created if needed, written through a staging folder. New, empty or an
+        earlier realism output (replaced as a whole); any other folder only with `overwrite`.
 
     Returns
     -------
@@ -103,6 +102,10 @@ def realism_job(paths, out_dir=None) -> dict:
     paths = [Path(p) for p in paths]
     if not paths:
         raise InputError("paths: no files given; " + _EXPECTED)
+    if out_dir is not None:
+        from pipeline.outputs import check_output_dir
+
+        check_output_dir(out_dir, "realism", overwrite=overwrite, inputs=paths)
     traces = _unique_names([read_speed_trace(p) for p in paths])
     result = {
         "files": [{"name": tr.name, "path": str(tr.path)} for tr in traces],
@@ -115,7 +118,7 @@ def realism_job(paths, out_dir=None) -> dict:
         from pipeline.outputs import staged_output, write_json
         from pipeline.realism.plots import safd_figure
 
-        with staged_output(out_dir) as stage:
+        with staged_output(out_dir, "realism", overwrite=overwrite, inputs=paths) as stage:
             figure = safd_figure([(tr.name, tr.t_s, tr.speed_mps) for tr in traces], stage)
             result["figures"] = [figure.name]
             write_json(stage / "realism.json", result)

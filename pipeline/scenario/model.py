@@ -21,7 +21,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from pipeline.errors import InputError
+from pipeline.errors import InputError, check_input_file
 from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
 
 SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
@@ -36,6 +36,9 @@ NETCONVERT_OPTIONS = (
     "--geometry.remove", "false",
 )
 ROAD_CLASSES = ("urban", "suburban", "highway")
+# upper bounds of the [traffic] fields, by unit: 200 vehicles per km and lane is a standing queue
+# (5 m a car), 100 km windows and trips are longer than any lap we run
+TRAFFIC_MAX = {"lane": 200.0, "m": 100_000.0}
 
 
 @dataclass(frozen=True)
@@ -122,29 +125,73 @@ def resolve_scenario(name_or_dir: str | os.PathLike) -> Scenario:
 
 
 def _number(table: dict, key: str, default: float, where: str, lo: float = 0.0,
-            strictly: bool = False) -> float:
+            strictly: bool = False, hi: float = math.inf) -> float:
     value = table.get(key, default)
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or value < lo or (strictly and value == lo):
+            or value < lo or (strictly and value == lo) or value > hi:
+        bound = f" and <= {hi:g}" if math.isfinite(hi) else ""
         raise InputError(f"{where}: field {key} = {value!r}; expected a number "
-                         f"{'>' if strictly else '>='} {lo}")
+                         f"{'>' if strictly else '>='} {lo:g}{bound}")
     return float(value)
+
+
+# the tables of scenario.toml and what each holds; any other top-level key is refused
+_TABLES = ("network", "route", "traffic", "ego", "run", "signals", "gap_filling", "generator", "import")
+_TOP_STRINGS = ("name", "description")
+STEP_LENGTH_MAX_S = 1.0  # SUMO's car following is calibrated at 0.1-1 s steps; at 7 s the ego collides
+MAX_DURATION_MAX_S = 86_400.0  # a day (pipeline.limits.DURATION_MAX_S)
+CYCLE_TIME_RANGE_S = (10.0, 600.0)  # a signal cycle: 10 s to 10 min (most run 60-120 s)
+
+
+def _table(config: dict, key: str, where: str) -> dict:
+    value = config.get(key, {})
+    if not isinstance(value, dict):
+        raise InputError(f"{where}: {key} = {value!r}; expected a table [{key}]")
+    return value
+
+
+def _file_name(table: dict, key: str, where: str) -> str:
+    value = table[key]
+    if not isinstance(value, str) or not value.strip():
+        raise InputError(f"{where}: field {key} = {value!r}; expected a file name (a string)")
+    return value
+
+
+def _strings(table: dict, key: str, where: str, *, min_len: int = 0) -> list[str] | None:
+    value = table.get(key)
+    if value is None:
+        return None
+    if not isinstance(value, list) or len(value) < min_len or not all(isinstance(v, str) and v for v in value):
+        raise InputError(f"{where}: field {key} = {value!r}; expected a list of at least {max(min_len, 1)} "
+                         "names (strings)")
+    return value
 
 
 def load_scenario(directory: Path) -> Scenario:
     """Read and check `scenario.toml` of a scenario folder (files must exist)."""
+    from pipeline.scenario.grades import check_override
+
     directory = Path(directory).resolve()
     toml_path = directory / "scenario.toml"
-    if not toml_path.is_file():
-        raise InputError(f"{toml_path}: file not found; expected a scenario folder with scenario.toml")
+    check_input_file(toml_path, "a scenario folder with scenario.toml")
     try:
         config = tomllib.loads(toml_path.read_text())
+    except UnicodeDecodeError:
+        raise InputError(f"{toml_path}: not UTF-8 text; expected a TOML file") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{toml_path}: not valid TOML ({exc})") from None
     where = str(toml_path)
-    net_cfg = config.get("network")
-    if not isinstance(net_cfg, dict):
+    unknown = sorted(set(config) - set(_TABLES) - set(_TOP_STRINGS))
+    if unknown:
+        raise InputError(f"{where}: unknown key {unknown[0]!r}; expected {', '.join(_TOP_STRINGS)} and the tables "
+                         f"{', '.join(_TABLES)}")
+    for key in _TOP_STRINGS:
+        if key in config and not isinstance(config[key], str):
+            raise InputError(f"{where}: {key} = {config[key]!r}; expected a string")
+    tables = {key: _table(config, key, where) for key in _TABLES}
+    if "network" not in config:
         raise InputError(f"{where}: table [network] missing; expected nodes/edges files or net")
+    net_cfg = tables["network"]
     sources: dict[str, Path] = {}
     if "net" in net_cfg:
         keys = ["net"]
@@ -153,39 +200,59 @@ def load_scenario(directory: Path) -> Scenario:
     for key in keys + [k for k in ("connections", "tllogics", "vtypes") if k in net_cfg]:
         if key not in net_cfg:
             raise InputError(f"{where}: field network.{key} missing; expected a file name")
-        path = directory / str(net_cfg[key])
-        if not path.is_file():
-            raise InputError(f"{path}: {key} file not found (network.{key} in {where})")
+        path = directory / _file_name(net_cfg, key, f"{where} [network]")
+        check_input_file(path, f"the {key} file (network.{key} in {where})")
         sources[key] = path
-    route_cfg = config.get("route", {})
+    if "vtypes" not in sources:
+        raise InputError(f"{where}: field network.vtypes missing; expected the vehicle types file (the ego's "
+                         "type and a vTypeDistribution background)")
+    for key in ("flat",):
+        if key in net_cfg and not isinstance(net_cfg[key], bool):
+            raise InputError(f"{where} [network]: field {key} = {net_cfg[key]!r}; expected true or false")
+    check_override(net_cfg.get("max_grade_pct"), f"{where} [network]")
+    route_cfg = tables["route"]
     if "file" in route_cfg:
-        path = directory / str(route_cfg["file"])
-        if not path.is_file():
-            raise InputError(f"{path}: route file not found (route.file in {where})")
+        path = directory / _file_name(route_cfg, "file", f"{where} [route]")
+        check_input_file(path, f"the route file (route.file in {where})")
         sources["route"] = path
-    elif not isinstance(route_cfg.get("via"), list) or len(route_cfg["via"]) < 2:
+    elif _strings(route_cfg, "via", f"{where} [route]", min_len=2) is None:
         raise InputError(f"{where}: field route.via missing or shorter than 2; expected the ego's "
                          "edges in driving order (or route.file)")
-    traffic_cfg = config.get("traffic", {})
+    signals = tables["signals"]
+    for key in ("half_offset", "quarter_offset"):
+        _strings(signals, key, f"{where} [signals]")
+    if "cycle_time_s" in signals:
+        _number(signals, "cycle_time_s", 90.0, f"{where} [signals]", lo=CYCLE_TIME_RANGE_S[0],
+                hi=CYCLE_TIME_RANGE_S[1])
+    traffic_cfg = tables["traffic"]
     defaults = TrafficParams()
-    traffic = TrafficParams(**{
-        key: _number(traffic_cfg, key, getattr(defaults, key), f"{where} [traffic]")
-        for key in TrafficParams.__dataclass_fields__})
     unknown = set(traffic_cfg) - set(TrafficParams.__dataclass_fields__)
     if unknown:
         raise InputError(f"{where} [traffic]: unknown field {sorted(unknown)[0]}; expected one of "
                          f"{', '.join(TrafficParams.__dataclass_fields__)}")
-    run_cfg = config.get("run", {})
-    ego_cfg = config.get("ego", {})
+    traffic = TrafficParams(**{
+        key: _number(traffic_cfg, key, getattr(defaults, key), f"{where} [traffic]",
+                     hi=TRAFFIC_MAX[key.rsplit("_", 1)[-1]])
+        for key in TrafficParams.__dataclass_fields__})
+    run_cfg = tables["run"]
+    unknown = sorted(set(run_cfg) - {"step_length_s", "max_duration_s"})
+    if unknown:
+        raise InputError(f"{where} [run]: unknown field {unknown[0]}; expected step_length_s, max_duration_s")
+    ego_cfg = tables["ego"]
     style = _ego_style(ego_cfg, f"{where} [ego]")
+    vtype = ego_cfg.get("vtype", "ego")
+    if not isinstance(vtype, str) or not vtype:
+        raise InputError(f"{where} [ego]: field vtype = {vtype!r}; expected the id of a vType (a string)")
     return Scenario(
         name=str(config.get("name", directory.name)),
         directory=directory,
         config=config,
         traffic=traffic,
-        step_length_s=_number(run_cfg, "step_length_s", 0.1, f"{where} [run]", strictly=True),
-        max_duration_s=_number(run_cfg, "max_duration_s", 9000.0, f"{where} [run]", strictly=True),
-        ego_vtype=str(ego_cfg.get("vtype", "ego")),
+        step_length_s=_number(run_cfg, "step_length_s", 0.1, f"{where} [run]", strictly=True,
+                              hi=STEP_LENGTH_MAX_S),
+        max_duration_s=_number(run_cfg, "max_duration_s", 9000.0, f"{where} [run]", strictly=True,
+                               hi=MAX_DURATION_MAX_S),
+        ego_vtype=vtype,
         ego_style=style,
         depart_pos_m=_number(route_cfg, "depart_pos_m", 20.0, f"{where} [route]"),
         sources=sources,
@@ -210,10 +277,47 @@ def _ego_style(cfg: dict, where: str) -> EgoStyle:
                 raise InputError(f"{where}: field {name} = {rng!r}; expected [low, high] with 0 < low <= high")
             values[name] = (float(rng[0]), float(rng[1]))
         else:
-            values[name] = _number(cfg, name, fld.default, where, strictly=name.endswith(("_mps2", "_max")))
+            values[name] = _number(cfg, name, fld.default, where, strictly=name.endswith(("_mps2", "_max")),
+                                   hi=_EGO_MAX.get(name.rsplit("_", 1)[-1], math.inf))
             if name.endswith("_share") and values[name] > 1.0:
                 raise InputError(f"{where}: field {name} = {values[name]}; expected 0..1")
     return EgoStyle(**values)
+
+
+# upper bounds of [ego] numbers by unit: 1.1 g (what tyres give), a factor of 2 on the limit
+_EGO_MAX = {"mps2": 10.8, "m2ps3": 200.0, "mean": 2.0, "sd": 1.0, "max": 2.0}
+# vType attributes SUMO reads as numbers (the ones our files and users set); a value that is not
+# one makes SUMO stop at start with "Process Error"
+_VTYPE_NUMBERS = ("accel", "decel", "emergencyDecel", "apparentDecel", "sigma", "tau", "length", "minGap",
+                  "maxSpeed", "desiredMaxSpeed", "speedDev", "width", "height", "probability",
+                  "actionStepLength", "sigmaerror", "sigmagap", "sigmaleader", "tPersDrive", "tPersEstimate",
+                  "treaction", "minGapLat", "maxSpeedLat", "lcAssertive", "lcSpeedGain", "lcKeepRight",
+                  "lcStrategic", "lcCooperative", "lcPushy", "lcSublane", "delta", "stepping")
+_VTYPE_POSITIVE = ("accel", "decel", "length", "maxSpeed")
+
+
+def _check_vtypes(path: Path, ego_vtype: str) -> None:
+    """The vehicle types file: the ego's vType and a vTypeDistribution "background" are there, and
+    the numeric attributes are numbers (positive where SUMO needs it)."""
+    root = _check_xml(path)
+    types = {t.get("id"): t for t in root.iter("vType")}
+    for t in root.iter("vType"):
+        for key in _VTYPE_NUMBERS:
+            value = t.get(key)
+            if value is None:
+                continue
+            try:
+                number = float(value)
+            except ValueError:
+                number = math.nan
+            if not math.isfinite(number) or (key in _VTYPE_POSITIVE and number <= 0) or number < 0 and key != "apparentDecel":
+                raise InputError(f"{path}: vType {t.get('id')!r} {key}={value!r}; expected a "
+                                 f"{'positive ' if key in _VTYPE_POSITIVE else ''}number")
+    if ego_vtype not in types:
+        raise InputError(f"{path}: no vType {ego_vtype!r} (the [ego] vtype); expected one of "
+                         f"{', '.join(sorted(k for k in types if k)) or 'none'}")
+    if not any(d.get("id") == "background" for d in root.iter("vTypeDistribution")):
+        raise InputError(f"{path}: no vTypeDistribution 'background'; expected the background traffic's types")
 
 
 # --------------------------------------------------------------------------------------------
@@ -257,6 +361,7 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
     for key, path in scenario.sources.items():
         if path.suffix == ".xml" or path.name.endswith(".xml"):
             _check_xml(path)
+    _check_vtypes(scenario.sources["vtypes"], scenario.ego_vtype)
     digest = sources_hash(scenario)
     build_dir = scenario.build_dir
     stamp = build_dir / "build.json"
@@ -266,7 +371,11 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
                 return BuiltScenario(scenario, build_dir / "net.net.xml", build_dir / "route.json", digest)
         except json.JSONDecodeError:
             pass
-    tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=scenario.directory))
+    try:
+        tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=scenario.directory))
+    except OSError as exc:
+        raise InputError(f"{scenario.directory}: cannot write build/ ({exc.strerror}); expected a writable "
+                         "scenario folder (or copy it somewhere writable and build there)") from None
     try:
         net_path = tmp / "net.net.xml"
         if "net" in scenario.sources:

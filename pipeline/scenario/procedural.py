@@ -18,7 +18,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import random
-import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -636,27 +635,20 @@ VTYPES_XML = """<?xml version="1.0" encoding="UTF-8"?>
 def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None = None,
                         description: str | None = None, overwrite: bool = False,
                         gap_plan: ManoeuvrePlan | None = None) -> Path:
-    """Write a complete scenario folder (sources, vehicle types, scenario.toml) for `params`."""
+    """Write a complete scenario folder (sources, vehicle types, scenario.toml) for `params`.
+
+    The folder is new, empty or an earlier `scenario new` output (replaced as a whole); any other
+    folder only with `overwrite` (`pipeline.outputs.check_output_dir`).
+    """
+    from pipeline.outputs import check_output_dir, staged_output
+
     directory = Path(directory)
-    if directory.exists() and any(directory.iterdir()) and not overwrite:
-        raise InputError(f"{directory}: folder exists and is not empty; expected a new folder")
+    check_output_dir(directory, "new", overwrite=overwrite)
     net = generate_loop(params)
-    name = name or directory.name
+    name = name or directory.resolve().name
     description = description or PROFILE_DESCRIPTIONS["paper"].format(seed=params.seed)
-    tmp = directory.with_name(directory.name + ".tmp-new")
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    tmp.mkdir(parents=True)
-    write_sources(net, tmp)
-    (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
-    (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan))
-    if directory.exists():
-        for child in tmp.iterdir():
-            target = directory / child.name
-            if target.is_dir():
-                shutil.rmtree(target)
-            child.replace(target)
-        tmp.rmdir()
-    else:
-        tmp.replace(directory)
+    with staged_output(directory, "new", overwrite=overwrite) as tmp:
+        write_sources(net, tmp)
+        (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
+        (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan))
     return directory

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.errors import InputError
+from pipeline.scenario.grades import check_lap_grades
 from vehicle.constants import KMH_PER_MPS
 
 PASSENGER = "passenger"
@@ -120,9 +121,14 @@ def route_info_from_net(scenario, net, route: list[str]) -> dict:
             "speed_mps": edge.getSpeed(), "road_class": _road_class(edge),
             "entries": entries, "exits": exits, "on_ramp": bool(on_ramp),
         })
-    dist, z = [], []
+    first = edges[0]
+    if not scenario.depart_pos_m < first.getLength():
+        raise InputError(f"{scenario.directory / 'scenario.toml'} [route]: depart_pos_m = {scenario.depart_pos_m:g}; "
+                         f"expected a position on the first route edge {first.getID()!r} "
+                         f"(0 to {first.getLength():.1f} m)")
+    dist, z, xy, owner = [], [], [], []
     offset = 0.0
-    for edge in edges:
+    for k, edge in enumerate(edges):
         shape = np.asarray(edge.getLane(0).getShape3D(), dtype=float)
         if shape.shape[1] < 3:
             shape = np.column_stack([shape, np.zeros(len(shape))])
@@ -131,6 +137,8 @@ def route_info_from_net(scenario, net, route: list[str]) -> dict:
         scale = edge.getLength() / local[-1] if local[-1] > 0 else 1.0
         dist.extend(offset + local * scale)
         z.extend(shape[:, 2])
+        xy.extend(shape[:, :2].tolist())
+        owner.extend([k] * len(shape))
         offset += edge.getLength()
     dist_arr, z_arr = np.asarray(dist), np.asarray(z)
     where = scenario.directory / "scenario.toml"
@@ -138,6 +146,23 @@ def route_info_from_net(scenario, net, route: list[str]) -> dict:
         raise InputError(f"{where}: the route has no elevation (z range {np.ptp(z_arr):.2f} m); "
                          "expected z on nodes and shape points")
     keep = np.concatenate([[True], np.diff(dist_arr) > 0.5])
+    kept_owner = np.asarray(owner)[keep][1:]  # a segment belongs to the edge of its end point
+    kept_xy = np.asarray(xy)[keep][1:]
+    to_latlon = _latlon_of(net)
+
+    def place(k: int) -> str:
+        edge = info_edges[kept_owner[k]]
+        x, y = kept_xy[k]
+        geo = ""
+        if to_latlon is not None:
+            lat, lon = to_latlon(x, y)
+            geo = f", lat {float(lat):.6f}, lon {float(lon):.6f}"
+        return (f"edge {edge['id']!r} ({edge['road_class']}, {dist_arr[keep][k + 1] / 1000:.3f} km into "
+                f"the lap, x {x:.1f}, y {y:.1f}{geo})")
+
+    grades = check_lap_grades(dist_arr[keep], z_arr[keep], [info_edges[k]["road_class"] for k in kept_owner],
+                              where=where, place=place,
+                              override_pct=scenario.config.get("network", {}).get("max_grade_pct"))
     grade = _grade_pct(dist_arr[keep], z_arr[keep])
     tls_nodes = [e.getToNode().getID() for e in edges[:-1] if e.getToNode().getType().startswith("traffic_light")]
     return {
@@ -146,8 +171,23 @@ def route_info_from_net(scenario, net, route: list[str]) -> dict:
         "profile_distance_m": [round(v, 2) for v in dist_arr[keep]],
         "profile_elevation_m": [round(v, 3) for v in z_arr[keep]],
         "max_abs_grade_pct": float(np.max(np.abs(grade))) if grade.size else 0.0,
+        **grades,
         "signals_on_route": len(set(tls_nodes)),
     }
+
+
+def _latlon_of(net):
+    """(x, y) -> (lat, lon) of a network built with a UTM projection (an OSM import), else None."""
+    from pipeline.scenario.osm.geo import NetProjection
+
+    location = getattr(net, "_location", None) or {}
+    if "+proj=utm" not in str(location.get("projParameter", "")) or "netOffset" not in location:
+        return None
+    try:
+        projection = NetProjection.from_location(location, "net")
+    except (InputError, ValueError):
+        return None
+    return projection.to_latlon
 
 
 def _grade_pct(distance_m: np.ndarray, elevation_m: np.ndarray) -> np.ndarray:

@@ -89,6 +89,8 @@ def run_trace(req: RunRequest, progress=None, *, on_rows=None, timeout_s: float 
                     break
                 elif kind == "error":
                     cls, message = payload
+                    if cls == "StartError":
+                        raise InputError(_start_error(req, proc, drain, stderr_tail, message))
                     raise (InputError if cls == "InputError" else SimulationError)(message)
     finally:
         if proc.poll() is None:
@@ -99,6 +101,20 @@ def run_trace(req: RunRequest, progress=None, *, on_rows=None, timeout_s: float 
                 proc.wait()
     columns = {name: np.concatenate([p[name] for p in parts]) for name in parts[0]}
     return {"columns": columns, "stats": stats}
+
+
+def _start_error(req: RunRequest, proc, drain, stderr_tail: list[bytes], message: str) -> str:
+    """One line for a SUMO that would not start on the scenario's files: SUMO's own first error."""
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+    drain.join(timeout=5)
+    lines = b"".join(stderr_tail).decode(errors="replace").splitlines()
+    errors = [line.strip() for line in lines if line.strip().startswith("Error")]
+    why = errors[0] if errors else message
+    return (f"{req.vtypes_path} / {req.net_path}: SUMO refused to load them ({why}); expected a network and "
+            "vehicle types SUMO reads")
 
 
 def request_dict(req: RunRequest) -> dict:

@@ -124,11 +124,17 @@ class _Channel:
         self.out.flush()
 
 
+class _StartError(Exception):
+    """SUMO refused to start: the network or vehicle types it was given are bad (input)."""
+
+
 def main() -> None:
     channel = _Channel(int(os.environ["EVTORQUE_WORKER_FD"]))
     try:
         req = pickle.loads(sys.stdin.buffer.read())
         channel.put(("done", _simulate(load_libsumo(), req, channel)))
+    except _StartError as exc:
+        channel.put(("error", ("StartError", str(exc))))
     except (InputError, SimulationError) as exc:
         channel.put(("error", (type(exc).__name__, str(exc))))
     except Exception as exc:  # report, never hang the parent
@@ -337,7 +343,10 @@ def ego_reader(vehicle):
 
 def _simulate(sim, req: RunRequest, channel) -> tuple[dict, dict]:
     wall0 = time.perf_counter()
-    sim.simulation.start(["sumo"] + sumo_command_args(req))
+    try:
+        sim.simulation.start(["sumo"] + sumo_command_args(req))
+    except sim.TraCIException as exc:  # SUMO printed why on stderr (the parent reads it)
+        raise _StartError(str(exc)) from None
     try:
         return _drive(sim, req, channel, wall0)
     finally:

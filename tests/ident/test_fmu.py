@@ -290,7 +290,8 @@ def test_bad_input_is_one_line_exit_2_and_leaves_nothing(case, trained, tmp_path
         out.write_bytes(b"an earlier FMU")  # must survive the failed export untouched
         monkeypatch.setenv("CC", "false")
     before = {p.name: p.read_bytes() for p in out_dir.iterdir()}
-    assert main(["export", "--model", str(model_dir), "--format", fmt, "--out", str(out)]) == 2
+    overwrite = ["--overwrite"] if case == "compiler fails" else []  # the earlier file is not an FMU
+    assert main(["export", "--model", str(model_dir), "--format", fmt, "--out", str(out), *overwrite]) == 2
     err = capsys.readouterr().err
     assert len(err.splitlines()) == 1 and err.startswith("evtorque: error: ")
     assert re.search(expected, err), err

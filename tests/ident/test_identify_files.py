@@ -151,7 +151,7 @@ def test_bad_model_dirs(trained, files, tmp_path):
     doc = json.loads((tmp_path / "old" / "model.json").read_text())
     doc["format_version"] = 0
     (tmp_path / "old" / "model.json").write_text(json.dumps(doc))
-    with pytest.raises(InputError, match=r"format_version 0; expected 1"):
+    with pytest.raises(InputError, match=r"format_version 0; expected 2"):
         evaluate(tmp_path / "old", [files[1]], tmp_path / "e")
     assert not (tmp_path / "e").exists()
 

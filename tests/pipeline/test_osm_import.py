@@ -135,7 +135,9 @@ def test_network_z_and_position_are_the_osm_nodes(imported):
     for j in root.iter("junction"):
         if j.get("id") in nodes:
             lat, lon, ele = nodes[j.get("id")]
-            assert float(j.get("z")) == pytest.approx(ele, abs=0.01)
+            # the elevation cleaning moves the tags of this smooth terrain by a few cm at most
+            # (within their 0.05 m rounding; the smoother keeps steady grades as they are)
+            assert float(j.get("z")) == pytest.approx(ele, abs=ELE_ROUNDING_M)
             x, y = projection.to_xy(lat, lon)
             assert math.hypot(x - float(j.get("x")), y - float(j.get("y"))) < 0.01  # UTM as netconvert's PROJ
             back = projection.to_latlon(x, y)
@@ -326,7 +328,7 @@ def test_an_existing_empty_folder_stays_empty_on_error_and_a_full_one_is_refused
         import_osm(TOWN, [WAYPOINTS[0], (47.9, 10.9)], out)
     assert out.is_dir() and not any(out.iterdir())
     (out / "keep.txt").write_text("mine")
-    with pytest.raises(InputError, match="exists and is not an empty folder"):
+    with pytest.raises(InputError, match=r"holds other files \(first: keep\.txt\)"):
         import_osm(TOWN, WAYPOINTS, out)
 
 

@@ -6,10 +6,10 @@ the Krüger n-series of the transverse Mercator projection to third order (Karne
 Mercator with an accuracy of a few nanometers", J. Geodesy 85, eq. 35-36; the third-order form is
 accurate to about a millimetre within a UTM zone).
 
-`Heightmap` is a user's CSV grid of ``lat, lon, elevation_m`` (a rectilinear grid: every
-combination of its distinct latitudes and longitudes once); `apply_heightmap` gives every node and
-shape point of a built network its bilinearly interpolated elevation, adding shape points every
-`HEIGHTMAP_STEP_M` along lanes so the roads follow the terrain between OSM nodes.
+`Heightmap` is elevation on a rectilinear lat/lon grid, bilinear between its points: a user's CSV
+grid of ``lat, lon, elevation_m`` (every combination of its distinct latitudes and longitudes once,
+`load_heightmap_csv`) or a GeoTIFF in WGS84 lat/lon (`load_heightmap_geotiff`, read with Pillow).
+The OSM import samples it along the roads (`pipeline.scenario.osm.elevation`).
 """
 
 from __future__ import annotations
@@ -30,7 +30,8 @@ WGS84_F = 1.0 / 298.257223563
 UTM_K0 = 0.9996
 UTM_FALSE_EASTING_M = 500_000.0
 UTM_FALSE_NORTHING_SOUTH_M = 10_000_000.0
-HEIGHTMAP_STEP_M = 10.0  # longest lane segment after densifying (SRTM-like 30 m grids: 3 samples)
+GEOTIFF_PIXELS_MAX = 200_000_000  # 0.8 GB as float32: crop a larger DEM to the extract
+_GEOGRAPHIC_CRS = {4326, 4258, 4269, 32767}  # WGS84, ETRS89, NAD83 (within 2 m of WGS84), user-defined
 
 _N = WGS84_F / (2.0 - WGS84_F)
 _A = WGS84_A_M / (1.0 + _N) * (1.0 + _N ** 2 / 4.0 + _N ** 4 / 64.0)
@@ -177,70 +178,52 @@ def load_heightmap_csv(path: str | Path) -> Heightmap:
     return Heightmap(path, lats, lons, grid)
 
 
+def load_heightmap_geotiff(path: str | Path) -> Heightmap:
+    """Read a single-band GeoTIFF in geographic lat/lon (WGS84): pixel scale and tie point
+    (ModelPixelScale, ModelTiepoint), pixel-is-area or pixel-is-point, the GDAL no-data value as
+    NaN. Pillow reads the raster (uncompressed, LZW, Deflate, PackBits; strips or tiles)."""
+    from PIL import Image, UnidentifiedImageError
+
+    path = Path(path)
+    Image.MAX_IMAGE_PIXELS = GEOTIFF_PIXELS_MAX
+    try:
+        with Image.open(path) as img:
+            tags = img.tag_v2
+            scale, tie = tags.get(33550), tags.get(33922)
+            keys = tags.get(34735)
+            nodata = tags.get(42113)
+            z = np.asarray(img, dtype=float)
+    except (UnidentifiedImageError, Image.DecompressionBombError, OSError, ValueError, SyntaxError) as exc:
+        raise InputError(f"{path}: not a readable GeoTIFF ({type(exc).__name__}: {str(exc)[:80]}); expected a "
+                         f"single-band GeoTIFF in WGS84 lat/lon of at most {GEOTIFF_PIXELS_MAX:,} pixels") from None
+    if z.ndim != 2 or min(z.shape) < 2:
+        raise InputError(f"{path}: raster of shape {z.shape}; expected one band of at least 2 x 2 pixels")
+    if scale is None or tie is None or len(scale) < 2 or len(tie) < 6:
+        raise InputError(f"{path}: no ModelPixelScale/ModelTiepoint tags; expected a georeferenced GeoTIFF")
+    geo = {}
+    if keys and len(keys) >= 4:
+        for k in range(4, 4 + 4 * int(keys[3]), 4):
+            if k + 3 < len(keys) and keys[k + 1] == 0:
+                geo[int(keys[k])] = int(keys[k + 3])
+    if geo.get(1024, 2) != 2 or geo.get(2048, 4326) not in _GEOGRAPHIC_CRS:
+        raise InputError(f"{path}: model type {geo.get(1024)}, geographic CRS {geo.get(2048)}; expected a GeoTIFF "
+                         "in geographic WGS84 lat/lon (EPSG:4326; reproject with gdalwarp -t_srs EPSG:4326)")
+    offset = 0.0 if geo.get(1025, 1) == 2 else 0.5  # PixelIsPoint: the tie point is a pixel's centre
+    sx, sy = float(scale[0]), float(scale[1])
+    rows, cols = z.shape
+    lons = float(tie[3]) + (np.arange(cols) - float(tie[0]) + offset) * sx
+    lats = float(tie[4]) - (np.arange(rows) - float(tie[1]) + offset) * sy
+    if nodata is not None:
+        try:
+            z[z == float(str(nodata).strip("\x00 "))] = np.nan
+        except ValueError:
+            pass
+    z[(z < -500.0) | (z > 9000.0)] = np.nan  # outside any land elevation: no data
+    order = np.argsort(lats)
+    return Heightmap(path, lats[order], lons, z[order])
+
+
 # --------------------------------------------------------------------------------------------
-def _parse_shape(text: str) -> np.ndarray:
-    pts = [tuple(float(v) for v in p.split(",")) for p in text.split()]
-    return np.array([p[:2] for p in pts], dtype=float)
-
-
-def _format_shape(xy: np.ndarray, z: np.ndarray) -> str:
-    return " ".join(f"{x:.2f},{y:.2f},{h:.2f}" for (x, y), h in zip(xy, z))
-
-
-def _densify(xy: np.ndarray, step_m: float) -> np.ndarray:
-    out = [xy[:1]]
-    for a, b in zip(xy[:-1], xy[1:]):
-        n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / step_m)))
-        t = np.arange(1, n + 1)[:, None] / n
-        out.append(a + t * (b - a))
-    return np.concatenate(out)
-
-
-def _length_2d(xy: np.ndarray) -> float:
-    return float(np.hypot(*np.diff(xy, axis=0).T).sum()) if len(xy) > 1 else 0.0
-
-
-def _length_3d(xy: np.ndarray, z: np.ndarray) -> float:
-    return float(np.sqrt((np.diff(xy, axis=0) ** 2).sum(axis=1) + np.diff(z) ** 2).sum()) if len(xy) > 1 else 0.0
-
-
-def apply_heightmap(root: ET.Element, heightmap: Heightmap, projection: NetProjection,
-                    step_m: float = HEIGHTMAP_STEP_M) -> None:
-    """Set z of every junction, junction shape and lane shape of a parsed .net.xml in place.
-
-    Lane shapes get a point at least every `step_m`; lane lengths are scaled by the ratio of the
-    new 3-D to the old 2-D shape length (netconvert's lane length is the 3-D one). Raises
-    InputError if the grid does not cover the network.
-    """
-    def z_at(xy: np.ndarray) -> np.ndarray:
-        lat, lon = projection.to_latlon(xy[:, 0], xy[:, 1])
-        return heightmap(lat, lon)
-
-    for junction in root.iter("junction"):
-        if junction.get("x") is not None:
-            xy = np.array([[float(junction.get("x")), float(junction.get("y"))]])
-            junction.set("z", f"{z_at(xy)[0]:.2f}")
-        if junction.get("shape"):
-            xy = _parse_shape(junction.get("shape"))
-            junction.set("shape", _format_shape(xy, z_at(xy)))
-    for edge in root.iter("edge"):
-        if edge.get("shape"):
-            xy = _parse_shape(edge.get("shape"))
-            edge.set("shape", _format_shape(xy, z_at(xy)))
-        ratios, lanes = [], edge.findall("lane")
-        for lane in lanes:
-            old = _parse_shape(lane.get("shape"))
-            xy = _densify(old, step_m)
-            z = z_at(xy)
-            lane.set("shape", _format_shape(xy, z))
-            flat = _length_2d(old)
-            ratios.append(_length_3d(xy, z) / flat if flat > 0 else 1.0)
-        if lanes:
-            scale = float(np.mean(ratios))
-            for lane in lanes:
-                lane.set("length", f"{float(lane.get('length')) * scale:.2f}")
-
-
 def network_z_range(root: ET.Element) -> tuple[float, float]:
     """Lowest and highest z (m) of the lane shapes of a parsed .net.xml (0, 0 for a 2-D network)."""
     lo, hi = math.inf, -math.inf

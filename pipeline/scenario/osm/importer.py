@@ -2,8 +2,10 @@
 
 `import_osm` builds a SUMO network for passenger traffic with netconvert (speed limits and
 traffic lights from OSM, defaults by road type from `pipeline.scenario.osm.source.ROAD_TYPES`, ramps
-guessed, close junctions joined), gives it elevation (OSM ``ele`` tags, a GeoTIFF through
-netconvert's ``--heightmap.geotiff``, or a CSV grid applied here), stitches the ego's closed lap
+guessed, close junctions joined), gives it elevation that real roads have (OSM ``ele`` tags, a
+GeoTIFF or a CSV grid, cleaned along the roads with tunnels and bridges straight between their
+ends: `pipeline.scenario.osm.elevation`; netconvert reads the result as ``ele`` tags of every road
+node), stitches the ego's closed lap
 through the waypoints (`pipeline.scenario.osm.route`), cuts the network down to the part the lap lies in
 (every road reachable from every other, so background traffic can drive anywhere on it), tags
 each edge with its road class, and writes an ordinary scenario folder:
@@ -32,13 +34,15 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Callable, Sequence
 
-from pipeline.errors import InputError
+from pipeline.errors import InputError, check_input_file
 from pipeline.outputs import toml_value
-from pipeline.scenario.osm.geo import NetProjection, apply_heightmap, load_heightmap_csv, network_z_range
+from pipeline.scenario.grades import check_override
+from pipeline.scenario.osm.elevation import clean_elevation
+from pipeline.scenario.osm.geo import NetProjection, load_heightmap_csv, load_heightmap_geotiff, network_z_range
 from pipeline.scenario.osm.route import plan_lap, waypoint_label
 from pipeline.scenario.osm.source import (SPEED_LIMIT_NONE_MPS, fill_elevation, road_class, scan_osm,
-                                 type_file_text, write_with_elevation)
-from pipeline.outputs import evtorque_version, file_sha256, staged_output, write_json
+                                          type_file_text, write_with_elevation)
+from pipeline.outputs import check_output_dir, evtorque_version, file_sha256, staged_output, write_json
 from pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
 from pipeline.scenario.procedural import VTYPES_XML, ego_style_lines
 from pipeline.sumo.env import sumo_binary, sumo_env
@@ -135,7 +139,7 @@ def _shift_signals(root: ET.Element, seed: int) -> int:
 
 
 def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: float, density: float,
-                   max_duration_s: float, flat: bool) -> str:
+                   max_duration_s: float, flat: bool, max_grade_pct: float | None = None) -> str:
     base = TrafficParams()
     traffic = {f.name: getattr(base, f.name) for f in dataclasses.fields(TrafficParams)}
     for cls in ("urban", "suburban", "highway"):
@@ -155,6 +159,8 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
         'net = "net.net.xml"',
         'vtypes = "vtypes.add.xml"',
         *(["# no elevation data: imported flat on request (--flat)", "flat = true"] if flat else []),
+        *(["# grade limit of every road class (--max-grade-pct), instead of pipeline.scenario.grades",
+           f"max_grade_pct = {max_grade_pct!r}"] if max_grade_pct is not None else []),
         "",
         "[route]",
         "# closed lap through the waypoints, stitched on the finished network",
@@ -180,7 +186,8 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
 def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | os.PathLike, *,
                heightmap: str | os.PathLike | None = None, flat: bool = False, density: float = 1.0,
                path: str = "fastest", snap_max_m: float = 200.0, seed: int = 0, name: str | None = None,
-               overwrite: bool = False, progress: Callable[[str], None] | None = None) -> dict:
+               overwrite: bool = False, max_grade_pct: float | None = None,
+               progress: Callable[[str], None] | None = None) -> dict:
     """Import an OSM extract as a scenario folder with a closed ego lap through `waypoints`.
 
     Parameters
@@ -188,9 +195,11 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
     osm_path : .osm or .osm.gz file
     waypoints : sequence of (lat, lon) pairs in degrees, or "LAT,LON" strings; at least 2. The lap
         runs from the first through every other in order and back to the first.
-    out_dir : the scenario folder to write; must be new or empty unless `overwrite`.
-    heightmap : elevation instead of the OSM ``ele`` tags: a GeoTIFF (.tif/.tiff, WGS84 lat/lon,
-        read by netconvert) or a CSV grid (.csv, columns lat, lon, elevation_m; bilinear).
+    out_dir : the scenario folder to write: new, empty or an earlier import (replaced as a whole);
+        any other folder only with `overwrite`.
+    heightmap : elevation instead of the OSM ``ele`` tags: a GeoTIFF (.tif/.tiff, WGS84 lat/lon)
+        or a CSV grid (.csv, columns lat, lon, elevation_m); bilinear, sampled every 10 m along
+        the roads.
     flat : import without elevation (z = 0). Without it, an OSM file whose roads have no ``ele``
         tag and no heightmap is refused.
     density : factor on the background traffic densities of `pipeline.scenario.model.TrafficParams`
@@ -199,6 +208,8 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
     snap_max_m : m, farthest a waypoint may be from a passenger lane.
     seed : seeds the signal offsets.
     name : scenario name (default: the folder name).
+    max_grade_pct : grade limit of every road class (default: `pipeline.scenario.grades`), for a
+        network of steeper real roads; written to scenario.toml.
     progress : called with a short text as each stage starts.
 
     Returns
@@ -207,15 +218,15 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
     elevation_source, waypoints (lat, lon, edge, position_m, snap_distance_m each),
     network_edges, network_junctions, traffic_lights, edges_cut, route_edges, route_length_m,
     signals_on_route, road_class_share (of the lap's length), elevation_min_m, elevation_max_m,
-    max_abs_grade_pct, density, netconvert_wall_s, wall_s.
+    max_abs_grade_pct, max_abs_grade_pct_by_class, elevation_cleaning (what the cleaning changed,
+    `pipeline.scenario.osm.elevation`), density, netconvert_wall_s, wall_s.
 
     Raises InputError (one line naming the file, waypoint or option) on bad input.
     """
     wall0 = time.perf_counter()
     say = progress or (lambda text: None)
     osm_path, out_dir = Path(osm_path), Path(out_dir)
-    if not osm_path.is_file():
-        raise InputError(f"{osm_path}: OSM file not found; expected an .osm or .osm.gz file")
+    check_input_file(osm_path, "an .osm or .osm.gz file")
     points = [parse_waypoint(w, k) if isinstance(w, str) else _check_latlon(*_pair(w, k), k)
               for k, w in enumerate(waypoints)]
     if len(points) < 2:
@@ -232,8 +243,7 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
         heightmap = Path(heightmap)
         if flat:
             raise InputError(f"{heightmap}: a heightmap and flat were both given; expected one of them")
-        if not heightmap.is_file():
-            raise InputError(f"{heightmap}: heightmap file not found")
+        check_input_file(heightmap, "a heightmap (GeoTIFF or CSV grid)")
         hm_kind = {".csv": "csv", ".tif": "geotiff", ".tiff": "geotiff"}.get(heightmap.suffix.lower())
         if hm_kind is None:
             raise InputError(f"{heightmap}: heightmap suffix {heightmap.suffix!r}; expected .tif/.tiff "
@@ -242,13 +252,13 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
             magic = fh.read(4)
         if hm_kind == "geotiff" and magic not in (b"II*\x00", b"MM\x00*"):
             raise InputError(f"{heightmap}: not a TIFF file; expected a GeoTIFF in WGS84 lat/lon")
-    if out_dir.exists() and (not out_dir.is_dir() or (any(out_dir.iterdir()) and not overwrite)):
-        raise InputError(f"{out_dir}: exists and is not an empty folder; expected a new folder "
-                         "(or overwrite)")
+    max_grade_pct = check_override(max_grade_pct, "max_grade_pct")
+    inputs = [osm_path] + ([heightmap] if heightmap is not None else [])
+    check_output_dir(out_dir, "import", overwrite=overwrite, inputs=inputs)
 
     say("reading the OSM file")
     scan = scan_osm(osm_path)
-    grid = load_heightmap_csv(heightmap) if hm_kind == "csv" else None
+    grid = {"csv": load_heightmap_csv, "geotiff": load_heightmap_geotiff}[hm_kind](heightmap) if hm_kind else None
     tagged = scan.tagged_road_nodes()
     if flat:
         source = "flat"
@@ -260,19 +270,23 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
         raise InputError(f"{osm_path}: no elevation data: none of the {len(scan.road_nodes)} road nodes has "
                          "an ele tag; expected ele tags, a heightmap (GeoTIFF or CSV grid) or a flat import")
     labels = [waypoint_label(k, lat, lon) for k, (lat, lon) in enumerate(points)]
-    with tempfile.TemporaryDirectory(prefix="evtorque-osm-") as work_dir, staged_output(out_dir) as stage:
+    cleaning = None
+    if not flat:
+        say(f"cleaning the elevation along the roads ({source}: "
+            + (f"{tagged} of {len(scan.road_nodes)} road nodes tagged)" if source == "osm-ele" else "sampled every 10 m)"))
+        cleaning = clean_elevation(scan, heightmap=grid,
+                                   raw_ele=fill_elevation(scan) if source == "osm-ele" else None)
+    with tempfile.TemporaryDirectory(prefix="evtorque-osm-") as work_dir, \
+            staged_output(out_dir, "import", overwrite=overwrite, inputs=inputs) as stage:
         work = Path(work_dir)
         (work / "osm.typ.xml").write_text(type_file_text())
         netconvert_osm = osm_path
-        if source == "osm-ele" and tagged < len(scan.road_nodes):
-            say(f"completing ele tags ({tagged} of {len(scan.road_nodes)} road nodes tagged)")
-            netconvert_osm = work / "with_ele.osm"
-            write_with_elevation(scan, fill_elevation(scan), netconvert_osm)
         options = list(OSM_NETCONVERT_OPTIONS)
-        if source == "osm-ele":
+        if cleaning is not None:
+            netconvert_osm = work / "with_ele.osm"
+            write_with_elevation(scan, cleaning.ele, netconvert_osm, new_nodes=cleaning.new_nodes,
+                                 way_refs=cleaning.way_refs)
             options += ["--osm.elevation", "true"]
-        elif source == "heightmap-geotiff":
-            options += ["--heightmap.geotiff", str(heightmap.resolve())]
         say("netconvert: building the network")
         full = work / "full.net.xml"
         nc_s = _netconvert(["--osm-files", str(netconvert_osm), "-t", str(work / "osm.typ.xml"), *options,
@@ -297,13 +311,7 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
         else:
             shutil.copyfile(full, net_path)
         root = ET.parse(net_path).getroot()
-        if grid is not None:
-            say("applying the CSV heightmap")
-            apply_heightmap(root, grid, projection)
         z_lo, z_hi = network_z_range(root)
-        if source == "heightmap-geotiff" and z_lo == z_hi == 0.0:
-            raise InputError(f"{heightmap}: no elevation on the network (z = 0 everywhere); expected a "
-                             "GeoTIFF in WGS84 lat/lon that covers the roads")
         classes = _tag_road_classes(root)
         signals = _shift_signals(root, seed)
         net_path.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<!-- netconvert from '
@@ -323,13 +331,14 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
             **({"heightmap": str(heightmap.resolve()), "heightmap_sha256": file_sha256(heightmap)} if heightmap else {}),
             "path": path, "snap_max_m": float(snap_max_m), "density": float(density), "seed": int(seed),
             "netconvert_options": options, "evtorque_version": evtorque_version(),
+            **({"elevation_cleaning": cleaning.report["summary"]} if cleaning is not None else {}),
         }
         name = name or out_dir.resolve().name
         description = (f"imported from {osm_path.name}: closed lap through {len(points)} waypoints, "
                        f"{plan.length_m / 1000:.1f} km")
         max_duration = float(max(9000.0, round(plan.length_m / 3.0, -2)))  # lap at 3 m/s on average
         (stage / "scenario.toml").write_text(_scenario_toml(name, description, provenance, depart, density,
-                                                            max_duration, flat))
+                                                            max_duration, flat, max_grade_pct))
         say("checking the scenario (build)")
         try:
             scenario = load_scenario(stage)
@@ -356,6 +365,10 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
             "elevation_max_m": max(info["profile_elevation_m"]) if info else 0.0,
             "network_elevation_min_m": z_lo, "network_elevation_max_m": z_hi,
             "max_abs_grade_pct": round(info["max_abs_grade_pct"], 3) if info else 0.0,
+            "max_abs_grade_pct_by_class": info.get("max_abs_grade_pct_by_class"),
+            "share_above_design_grade": info.get("share_above_design_grade"),
+            "grade_limits_pct": info.get("grade_limits_pct"),
+            "elevation_cleaning": cleaning.report if cleaning is not None else None,
             "density": float(density), "path": path,
             "netconvert_wall_s": round(nc_s, 3), "wall_s": round(time.perf_counter() - wall0, 3),
         }

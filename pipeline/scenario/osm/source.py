@@ -52,6 +52,7 @@ ROAD_TYPES: dict[str, RoadType] = {
 # netconvert's speed for maxspeed=none: above a compact BEV's top speed (Nissan Leaf 2011:
 # 144 km/h), so the ego reaches its top speed where the motorway is unrestricted
 SPEED_LIMIT_NONE_MPS = 41.67
+_WAY_KEYS = ("highway", "maxspeed", "tunnel", "bridge", "layer")  # what the elevation cleaning reads
 _DISALLOW = ("pedestrian bicycle rail rail_urban rail_electric rail_fast tram drone aircraft scooter "
              "container wheelchair subway cable_car ship")
 
@@ -86,6 +87,7 @@ class OsmScan:
     path: Path
     nodes: dict[str, tuple[float, float, float | None]] = field(default_factory=dict)  # lat, lon, ele
     roads: list[tuple[str, list[str]]] = field(default_factory=list)  # (way id, node refs)
+    way_tags: dict[str, dict[str, str]] = field(default_factory=dict)  # road way id -> the tags below
     ways_total: int = 0
 
     @property
@@ -143,6 +145,7 @@ def scan_osm(path: str | Path) -> OsmScan:
                     tags = {t.get("k"): t.get("v") for t in elem.iter("tag")}
                     if tags.get("highway") in ROAD_TYPES and tags.get("area") != "yes":
                         scan.roads.append((elem.get("id"), [nd.get("ref") for nd in elem.iter("nd")]))
+                        scan.way_tags[elem.get("id")] = {k: v for k, v in tags.items() if k in _WAY_KEYS}
                     elem.clear()
                 elif elem.tag == "relation":
                     elem.clear()
@@ -207,11 +210,18 @@ def fill_elevation(scan: OsmScan) -> dict[str, float]:
     return ele
 
 
-def write_with_elevation(scan: OsmScan, ele: dict[str, float], out_path: Path) -> None:
-    """Copy of the OSM file in which every road node has the `ele` tag of `ele` (m)."""
+def write_with_elevation(scan: OsmScan, ele: dict[str, float], out_path: Path, *,
+                         new_nodes: dict[str, tuple[float, float]] | None = None,
+                         way_refs: dict[str, list[str]] | None = None) -> None:
+    """Copy of the OSM file in which every road node has the `ele` tag of `ele` (m).
+
+    new_nodes: nodes to add (id -> lat, lon; placed before the first way), way_refs: the node
+    refs of ways that get added nodes.
+    """
     with open_osm(scan.path) as fh:
         tree = ET.parse(fh)
-    for node in tree.getroot().iter("node"):
+    root = tree.getroot()
+    for node in root.iter("node"):
         value = ele.get(node.get("id"))
         if value is None:
             continue
@@ -219,4 +229,21 @@ def write_with_elevation(scan: OsmScan, ele: dict[str, float], out_path: Path) -
             if tag.get("k") == "ele":
                 node.remove(tag)
         ET.SubElement(node, "tag", k="ele", v=f"{value:.2f}")
+    if new_nodes:
+        children = list(root)
+        first_way = next((k for k, c in enumerate(children) if c.tag in ("way", "relation")), len(children))
+        for offset, (nid, (lat, lon)) in enumerate(new_nodes.items()):
+            node = ET.Element("node", id=nid, version="1", lat=f"{lat:.8f}", lon=f"{lon:.8f}")
+            ET.SubElement(node, "tag", k="ele", v=f"{ele[nid]:.2f}")
+            root.insert(first_way + offset, node)
+    if way_refs:
+        for way in root.iter("way"):
+            refs = way_refs.get(way.get("id"))
+            if refs is None:
+                continue
+            position = next(k for k, c in enumerate(way) if c.tag == "nd")
+            for nd in way.findall("nd"):
+                way.remove(nd)
+            for k, ref in enumerate(refs):
+                way.insert(position + k, ET.Element("nd", ref=ref))
     tree.write(out_path, encoding="utf-8", xml_declaration=True)
