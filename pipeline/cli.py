@@ -185,9 +185,10 @@ def cmd_export(args) -> int:
 
 def cmd_run(args) -> int:
     from pipeline.jobs.main import run_main_job
+    from pipeline.outputs import check_output_dir
     from pipeline.scenario.model import DEFAULT_SCENARIO
 
-    out = Path(args.out)
+    out = check_output_dir(args.out, "run", overwrite=args.overwrite)  # before the long work
     bar, update = _lap_progress(DEFAULT_SCENARIO)
     try:
         summary = run_main_job(out, progress=update, stage=lambda name: print(f"[evtorque run] {name}", flush=True),

@@ -30,14 +30,16 @@ def _vehicle(name_or_path):
     return load_vehicle_params(name_or_path or DEFAULT_VEHICLE)
 
 
-def _lap_place(trace):
-    """Row index -> where the SUMO ego was (edge, class, distance into the lap)."""
+def _lap_place(trace, df):
+    """Dataset row -> where the BEV was: the edge the SUMO ego was on at the BEV's distance."""
     edges, classes = trace["edge"].astype(str).to_numpy(), trace["road_class"].astype(str).to_numpy()
     dist = trace["distance_m"].to_numpy(dtype=float)
+    bev = df["distance_m"].to_numpy(dtype=float)
 
     def place(k: int) -> str:
-        k = min(max(k, 0), len(edges) - 1)
-        return f"edge {edges[k]!r} ({classes[k]}, {dist[k] / 1000:.2f} km into the lap)"
+        d = bev[min(max(k, 0), len(bev) - 1)]
+        j = min(int(np.searchsorted(dist, d, side="left")), len(edges) - 1)
+        return f"edge {edges[j]!r} ({classes[j]}, {d / 1000:.2f} km into the lap)"
 
     return place
 
@@ -121,7 +123,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     summary.update(scenario=sc.name, seed=int(seed), vehicle=str(vehicle or DEFAULT_VEHICLE),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
     sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
-    summary["physics"] = enforce(physics_check(df, target_distance_m=sumo_m, place=_lap_place(trace),
+    summary["physics"] = enforce(physics_check(df, target_distance_m=sumo_m, place=_lap_place(trace, df),
                                                grade_override_pct=sc.config.get("network", {}).get("max_grade_pct")),
                                  accept_infeasible=accept_infeasible, what=f"{sc.name} seed {seed}")
     summary["lap_completed"] = bool(summary["lap_completed"] and summary["physics"]["ok"])
@@ -160,11 +162,10 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
     params = _vehicle(vehicle)
     df = dataset_from_cycle(trace, params, regen=regen)
     summary = dataset_summary(df)
-    target_m = np.concatenate([[0.0], np.cumsum(0.5 * (trace.speed_mps[1:] + trace.speed_mps[:-1])
-                                                 * np.diff(trace.t_s))])
+    bev_m = df["distance_m"].to_numpy(dtype=float)
     summary["physics"] = enforce(physics_check(
-        df, target_distance_m=float(target_m[-1]),
-        place=lambda k: f"{target_m[min(k, len(target_m) - 1)] / 1000:.2f} km into the cycle"),
+        df, target_distance_m=trace.distance_m,
+        place=lambda k: f"{bev_m[min(k, len(bev_m) - 1)] / 1000:.2f} km into the cycle"),
         accept_infeasible=accept_infeasible, what=f"cycle {trace.name}")
     summary["realism"] = _realism(df)
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),

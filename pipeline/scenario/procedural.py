@@ -68,13 +68,18 @@ class LoopParams:
             ("signals", 1 <= self.signals <= 400, "1..400"),
             ("block_m", 80.0 <= self.block_m <= 600.0, "80..600"),
             ("zone30_share", 0.0 <= self.zone30_share <= 1.0, "0..1"),
-            ("elevation_max_m", self.elevation_max_m >= self.elevation_start_m,
-             ">= elevation_start_m"),
+            ("elevation_start_m", -500.0 <= self.elevation_start_m <= 9000.0, "-500..9000 (m a.s.l.)"),
+            ("elevation_max_m", self.elevation_start_m <= self.elevation_max_m <= 9000.0,
+             "elevation_start_m..9000 (Everest: 8,849 m)"),
             ("max_grade_pct", 0.5 <= self.max_grade_pct <= 15.0, "0.5..15"),
             ("highway_max_grade_pct", 0.2 <= self.highway_max_grade_pct <= 7.0, "0.2..7"),
-            ("unrestricted_km", self.unrestricted_km >= 0.0, ">= 0"),
-            ("interchange_spacing_km", self.interchange_spacing_km >= 2.0, ">= 2"),
+            ("unrestricted_km", 0.0 <= self.unrestricted_km <= self.lap_length_km, "0..lap_length_km"),
+            ("interchange_spacing_km", 2.0 <= self.interchange_spacing_km <= self.lap_length_km,
+             "2..lap_length_km"),
         ]
+        from pipeline.limits import check_seed
+
+        check_seed(self.seed, f"{source}: seed")
         checks.append(("rural_limits_kmh", len(self.rural_limits_kmh) > 0 and all(
             isinstance(v, int) and 30 <= v <= 130 for v in self.rural_limits_kmh),
             "a list of whole km/h in 30..130"))

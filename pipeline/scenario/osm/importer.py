@@ -42,6 +42,7 @@ from pipeline.scenario.osm.geo import NetProjection, load_heightmap_csv, load_he
 from pipeline.scenario.osm.route import plan_lap, waypoint_label
 from pipeline.scenario.osm.source import (SPEED_LIMIT_NONE_MPS, fill_elevation, road_class, scan_osm,
                                           type_file_text, write_with_elevation)
+from pipeline.limits import check_seed
 from pipeline.outputs import check_output_dir, evtorque_version, file_sha256, staged_output, write_json
 from pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
 from pipeline.scenario.procedural import VTYPES_XML, ego_style_lines
@@ -236,7 +237,7 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
         raise InputError(f"density: {density!r}; expected a factor in 0..{DENSITY_MAX:g}")
     if path not in PATH_METRICS:
         raise InputError(f"path: {path!r}; expected one of {', '.join(PATH_METRICS)}")
-    if not isinstance(snap_max_m, (int, float)) or not 0.0 < snap_max_m <= 5000.0:
+    if isinstance(snap_max_m, bool) or not isinstance(snap_max_m, (int, float)) or not 0.0 < snap_max_m <= 5000.0:
         raise InputError(f"snap_max_m: {snap_max_m!r}; expected a distance in (0, 5000] m")
     hm_kind = None
     if heightmap is not None:
@@ -253,6 +254,7 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
         if hm_kind == "geotiff" and magic not in (b"II*\x00", b"MM\x00*"):
             raise InputError(f"{heightmap}: not a TIFF file; expected a GeoTIFF in WGS84 lat/lon")
     max_grade_pct = check_override(max_grade_pct, "max_grade_pct")
+    seed = check_seed(seed)
     inputs = [osm_path] + ([heightmap] if heightmap is not None else [])
     check_output_dir(out_dir, "import", overwrite=overwrite, inputs=inputs)
 

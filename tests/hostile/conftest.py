@@ -1,0 +1,116 @@
+"""Helpers of the hostile-input suite: run the CLI in-process, check the one-line refusal, check
+that nothing was written or left over.
+
+Every case runs `pipeline.cli.main([...])` in this process (fast: no interpreter start, no
+import of torch or SUMO per case) and checks the exit status, that stderr is exactly one line
+naming what was wrong, and that the folders involved hold the same files as before (no output,
+no staging folder, no probe). `tests/hostile/test_cli.py` runs a handful through a real
+subprocess for argparse's own messages.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+
+from pipeline.cli import main
+
+
+def snapshot(*roots: Path) -> dict[str, bytes | None]:
+    """Every file and folder under the roots (hidden ones too) with the bytes of the files."""
+    out: dict[str, bytes | None] = {}
+    for root in roots:
+        root = Path(root)
+        if not root.exists():
+            continue
+        for path in [root, *sorted(root.rglob("*"))]:
+            if path.is_fifo():
+                out[str(path)] = b"<fifo>"
+            elif path.is_file():
+                out[str(path)] = path.read_bytes()
+            else:
+                out[str(path)] = None
+    return out
+
+
+class Cli:
+    """`cli(*argv)` -> (exit status, stdout, stderr), run in-process."""
+
+    def __init__(self, capsys):
+        self.capsys = capsys
+
+    def __call__(self, *argv) -> tuple[int, str, str]:
+        self.capsys.readouterr()
+        try:
+            code = main([str(a) for a in argv])
+        except SystemExit as exc:  # argparse
+            code = exc.code
+        out, err = self.capsys.readouterr()
+        return code, out, err
+
+    def refused(self, pattern: str, *argv, watch=(), code: int = 2) -> str:
+        """Run argv, expect exit `code` with one stderr line matching `pattern`, and the folders in
+        `watch` unchanged. Returns the line."""
+        before = snapshot(*watch)
+        status, _, err = self(*argv)
+        lines = err.strip().splitlines()
+        assert status == code, f"exit {status}, expected {code}: {err}"
+        assert len(lines) == 1, f"expected one line on stderr, got {len(lines)}: {err}"
+        prefix = "evtorque: error: " if code == 2 else "evtorque: simulation failed: "
+        assert lines[0].startswith(prefix), lines[0]
+        assert re.search(pattern, lines[0]), f"{pattern!r} not in {lines[0]!r}"
+        assert snapshot(*watch) == before, "something was written or left over"
+        return lines[0]
+
+
+@pytest.fixture
+def cli(capsys) -> Cli:
+    return Cli(capsys)
+
+
+@pytest.fixture
+def fifo(tmp_path) -> Path:
+    path = tmp_path / "pipe.parquet"
+    os.mkfifo(path)
+    return path
+
+
+@pytest.fixture(scope="session")
+def urban_dataset(tmp_path_factory) -> Path:
+    """artemis-urban through the driver + BEV (a real dataset.parquet, about a second)."""
+    from pipeline.jobs.generate import cycle
+
+    out = tmp_path_factory.mktemp("hostile-urban") / "urban"
+    cycle("artemis-urban", out)
+    return out / "dataset.parquet"
+
+
+@pytest.fixture(scope="session")
+def tiny_model(urban_dataset, tmp_path_factory) -> Path:
+    """A small ARX + NARX trained on the urban cycle (a few seconds)."""
+    from pipeline.jobs.identify import train
+
+    out = tmp_path_factory.mktemp("hostile-model") / "model"
+    train([urban_dataset], [], out, figures=False, na=1, nb=1, nk=0, units=3, one_step_iters=20,
+          horizons=(20,), free_run_iters=5, restarts=1, init_draws=2, n_threads=1)
+    return out
+
+
+@pytest.fixture
+def scenario_copy(small_scenario, tmp_path) -> Path:
+    """A private copy of the small loop's sources (edited by the scenario cases)."""
+    dst = tmp_path / "scenario"
+    shutil.copytree(small_scenario, dst, ignore=shutil.ignore_patterns("build", ".*"))
+    return dst
+
+
+def edit_toml(folder: Path, old: str, new: str) -> Path:
+    path = folder / "scenario.toml"
+    text = path.read_text()
+    assert old in text, old
+    path.write_text(text.replace(old, new, 1))
+    return folder

@@ -1,0 +1,131 @@
+"""`evtorque scenario build | new | import`: artefact grades are refused with the place named,
+bad options and files are one line, and nothing is left in the target folder."""
+
+import importlib.util
+import os
+from pathlib import Path
+
+import pytest
+
+from tests.hostile.conftest import edit_toml
+
+OSM = Path(__file__).parents[1] / "pipeline" / "data" / "osm"
+_spec = importlib.util.spec_from_file_location("make_hills", OSM / "make_hills.py")
+hills = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(hills)
+# the hills lap, on the right-hand lanes: south street east, east road north, north road west, west street south
+VIA = [f"--via={lat:.7f},{lon:.7f}" for lat, lon in (hills.to_latlon(500, -4), hills.to_latlon(2004, 300),
+                                                     hills.to_latlon(1500, 1604), hills.to_latlon(-4, 800))]
+
+
+def test_build_refuses_an_artefact_ramp_and_names_the_place(cli, scenario_copy):
+    """A shape point 80 m above its street: about 60 % on an urban street; no street is that steep."""
+    path = scenario_copy / "edges.edg.xml"
+    text = path.read_text()
+    old = 'shape="250.00,0.00,115.74 500.00,0.00,116.48"'
+    assert old in text
+    path.write_text(text.replace(old, 'shape="250.00,0.00,115.74 375.00,0.00,196.00 500.00,0.00,116.48"'))
+    cli.refused(r"scenario\.toml: grade \d\d\.\d % at edge 'row0_1' \(urban, 0\.\d+ km into the lap, x 3\d\d\.\d, "
+                r"y -?\d+\.\d\) is steeper than the urban limit \(35 %", "scenario", "build", scenario_copy,
+                watch=[scenario_copy])
+
+
+def test_build_with_a_lower_grade_limit_of_its_own(cli, scenario_copy):
+    edit_toml(scenario_copy, 'vtypes = "vtypes.add.xml"', 'vtypes = "vtypes.add.xml"\nmax_grade_pct = 2.0')
+    cli.refused(r"grade -?\d\.\d % at edge '[^']+' \((suburban|highway|urban), .*\) is steeper than max_grade_pct "
+                r"\(2 %", "scenario", "build", scenario_copy, watch=[scenario_copy])
+
+
+@pytest.mark.parametrize("value", ["0", "500", '"steep"', "nan"])
+def test_build_max_grade_pct_out_of_range(cli, scenario_copy, value):
+    edit_toml(scenario_copy, 'vtypes = "vtypes.add.xml"', f'vtypes = "vtypes.add.xml"\nmax_grade_pct = {value}')
+    cli.refused(r"\[network\]: field max_grade_pct = .*; expected a grade in % in \(0, 100\]", "scenario", "build",
+                scenario_copy, watch=[scenario_copy])
+
+
+def test_build_of_nothing(cli, tmp_path):
+    cli.refused(r"no such scenario folder or built-in scenario", "scenario", "build", tmp_path / "none")
+
+
+@pytest.mark.parametrize("argv, pattern", [
+    (("--seed", "-3"), r"seed: -3; expected an integer in 0\.\.2147483647"),
+    (("--seed", "1", "--elevation-max-m", "1e9"), r"elevation_max_m = 1000000000\.0; expected elevation_start_m\.\.9000"),
+    (("--seed", "1", "--lap-length-km", "nan"), r"lap_length_km = nan; expected 10\.\.400"),
+    (("--seed", "1", "--unrestricted-km", "1e6"), r"unrestricted_km = 1000000\.0; expected 0\.\.lap_length_km"),
+])
+def test_new_with_sizes_out_of_range(cli, tmp_path, argv, pattern):
+    cli.refused(pattern, "scenario", "new", tmp_path / "loop", *argv, watch=[tmp_path])
+
+
+def test_new_into_a_folder_of_other_files(cli, tmp_path):
+    (tmp_path / "loop").mkdir()
+    (tmp_path / "loop" / "notes.txt").write_text("mine")
+    cli.refused(r"holds other files \(first: notes\.txt\); expected a new or empty folder or an earlier new output",
+                "scenario", "new", tmp_path / "loop", "--seed", "1", watch=[tmp_path])
+
+
+# ---- import -------------------------------------------------------------------------------
+def test_import_that_still_breaks_the_limit_is_refused_with_the_place(cli, tmp_path):
+    """hills.osm cleaned has 5.7 % at most; a limit of 3 % is broken on the east road's climb."""
+    cli.refused(r"hills/scenario\.toml: grade -?\d\.\d % at edge '[^']+' \(suburban, \d\.\d+ km into the lap, x .*, lat 47\.\d{6}, "
+                r"lon 8\.\d{6}\) is steeper than max_grade_pct \(3 %", "scenario", "import", "--osm", OSM / "hills.osm",
+                *VIA, "--max-grade-pct", "3", tmp_path / "hills", watch=[tmp_path])
+
+
+@pytest.mark.parametrize("argv, pattern", [
+    (("--max-grade-pct", "0"), r"max_grade_pct: field max_grade_pct = 0\.0; expected a grade in % in \(0, 100\]"),
+    (("--max-grade-pct", "nan"), r"max_grade_pct = nan; expected a grade"),
+    (("--density", "nan"), r"density: nan; expected a factor in 0\.\.5"),
+    (("--density", "1e6"), r"density: 1000000\.0; expected a factor in 0\.\.5"),
+    (("--snap-max-m", "1e9"), r"snap_max_m: 1000000000\.0; expected a distance in \(0, 5000\] m"),
+    (("--seed", "99999999999"), r"seed: 99999999999; expected an integer in 0\.\.2147483647"),
+])
+def test_import_options_out_of_range(cli, tmp_path, argv, pattern):
+    cli.refused(pattern, "scenario", "import", "--osm", OSM / "hills.osm", *VIA, *argv, tmp_path / "s",
+                watch=[tmp_path])
+
+
+def test_import_files_that_are_not_files(cli, tmp_path, fifo):
+    cli.refused(r"pipe\.parquet: is a FIFO \(named pipe\); expected an \.osm", "scenario", "import", "--osm", fifo,
+                *VIA, tmp_path / "s", watch=[tmp_path])
+    cli.refused(r"is a directory; expected an \.osm", "scenario", "import", "--osm", tmp_path, *VIA, tmp_path / "s",
+                watch=[tmp_path])
+    folder = tmp_path / "dem.tif"
+    folder.mkdir()
+    cli.refused(r"dem\.tif: is a directory; expected a heightmap", "scenario", "import", "--osm", OSM / "hills.osm",
+                *VIA, "--heightmap", folder, tmp_path / "s", watch=[tmp_path])
+
+
+def test_import_geotiff_that_is_not_geographic(cli, tmp_path):
+    """A GeoTIFF in a projected CRS (UTM 32N): our sampler wants lat/lon."""
+    import numpy as np
+    from PIL import Image
+
+    path = tmp_path / "utm.tif"
+    image = Image.fromarray(np.full((4, 4), 150.0, dtype=np.float32))
+    geokeys = (1, 1, 0, 2, 1024, 0, 1, 1, 3072, 0, 1, 32632)
+    image.save(path, tiffinfo={33550: (30.0, 30.0, 0.0), 33922: (0.0, 0.0, 0.0, 500000.0, 5200000.0, 0.0),
+                               34735: geokeys})
+    cli.refused(r"utm\.tif: model type 1, .*expected a GeoTIFF in geographic WGS84 lat/lon", "scenario", "import",
+                "--osm", OSM / "hills.osm", *VIA, "--heightmap", path, tmp_path / "s", watch=[tmp_path])
+
+
+def test_import_into_the_folder_of_the_osm_file(cli, tmp_path):
+    import shutil
+
+    shutil.copy(OSM / "hills.osm", tmp_path / "hills.osm")
+    cli.refused(r"holds the input", "scenario", "import", "--osm", tmp_path / "hills.osm", *VIA, "--overwrite",
+                tmp_path, watch=[tmp_path])
+
+
+def test_import_tunnel_only_network_without_terrain_tags(cli, tmp_path):
+    """ele tags only inside a tunnel (the ground above): no elevation for the roads themselves."""
+    nodes, ways, _ = hills.build()
+    tunnel = next(refs for refs, tags in ways if tags.get("tunnel"))
+    inner = set(tunnel[1:-1])
+    nodes = {k: (x, y, ele if k in inner else None) for k, (x, y, ele) in nodes.items()}
+    path = tmp_path / "bare.osm"
+    path.write_text(hills.osm_text(nodes, ways))
+    cli.refused(r"bare\.osm: way \d+ and the roads joined to it have no elevation \(no ele tag outside tunnels and "
+                r"bridges\)", "scenario", "import", "--osm", path, *VIA, tmp_path / "s", watch=[tmp_path])
+    assert os.listdir(tmp_path) == ["bare.osm"]
