@@ -151,6 +151,41 @@ def _realism_section(lap: dict | None, cycles: dict) -> str:
             + "</table></section>")
 
 
+def _physics_section(lap: dict | None, cycles: dict) -> str:
+    """The physics check of the lap and the cycles (`pipeline.dataset.checks`): figures and limits."""
+    runs = [("lap", lap)] + sorted(cycles.items())
+    rows, limits = [], None
+    for name, summary in runs:
+        ph = (summary or {}).get("physics")
+        if not ph:
+            continue
+        limits = ph["limits"]
+        grades = ", ".join(f"{c} {g:.1f}" for c, g in ph["max_abs_grade_pct_by_class"].items())
+        verdict = _check(ph["ok"]) + (" <span class='bad'>accepted infeasible</span>" if ph.get("accepted_infeasible")
+                                      else "")
+        ratio = ph.get("distance_ratio")
+        rows.append(
+            f"<tr><td>{html.escape(name)}</td><td>{_fmt(ph['tracking_rmse_mps'], 2)}</td>"
+            f"<td>{_fmt(ph['behind_longest_s'], 1)}</td><td>{_fmt(ph['stall_longest_s'], 1)}</td>"
+            f"<td>{_fmt(None if ratio is None else 100 * ratio, 2, ' %')}</td>"
+            f"<td>{_fmt(ph['accel_min_mps2'], 1)} / {_fmt(ph['accel_max_mps2'], 1)}</td>"
+            f"<td>{_fmt(ph['target_accel_min_mps2'], 1)} / {_fmt(ph['target_accel_max_mps2'], 1)}</td>"
+            f"<td>{html.escape(grades)}</td><td>{verdict}</td></tr>"
+            + "".join(f"<tr><td></td><td colspan='8' class='bad'>{html.escape(f)}</td></tr>" for f in ph["failures"]))
+    if not rows:
+        return "<section><h2>Physics checks</h2><p class='note'>No physics checks in this run.</p></section>"
+    head = ("<tr><th>data</th><th>tracking RMSE (m/s)</th><th>longest behind (s)</th><th>stall (s)</th>"
+            "<th>distance / target</th><th>BEV accel min / max (m/s²)</th><th>target accel min / max (m/s²)</th>"
+            "<th>max |grade| by class (%)</th><th>passed</th></tr>")
+    note = (f"Limits: tracking RMSE ≤ {limits['tracking_rmse_max_mps']:g} m/s; at most {limits['behind_max_s']:g} s "
+            f"more than {limits['behind_speed_mps']:g} m/s behind; a stall (below {limits['stall_speed_mps']:g} m/s with "
+            f"the target above {limits['stall_target_mps']:g} m/s) of at most {limits['stall_max_s']:g} s; distance "
+            f"within {100 * limits['distance_tolerance']:g} % of the target's; accelerations within "
+            f"{limits['accel_max_mps2']:.1f} m/s² (1.1 g); grades within the class limits of pipeline.scenario.grades.")
+    return ("<section><h2>Physics checks</h2><p>Did the BEV follow its target, and is the result physical "
+            f"(pipeline.dataset.checks)? {html.escape(note)}</p><table>" + head + "".join(rows) + "</table></section>")
+
+
 def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
     if not metrics:
         return "<p class='note'>No identification in this run.</p>"
@@ -264,6 +299,7 @@ def build_report(run_dir: str | Path) -> Path:
     parts.append("<section><h2>Dataset</h2><div class='figs'>" + (figs or "<p class='note'>No dataset figures.</p>")
                  + "</div></section>")
     parts.append(_realism_section(lap, cycles))
+    parts.append(_physics_section(lap, cycles))
     # coverage
     if cov:
         gaps = "".join(f"<tr><td>{g['rank']}</td><td>{g['size_bins']}</td><td>{html.escape(g['suggestion'])}</td></tr>"

@@ -67,3 +67,24 @@ def test_the_ego_drives_as_people_do_by_the_rde_yardsticks(lap):
     # people drive near the limit, some over it: a few percent of the time more than 10 % over
     assert 0.5 < human["above_limit_share_pct"] < 15.0
     assert summary["tracking_rmse_mps"] < 0.5
+
+
+def _passes_with_margin(physics: dict) -> None:
+    limits = physics["limits"]
+    assert physics["ok"] and physics["failures"] == []
+    assert physics["tracking_rmse_mps"] < 0.3 * limits["tracking_rmse_max_mps"]
+    assert physics["behind_longest_s"] < 0.2 * limits["behind_max_s"]
+    assert physics["stall_longest_s"] < 0.2 * limits["stall_max_s"]
+    assert abs(physics["distance_ratio"] - 1.0) < 0.1 * limits["distance_tolerance"]
+    assert max(abs(physics["accel_min_mps2"]), physics["accel_max_mps2"]) < 0.6 * limits["accel_max_mps2"]
+    assert max(abs(physics["target_accel_min_mps2"]), physics["target_accel_max_mps2"]) < 0.7 * limits["accel_max_mps2"]
+    assert all(g < 0.5 * limits["grade_pct"][c] for c, g in physics["max_abs_grade_pct_by_class"].items())
+
+
+def test_the_lap_and_the_four_cycles_pass_the_physics_check_with_margin(lap, tmp_path):
+    """The thresholds of pipeline.dataset.checks sit far above what the normal datasets show."""
+    from pipeline.cycles import CYCLE_NAMES
+
+    _passes_with_margin(lap[0]["physics"])
+    for name in CYCLE_NAMES:
+        _passes_with_margin(cycle(name, tmp_path / name)["physics"])

@@ -34,3 +34,6 @@ def test_rde_loop_dynamics_are_valid_in_every_bin(summary):
     assert summary["teleports"] == 0 and summary["collisions"] == 0
     assert summary["tracking_rmse_mps"] < 0.5
     assert summary["vx_max_mps"] * KMH_PER_MPS <= 145.0
+    from tests.pipeline.test_default_lap import _passes_with_margin
+
+    _passes_with_margin(summary["physics"])

@@ -51,3 +51,18 @@ def test_report_of_a_source_only_a_missing_and_a_broken_fmu(run_dir, tmp_path):
     assert "sources only" in _fmu_paragraph(build_report(run).read_text())
     fmu.write_text("not a zip")
     assert "not a readable FMU" in _fmu_paragraph(build_report(run).read_text())
+
+
+def test_report_carries_the_physics_check_and_marks_an_accepted_infeasible_run(run_dir, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(run_dir, run)
+    page = build_report(run).read_text()
+    section = re.search(r"<h2>Physics checks</h2>(.*?)</section>", page).group(1)
+    row = re.search(r"<tr><td>artemis-urban</td><td>(\d+\.\d\d)</td>", section)
+    assert row and float(row.group(1)) < 0.5 and "tracking RMSE ≤ 1 m/s" in section
+    assert "accepted infeasible" not in section
+    csv = tmp_path / "fast.csv"
+    csv.write_text("t,v [km/h]\n0,0\n20,290\n300,290\n320,0\n")
+    cycle(csv, run / "cycles" / "fast", accept_infeasible=True)
+    section = re.search(r"<h2>Physics checks</h2>(.*?)</section>", build_report(run).read_text()).group(1)
+    assert "accepted infeasible" in section and "behind the target" in section

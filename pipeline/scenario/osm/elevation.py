@@ -208,7 +208,7 @@ class _Sparse:
         return np.bincount(self.r, weights=self.v * x[self.c], minlength=self.n)
 
 
-def _pcg(matvec, diag: np.ndarray, b: np.ndarray, x0: np.ndarray, *, tol: float = 1e-10,
+def _pcg(matvec, diag: np.ndarray, b: np.ndarray, x0: np.ndarray, *, tol: float = 1e-9,
          max_iter: int = 20_000) -> np.ndarray:
     """Jacobi-preconditioned conjugate gradients for a symmetric positive definite system."""
     x = x0.copy()
@@ -259,7 +259,7 @@ def clean_elevation(scan: OsmScan, *, heightmap=None, raw_ele: dict[str, float] 
     """
     net = _Network(scan, DENSIFY_STEP_M if heightmap is not None else None)
     n = net.n
-    sa, sb, s_owner = net.segments()
+    sa, sb, _ = net.segments()
     h = net.dist(sa, sb)
     structure_nodes, anchors = _structure_nodes(net)
     # observations
@@ -302,26 +302,20 @@ def clean_elevation(scan: OsmScan, *, heightmap=None, raw_ele: dict[str, float] 
         base.add_outer(tri, coef, LAMBDA_M4 * span)
     base.add_outer(np.column_stack([sa, sb]), np.column_stack([np.ones_like(hs), -np.ones_like(hs)]) / hs[:, None],
                    TENSION_M2 * hs)
+    base.finish()
     y0 = np.where(observed, y, 0.0)
-    start = _initial(net, y, observed, raw_ele)
     robust = np.ones(n)
-    z = start
-    for _ in range(ROBUST_ROUNDS + 1):
+    z = _initial(net, y, observed, raw_ele)
+    for _ in range(ROBUST_ROUNDS + 1):  # the data weights change each round, the penalties do not
         w = np.where(observed, node_len * robust, 0.0)
-        system = _Sparse(n)
-        system.rows, system.cols, system.vals = list(base.rows), list(base.cols), list(base.vals)
-        system.rows.append(np.arange(n))
-        system.cols.append(np.arange(n))
-        system.vals.append(w)
-        system.finish()
-        z = _pcg(system.matvec, system.diag, w * y0, z)
+        z = _pcg(lambda x, w=w: base.matvec(x) + w * x, base.diag + w, w * y0, z)
         resid = np.where(observed, y - z, 0.0)
         scale = max(1.4826 * float(np.median(np.abs(resid[observed]))), ROBUST_SCALE_MIN_M)
         u = resid / (TUKEY_C * scale)
         robust = np.where(np.abs(u) < 1.0, (1.0 - u ** 2) ** 2, 1e-6)
     z = _straighten(net, z, structure_nodes, anchors)
     ele = {nid: round(float(v), 2) for nid, v in zip(net.ids, z)}
-    report = _report(net, scan, y, raw, raw_ele, z, observed, robust, structure_nodes, heightmap is not None)
+    report = _report(net, y, raw, raw_ele, z, observed, robust, structure_nodes, heightmap is not None)
     return CleanResult(ele=ele, new_nodes=net.new_nodes, way_refs=net.way_refs, report=report)
 
 
@@ -395,7 +389,7 @@ def _segment_grades(net: _Network, z: np.ndarray, which: str = "all"):
     return a, b, owner, g
 
 
-def _report(net, scan, y, raw, raw_ele, z, observed, robust, interior, densified: bool) -> dict:
+def _report(net, y, raw, raw_ele, z, observed, robust, interior, densified: bool) -> dict:
     change = np.abs(z - y)
     change_obs = np.where(observed, change, 0.0)
     if raw_ele is not None and not densified:
@@ -404,10 +398,11 @@ def _report(net, scan, y, raw, raw_ele, z, observed, robust, interior, densified
         raw_z = raw
     a, b, owner, g_raw = _segment_grades(net, raw_z)
     _, _, _, g_new = _segment_grades(net, z)
-    classes = []
-    for wid in owner:
+    way_class = {}
+    for wid, _, _ in net.ways:
         tags = net.way_tags.get(wid, {})
-        classes.append(road_class(f"highway.{tags.get('highway', '')}", _way_speed_mps(tags)))
+        way_class[wid] = road_class(f"highway.{tags.get('highway', '')}", _way_speed_mps(tags))
+    classes = [way_class[wid] for wid in owner]
     limits = np.array([grade_limit_pct(c) for c in classes]) if classes else np.zeros(0)
 
     def worst(g):
@@ -434,8 +429,8 @@ def _report(net, scan, y, raw, raw_ele, z, observed, robust, interior, densified
         "filter": (f"robust Whittaker-Henderson smoother along the roads: grade changes penalised with "
                    f"lambda = {LAMBDA_M4:.4g} m^4 (halves a {SMOOTHING_WAVELENGTH_M:g} m wave), "
                    f"{ROBUST_ROUNDS} Tukey reweighting rounds; tunnels and bridges straight between their ends"),
-        "road_nodes": int(n_orig := n_original(net)),
-        "added_nodes": int(net.n - n_orig),
+        "road_nodes": int(net.n - len(net.new_nodes)),
+        "added_nodes": len(net.new_nodes),
         "observations": int(observed.sum()),
         "outliers": int(outliers.sum()),
         "outlier_examples": [{"node": net.ids[k], "lat": round(net.lat[k], 6), "lon": round(net.lon[k], 6),
@@ -460,6 +455,3 @@ def _report(net, scan, y, raw, raw_ele, z, observed, robust, interior, densified
         f"{abs(raw_w['grade_pct']) if raw_w else 0:.1f} % -> {abs(new_w['grade_pct']) if new_w else 0:.1f} %")
     return report
 
-
-def n_original(net: _Network) -> int:
-    return net.n - len(net.new_nodes)

@@ -13,6 +13,7 @@ a terrain of 150 m plus 1 % rise to the east, a hill and a valley (`elevation_m`
 Tags are rounded to 0.1 m.
 """
 
+import importlib.util
 import math
 import random
 from pathlib import Path
@@ -105,6 +106,14 @@ def build():
     return nodes, ways, outlier
 
 
+def _town():
+    """make_town.py beside this file (loaded by path: the fixtures are not a package)."""
+    spec = importlib.util.spec_from_file_location("make_town", Path(__file__).with_name("make_town.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def osm_text(nodes, ways):
     out = ["<?xml version='1.0' encoding='UTF-8'?>",
            '<osm version="0.6" generator="evtorque tests/pipeline/data/osm/make_hills.py">']
@@ -114,11 +123,7 @@ def osm_text(nodes, ways):
             out.append(f'  <node id="{nid}" version="1" lat="{lat:.7f}" lon="{lon:.7f}"/>')
         else:
             out.append(f'  <node id="{nid}" version="1" lat="{lat:.7f}" lon="{lon:.7f}"><tag k="ele" v="{ele:.1f}"/></node>')
-    for k, (refs, tags) in enumerate(ways):
-        out.append(f'  <way id="{2000 + k}" version="1">')
-        out += [f'    <nd ref="{r}"/>' for r in refs]
-        out += [f'    <tag k="{key}" v="{v}"/>' for key, v in tags.items()]
-        out.append("  </way>")
+    out += _town().way_lines(ways, first_id=2000)
     out.append("</osm>")
     return "\n".join(out) + "\n"
 

@@ -88,13 +88,20 @@ def osm_text(nodes, ways, *, ele=True):
         body = "".join(f'<tag k="{k}" v="{v}"/>' for k, v in tags.items())
         out.append(f'  <node id="{nid}" version="1" lat="{lat:.7f}" lon="{lon:.7f}">{body}</node>'
                    if body else f'  <node id="{nid}" version="1" lat="{lat:.7f}" lon="{lon:.7f}"/>')
+    out += way_lines(ways, first_id=1000)
+    out.append("</osm>")
+    return "\n".join(out) + "\n"
+
+
+def way_lines(ways, first_id: int) -> list[str]:
+    """<way> elements of (node refs, tags) pairs, numbered from first_id (also for make_hills.py)."""
+    out = []
     for k, (refs, tags) in enumerate(ways):
-        out.append(f'  <way id="{1000 + k}" version="1">')
+        out.append(f'  <way id="{first_id + k}" version="1">')
         out += [f'    <nd ref="{r}"/>' for r in refs]
         out += [f'    <tag k="{key}" v="{v}"/>' for key, v in tags.items()]
         out.append("  </way>")
-    out.append("</osm>")
-    return "\n".join(out) + "\n"
+    return out
 
 
 if __name__ == "__main__":
