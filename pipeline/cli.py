@@ -74,7 +74,7 @@ def cmd_scenario(args) -> int:
             params = profile_params(args.profile, **{**scenario_adjustments(gaps, params), **fields})
         description = PROFILE_DESCRIPTIONS[args.profile].format(seed=params.seed)
         out = write_loop_scenario(Path(args.target), params, gap_plan=plan, description=description,
-                                  overwrite=args.overwrite)
+                                  overwrite=args.overwrite, inputs=[args.fill_gaps] if args.fill_gaps else [])
         built = sc.build_scenario(sc.load_scenario(out))
         info = built.route_info()
         print(f"wrote scenario {out} (seed {params.seed}): lap {info['length_m'] / 1000:.1f} km, "
@@ -99,8 +99,10 @@ def cmd_scenario(args) -> int:
 
 
 def cmd_generate(args) -> int:
-    from pipeline.jobs.generate import generate
+    from pipeline.jobs.generate import check_generate_args, generate
 
+    check_generate_args(args.scenario, args.seed, args.out, duration_s=args.duration, fill_gaps=args.fill_gaps,
+                        vehicle=args.vehicle, overwrite=args.overwrite)  # before the scenario is built
     bar, update = _lap_progress(args.scenario)
     try:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration,

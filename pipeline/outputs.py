@@ -96,7 +96,8 @@ def check_output_dir(out_dir, kind: str, *, overwrite: bool = False, inputs=()) 
         raise InputError(f"{out}: exists and is not a folder; expected an output folder")
     full = out.resolve()
     cwd = Path.cwd().resolve()
-    protected = {cwd, *cwd.parents, Path.home().resolve(), *Path.home().resolve().parents}
+    home = Path(os.path.expanduser("~")).resolve()
+    protected = {cwd, *cwd.parents, home, *home.parents}
     if full in protected:
         raise InputError(f"{out}: is the current folder, the home folder or one above them; expected "
                          "a folder of its own for the outputs")
@@ -143,26 +144,40 @@ def staged_output(out_dir: str | os.PathLike, kind: str, *, overwrite: bool = Fa
     as it was, and a folder that did not exist before is removed too.
     """
     out = check_output_dir(out_dir, kind, overwrite=overwrite, inputs=inputs)
-    existed = out.exists()
+    created = _first_missing(out)  # the folder this run creates (out or a parent), removed on failure
     try:
         out.mkdir(parents=True, exist_ok=True)
         stage = Path(tempfile.mkdtemp(prefix=".staging-", dir=out))
     except OSError as exc:
-        if not existed:
-            shutil.rmtree(out, ignore_errors=True)
-        raise InputError(f"{out}: cannot be written ({exc.strerror or type(exc).__name__}); expected a "
-                         "writable output folder") from None
+        raise _not_writable(out, exc, created) from None
     try:
         yield stage
         _swap_in(out, stage)
     except BaseException:
         shutil.rmtree(stage, ignore_errors=True)
-        if not existed:
-            shutil.rmtree(out, ignore_errors=True)
+        if created is not None:
+            shutil.rmtree(created, ignore_errors=True)
         raise
     finally:
         if stage.exists():
             shutil.rmtree(stage, ignore_errors=True)
+
+
+def _not_writable(out: Path, exc: OSError, created: Path | None) -> InputError:
+    """The error for a folder that could not be made or written; what this run created is removed."""
+    if created is not None:
+        shutil.rmtree(created, ignore_errors=True)
+    return InputError(f"{out}: cannot be written ({exc.strerror or type(exc).__name__}); expected a "
+                      "writable output folder")
+
+
+def _first_missing(out: Path) -> Path | None:
+    """The topmost folder of `out`'s path that does not exist yet (None if `out` exists)."""
+    missing = None
+    path = out.absolute()
+    while not path.exists():
+        missing, path = path, path.parent
+    return missing
 
 
 def _swap_in(out: Path, stage: Path) -> None:
@@ -202,22 +217,26 @@ def replacing_output(out_dir: str | os.PathLike, kind: str, *, overwrite: bool =
     set aside in a hidden folder inside it first; on success it is removed, on failure what this
     run wrote is removed and the earlier content put back."""
     out = check_output_dir(out_dir, kind, overwrite=overwrite, inputs=inputs)
-    existed = out.exists()
-    previous, old = None, []
+    created = _first_missing(out)
+    previous, old, moved = None, [], []
     try:
         out.mkdir(parents=True, exist_ok=True)
         old = _visible(out)
         previous = Path(tempfile.mkdtemp(prefix=_PREVIOUS, dir=out)) if old else None
         for child in old:
             os.replace(child, previous / child.name)
+            moved.append(child)
     except OSError as exc:
-        raise InputError(f"{out}: cannot be written ({exc.strerror or type(exc).__name__}); expected a "
-                         "writable output folder") from None
+        for child in moved:
+            os.replace(previous / child.name, child)
+        if previous is not None:
+            shutil.rmtree(previous, ignore_errors=True)
+        raise _not_writable(out, exc, created) from None
     try:
         yield out
     except BaseException:
-        if not existed:
-            shutil.rmtree(out, ignore_errors=True)
+        if created is not None:
+            shutil.rmtree(created, ignore_errors=True)
         else:
             for child in _visible(out):
                 _remove(child)

@@ -104,7 +104,8 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
     paths = [dataset_paths] if isinstance(dataset_paths, (str, Path)) else list(dataset_paths)
     if not paths:
         raise InputError("dataset_paths: got no dataset; expected at least one dataset.parquet")
-    check_output_dir(out_dir, "coverage", overwrite=overwrite, inputs=paths)
+    inputs = paths + ([vehicle] if isinstance(vehicle, (str, Path)) and Path(vehicle).exists() else [])
+    check_output_dir(out_dir, "coverage", overwrite=overwrite, inputs=inputs)
     params = _vehicle_params(vehicle)
     data = _unique_names([load_coverage_data(p) for p in paths])
     for d in data:
@@ -112,7 +113,7 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
     result = analyse_coverage(data, params, widths, min_dwell_samples=int(min_dwell_samples))
     summary = result.summary
     summary["vehicle"] = params.name
-    with staged_output(out_dir, "coverage", overwrite=overwrite, inputs=paths) as stage:
+    with staged_output(out_dir, "coverage", overwrite=overwrite, inputs=inputs) as stage:
         names = []
         if figures:
             from pipeline.coverage.plots import coverage_figures

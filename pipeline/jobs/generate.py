@@ -30,6 +30,12 @@ def _vehicle(name_or_path):
     return load_vehicle_params(name_or_path or DEFAULT_VEHICLE)
 
 
+def _input_paths(*items) -> list[Path]:
+    """The files and folders among a job's inputs (a scenario folder, a vehicle TOML, a CSV...):
+    an output folder may not hold them (`pipeline.outputs.check_output_dir`)."""
+    return [Path(i) for i in items if i is not None and Path(i).exists()]
+
+
 def _lap_place(trace, df):
     """Dataset row -> where the BEV was: the edge the SUMO ego was on at the BEV's distance."""
     edges, classes = trace["edge"].astype(str).to_numpy(), trace["road_class"].astype(str).to_numpy()
@@ -66,6 +72,16 @@ def _warm_vehicle(params) -> None:
     stream.finish()
 
 
+def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=None, vehicle=None,
+                        overwrite: bool = False) -> tuple[int, float | None, list[Path]]:
+    """The cheap checks of `generate` (seed, duration, output folder), before anything is built:
+    (seed, duration_s, the input paths the output folder may not hold)."""
+    inputs = _input_paths(fill_gaps, scenario, vehicle)
+    seed, duration_s = check_seed(seed), check_duration(duration_s)
+    check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
+    return seed, duration_s, inputs
+
+
 def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: str | Path | None = None,
              duration_s: float | None = None, regen: bool = False, progress=None,
              plots: bool = False, fill_gaps: str | Path | None = None, overlap: bool = True,
@@ -86,10 +102,8 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     from vehicle import top_speed_mps
 
     wall0 = time.perf_counter()
-    seed = check_seed(seed)
-    duration_s = check_duration(duration_s)
-    inputs = [fill_gaps] if fill_gaps is not None else []
-    check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
+    seed, duration_s, inputs = check_generate_args(scenario, seed, out_dir, duration_s=duration_s,
+                                                   fill_gaps=fill_gaps, vehicle=vehicle, overwrite=overwrite)
     params = _vehicle(vehicle)
     plan = None
     if fill_gaps is not None:
@@ -156,7 +170,7 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
 
     wall0 = time.perf_counter()
     seed = check_seed(seed)
-    inputs = [] if str(name_or_path) in CYCLE_NAMES else [name_or_path]
+    inputs = _input_paths(None if str(name_or_path) in CYCLE_NAMES else name_or_path, vehicle)
     check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
     trace = resolve_cycle(name_or_path, seed=seed, **csv_options)
     params = _vehicle(vehicle)

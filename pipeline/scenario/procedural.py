@@ -639,20 +639,21 @@ VTYPES_XML = """<?xml version="1.0" encoding="UTF-8"?>
 
 def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None = None,
                         description: str | None = None, overwrite: bool = False,
-                        gap_plan: ManoeuvrePlan | None = None) -> Path:
+                        gap_plan: ManoeuvrePlan | None = None, inputs=()) -> Path:
     """Write a complete scenario folder (sources, vehicle types, scenario.toml) for `params`.
 
     The folder is new, empty or an earlier `scenario new` output (replaced as a whole); any other
-    folder only with `overwrite` (`pipeline.outputs.check_output_dir`).
+    folder only with `overwrite` (`pipeline.outputs.check_output_dir`); `inputs`: files it was made
+    from (a coverage.json), which it may not hold.
     """
     from pipeline.outputs import check_output_dir, staged_output
 
     directory = Path(directory)
-    check_output_dir(directory, "new", overwrite=overwrite)
+    check_output_dir(directory, "new", overwrite=overwrite, inputs=inputs)
     net = generate_loop(params)
     name = name or directory.resolve().name
     description = description or PROFILE_DESCRIPTIONS["paper"].format(seed=params.seed)
-    with staged_output(directory, "new", overwrite=overwrite) as tmp:
+    with staged_output(directory, "new", overwrite=overwrite, inputs=inputs) as tmp:
         write_sources(net, tmp)
         (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
         (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan))

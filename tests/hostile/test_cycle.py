@@ -102,3 +102,9 @@ def test_builtin_cycles_pass_their_physics_check(cli, urban_dataset):
     assert physics["ok"] and physics["failures"] == []
     assert physics["tracking_rmse_mps"] < 0.5 and abs(physics["distance_ratio"] - 1.0) < 0.005
     assert physics["behind_longest_s"] < 5.0 and physics["stall_longest_s"] == 0.0
+
+
+def test_failed_run_into_a_deep_new_path_leaves_no_parent_folders(cli, tmp_path):
+    path = _csv(tmp_path, "t,v [km/h]\n0,0\n20,290\n300,290\n320,0\n", name="fast.csv")
+    cli.refused(r"physics check failed", "cycle", path, "--out", tmp_path / "a" / "b" / "c", watch=[tmp_path], code=1)
+    assert not (tmp_path / "a").exists()

@@ -248,3 +248,23 @@ def test_failed_run_leaves_the_earlier_output_as_it_was(cli, small_scenario, wea
     cli.refused(r"physics check failed", *_gen(small_scenario, out, "--duration", "120", "--vehicle", weak_car),
                 watch=[tmp_path], code=1)
     assert snapshot(out) == before
+
+
+def test_out_holding_the_scenario_or_the_vehicle_is_refused(cli, small_scenario, scenario_copy, tmp_path):
+    """Replacing such a folder would delete the sources the run was made from."""
+    cli.refused(r"holds the input .*scenario", *_gen(scenario_copy, tmp_path, *SHORT, "--overwrite"),
+                watch=[tmp_path])
+    out = tmp_path / "out"
+    out.mkdir()
+    from vehicle.parameters import _params_dir
+
+    (out / "car.toml").write_text((_params_dir() / "leaf_2011.toml").read_text())
+    cli.refused(r"holds the input .*car\.toml", *_gen(small_scenario, out, *SHORT, "--vehicle", out / "car.toml",
+                                                        "--overwrite"), watch=[tmp_path])
+
+
+def test_scenario_that_is_a_file(cli, tmp_path):
+    (tmp_path / "scenario.toml").write_text('name = "x"\n')
+    cli.refused(r"scenario\.toml: no such scenario folder or built-in scenario", *_gen(tmp_path / "scenario.toml",
+                                                                                     tmp_path / "out", *SHORT),
+                watch=[tmp_path])

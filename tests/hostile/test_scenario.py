@@ -129,3 +129,10 @@ def test_import_tunnel_only_network_without_terrain_tags(cli, tmp_path):
     cli.refused(r"bare\.osm: way \d+ and the roads joined to it have no elevation \(no ele tag outside tunnels and "
                 r"bridges\)", "scenario", "import", "--osm", path, *VIA, tmp_path / "s", watch=[tmp_path])
     assert os.listdir(tmp_path) == ["bare.osm"]
+
+
+def test_new_into_the_folder_of_its_coverage_file(cli, tmp_path):
+    (tmp_path / "loop").mkdir()
+    (tmp_path / "loop" / "coverage.json").write_text('{"gaps": []}')
+    cli.refused(r"holds the input .*coverage\.json", "scenario", "new", tmp_path / "loop", "--seed", "1",
+                "--fill-gaps", tmp_path / "loop" / "coverage.json", "--overwrite", watch=[tmp_path])
