@@ -26,7 +26,7 @@ from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
 
 SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 DEFAULT_SCENARIO = "rwd_loop"
-BUILD_FORMAT = 2
+BUILD_FORMAT = 3  # 3: grades checked against the road-class limits, vehicle types checked
 NETCONVERT_OPTIONS = (
     "--offset.disable-normalization", "true",
     "--no-turnarounds", "true",

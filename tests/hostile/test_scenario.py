@@ -136,3 +136,17 @@ def test_new_into_the_folder_of_its_coverage_file(cli, tmp_path):
     (tmp_path / "loop" / "coverage.json").write_text('{"gaps": []}')
     cli.refused(r"holds the input .*coverage\.json", "scenario", "new", tmp_path / "loop", "--seed", "1",
                 "--fill-gaps", tmp_path / "loop" / "coverage.json", "--overwrite", watch=[tmp_path])
+
+
+def test_import_tiff_without_georeferencing_or_with_two_bands(cli, tmp_path):
+    import numpy as np
+    from PIL import Image
+
+    plain = tmp_path / "photo.tif"
+    Image.fromarray(np.full((4, 4), 150.0, dtype=np.float32)).save(plain)
+    cli.refused(r"photo\.tif: no ModelPixelScale/ModelTiepoint tags; expected a georeferenced GeoTIFF", "scenario",
+                "import", "--osm", OSM / "hills.osm", *VIA, "--heightmap", plain, tmp_path / "s", watch=[tmp_path])
+    rgb = tmp_path / "rgb.tif"
+    Image.fromarray(np.zeros((4, 4, 3), dtype=np.uint8)).save(rgb)
+    cli.refused(r"rgb\.tif: raster of shape \(4, 4, 3\); expected one band", "scenario", "import", "--osm",
+                OSM / "hills.osm", *VIA, "--heightmap", rgb, tmp_path / "s", watch=[tmp_path])

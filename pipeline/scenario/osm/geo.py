@@ -30,7 +30,7 @@ WGS84_F = 1.0 / 298.257223563
 UTM_K0 = 0.9996
 UTM_FALSE_EASTING_M = 500_000.0
 UTM_FALSE_NORTHING_SOUTH_M = 10_000_000.0
-GEOTIFF_PIXELS_MAX = 200_000_000  # 0.8 GB as float32: crop a larger DEM to the extract
+GEOTIFF_PIXELS_MAX = 150_000_000  # 0.6 GB as float64 here: crop a larger DEM to the extract
 _GEOGRAPHIC_CRS = {4326, 4258, 4269, 32767}  # WGS84, ETRS89, NAD83 (within 2 m of WGS84), user-defined
 
 _N = WGS84_F / (2.0 - WGS84_F)
@@ -182,18 +182,28 @@ def load_heightmap_geotiff(path: str | Path) -> Heightmap:
     """Read a single-band GeoTIFF in geographic lat/lon (WGS84): pixel scale and tie point
     (ModelPixelScale, ModelTiepoint), pixel-is-area or pixel-is-point, the GDAL no-data value as
     NaN. Pillow reads the raster (uncompressed, LZW, Deflate, PackBits; strips or tiles)."""
+    import warnings
+
     from PIL import Image, UnidentifiedImageError
 
     path = Path(path)
-    Image.MAX_IMAGE_PIXELS = GEOTIFF_PIXELS_MAX
     try:
-        with Image.open(path) as img:
+        with warnings.catch_warnings():  # Pillow warns of large images; the size is checked below
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            img = Image.open(path)
+        with img:
+            if img.size[0] * img.size[1] > GEOTIFF_PIXELS_MAX:
+                raise InputError(f"{path}: {img.size[0]} x {img.size[1]} pixels; expected at most "
+                                 f"{GEOTIFF_PIXELS_MAX:,} (crop the DEM to the extract, e.g. gdal_translate -projwin)")
             tags = img.tag_v2
             scale, tie = tags.get(33550), tags.get(33922)
             keys = tags.get(34735)
             nodata = tags.get(42113)
             z = np.asarray(img, dtype=float)
-    except (UnidentifiedImageError, Image.DecompressionBombError, OSError, ValueError, SyntaxError) as exc:
+    except InputError:
+        raise
+    except (UnidentifiedImageError, Image.DecompressionBombError, OSError, ValueError, SyntaxError,
+            AttributeError) as exc:
         raise InputError(f"{path}: not a readable GeoTIFF ({type(exc).__name__}: {str(exc)[:80]}); expected a "
                          f"single-band GeoTIFF in WGS84 lat/lon of at most {GEOTIFF_PIXELS_MAX:,} pixels") from None
     if z.ndim != 2 or min(z.shape) < 2:
