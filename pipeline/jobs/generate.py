@@ -11,10 +11,15 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
+
+from pipeline.cycles.base import CYCLE_NAMES
+from pipeline.dataset.checks import enforce, physics_check
 from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
 from pipeline.dataset.io import SEGMENT_COLUMN, write_dataset
 from pipeline.errors import InputError
-from pipeline.outputs import staged_output, write_json, write_table
+from pipeline.limits import check_duration, check_seed
+from pipeline.outputs import check_output_dir, staged_output, write_json, write_table
 from pipeline.scenario.model import build_scenario, resolve_scenario
 from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
 from vehicle.parameters import DEFAULT_VEHICLE
@@ -24,6 +29,26 @@ def _vehicle(name_or_path):
     from vehicle import load_vehicle_params
 
     return load_vehicle_params(name_or_path or DEFAULT_VEHICLE)
+
+
+def _input_paths(*items) -> list[Path]:
+    """The files and folders among a job's inputs (a scenario folder, a vehicle TOML, a CSV...):
+    an output folder may not hold them (`pipeline.outputs.check_output_dir`)."""
+    return [Path(i) for i in items if i is not None and Path(i).exists()]
+
+
+def _lap_place(trace, df):
+    """Dataset row -> where the BEV was: the edge the SUMO ego was on at the BEV's distance."""
+    edges, classes = trace["edge"].astype(str).to_numpy(), trace["road_class"].astype(str).to_numpy()
+    dist = trace["distance_m"].to_numpy(dtype=float)
+    bev = df["distance_m"].to_numpy(dtype=float)
+
+    def place(k: int) -> str:
+        d = bev[min(max(k, 0), len(bev) - 1)]
+        j = min(int(np.searchsorted(dist, d, side="left")), len(edges) - 1)
+        return f"edge {edges[j]!r} ({classes[j]}, {d / 1000:.2f} km into the lap)"
+
+    return place
 
 
 def _realism(df) -> dict | None:
@@ -41,8 +66,6 @@ def _realism(df) -> dict | None:
 
 def _warm_vehicle(params) -> None:
     """Load the compiled BEV kernel (numba cache) on a short trace."""
-    import numpy as np
-
     from vehicle import DriveStream
 
     stream = DriveStream(0.1, vehicle=params)
@@ -50,10 +73,21 @@ def _warm_vehicle(params) -> None:
     stream.finish()
 
 
+def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=None, vehicle=None,
+                        overwrite: bool = False) -> tuple[int, float | None, list[Path]]:
+    """The cheap checks of `generate` (seed, duration, output folder), before anything is built:
+    (seed, duration_s, the input paths the output folder may not hold)."""
+    inputs = _input_paths(fill_gaps, scenario, vehicle)
+    seed, duration_s = check_seed(seed), check_duration(duration_s)
+    check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
+    return seed, duration_s, inputs
+
+
 def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: str | Path | None = None,
              duration_s: float | None = None, regen: bool = False, progress=None,
              plots: bool = False, fill_gaps: str | Path | None = None, rounds: int | None = None,
-             target_pct: float | None = None, overlap: bool = True, say=None) -> dict:
+             target_pct: float | None = None, overlap: bool = True, say=None,
+             accept_infeasible: bool = False, overwrite: bool = False) -> dict:
     """Run the scenario with `seed`, drive the BEV after the ego, write the outputs.
 
     The SUMO ego's maximum speed is the car's top speed, so SUMO never asks for more than the car
@@ -64,14 +98,21 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     overlap: drive the BEV on the trace's chunks while SUMO drives on (a second core does the
     BEV); False drives it once SUMO is done (one core a job: what a batch on every core wants).
     The dataset is the same either way, bit for bit.
+    The result is checked against physics (`pipeline.dataset.checks`): a run that fails raises
+    SimulationError and writes nothing, unless `accept_infeasible` (then the summary says so).
+    out_dir: new, empty or an earlier generate/cycle output (replaced as a whole); any other
+    folder only with `overwrite` (`pipeline.outputs.check_output_dir`).
     """
     if rounds is not None or target_pct is not None:
         if fill_gaps is None:
             raise InputError("rounds / target_pct: given without fill_gaps; expected --fill-gaps COVERAGE.json")
         return generate_rounds(scenario, seed, out_dir, fill_gaps, rounds=1 if rounds is None else rounds,
                                target_pct=target_pct, vehicle=vehicle, duration_s=duration_s, regen=regen,
-                               say=say, plots=plots, overlap=overlap)
+                               say=say, plots=plots, overlap=overlap, accept_infeasible=accept_infeasible,
+                               overwrite=overwrite)
     wall0 = time.perf_counter()
+    seed, duration_s, inputs = check_generate_args(scenario, seed, out_dir, duration_s=duration_s,
+                                                   fill_gaps=fill_gaps, vehicle=vehicle, overwrite=overwrite)
     params = _vehicle(vehicle)
     plan = None
     if fill_gaps is not None:
@@ -80,15 +121,17 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         plan = plan_manoeuvres(load_coverage_doc(fill_gaps, vehicle_name=params.name), params, seed=seed)
     built = build_scenario(resolve_scenario(scenario))
     lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
-                     progress=progress, overlap=overlap, plan_source=str(fill_gaps) if fill_gaps else None)
-    with staged_output(out_dir) as stage:
+                     progress=progress, overlap=overlap, plan_source=str(fill_gaps) if fill_gaps else None,
+                     accept_infeasible=accept_infeasible)
+    with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary = _write_lap(stage, lap, plots=plots)
         summary["wall_s"] = round(time.perf_counter() - wall0, 3)
         write_json(stage / "summary.json", summary)
     return summary
 
 
-def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source) -> dict:
+def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source,
+               accept_infeasible: bool = False) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
     from pipeline.scenario.manoeuvres import ManoeuvrePlan
     from vehicle import top_speed_mps
@@ -118,6 +161,11 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
         summary["gap_filling"] = _manoeuvre_report(plan, stats, summary["duration_s"], plan_source)
     summary.update(scenario=sc.name, seed=int(seed), vehicle=str(vehicle or DEFAULT_VEHICLE),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
+    sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
+    summary["physics"] = enforce(physics_check(df, target_distance_m=sumo_m, place=_lap_place(trace, df),
+                                               grade_override_pct=sc.config.get("network", {}).get("max_grade_pct")),
+                                 accept_infeasible=accept_infeasible, what=f"{sc.name} seed {seed}")
+    summary["lap_completed"] = bool(summary["lap_completed"] and summary["physics"]["ok"])
     common = {"source": sc.name, "seed": str(int(seed)), "sample_time_s": str(sc.step_length_s),
               "gap_plan": json.dumps(plan.as_dict() if plan else None, sort_keys=True),
               "scenario": json.dumps(sc.config, sort_keys=True, default=str),
@@ -195,7 +243,7 @@ MAX_ROUNDS = 10
 def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_gaps: str | Path, *,
                     rounds: int, target_pct: float | None = None, vehicle: str | Path | None = None,
                     duration_s: float | None = None, regen: bool = False, say=None, plots: bool = False,
-                    overlap: bool = True) -> dict:
+                    overlap: bool = True, accept_infeasible: bool = False, overwrite: bool = False) -> dict:
     """Gap filling in rounds: coverage -> plan -> lap -> coverage, until ``target_pct`` or ``rounds``.
 
     The coverage.json (of `evtorque coverage`) names the datasets it is of; every round plans
@@ -219,6 +267,9 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
             raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %") from None
         if not 0.0 < target_pct <= 100.0:
             raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %")
+    seed, duration_s = check_seed(seed), check_duration(duration_s)
+    inputs = _input_paths(fill_gaps, scenario, vehicle)
+    check_output_dir(out_dir, "rounds", overwrite=overwrite, inputs=inputs)
     params = _vehicle(vehicle)
     fill_gaps = Path(fill_gaps)
     doc = load_coverage_doc(fill_gaps, vehicle_name=params.name)
@@ -228,7 +279,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     history = [_round_entry(0, doc)]
     base_s = _base_lap_s(base, built.scenario.name, seed)
     paths = list(base)
-    with staged_output(out_dir) as stage:
+    with staged_output(out_dir, "rounds", overwrite=overwrite, inputs=inputs + base) as stage:
         for r in range(1, rounds + 1):
             if target_pct is not None and history[-1]["coverage_drivable_pct"] >= target_pct:
                 break
@@ -237,7 +288,8 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                     f"coverage {history[-1]['coverage_drivable_pct']:.1f} %")
             plan = plan_manoeuvres(doc, params, seed=seed * 1000 + r)
             lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
-                             progress=None, overlap=overlap, plan_source=str(fill_gaps) if r == 1 else f"round {r - 1}")
+                             progress=None, overlap=overlap, plan_source=str(fill_gaps) if r == 1 else f"round {r - 1}",
+                             accept_infeasible=accept_infeasible)
             rdir = stage / f"round_{r}"
             rdir.mkdir()
             lap_summary = _write_lap(rdir, lap, plots=plots)
@@ -306,20 +358,32 @@ def _round_entry(r: int, doc: dict) -> dict:
 
 
 def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None = None, seed: int = 0,
-          regen: bool = False, plots: bool = False, **csv_options) -> dict:
-    """Drive a drive cycle with the driver + BEV and write dataset.parquet and summary.json."""
+          regen: bool = False, plots: bool = False, accept_infeasible: bool = False, overwrite: bool = False,
+          **csv_options) -> dict:
+    """Drive a drive cycle with the driver + BEV and write dataset.parquet and summary.json.
+
+    Checked against physics and written as `generate` is (accept_infeasible, overwrite).
+    """
     from pipeline.cycles import resolve_cycle
 
     wall0 = time.perf_counter()
+    seed = check_seed(seed)
+    inputs = _input_paths(None if str(name_or_path) in CYCLE_NAMES else name_or_path, vehicle)
+    check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
     trace = resolve_cycle(name_or_path, seed=seed, **csv_options)
     params = _vehicle(vehicle)
     df = dataset_from_cycle(trace, params, regen=regen)
     summary = dataset_summary(df)
+    bev_m = df["distance_m"].to_numpy(dtype=float)
+    summary["physics"] = enforce(physics_check(
+        df, target_distance_m=trace.distance_m,
+        place=lambda k: f"{bev_m[min(k, len(bev_m) - 1)] / 1000:.2f} km into the cycle"),
+        accept_infeasible=accept_infeasible, what=f"cycle {trace.name}")
     summary["realism"] = _realism(df)
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
                    vehicle=str(vehicle or DEFAULT_VEHICLE), regen=bool(regen),
                    cycle_metadata=trace.metadata)
-    with staged_output(out_dir) as stage:
+    with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet", {
             "source": trace.name, "seed": str(int(seed)), "sample_time_s": str(trace.sample_time_s),
             "cycle": json.dumps(trace.metadata, sort_keys=True, default=str), "scenario": "null",

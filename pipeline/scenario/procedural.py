@@ -18,7 +18,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import random
-import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -69,13 +68,18 @@ class LoopParams:
             ("signals", 1 <= self.signals <= 400, "1..400"),
             ("block_m", 80.0 <= self.block_m <= 600.0, "80..600"),
             ("zone30_share", 0.0 <= self.zone30_share <= 1.0, "0..1"),
-            ("elevation_max_m", self.elevation_max_m >= self.elevation_start_m,
-             ">= elevation_start_m"),
+            ("elevation_start_m", -500.0 <= self.elevation_start_m <= 9000.0, "-500..9000 (m a.s.l.)"),
+            ("elevation_max_m", self.elevation_start_m <= self.elevation_max_m <= 9000.0,
+             "elevation_start_m..9000 (Everest: 8,849 m)"),
             ("max_grade_pct", 0.5 <= self.max_grade_pct <= 15.0, "0.5..15"),
             ("highway_max_grade_pct", 0.2 <= self.highway_max_grade_pct <= 7.0, "0.2..7"),
-            ("unrestricted_km", self.unrestricted_km >= 0.0, ">= 0"),
-            ("interchange_spacing_km", self.interchange_spacing_km >= 2.0, ">= 2"),
+            ("unrestricted_km", 0.0 <= self.unrestricted_km <= self.lap_length_km, "0..lap_length_km"),
+            ("interchange_spacing_km", 2.0 <= self.interchange_spacing_km <= self.lap_length_km,
+             "2..lap_length_km"),
         ]
+        from pipeline.limits import check_seed
+
+        check_seed(self.seed, f"{source}: seed")
         checks.append(("rural_limits_kmh", len(self.rural_limits_kmh) > 0 and all(
             isinstance(v, int) and 30 <= v <= 130 for v in self.rural_limits_kmh),
             "a list of whole km/h in 30..130"))
@@ -635,28 +639,22 @@ VTYPES_XML = """<?xml version="1.0" encoding="UTF-8"?>
 
 def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None = None,
                         description: str | None = None, overwrite: bool = False,
-                        gap_plan: ManoeuvrePlan | None = None) -> Path:
-    """Write a complete scenario folder (sources, vehicle types, scenario.toml) for `params`."""
+                        gap_plan: ManoeuvrePlan | None = None, inputs=()) -> Path:
+    """Write a complete scenario folder (sources, vehicle types, scenario.toml) for `params`.
+
+    The folder is new, empty or an earlier `scenario new` output (replaced as a whole); any other
+    folder only with `overwrite` (`pipeline.outputs.check_output_dir`); `inputs`: files it was made
+    from (a coverage.json), which it may not hold.
+    """
+    from pipeline.outputs import check_output_dir, staged_output
+
     directory = Path(directory)
-    if directory.exists() and any(directory.iterdir()) and not overwrite:
-        raise InputError(f"{directory}: folder exists and is not empty; expected a new folder")
+    check_output_dir(directory, "new", overwrite=overwrite, inputs=inputs)
     net = generate_loop(params)
-    name = name or directory.name
+    name = name or directory.resolve().name
     description = description or PROFILE_DESCRIPTIONS["paper"].format(seed=params.seed)
-    tmp = directory.with_name(directory.name + ".tmp-new")
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    tmp.mkdir(parents=True)
-    write_sources(net, tmp)
-    (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
-    (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan))
-    if directory.exists():
-        for child in tmp.iterdir():
-            target = directory / child.name
-            if target.is_dir():
-                shutil.rmtree(target)
-            child.replace(target)
-        tmp.rmdir()
-    else:
-        tmp.replace(directory)
+    with staged_output(directory, "new", overwrite=overwrite, inputs=inputs) as tmp:
+        write_sources(net, tmp)
+        (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
+        (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan))
     return directory

@@ -118,7 +118,7 @@ def test_bad_coverage_file_and_round_options(base, tmp_path, capsys):
     with pytest.raises(InputError, match="not found"):
         load_coverage_doc(tmp_path / "none.json")
     (tmp_path / "x.json").write_text("{")
-    with pytest.raises(InputError, match="not a coverage.json"):
+    with pytest.raises(InputError, match="not valid JSON"):
         load_coverage_doc(tmp_path / "x.json")
     (tmp_path / "y.json").write_text(json.dumps({"gaps": []}))
     with pytest.raises(InputError, match="field 'bin_width' missing"):
