@@ -34,7 +34,7 @@ def main(seed: int = 0, repeats: int = 3) -> dict:
     built = build_scenario(resolve_scenario(DEFAULT_SCENARIO))
     params = load_vehicle_params(DEFAULT_VEHICLE)
     # the very request generate makes (the ego's top speed is the car's), recording the traffic
-    req = make_request(built, seed, record_demand=True, ego_max_speed_mps=round(float(top_speed_mps(params)), 3))
+    req = make_request(built, seed, record_replay=True, ego_max_speed_mps=round(float(top_speed_mps(params)), 3))
     walls, bares = [], []
     with tempfile.TemporaryDirectory() as tmp:
         cmd = bare_replay_command(req, tmp)

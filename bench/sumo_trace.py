@@ -20,26 +20,12 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from xml.sax.saxutils import quoteattr
 
 from pipeline.scenario.model import DEFAULT_SCENARIO, build_scenario, resolve_scenario
 from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
+from pipeline.sumo.replay import background_routes_xml
 from pipeline.sumo.run import run_trace, sumo_command_args
 from pipeline.sumo.trace import make_request
-
-
-def _routes_file(path: Path, req, demand_log, lap_s: float) -> None:
-    edges = " ".join(e["id"] for e in req.route_info["edges"])
-    arrival = min(req.depart_pos_m, req.route_info["edges"][-1]["length_m"] - 0.5)
-    lines = ['<routes>',
-             f'  <vehicle id="ego" type="{req.ego_vtype}" depart="0" departLane="best" '
-             f'departPos="{req.depart_pos_m:.2f}" departSpeed="0" arrivalPos="{arrival:.2f}">',
-             f'    <route edges="{edges}"/>', '  </vehicle>']
-    for t, vid, route_edges, depart_pos in sorted(demand_log, key=lambda r: r[0]):
-        lines.append(f'  <vehicle id="{vid}" type="background" depart="{t:.1f}" departLane="random" '
-                     f'departPos={quoteattr(depart_pos)} departSpeed="max"><route edges="{route_edges}"/></vehicle>')
-    lines.append('</routes>')
-    path.write_text("\n".join(lines) + "\n")
 
 
 _LIBSUMO_REPLAY = """
@@ -66,16 +52,21 @@ sim.simulation.close()
 
 
 def bare_replay_command(req, tmp: str) -> list[str]:
-    """The bare `sumo` command that replays the lap of `req` (one recording run first).
+    """The bare `sumo` command that moves the traffic of the lap of `req` (one recording run first).
 
-    `req` must have record_demand=True: the background vehicles the bubble inserted are written
-    to a routes file, with the ego, so that the binary moves the same traffic.
+    `req` must have record_replay=True: the background vehicles the bubble inserted are written
+    to a routes file as a generated lap's sumo/ folder has them (`pipeline.sumo.replay`), with the
+    ego of the scenario's build/<name>.rou.xml as an ordinary SUMO vehicle (no fcd-replay: the
+    floor is SUMO moving the same vehicles).
     """
     result = run_trace(req)
     lap_s = len(result["columns"]["speed_mps"]) * req.step_length_s
-    routes = Path(tmp) / "replay.rou.xml"
-    _routes_file(routes, req, result["stats"]["demand_log"], lap_s)
-    return [str(sumo_binary("sumo"))] + sumo_command_args(req) + ["-r", str(routes), "--end", f"{lap_s + 1:.1f}"]
+    background = Path(tmp) / "background.rou.xml"
+    background.write_text(background_routes_xml(result["stats"]["replay"]))
+    build = Path(req.net_path).parent
+    ego = json.loads((build / "build.json").read_text())["sumo_files"]["routes"]
+    return [str(sumo_binary("sumo"))] + sumo_command_args(req) + ["-r", f"{build / ego},{background}",
+                                                                  "--end", f"{lap_s + 1:.1f}"]
 
 
 def timed(cmd: list[str]) -> float:
@@ -87,7 +78,7 @@ def timed(cmd: list[str]) -> float:
 def main(seed: int = 0, repeats: int = 5) -> dict:
     """Alternate our run and the bare replay `repeats` times; best of each (the machine is shared)."""
     built = build_scenario(resolve_scenario(DEFAULT_SCENARIO))
-    req = make_request(built, seed, record_demand=True)
+    req = make_request(built, seed, record_replay=True)
     walls, bares, steps, records = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         cmd = bare_replay_command(req, tmp)

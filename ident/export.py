@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ident.errors import IdentError, NotFittedError
+from ident.files import ordinary_mode
 from ident.models import RegressorModel
 
 JSON_FORMAT_NAME = "evtorque-ident-weights"
@@ -36,6 +37,7 @@ def _atomic_write(path: Path, text: str) -> None:
     try:
         with os.fdopen(fd, "w") as f:
             f.write(text)
+        ordinary_mode(tmp)  # mkstemp makes 0600
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

@@ -33,6 +33,7 @@ from xml.etree import ElementTree as ET
 
 from ident.errors import ExportError, IdentError
 from ident.export import _check_model, c_sources, model_document
+from ident.files import ordinary_mode
 
 FMI_VERSION = "2.0"
 # Bumped when the FMU's interface (variables, value references, timing) changes: it enters the GUID.
@@ -370,9 +371,7 @@ def _write_zip(out: Path, members: dict[str, bytes]) -> None:
                 info.compress_type = zipfile.ZIP_DEFLATED
                 info.external_attr = (0o755 if name.startswith("binaries/") else 0o644) << 16
                 zf.writestr(info, members[name])
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would keep the unit from its users
+        ordinary_mode(tmp)  # mkstemp's 0600 would keep the unit from its users
         os.replace(tmp, out)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

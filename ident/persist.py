@@ -18,6 +18,7 @@ import numpy as np
 from safetensors.numpy import load_file, save_file
 
 from ident.errors import ModelFormatError, NotFittedError
+from ident.files import make_temp_dir
 from ident.models import ArxModel, NarxModel, RegressorModel
 from ident.network import NetParams
 from ident.regressors import Orders, Scaler
@@ -105,7 +106,7 @@ def save_model(model: RegressorModel, directory, provenance: dict | None = None)
     model._check_fitted("save_model")
     directory = Path(directory)
     directory.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{directory.name}.tmp-", dir=directory.parent))
+    tmp = make_temp_dir(f".{directory.name}.tmp-", directory.parent)
     try:
         tensors = model.params_.arrays()
         if isinstance(model, NarxModel):

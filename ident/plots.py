@@ -15,6 +15,7 @@ from matplotlib.colors import TwoSlopeNorm
 from matplotlib.figure import Figure
 
 from ident.metrics import fit_pct, pearson_r
+from ident.files import ordinary_mode
 
 
 def _save(fig: Figure, path) -> Path:
@@ -27,6 +28,7 @@ def _save(fig: Figure, path) -> Path:
     try:
         title = " | ".join(ax.get_title() for ax in fig.axes if ax.get_title())
         fig.savefig(tmp, dpi=120, metadata={"Title": title, "Software": "evtorque"})
+        ordinary_mode(tmp)  # mkstemp makes 0600
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

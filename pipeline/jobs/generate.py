@@ -1,6 +1,7 @@
 """`evtorque generate` and `evtorque cycle`: target speed -> driver + BEV -> dataset files.
 
-generate: a scenario lap in SUMO -> trace.parquet, dataset.parquet, summary.json.
+generate: a scenario lap in SUMO -> trace.parquet, dataset.parquet, summary.json, and sumo/ (the lap
+as SUMO's own files: `pipeline.sumo.replay`).
 cycle: a drive cycle (built-in Artemis-style or CSV) -> dataset.parquet, summary.json.
 """
 
@@ -15,6 +16,7 @@ from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summa
 from pipeline.dataset.io import write_dataset
 from pipeline.outputs import staged_output, write_json, write_table
 from pipeline.scenario.model import build_scenario, resolve_scenario
+from pipeline.sumo.replay import LAP_FOLDER, write_lap_files
 from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
 from vehicle.parameters import DEFAULT_VEHICLE
 
@@ -78,7 +80,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen,
                        ready=lambda: overlap and not warm.is_alive())
     trace, stats, built = run_scenario_trace(built, seed, duration_s=duration_s, progress=progress,
-                                             on_rows=drive, gap_plan=plan,
+                                             on_rows=drive, gap_plan=plan, record_replay=True,
                                              ego_max_speed_mps=round(float(top_speed_mps(params)), 3))
     warm.join()
     sc = built.scenario
@@ -105,6 +107,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
             **common, "kind": "sumo-ego-trace", "columns": TRACE_COLUMNS})
         summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet",
                                                 {**common, "regen": str(bool(regen))}, params)
+        summary["sumo_files"] = write_lap_files(stage / LAP_FOLDER, built, seed, trace, stats)
         if plots:
             from pipeline.report.figures import dataset_figures
 

@@ -4,7 +4,8 @@ A scenario folder holds plain-XML network sources (or a prebuilt `.net.xml`), ve
 `scenario.toml`. `build_scenario` runs netconvert, stitches the closed ego route on the finished
 network (netconvert may split edges at ramps), validates it (route closed, every edge reachable,
 elevation present) and writes `build/` with a `build.json` that records the hashes of the
-sources, so an unchanged scenario is not rebuilt.
+sources, so an unchanged scenario is not rebuilt, and ``<name>.sumocfg`` with ``<name>.rou.xml``
+(the ego on its lap) that sumo, sumo-gui and netedit open (`pipeline.sumo.replay`).
 """
 
 from __future__ import annotations
@@ -15,18 +16,19 @@ import math
 import os
 import shutil
 import subprocess
-import tempfile
 import tomllib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ident.files import make_temp_dir
 from pipeline.errors import InputError
 from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
+from pipeline.sumo.replay import write_scenario_files
 
 SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 DEFAULT_SCENARIO = "rwd_loop"
-BUILD_FORMAT = 2
+BUILD_FORMAT = 3  # 3: <name>.sumocfg and <name>.rou.xml
 NETCONVERT_OPTIONS = (
     "--offset.disable-normalization", "true",
     "--no-turnarounds", "true",
@@ -266,7 +268,7 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
                 return BuiltScenario(scenario, build_dir / "net.net.xml", build_dir / "route.json", digest)
         except json.JSONDecodeError:
             pass
-    tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=scenario.directory))
+    tmp = make_temp_dir(".build-", scenario.directory)
     try:
         net_path = tmp / "net.net.xml"
         if "net" in scenario.sources:
@@ -279,10 +281,11 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
         edges = stitch_route(scenario, net)
         info = route_info_from_net(scenario, net, edges)
         (tmp / "route.json").write_text(json.dumps(info))
+        sumo_files = write_scenario_files(tmp, scenario, info)
         (tmp / "build.json").write_text(json.dumps({
             "format": BUILD_FORMAT, "sources_hash": digest, "sumo_version": sumo_version(),
             "netconvert_options": list(NETCONVERT_OPTIONS), "route_edges": len(edges),
-            "route_length_m": info["length_m"]}, indent=2))
+            "route_length_m": info["length_m"], "sumo_files": sumo_files}, indent=2))
         old = None
         if build_dir.exists():
             old = build_dir.with_name(f".old-build-{os.getpid()}")

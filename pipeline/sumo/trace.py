@@ -32,7 +32,7 @@ TRACE_COLUMNS = {  # name: unit / meaning (trace.parquet)
 
 def make_request(built: BuiltScenario, seed: int, *, duration_s: float | None = None,
                  ego_max_speed_mps: float | None = None, ego_accel_mps2: float | None = None,
-                 record_demand: bool = False, events=()) -> RunRequest:
+                 record_replay: bool = False, events=()) -> RunRequest:
     sc = built.scenario
     return RunRequest(
         net_path=str(built.net_path), vtypes_path=str(sc.sources["vtypes"]),
@@ -40,14 +40,15 @@ def make_request(built: BuiltScenario, seed: int, *, duration_s: float | None = 
         step_length_s=sc.step_length_s, max_duration_s=sc.max_duration_s, duration_s=duration_s,
         depart_pos_m=sc.depart_pos_m, ego_vtype=sc.ego_vtype, ego_max_speed_mps=ego_max_speed_mps,
         ego_accel_mps2=ego_accel_mps2, ego_style=dataclasses.asdict(sc.ego_style),
-        events=tuple(events), record_demand=record_demand)
+        events=tuple(events), record_replay=record_replay)
 
 
 def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, duration_s: float | None = None,
                        progress=None, on_rows=None, gap_plan: ManoeuvrePlan | None = None,
-                       **ego) -> tuple[pd.DataFrame, dict, BuiltScenario]:
+                       record_replay: bool = False, **ego) -> tuple[pd.DataFrame, dict, BuiltScenario]:
     """Build (if needed) and run a scenario; returns (trace table, run stats, build).
 
+    record_replay: stats["replay"] holds what `pipeline.sumo.replay.write_lap_files` needs.
     gap_plan: manoeuvres (`pipeline.coverage.gapfill.plan_manoeuvres`) for this run; a scenario's own
     [gap_filling] table (written by `scenario new --fill-gaps`) is used when none is given.
     on_rows: called with each chunk of trace columns while SUMO runs (see `run_trace`).
@@ -59,7 +60,7 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
         plan = ManoeuvrePlan.from_dict(built.scenario.config["gap_filling"],
                                        where=f"scenario {built.scenario.name}: [gap_filling]")
     events = place_events(plan, built.route_info(), seed=seed) if plan else ()
-    req = make_request(built, seed, duration_s=duration_s, events=events, **ego)
+    req = make_request(built, seed, duration_s=duration_s, events=events, record_replay=record_replay, **ego)
     if plan:
         req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan.sporty_share})
     result = run_trace(req, progress=progress, on_rows=on_rows)

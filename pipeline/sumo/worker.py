@@ -17,7 +17,9 @@ on the ego's route between `insert_min_ahead_m` and `window_ahead_m` ahead of it
 roads that feed into it) until the window holds the scenario's density in vehicles per km and
 lane for its road class; each one drives a trip of about `trip_length_m` along the route and
 leaves by a side road, and those more than `window_behind_m` behind the ego are removed. SUMO's
-cost grows with the vehicles it moves, so traffic far from the ego would be pure cost.
+cost grows with the vehicles it moves, so traffic far from the ego would be pure cost. With
+`record_replay` the worker also records what plain SUMO needs to replay the lap (`_ReplayLog`;
+`pipeline.sumo.replay` writes the files).
 """
 
 from __future__ import annotations
@@ -63,7 +65,7 @@ class RunRequest:
     ego_accel_mps2: float | None = None  # fixed maximum acceleration (overrides ego_style)
     ego_style: dict | None = None  # the fields of pipeline.scenario.model.EgoStyle
     events: tuple = ()  # gap-filling manoeuvres (pipeline.coverage.gapfill.place_events), by at_m
-    record_demand: bool = False
+    record_replay: bool = False  # what plain SUMO needs to replay the lap (stats["replay"])
     progress_every_s: float = 50.0
     chunk_every_s: float = 30.0  # trace rows are sent this often (simulated time)
 
@@ -82,8 +84,6 @@ def sumo_command_args(req: RunRequest) -> list[str]:
         "--duration-log.disable", "true",
         "--begin", "0",
     ]
-
-
 
 
 def load_libsumo():
@@ -162,7 +162,7 @@ class _Bubble:
         self.serial = 0
         self.inserted = 0
         self.removed_behind = 0
-        self.demand_log: list[tuple] | None = None
+        self.log: _ReplayLog | None = None
 
     def index_at(self, pos_m: float) -> int:
         return min(max(bisect.bisect_right(self.start_list, pos_m) - 1, 0), self.last)
@@ -217,8 +217,8 @@ class _Bubble:
         self.active[vid] = k - 1 if entry else k  # ego-route index of the vehicle's route index 0
         self.pending[vid] = now_s
         self.inserted += 1
-        if self.demand_log is not None:
-            self.demand_log.append((now_s, vid, self.route_edges[rid], depart_pos))
+        if self.log is not None:
+            self.log.added(vid, rid, self.route_edges[rid])
 
     def update(self, now_s: float, ego_pos_m: float) -> int:
         """Drop vehicles far behind, top up the window ahead; returns the vehicles it keeps."""
@@ -233,6 +233,8 @@ class _Bubble:
                     if now_s - self.pending[vid] > 10.0:  # could not be inserted: give up
                         vehicle.remove(vid)
                         del self.active[vid], self.pending[vid]
+                        if self.log is not None:
+                            self.log.awaiting.pop(vid, None)
                     else:
                         ahead += 1.0
                     continue
@@ -246,6 +248,8 @@ class _Bubble:
                 continue  # on its entry or exit edge, not on the ego's route
             pos = self.start_list[k] + vehicle.getLanePosition(vid)
             if pos < ego_pos_m - behind:
+                if self.log is not None:
+                    self.log.removed(vid, now_s)
                 vehicle.remove(vid)
                 del self.active[vid]
                 self.removed_behind += 1
@@ -257,6 +261,64 @@ class _Bubble:
             pos = ego_pos_m + self.rng.uniform(self.t["insert_min_ahead_m"], ahead_m)
             self.insert(now_s, pos, use_entry=self.rng.random() < 0.3)
         return len(self.active)
+
+
+class _ReplayLog:
+    """What plain SUMO needs to replay the lap (`RunRequest.record_replay`).
+
+    Background vehicles as SUMO inserted them: depart time, lane, position and speed, the type
+    drawn from the distribution and the vehicle's speed factor, so a replay draws none of them;
+    where the bubble removed the vehicles it dropped behind the ego (index in the vehicle's
+    route and lane position: a replay ends their trips there); the ego's lane at every step (as
+    changes: row, lane id), which with the trace's x, y and speed is its trajectory. Reading
+    them changes nothing in the run: the trace is the same with and without the log.
+    """
+
+    def __init__(self, sim):
+        self.vehicle, self.simulation = sim.vehicle, sim.simulation
+        self.awaiting: dict[str, str] = {}  # added, not yet inserted: id -> route id
+        self.routes: dict[str, str] = {}  # route id -> edges
+        self.vehicles: list[tuple] = []  # (id, route id, depart s, type, lane, pos m, speed m/s, factor)
+        self.removals: dict[str, tuple] = {}  # id -> (time s, route index, lane position m)
+        self.ego_lanes: list[tuple[int, str]] = []  # (row, lane id) where the ego's lane changes
+        self.ego_rows = 0
+        self.ego_depart_pos_m = math.nan
+
+    def added(self, vid: str, rid: str, edges: str) -> None:
+        self.awaiting[vid] = rid
+        self.routes.setdefault(rid, edges)
+
+    def after_step(self) -> None:
+        if not self.awaiting:
+            return
+        veh = self.vehicle
+        for vid in self.simulation.getDepartedIDList():
+            rid = self.awaiting.pop(vid, None)
+            if rid is not None:  # read right after insertion: still at its depart position
+                self.vehicles.append((vid, rid, veh.getDeparture(vid), veh.getTypeID(vid), veh.getLaneIndex(vid),
+                                      veh.getLanePosition(vid), veh.getSpeed(vid), veh.getSpeedFactor(vid)))
+
+    def removed(self, vid: str, now_s: float) -> None:
+        """Where a replay ends the trip of a vehicle the bubble removes now: its route edge and lane
+        position, on a junction the start of the next edge (ended before the junction, it would
+        not slow down for it)."""
+        veh = self.vehicle
+        k, pos = veh.getRouteIndex(vid), veh.getLanePosition(vid)
+        if veh.getRoadID(vid).startswith(":"):
+            k, pos = k + 1, 0.0
+        self.removals[vid] = (now_s, k, pos)
+
+    def ego_step(self) -> None:
+        lane = self.vehicle.getLaneID("ego")
+        if not self.ego_lanes:
+            self.ego_depart_pos_m = self.vehicle.getLanePosition("ego")
+        if not self.ego_lanes or self.ego_lanes[-1][1] != lane:
+            self.ego_lanes.append((self.ego_rows, lane))
+        self.ego_rows += 1
+
+    def as_dict(self) -> dict:
+        return {"routes": self.routes, "vehicles": self.vehicles, "removals": self.removals,
+                "ego_lanes": self.ego_lanes, "ego_depart_pos_m": self.ego_depart_pos_m}
 
 
 # an ego row: what `ego_reader` reads after each step, in this order
@@ -397,8 +459,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     event, event_phase, event_t0 = None, "", 0.0
     events_done = events_skipped = 0
     bubble = _Bubble(sim, info, req.traffic, rng)
-    if req.record_demand:
-        bubble.demand_log = []
+    log = bubble.log = _ReplayLog(sim) if req.record_replay else None
     # initial fill: the window ahead of the ego's start, as dense as the road class says
     n0 = int(round(bubble.target_count(req.depart_pos_m + 30.0, req.depart_pos_m + req.traffic["window_ahead_m"])))
     for _ in range(n0):
@@ -427,8 +488,11 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     nan = math.nan
     add_row, add_leader_speed, add_red = rows.append, leader_speed.append, red.append
     departed = False
+    ego_depart_s = None
     for step in range(n_max * 4):
         step_fn()
+        if log is not None:
+            log.after_step()
         if not departed:  # the ego departs at t = 0 unless its lane is blocked
             departed = "ego" in simulation.getDepartedIDList()
             if not departed and simulation.getTime() > 60.0:
@@ -454,6 +518,10 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
                                           f" at t={simulation.getTime():.1f} s on lane {c.lane!r}")
         if not departed:
             continue
+        if ego_depart_s is None:
+            ego_depart_s = simulation.getTime()
+        if log is not None:
+            log.ego_step()
         add_row(ev)
         speed = ev[R_SPEED]
         k = ev[R_ROUTE_INDEX]
@@ -543,7 +611,8 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
         "background_removed_behind": bubble.removed_behind,
         "max_vehicles": max_vehicles,
         "sumo_wall_s": time.perf_counter() - wall0,
-        "demand_log": bubble.demand_log,
+        "first_row_time_s": ego_depart_s,  # simulation time of the trace's first row
+        "replay": log.as_dict() if log is not None else None,
         # the worker stays lean: none of these may be loaded (tests check it)
         "worker_heavy_modules": sorted({"numpy", "pandas", "pyarrow", "traci", "sumolib"} & set(sys.modules)),
     }

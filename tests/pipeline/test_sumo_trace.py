@@ -95,7 +95,8 @@ def test_generate_cli_writes_and_reports(tmp_path, capsys):
                  "--duration", "60"]) == 0
     out = capsys.readouterr().out
     assert "trace.parquet" in out and "samples: 600" in out
-    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["dataset.parquet", "summary.json", "trace.parquet"]
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["dataset.parquet", "summary.json", "sumo",
+                                                                  "trace.parquet"]
 
 
 def test_the_worker_loads_libsumo_without_its_heavy_package_init():

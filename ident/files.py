@@ -1,0 +1,41 @@
+"""Files and folders that are outputs: the ordinary mode (0666 / 0777 less the umask) for what
+``tempfile`` makes 0600 / 0700 before it is renamed into place.
+
+Outputs are written under a temporary name and renamed, so nothing half-written is seen; the
+temporary names come from ``tempfile``, which keeps them private. Renamed into place, they must
+carry the mode an ordinary ``open`` or ``mkdir`` would have given them.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+
+def umask() -> int:
+    """The process's file mode creation mask (read without changing it where the OS tells)."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    mask = os.umask(0o022)  # elsewhere: the only portable read sets it (briefly)
+    os.umask(mask)
+    return mask
+
+
+def ordinary_mode(path) -> None:
+    """Give a file or folder made by mkstemp / mkdtemp (0600 / 0700) the mode an ordinary
+    ``open`` / ``mkdir`` would: 0666 / 0777 less the umask (outputs are for their users)."""
+    full = 0o777 if os.path.isdir(path) else 0o666
+    os.chmod(path, full & ~umask())
+
+
+def make_temp_dir(prefix: str, parent) -> Path:
+    """A new hidden working folder in `parent` with the ordinary mode (it becomes an output)."""
+    path = Path(tempfile.mkdtemp(prefix=prefix, dir=parent))
+    ordinary_mode(path)
+    return path

@@ -1,0 +1,167 @@
+"""SUMO's own files for a scenario and for a generated lap: what sumo, sumo-gui and netedit open.
+
+`write_scenario_files` puts ``<name>.sumocfg`` and ``<name>.rou.xml`` (the ego vehicle on its
+closed route) into a scenario's ``build/`` beside ``net.net.xml``; the vehicle types are the
+scenario's own file, referenced relative to ``build/``. ``sumo-gui -c build/<name>.sumocfg``
+drives the ego around the lap as an ordinary SUMO vehicle of its type: without the background
+traffic (the bubble inserts it at run time around the ego) and without the human-ego settings
+the run sets through TraCI.
+
+`write_lap_files` writes a generated lap's ``sumo/`` folder from the run's replay record
+(`pipeline.sumo.worker._ReplayLog`), self-contained (the paths in it are relative):
+
+- ``lap.sumocfg``: the run's SUMO options (step, seed, teleport and collision settings);
+- ``net.net.xml.gz`` and ``vtypes.add.xml``: the scenario's network and vehicle types;
+- ``background.rou.xml``: every background vehicle the bubble inserted, as SUMO inserted it
+  (depart time, lane, position and speed, the type drawn from the distribution, its speed
+  factor: the replay draws none of them); the vehicles the bubble removed behind the ego end
+  their trips where it removed them (``arrivalEdge``, ``arrivalPos``);
+- ``ego.fcd.xml.gz``: the ego's trajectory (x, y, speed, lane every step), which SUMO's
+  fcd-replay device plays back. The ego's driver is steered through TraCI every second (speed
+  factor per road, an acceleration cap per episode, gap-filling manoeuvres): no SUMO input file
+  can express that, so the replay moves the ego where it was and SUMO simulates the traffic
+  around it.
+
+``sumo -c sumo/lap.sumocfg`` then runs the very lap. Measured (tests/pipeline/test_sumo_replay.py):
+the ego's x and y within 1 mm and its speed within 1e-4 m/s of trace.parquet at every step but
+the departure one (the fcd-replay device inserts the ego at the lane's speed limit for that one
+step); the background is the same, vehicle for vehicle, until the first vehicle the bubble
+removed on a junction (the replay can end a trip only at an edge: that vehicle lives a few
+steps longer); on the small test loop (seed 0) the ego's leader and its gap were the same for
+the first 790 s, and the ego's leader was the same vehicle 88 % of the lap.
+"""
+
+from __future__ import annotations
+
+import gzip
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+EGO_ID = "ego"
+LAP_FOLDER = "sumo"
+LAP_CONFIG = "lap.sumocfg"
+_NET = "net.net.xml.gz"
+_VTYPES = "vtypes.add.xml"
+_BACKGROUND = "background.rou.xml"
+_EGO_FCD = "ego.fcd.xml.gz"
+# fcd-replay reads its file in chunks of --route-steps seconds, and SUMO 1.28 crashed at the first
+# chunk boundary (200 s) when the ego's route grew there: one chunk for the whole lap
+_ROUTE_STEPS_S = 100000
+
+
+def sumo_options(seed: int, step_length_s: float) -> dict[str, dict[str, str]]:
+    """The options of every run of ours (`pipeline.sumo.worker.sumo_command_args`) by config section."""
+    return {
+        "time": {"begin": "0", "step-length": repr(float(step_length_s))},
+        "processing": {"time-to-teleport": "-1", "collision.action": "warn", "collision.check-junctions": "true"},
+        "random_number": {"seed": str(int(seed))},
+    }
+
+
+def _config_text(sections: dict[str, dict[str, str]]) -> str:
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<!-- written by evtorque -->", "<configuration>"]
+    for section, values in sections.items():
+        lines.append(f"    <{section}>")
+        lines += [f"        <{key} value={quoteattr(value)}/>" for key, value in values.items()]
+        lines.append(f"    </{section}>")
+    return "\n".join(lines + ["</configuration>"]) + "\n"
+
+
+def _write_gz(path: Path, data: bytes) -> None:
+    path.write_bytes(gzip.compress(data, compresslevel=6, mtime=0))  # mtime 0: the same bytes every time
+
+
+def _arrival_pos_m(scenario, route_info: dict) -> float:
+    return min(scenario.depart_pos_m, max(route_info["edges"][-1]["length_m"] - 0.5, 0.1))
+
+
+def write_scenario_files(build_dir: Path, scenario, route_info: dict) -> dict[str, str]:
+    """``<name>.sumocfg`` and ``<name>.rou.xml`` in `build_dir` (the build's future place, whose
+    ``net.net.xml`` is there); returns their names."""
+    from pipeline.outputs import slug
+
+    name = slug(scenario.name, empty="scenario")
+    edges = " ".join(e["id"] for e in route_info["edges"])
+    routes = (f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- the ego on its closed lap; written by evtorque -->\n'
+              f'<routes>\n    <vehicle id="{EGO_ID}" type={quoteattr(scenario.ego_vtype)} depart="0" '
+              f'departLane="best" departPos="{scenario.depart_pos_m:.2f}" departSpeed="0" '
+              f'arrivalPos="{_arrival_pos_m(scenario, route_info):.2f}">\n'
+              f'        <route edges={quoteattr(edges)}/>\n    </vehicle>\n</routes>\n')
+    (build_dir / f"{name}.rou.xml").write_text(routes)
+    sections = {"input": {"net-file": "net.net.xml", "route-files": f"{name}.rou.xml"}}
+    if "vtypes" in scenario.sources:  # the scenario's own file: build/ lives in the scenario folder
+        vtypes = scenario.sources["vtypes"].resolve().relative_to(scenario.directory.resolve())
+        sections["input"]["additional-files"] = str(Path("..") / vtypes)
+    options = sumo_options(0, scenario.step_length_s)
+    options["time"]["end"] = f"{scenario.max_duration_s:g}"
+    (build_dir / f"{name}.sumocfg").write_text(_config_text({**sections, **options}))
+    return {"sumocfg": f"{name}.sumocfg", "routes": f"{name}.rou.xml"}
+
+
+def write_lap_files(folder: Path, built, seed: int, trace, stats: dict) -> dict:
+    """A generated lap's SUMO files in `folder` (created); returns what they hold.
+
+    built: the `BuiltScenario` the lap ran on; trace: its trace table (x_m, y_m, speed_mps);
+    stats: the run's stats with ``replay`` (the worker's replay record) and ``first_row_time_s``.
+    """
+    rec = stats["replay"]
+    sc = built.scenario
+    dt = sc.step_length_s
+    folder.mkdir(parents=True, exist_ok=True)
+    _write_gz(folder / _NET, built.net_path.read_bytes())
+    (folder / _VTYPES).write_bytes(sc.sources["vtypes"].read_bytes())
+    background = background_routes_xml(rec)
+    (folder / _BACKGROUND).write_text(background)
+    t0 = float(stats["first_row_time_s"]) - dt  # SUMO's time of the trace's first row (the ego's departure step)
+    _write_gz(folder / _EGO_FCD, _ego_fcd(trace, rec, t0, dt, sc.ego_vtype).encode())
+    end_s = t0 + len(trace) * dt
+    sections = {"input": {"net-file": _NET, "route-files": _BACKGROUND, "additional-files": _VTYPES}}
+    options = sumo_options(seed, dt)
+    options["time"]["end"] = f"{end_s:.3f}"
+    options["processing"]["route-steps"] = str(_ROUTE_STEPS_S)
+    devices = {"device.fcd-replay.files": _EGO_FCD, "device.fcd-replay.explicit": EGO_ID}
+    (folder / LAP_CONFIG).write_text(_config_text({**sections, **options, "fcd_replay_device": devices}))
+    return {"config": f"{folder.name}/{LAP_CONFIG}", "background_vehicles": len(rec["vehicles"]),
+            "removed_by_bubble": len(rec["removals"]), "end_s": round(end_s, 3),
+            "bytes": sum(p.stat().st_size for p in folder.iterdir())}
+
+
+def background_routes_xml(rec: dict) -> str:
+    """The route file of the background vehicles in a replay record (``stats["replay"]``)."""
+    vehicles = sorted(rec["vehicles"], key=lambda v: (v[2], int(v[0][2:])))  # depart, then insertion order
+    used = sorted({v[1] for v in vehicles})
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             "<!-- the background vehicles the traffic bubble inserted, as SUMO inserted them; written by "
+             "evtorque -->", "<routes>"]
+    lines += [f'    <route id={quoteattr(rid)} edges={quoteattr(rec["routes"][rid])}/>' for rid in used]
+    for vid, rid, depart, vtype, lane, pos, speed, factor in vehicles:
+        end = ""
+        if vid in rec["removals"]:
+            _, k, at = rec["removals"][vid]
+            end = f' arrivalEdge="{k}" arrivalPos="{at!r}"'
+        lines.append(f'    <vehicle id={quoteattr(vid)} type={quoteattr(vtype)} route={quoteattr(rid)} '
+                     f'depart="{depart!r}" departLane="{lane}" departPos="{pos!r}" departSpeed="{speed!r}" '
+                     f'speedFactor="{factor!r}"{end}/>')
+    return "\n".join(lines + ["</routes>"]) + "\n"
+
+
+def _ego_fcd(trace, rec: dict, t0: float, dt: float, vtype: str) -> str:
+    n = len(trace)
+    starts = [row for row, _ in rec["ego_lanes"]] + [n]
+    lanes = np.empty(n, dtype=object)
+    for (row, lane), stop in zip(rec["ego_lanes"], starts[1:]):
+        lanes[row:stop] = lane
+    x, y = trace["x_m"].to_numpy(), trace["y_m"].to_numpy()
+    speed = trace["speed_mps"].to_numpy()
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             "<!-- the ego's trajectory (trace.parquet), for SUMO's fcd-replay device; written by evtorque -->",
+             "<fcd-export>"]
+    first = f' type={quoteattr(vtype)} pos="{rec["ego_depart_pos_m"]:.3f}"'
+    for i in range(n):
+        t = round(t0 + i * dt, 6)
+        lines.append(f'<timestep time="{t:g}"><vehicle id="{EGO_ID}"{first if i == 0 else ""} x="{x[i]:.3f}" '
+                     f'y="{y[i]:.3f}" speed="{speed[i]:.4f}" lane="{lanes[i]}"/></timestep>')
+    lines.append("</fcd-export>")
+    return "\n".join(lines) + "\n"
