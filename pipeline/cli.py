@@ -14,24 +14,28 @@ from pathlib import Path
 from pipeline.errors import InputError, SimulationError
 
 
-def _progress_bar(total: float, unit: str, desc: str):
+def _progress_bar(total: float, unit: str, desc: str, by_time: bool = False):
+    """A lap's bar: metres of the route, or (by_time) simulated seconds of a run cut short."""
     from tqdm import tqdm
 
     bar = tqdm(total=round(total), unit=unit, desc=desc, leave=False, disable=None,
                bar_format="{desc}: {percentage:3.0f}%|{bar}| {n_fmt}/{total_fmt} {unit} [{elapsed}<{remaining}]")
 
     def update(sim_time_s: float, distance_m: float) -> None:
-        bar.n = min(round(distance_m), bar.total)
-        bar.set_postfix_str(f"t={sim_time_s:.0f} s", refresh=False)
+        bar.n = min(round(sim_time_s if by_time else distance_m), bar.total)
+        bar.set_postfix_str(f"{distance_m / 1000:.1f} km" if by_time else f"t={sim_time_s:.0f} s", refresh=False)
         bar.refresh()
 
     return bar, update
 
 
-def _lap_progress(scenario: str):
+def _lap_progress(scenario: str, duration_s: float | None = None):
+    """The bar of a generate run: the whole lap in metres, or the requested duration in seconds."""
     from pipeline.scenario.model import build_scenario, resolve_scenario
 
     built = build_scenario(resolve_scenario(scenario))
+    if duration_s is not None:
+        return _progress_bar(duration_s, "s", f"SUMO {built.scenario.name}", by_time=True)
     return _progress_bar(built.route_info()["length_m"], "m", f"SUMO {built.scenario.name}")
 
 
@@ -88,9 +92,9 @@ def cmd_scenario(args) -> int:
 def cmd_generate(args) -> int:
     from pipeline.jobs.generate import generate
 
-    bar, update = _lap_progress(args.scenario)
+    bar, update = _lap_progress(args.scenario, args.duration_s)
     try:
-        summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration,
+        summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
                            regen=args.regen, progress=update, plots=args.plots, fill_gaps=args.fill_gaps)
     finally:
         bar.close()
@@ -117,9 +121,9 @@ def cmd_cycle(args) -> int:
 def cmd_coverage(args) -> int:
     from pipeline.coverage.analysis import coverage
 
-    result = coverage(args.datasets, args.out, vehicle=args.vehicle, pedal_bin_pct=args.pedal_bin,
-                      omega_bin_radps=args.omega_bin, torque_bin_nm=args.torque_bin,
-                      min_dwell_samples=args.min_dwell)
+    result = coverage(args.data, args.out, vehicle=args.vehicle, pedal_bin_pct=args.pedal_bin_pct,
+                      omega_bin_radps=args.omega_bin_radps, torque_bin_nm=args.torque_bin_nm,
+                      min_dwell_samples=args.min_dwell_samples)
     out = Path(args.out)
     print(f"wrote {out / 'coverage.json'}, {out / 'coverage.md'} and figures")
     print(f"  3-D coverage: {result['coverage_pct']:.1f} % of {result['reachable_bins']} reachable bins "
@@ -199,21 +203,37 @@ def cmd_batch(args) -> int:
     from tqdm import tqdm
 
     from pipeline.batch.run import run_batch
+    from pipeline.batch.spec import load_batch
 
-    bar = tqdm(total=0, unit="job", desc="batch", disable=None)
+    batch = load_batch(args.batch)
+    for note in batch.notes:
+        print(f"evtorque: note: {note}", file=sys.stderr)
+    out = Path(args.out).resolve() if args.out else batch.out_dir
+    bar = tqdm(total=len(batch.jobs), unit="job", desc="batch", disable=None)
     laps: dict[str, float] = {}
+    running: set[str] = set()
+    failed = 0
 
     def progress(event) -> None:
+        nonlocal failed
         bar.total = event.total
         bar.n = event.done
+        if event.status == "worker-lost":  # on Dask: which worker, and what it was running
+            bar.write(f"  worker lost          {event.worker}" + (f": {event.job} runs again" if event.job else ""))
+        elif event.status == "running":
+            running.add(event.job)
+            if event.attempt and event.attempt > 1:
+                bar.write(f"  running again        {event.job} (start {event.attempt}, on {event.worker})")
+        elif event.status != "submitted":
+            running.discard(event.job)
+            laps.pop(event.job, None)
+            failed += event.status == "failed"
+            bar.write(f"  {event.status:20s} {event.job}" + (f": {event.error}" if event.error else ""))
         if event.route_length_m and event.distance_m is not None:
             laps[event.job] = event.distance_m / event.route_length_m
-        running = ", ".join(f"{job} {100 * share:.0f} %" for job, share in sorted(laps.items())
-                            if share < 1.0)[-80:]
-        if event.status not in ("running", "submitted"):
-            laps.pop(event.job, None)
-            bar.write(f"  {event.status:20s} {event.job}" + (f": {event.error}" if event.error else ""))
-        bar.set_postfix_str(running, refresh=False)
+        lap_text = ", ".join(f"{job} {100 * share:.0f} %" for job, share in sorted(laps.items()) if share < 1.0)
+        bar.set_postfix_str(f"{len(running)} running, {failed} failed" + (f"; {lap_text}"[:80] if lap_text else ""),
+                            refresh=False)
         bar.refresh()
 
     try:
@@ -226,7 +246,7 @@ def cmd_batch(args) -> int:
     for record in jobs.values():
         counts[record["status"]] = counts.get(record["status"], 0) + 1
     print(f"batch {manifest['status']}: " + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())))
-    print(f"  manifest: {Path(manifest['out_dir']) / 'manifest.json'}")
+    print(f"  manifest: {out / 'manifest.json'}")
     if manifest["status"] != "done":
         for name in manifest.get("failed_jobs", []):
             print(f"evtorque: job {name} failed: {jobs[name].get('error')}", file=sys.stderr)
@@ -256,7 +276,7 @@ def cmd_report(args) -> int:
 
 
 def _print_metrics(out: Path, metrics: dict) -> None:
-    print(f"wrote {out / 'metrics.json'}")
+    print(f"wrote {out / 'metrics.json'} and {out / 'metrics.csv'}")
     for model in ("linear", "narx"):
         for name, m in (metrics.get(model) or {}).items():
             if isinstance(m, dict) and "fit_sim_pct" in m:
@@ -276,25 +296,46 @@ def _print_summary(out: Path, summary: dict, keys) -> None:
 
 
 # ---- parser ---------------------------------------------------------------------------------
+# older option spellings: read as today's, with a note (one spelling scheme: the library's and the
+# batch file's keys with their units, "-" for "_")
+DEPRECATED_OPTIONS = {"--duration": "--duration-s", "--pedal-bin": "--pedal-bin-pct",
+                      "--omega-bin": "--omega-bin-radps", "--torque-bin": "--torque-bin-nm",
+                      "--min-dwell": "--min-dwell-samples"}
+_DATASETS_HELP = ("dataset.parquet files, folders of them (a generate or cycle output, a batch folder or "
+                  "its datasets/, a partition) or quoted globs")
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("evtorque")
+    except PackageNotFoundError:
+        return "0+unknown"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="evtorque", description="BEV driving datasets from SUMO "
                                      "and NARX identification of the motor torque demand")
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser.add_argument("--version", action="version", version=f"evtorque {_version()}",
+                        help="print the version and exit")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("run", help="main job on the built-in defaults")
     p.add_argument("--out", default="runs/default", help="output folder (default runs/default)")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("scenario", help="list, build, create or import scenarios")
-    acts = p.add_subparsers(dest="action", required=True)
+    acts = p.add_subparsers(dest="action", required=True, metavar="ACTION")
     a = acts.add_parser("list", help="built-in scenarios")
     a.set_defaults(func=cmd_scenario)
-    a = acts.add_parser("build", help="netconvert the sources and check the closed route")
-    a.add_argument("target", metavar="NAME|DIR")
+    a = acts.add_parser("build", help="netconvert the sources and check the closed route -> build/ with "
+                        "net.net.xml, <name>.sumocfg, <name>.rou.xml")
+    a.add_argument("target", metavar="NAME|DIR", help="a built-in scenario name or a scenario folder")
     a.add_argument("--force", action="store_true", help="rebuild even if up to date")
     a.set_defaults(func=cmd_scenario)
     a = acts.add_parser("new", help="write a new procedural closed-loop scenario")
-    a.add_argument("target", metavar="DIR")
+    a.add_argument("target", metavar="DIR", help="the new scenario folder")
     from pipeline.scenario.procedural import PROFILES, LoopParams
 
     a.add_argument("--profile", choices=sorted(PROFILES), default="paper",
@@ -325,16 +366,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help="paths between waypoints (default fastest)")
     a.add_argument("--snap-max-m", type=float, default=200.0,
                    help="farthest a waypoint may be from a road, m (default 200)")
-    a.add_argument("--seed", type=int, default=0, help="seed of the signal offsets")
+    a.add_argument("--seed", type=int, default=0, help="seed of the signal offsets (default 0)")
     a.add_argument("--overwrite", action="store_true", help="replace an existing folder")
-    a.add_argument("target", metavar="DIR")
+    a.add_argument("target", metavar="DIR", help="the new scenario folder")
     a.set_defaults(func=cmd_scenario)
 
-    p = sub.add_parser("generate", help="run a scenario lap -> trace.parquet, summary.json")
+    p = sub.add_parser("generate", help="run a scenario lap -> dataset.parquet, trace.parquet, summary.json, "
+                       "sumo/ (the lap as SUMO files)")
     p.add_argument("--scenario", required=True, help="built-in NAME or scenario DIR")
-    p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--out", required=True)
-    p.add_argument("--duration", type=float, default=None, help="stop after this many simulated seconds")
+    p.add_argument("--seed", type=int, required=True, help="seed of the run: traffic, the ego driver's "
+                   "draws, SUMO (the same seed gives the same bytes)")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--duration-s", "--duration", dest="duration_s", type=float, default=None, metavar="S",
+                   help="stop after this many simulated seconds (default: the whole lap; --duration is "
+                   "the older spelling)")
     p.add_argument("--fill-gaps", metavar="COVERAGE.json", help="drive manoeuvres that close the gaps "
                    "of a coverage analysis (kick-downs, re-accelerations, easing off at speed)")
     _vehicle_options(p)
@@ -343,43 +388,51 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("cycle", help="drive a drive cycle -> dataset.parquet, summary.json")
     p.add_argument("cycle", help="artemis-urban | artemis-rural | artemis-motorway130 | "
                    "artemis-motorway150 | FILE.csv")
-    p.add_argument("--out", required=True)
-    p.add_argument("--seed", type=int, default=0, help="seed of the Artemis-style generator")
-    p.add_argument("--time-column")
-    p.add_argument("--speed-column")
-    p.add_argument("--unit", choices=["km/h", "m/s", "mph"])
-    p.add_argument("--grade-column")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--seed", type=int, default=0, help="seed of the Artemis-style generator (default 0)")
+    p.add_argument("--time-column", help="CSV: the time column (default: found by name)")
+    p.add_argument("--speed-column", help="CSV: the speed column (default: found by name)")
+    p.add_argument("--unit", choices=["km/h", "m/s", "mph"], help="CSV: the speed unit (default: from the "
+                   "header, e.g. 'v [km/h]')")
+    p.add_argument("--grade-column", help="CSV: a road grade column in %% (default: flat)")
     _vehicle_options(p)
     p.set_defaults(func=cmd_cycle)
 
     p = sub.add_parser("coverage", help="operating-point coverage and gaps -> coverage.json, figures")
-    p.add_argument("datasets", nargs="+", help="dataset.parquet files")
-    p.add_argument("--out", required=True)
+    p.add_argument("data", nargs="+", metavar="DATASET", help=_DATASETS_HELP)
+    p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--vehicle", default=None, help="vehicle whose reachable region is the reference (default: leaf_2011)")
-    p.add_argument("--pedal-bin", type=float, default=5.0, help="pedal bin width, %% (default 5)")
-    p.add_argument("--omega-bin", type=float, default=25.0, help="motor speed bin width, rad/s (default 25)")
-    p.add_argument("--torque-bin", type=float, default=10.0, help="moment bin width, Nm (default 10)")
-    p.add_argument("--min-dwell", type=int, default=3, help="samples for a bin to count as visited")
+    p.add_argument("--pedal-bin-pct", "--pedal-bin", dest="pedal_bin_pct", type=float, default=5.0,
+                   help="pedal bin width, %% (default 5)")
+    p.add_argument("--omega-bin-radps", "--omega-bin", dest="omega_bin_radps", type=float, default=25.0,
+                   help="motor speed bin width, rad/s (default 25)")
+    p.add_argument("--torque-bin-nm", "--torque-bin", dest="torque_bin_nm", type=float, default=10.0,
+                   help="moment bin width, Nm (default 10)")
+    p.add_argument("--min-dwell-samples", "--min-dwell", dest="min_dwell_samples", type=int, default=3,
+                   help="samples for a bin to count as visited (default 3)")
     p.set_defaults(func=cmd_coverage)
 
-    p = sub.add_parser("train", help="fit linear ARX and NARX -> model files, metrics.json")
-    p.add_argument("--data", nargs="+", required=True, help="training dataset.parquet files")
-    p.add_argument("--val", nargs="*", default=[], help="validation dataset.parquet files")
-    p.add_argument("--test", nargs="*", default=[], help="held-out dataset.parquet files: reported, never "
-                   "used to choose weights")
-    p.add_argument("--out", required=True)
-    p.add_argument("--seed", type=int, default=0)
+    p = sub.add_parser("train", help="fit linear ARX and NARX -> model files, metrics.json, metrics.csv")
+    p.add_argument("--data", nargs="+", required=True, metavar="DATASET", help="training datasets: "
+                   + _DATASETS_HELP)
+    p.add_argument("--val", nargs="*", default=[], metavar="DATASET", help="validation datasets (choose among "
+                   "restarts, stop early), as --data")
+    p.add_argument("--test", nargs="*", default=[], metavar="DATASET", help="held-out datasets: reported, never "
+                   "used to choose weights, as --data")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--seed", type=int, default=0, help="seed of the weight initialisation (default 0)")
     p.set_defaults(func=cmd_train)
 
-    p = sub.add_parser("evaluate", help="run a trained model on datasets -> metrics.json, figures")
-    p.add_argument("--model", required=True)
-    p.add_argument("--data", nargs="+", required=True)
-    p.add_argument("--out", required=True)
+    p = sub.add_parser("evaluate", help="run a trained model on datasets -> metrics.json, metrics.csv, figures")
+    p.add_argument("--model", required=True, help="a training output folder (linear/ and narx/) or one model folder")
+    p.add_argument("--data", nargs="+", required=True, metavar="DATASET", help=_DATASETS_HELP)
+    p.add_argument("--out", required=True, help="output folder (not the model's)")
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("batch", help="run a batch of jobs (local process pool or a Dask cluster)")
-    p.add_argument("batch", metavar="BATCH.toml")
-    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: the cores)")
+    p.add_argument("batch", metavar="BATCH.toml", help="the batch file (see examples/batch_small.toml)")
+    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: the cores); "
+                   "with --scheduler the most jobs on the cluster at once")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on an existing dask.distributed cluster")
     p.add_argument("--out", default=None, help="output folder (default: [batch] out, or <stem>_out beside the file)")
     p.set_defaults(func=cmd_batch)
@@ -390,11 +443,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_realism)
 
     p = sub.add_parser("report", help="rebuild report.html of a run folder")
-    p.add_argument("run_dir")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="the folder evtorque run wrote")
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("export", help="export a trained model as C99 source, JSON weights or an FMU")
-    p.add_argument("--model", required=True)
+    p.add_argument("--model", required=True, help="a training output folder or one model folder")
     p.add_argument("--format", required=True, metavar="c|json|fmu",
                    help="c: C99 source + header; json: weights; fmu: FMI 2.0 co-simulation unit")
     p.add_argument("--out", required=True, help="the .c, .json or .fmu file (fmu: its folder must exist)")
@@ -411,9 +464,24 @@ def _vehicle_options(p) -> None:
     p.add_argument("--plots", action="store_true", help="write timeseries.png and vx_omega.png")
 
 
+def _deprecation_notes(argv: list[str]) -> list[str]:
+    """Notes for the older option spellings in `argv` (before a ``--``)."""
+    notes = []
+    for token in argv:
+        if token == "--":
+            break
+        old = token.split("=", 1)[0]
+        if old in DEPRECATED_OPTIONS:
+            notes.append(f"option {old} is deprecated; write {DEPRECATED_OPTIONS[old]}")
+    return notes
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
+    for note in _deprecation_notes(argv):
+        print(f"evtorque: note: {note}", file=sys.stderr)
     from ident.errors import IdentError
     from vehicle.errors import DriverParamsError, TraceError, VehicleParamsError
 

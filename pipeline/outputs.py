@@ -74,6 +74,12 @@ def staged_output(out_dir: str | os.PathLike, owned: tuple[str, ...] = ()):
             shutil.rmtree(stage, ignore_errors=True)
 
 
+def relative_path(path: str | os.PathLike, root: str | os.PathLike) -> str:
+    """`path` as an output of the folder `root` records it: relative to `root` (``/`` separators),
+    so the folder can move (with what it points to) and still say where its inputs are."""
+    return Path(os.path.relpath(Path(path).resolve(), Path(root).resolve())).as_posix()
+
+
 def slug(name: str, empty: str = "data") -> str:
     """A name as one file or folder name: ``lap/rwd_loop/seed=0`` -> ``lap_rwd_loop_seed_0``."""
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or empty
@@ -119,10 +125,11 @@ def content_hash(df: pd.DataFrame) -> str:
     return digest.hexdigest()
 
 
-def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object]) -> str:
+def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object], *, dictionary=()) -> str:
     """Write `df` to Parquet with key-value metadata; returns the content hash.
 
-    Values of `metadata` that are not strings are stored as JSON.
+    Values of `metadata` that are not strings are stored as JSON. `dictionary`: more columns
+    (besides the categories) whose pages are dictionary-encoded.
     """
     digest = content_hash(df)
     table = pa.Table.from_pandas(df, preserve_index=False)
@@ -134,7 +141,7 @@ def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object]) -> st
     table = table.replace_schema_metadata(kv)  # drop pandas' own metadata: same bytes every time
     # snappy: fastest to write, read everywhere; dictionary encoding where the column is a
     # category (trying it on float columns only costs time: their values hardly repeat)
-    categories = [f.name for f in table.schema if pa.types.is_dictionary(f.type)]
+    categories = [f.name for f in table.schema if pa.types.is_dictionary(f.type) or f.name in dictionary]
     pq.write_table(table, path, compression="snappy", write_statistics=True, use_dictionary=categories)
     return digest
 

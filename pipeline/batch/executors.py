@@ -1,17 +1,23 @@
 """Where batch jobs run: a local process pool, or an existing Dask distributed cluster.
 
 Both executors take the same task dicts, run `pipeline.batch.jobs.run_job` and hand back
-futures that `pipeline.batch.run` polls with ``done()``. The local pool uses spawned processes (a
-fresh interpreter per worker: no inherited libsumo or torch state); each generate job starts
-its own SUMO process from there. A worker that dies (killed, out of memory) breaks a
-`ProcessPoolExecutor`; `restart()` starts a new pool, and the caller decides what to rerun.
-On Dask a dead worker's task is retried by the scheduler on another worker and fails with
-`KilledWorker` when all those die too.
+futures that `pipeline.batch.run` polls with ``done()`` and `release`s once it has recorded
+their result. The local pool uses spawned processes (a fresh interpreter per worker: no
+inherited libsumo or torch state); each generate job starts its own SUMO process from there. A
+worker that dies (killed, out of memory) breaks a `ProcessPoolExecutor`; `restart()` starts a
+new pool, and the caller decides what to rerun.
+
+On Dask the scheduler reruns a task whose worker it lost (the run's ledger,
+`pipeline.batch.jobs`, lets a job start at most twice and never reruns one that finished), and
+a released future is forgotten by the scheduler, so a finished job is not recomputed when a
+worker that held its result dies. `events()` reports jobs as they start (read from the ledger,
+with the worker's address and pid) and the workers the scheduler lost.
 """
 
 from __future__ import annotations
 
 import contextlib
+import json
 import multiprocessing
 import os
 import queue as queue_module
@@ -20,8 +26,9 @@ import time
 import uuid
 from concurrent.futures import CancelledError, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
+from pathlib import Path
 
-from pipeline.batch.jobs import init_local_worker, run_job
+from pipeline.batch.jobs import LEDGER, init_local_worker, run_job
 from pipeline.errors import InputError
 
 
@@ -61,8 +68,17 @@ class LocalExecutor:
         self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=self._ctx,
                                          initializer=init_local_worker, initargs=(self._queue,))
 
+    reruns_lost_jobs = False  # a dead worker breaks the pool: the caller finds the job that killed it
+
     def submit(self, task: dict):
         return self._pool.submit(run_job, task)
+
+    def watch(self, run_dir: Path) -> None:
+        """The run's folder (the local pool reports through its queue instead)."""
+
+    @staticmethod
+    def release(future) -> None:
+        """Nothing to free: a local future holds its result itself."""
 
     @staticmethod
     def is_worker_death(exc: BaseException) -> bool:
@@ -114,6 +130,9 @@ class LocalExecutor:
 class DaskExecutor:
     """Jobs as tasks on an existing dask.distributed scheduler (all ready jobs are submitted)."""
 
+    reruns_lost_jobs = True  # the scheduler reruns a task whose worker died
+    poll_s = 0.5
+
     def __init__(self, address: str, workers: int | None = None, timeout_s: float = 10.0):
         try:
             from distributed import Client
@@ -128,24 +147,63 @@ class DaskExecutor:
                              "dask scheduler, e.g. tcp://HOST:8786") from None
         self.capacity = int(workers) if workers else 1 << 30
         self.description = f"dask scheduler {address}"
-        self._futures = []
+        self._futures: set = set()  # submitted and not yet released
+        self._ledger: Path | None = None
+        self._seen: set[str] = set()
+        self._workers = self._worker_names()
+        self._next_poll = 0.0
 
     def submit(self, task: dict):
         key = f"evtorque-batch-{task['slug']}-{uuid.uuid4().hex[:8]}"
         future = self._client.submit(run_job, task, key=key, pure=False)
-        self._futures.append(future)
+        self._futures.add(future)
         return future
+
+    def watch(self, run_dir: Path) -> None:
+        self._ledger = Path(run_dir) / LEDGER
+
+    def release(self, future) -> None:
+        """Its result is recorded: the scheduler may forget the task (and never recompute it)."""
+        self._futures.discard(future)
+        future.release()
 
     @staticmethod
     def is_worker_death(exc: BaseException) -> bool:
-        return False  # the scheduler already retried on other workers (KilledWorker: a failure)
+        from distributed.scheduler import KilledWorker
 
-    def restart(self) -> None:  # pragma: no cover - never asked for (is_worker_death is False)
+        return isinstance(exc, KilledWorker)  # the scheduler gave up on it (its allowed failures)
+
+    def restart(self) -> None:  # pragma: no cover - never asked for (reruns_lost_jobs)
         pass
 
-    @staticmethod
-    def events() -> list[tuple]:
-        return []
+    def events(self) -> list[tuple]:
+        """("started", job, pid, worker address) from the ledger and ("worker-lost", address,
+        name) for each worker that left the scheduler, at most every `poll_s`."""
+        now = time.monotonic()
+        if now < self._next_poll:
+            return []
+        self._next_poll = now + self.poll_s
+        got = []
+        if self._ledger is not None and self._ledger.is_dir():
+            for path in sorted(self._ledger.glob("*/start-*.json")):
+                if str(path) in self._seen:
+                    continue
+                with contextlib.suppress(OSError, ValueError):
+                    doc = json.loads(path.read_text())
+                    self._seen.add(str(path))
+                    got.append(("started", doc["job"], doc["pid"], doc.get("address")))
+        try:
+            current = self._worker_names()
+        except (OSError, TimeoutError):  # the scheduler is busy or gone: the futures will say
+            return got
+        got += [("worker-lost", address, name) for address, name in sorted(self._workers.items())
+                if address not in current]
+        self._workers = current
+        return got
+
+    def _worker_names(self) -> dict[str, str]:
+        info = self._client.scheduler_info(n_workers=-1).get("workers", {})
+        return {address: str(w.get("name", address)) for address, w in info.items()}
 
     def abort(self, grace_s: float = 5.0) -> None:
         pending = [f for f in self._futures if not f.done()]
@@ -154,6 +212,5 @@ class DaskExecutor:
         self.close()
 
     def close(self) -> None:
-        self._futures = []
+        self._futures = set()
         self._client.close()
-

@@ -2,10 +2,18 @@
 
 `run_job(task)` runs in a worker (a local pool process or a Dask worker): it writes the job's
 outputs into a private staging folder under the run's ``.tmp/<run>/`` folder, then renames them
-into place (``datasets/source=<name>/seed=<n>/<job>.parquet``, ``jobs/<job>/``). It never raises
+into place (``datasets/source=<name>/seed=<n>/vehicle=<name>/regen=<bool>/job=<entry>/<job>.parquet``,
+``jobs/<job>/``). It never raises
 for a failing job: it returns the error (one line) in its result, and its staging folder is
 removed either way. Outputs are published only while the run's folder exists, so a job that is
 still running on a cluster after its batch was interrupted leaves nothing behind.
+
+Every start of a job is written to the run's ledger (``.tmp/<run>/ledger/<job>/start-<n>.json``:
+host, process, Dask worker address) and its result beside it once it is published: a job whose
+result is in the ledger is never run again (a Dask scheduler recomputes a task whose result was on
+a worker it lost), and a job is started at most twice (`MAX_STARTS`: lost with its worker once,
+it runs again; lost twice, it fails). The parent reads the ledger for the manifest's
+``attempts`` and ``workers``, and on Dask for which jobs run where.
 
 The hash helpers here are shared with the parent (`pipeline.batch.run`): datasets are identified by
 their content hash (Parquet metadata), models by their weights, JSON results by their content
@@ -22,6 +30,7 @@ import resource
 import shutil
 import signal
 import socket
+import sys
 import tempfile
 import threading
 import time
@@ -34,6 +43,8 @@ from ident.persist import replace_dir
 from pipeline.outputs import file_sha256
 
 _LOCAL_QUEUE = None  # set in local pool workers: (kind, job, ...) messages to the parent
+MAX_STARTS = 2  # a job lost with its worker runs once more, not a third time
+LEDGER = "ledger"
 # keys whose values differ between identical runs (timings) or between output folders (paths)
 _VOLATILE_KEYS = frozenset({"wall_s", "train_wall_s", "fit_wall_s", "sumo_wall_s", "path", "file",
                             "model_dir", "figures"})
@@ -102,6 +113,15 @@ def run_job(task: dict) -> dict:
     """
     t0 = time.perf_counter()
     run_dir = Path(task["run_dir"])
+    ledger = run_dir / LEDGER / task["slug"]
+    recorded = _recorded_result(ledger)
+    if recorded is not None:  # it finished before (its result was lost with a worker): not again
+        return recorded
+    starts = _record_start(ledger, task["name"])
+    if len(starts) > MAX_STARTS:
+        where = ", ".join(_worker_label(s) for s in starts[:-1])
+        return {"error": f"WorkerDied: the job's worker died {len(starts) - 1} times ({where}); not run again",
+                "traceback": None, "outputs": {}, "summary": {}, "wall_s": 0.0, "worker": _worker_info()}
     result = {"error": None, "traceback": None, "outputs": {}, "summary": {}}
     _tell("started", task["name"])
     stage = None
@@ -120,7 +140,63 @@ def run_job(task: dict) -> dict:
             shutil.rmtree(stage, ignore_errors=True)
     result["wall_s"] = round(time.perf_counter() - t0, 3)
     result["worker"] = _worker_info()
+    if not result["error"]:
+        _write_atomic(ledger / "result.json", json.dumps(result))
     return result
+
+
+# ---- the ledger of starts and results ------------------------------------------------------
+def ledger_starts(run_dir: str | Path, job_slug: str) -> list[dict]:
+    """Every start of a job in this run, in order ({job, host, pid, address, n})."""
+    folder = Path(run_dir) / LEDGER / job_slug
+    docs = []
+    for path in folder.glob("start-*.json"):
+        with contextlib.suppress(OSError, ValueError):
+            docs.append(json.loads(path.read_text()))
+    return sorted(docs, key=lambda d: d["n"])
+
+
+def _recorded_result(ledger: Path) -> dict | None:
+    try:
+        return json.loads((ledger / "result.json").read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def _record_start(ledger: Path, name: str) -> list[dict]:
+    """Write this start (the next free number) and return every start so far."""
+    ledger.mkdir(parents=True, exist_ok=True)
+    n = len(list(ledger.glob("start-*.json"))) + 1
+    while True:
+        try:
+            fd = os.open(ledger / f"start-{n}.json", os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+            break
+        except FileExistsError:
+            n += 1
+    with os.fdopen(fd, "w") as handle:
+        handle.write(json.dumps({"job": name, "n": n, **_worker_identity()}))
+    return ledger_starts(ledger.parent.parent, ledger.name)
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def _worker_identity() -> dict:
+    """This process: host, pid and, inside a Dask worker, its address."""
+    info = {"host": socket.gethostname(), "pid": os.getpid(), "address": None}
+    if "distributed" in sys.modules:  # only a Dask worker has imported it
+        with contextlib.suppress(ImportError, ValueError):
+            from distributed import get_worker
+
+            info["address"] = get_worker().address
+    return info
+
+
+def _worker_label(start: dict) -> str:
+    return start.get("address") or f"{start.get('host')} pid {start.get('pid')}"
 
 
 def _where(exc: BaseException) -> list[str]:
@@ -153,7 +229,7 @@ def _interruptible():
 def _worker_info() -> dict:
     own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # kB on Linux
     children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return {"host": socket.gethostname(), "pid": os.getpid(), "peak_rss_mb": round(own / 1024, 1),
+    return {**_worker_identity(), "peak_rss_mb": round(own / 1024, 1),
             "children_peak_rss_mb": round(children / 1024, 1)}
 
 
@@ -208,7 +284,8 @@ def _train(task: dict, dest: Path) -> dict:
     from pipeline.jobs.identify import train
 
     inputs = task["inputs"]
-    return train(inputs["train"], inputs.get("val", []), dest, **task["args"]["options"])
+    return train(inputs["train"], inputs.get("val", []), dest, test_paths=inputs.get("test", []),
+                 **task["args"]["options"])
 
 
 def _evaluate(task: dict, dest: Path) -> dict:
@@ -223,9 +300,14 @@ _RUNNERS = {"generate": _generate, "cycle": _cycle, "coverage": _coverage, "trai
 
 
 # ---- publishing ----------------------------------------------------------------------------
-def dataset_relpath(source: str, seed: int, job_slug: str) -> str:
-    """Where a dataset goes in the batch folder: hive partitions ``source=<name>/seed=<n>``."""
-    return f"datasets/source={urllib.parse.quote(str(source), safe='')}/seed={int(seed)}/{job_slug}.parquet"
+PARTITIONS = ("source", "seed", "vehicle", "regen", "job")  # the hive levels of datasets/, in order
+
+
+def dataset_relpath(source: str, seed: int, vehicle: str, regen: bool, entry: str, job_slug: str) -> str:
+    """Where a dataset goes in the batch folder: hive partitions by what made it (`PARTITIONS`)."""
+    values = (source, int(seed), vehicle, "true" if regen else "false", entry)
+    levels = "/".join(f"{k}={urllib.parse.quote(str(v), safe='')}" for k, v in zip(PARTITIONS, values))
+    return f"datasets/{levels}/{job_slug}.parquet"
 
 
 def _publish(task: dict, src: Path, doc: dict) -> dict:
@@ -237,7 +319,7 @@ def _publish(task: dict, src: Path, doc: dict) -> dict:
     dir_rel = f"jobs/{job_slug}"
     if kind in ("generate", "cycle"):
         source = doc["scenario"] if kind == "generate" else doc["cycle"]
-        ds_rel = dataset_relpath(source, doc["seed"], job_slug)
+        ds_rel = dataset_relpath(source, doc["seed"], doc["vehicle"], doc["regen"], task["entry"], job_slug)
         target = out / ds_rel
         target.parent.mkdir(parents=True, exist_ok=True)
         os.replace(src / "dataset.parquet", target)

@@ -15,6 +15,7 @@ import shutil
 from collections import Counter
 from pathlib import Path
 
+from pipeline.batch.jobs import PARTITIONS
 from pipeline.errors import InputError
 from pipeline.outputs import evtorque_version, write_json
 
@@ -26,12 +27,13 @@ BAD = (FAILED, SKIPPED, CANCELLED)  # no outputs: jobs that need them are skippe
 
 
 def manifest_doc(status: str, jobs: dict, **run) -> dict:
-    """The manifest: run facts (batch file and hash, folder, executor, times), counts, jobs."""
+    """The manifest: run facts (batch file and hash, executor, times), counts, jobs; paths in it
+    are relative to the batch folder (where manifest.json is)."""
     counts = Counter(r["status"] for r in jobs.values())
     return {
         "format": MANIFEST_FORMAT, "format_version": 1, "status": status,
-        "batch_file": run["batch_file"], "batch_sha256": run["batch_sha256"], "out_dir": run["out_dir"],
-        "datasets_dir": "datasets", "partitioning": ["source", "seed"],
+        "batch_file": run["batch_file"], "batch_sha256": run["batch_sha256"],
+        "datasets_dir": "datasets", "partitioning": list(PARTITIONS),
         "executor": run["executor"], "run": run["run"], "evtorque_version": evtorque_version(),
         "started": run["started"], "finished": run["finished"], "wall_s": run["wall_s"],
         "counts": dict(sorted(counts.items())),
@@ -78,19 +80,24 @@ def sweep(out: Path, jobs: dict) -> None:
 
 @contextlib.contextmanager
 def exclusive(out: Path):
-    """One batch run per output folder at a time."""
+    """One batch run per output folder at a time: a lock on the folder itself, so no lock file
+    is left behind (and none can go stale: the lock ends with the process)."""
     import fcntl
 
-    with open(out / ".batch.lock", "a+") as handle:
+    fd = os.open(out, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    try:
         try:
-            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             raise InputError(f"{out}: another evtorque batch is running in this folder; expected one "
                              "batch run per output folder at a time") from None
         try:
             yield
         finally:
-            fcntl.flock(handle, fcntl.LOCK_UN)
+            fcntl.flock(fd, fcntl.LOCK_UN)
+    finally:
+        os.close(fd)
+    (out / ".batch.lock").unlink(missing_ok=True)  # the lock file of earlier versions
 
 
 def sha256_text(text: str) -> str:

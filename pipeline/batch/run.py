@@ -4,8 +4,11 @@
 jobs it depends on, as many at once as there are workers (`pipeline.batch.executors`), each in a
 worker process (`pipeline.batch.jobs`). The output folder holds
 
-- ``datasets/source=<name>/seed=<n>/<job>.parquet``: every generate and cycle dataset, one
-  hive-partitioned Parquet dataset (pandas, pyarrow.dataset, DuckDB, polars, dask.dataframe);
+- ``datasets/source=<name>/seed=<n>/vehicle=<name>/regen=<true|false>/job=<entry>/<job>.parquet``:
+  every generate and cycle dataset, one hive-partitioned Parquet dataset (pandas,
+  pyarrow.dataset, DuckDB, polars, dask.dataframe) whose partition columns say what made each
+  row: the scenario or cycle, the seed, the vehicle, regenerative braking, and the batch
+  file's [[job]] entry (its other options: duration, gap filling, CSV options);
 - ``jobs/<job>/``: the rest of each job's outputs (summary.json, trace.parquet, coverage.json,
   models, metrics.json, figures);
 - ``manifest.json``: every job with its status, parameters, inputs and their hashes, outputs
@@ -37,21 +40,20 @@ import os
 import shutil
 import time
 import uuid
-from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
 from pipeline.batch.executors import DaskExecutor, LocalExecutor, default_workers, outcome
-from pipeline.batch.jobs import dataset_file_hash, model_hash
+from pipeline.batch.jobs import MAX_STARTS, dataset_file_hash, ledger_starts, model_hash
 from pipeline.batch.manifest import (BAD, CANCELLED, DONE, FAILED, MANIFEST_FILE, OK, SKIPPED, UP_TO_DATE,
                                      exclusive, manifest_doc, now, previous_records, sha256_text, sweep,
                                      write_manifest)
 from pipeline.batch.spec import Batch, Job, load_batch
 from pipeline.errors import InputError
-from pipeline.outputs import evtorque_version, file_sha256
+from pipeline.outputs import evtorque_version, file_sha256, relative_path
 
-KEY_FORMAT = 1
-_ROLE_OUTPUT = {"datasets": "dataset", "train": "dataset", "val": "dataset", "model": "model",
+KEY_FORMAT = 2  # 2: datasets partitioned by source, seed, vehicle, regen and job
+_ROLE_OUTPUT = {"datasets": "dataset", "train": "dataset", "val": "dataset", "test": "dataset", "model": "model",
                 "fill_gaps": "coverage"}
 
 __all__ = ["run_batch", "load_batch", "JobEvent", "MANIFEST_FILE"]
@@ -61,11 +63,13 @@ __all__ = ["run_batch", "load_batch", "JobEvent", "MANIFEST_FILE"]
 class JobEvent:
     """What `progress` receives: a job changed state (or reported progress while running).
 
-    status is ``submitted``, ``running`` (on the local pool: the job started in process
-    ``worker_pid``; for a generate job's lap also ``sim_time_s`` s of simulated time and
-    ``distance_m`` m of the ego's ``route_length_m`` m route) or a final status (``done``,
-    ``skipped-up-to-date``, ``failed``, ``skipped``, ``cancelled``, with ``error`` for the last
-    three); ``done`` counts the jobs in a final status out of ``total``.
+    status is ``submitted``, ``running`` (the job started in process ``worker_pid``, on Dask on
+    the worker at address ``worker``, its ``attempt``-th start; on the local pool a generate
+    job's lap also reports ``sim_time_s`` s of simulated time and ``distance_m`` m of the ego's
+    ``route_length_m`` m route), ``worker-lost`` (the Dask scheduler lost the worker at
+    ``worker``; ``job`` is a job that was running there, or empty: the scheduler reruns it) or a
+    final status (``done``, ``skipped-up-to-date``, ``failed``, ``skipped``, ``cancelled``, with
+    ``error`` for the last three); ``done`` counts the jobs in a final status out of ``total``.
     """
 
     done: int
@@ -77,6 +81,8 @@ class JobEvent:
     route_length_m: float | None = None
     worker_pid: int | None = None
     error: str | None = None
+    worker: str | None = None
+    attempt: int | None = None
 
 
 def run_batch(batch_toml: str | Path, *, workers: int | None = None, scheduler: str | None = None,
@@ -128,6 +134,7 @@ def run_batch(batch_toml: str | Path, *, workers: int | None = None, scheduler: 
         out.mkdir(parents=True, exist_ok=True)
         stack.enter_context(exclusive(out))
         run = _Run(batch, out, previous_records(out), progress, executor.description)
+        executor.watch(run.run_dir)
         status = "error"
         try:
             run.loop(executor)
@@ -160,7 +167,6 @@ class _Run:
         self.executor = executor
         self.records: dict[str, dict] = {}
         self.prepared: dict[str, _Prepared] = {}
-        self.attempts: Counter = Counter()
         self.inflight: dict[str, object] = {}
         self.solo: set[str] = set()  # jobs rerun alone after a worker died
         self.started = now()
@@ -189,9 +195,14 @@ class _Run:
                 continue
             broken = []
             for name in finished:
-                result, exc = outcome(self.inflight.pop(name))
+                future = self.inflight.pop(name)
+                result, exc = outcome(future)
+                ex.release(future)  # recorded below: a scheduler must not recompute it
                 if exc is not None and ex.is_worker_death(exc):
-                    broken.append(name)
+                    if ex.reruns_lost_jobs:
+                        self._lost(name, ex)
+                    else:
+                        broken.append(name)
                 else:
                     self._finished(name, result, exc)
             if broken:
@@ -232,7 +243,6 @@ class _Run:
                 self._submit(name, ex)
 
     def _submit(self, name: str, ex) -> None:
-        self.attempts[name] += 1
         self.inflight[name] = ex.submit(self.prepared[name].task)
         self._emit(name, "submitted")
 
@@ -242,7 +252,24 @@ class _Run:
             self._emit(name, "running", sim_time_s=float(rest[0]), distance_m=float(rest[1]),
                        route_length_m=float(rest[2]), worker_pid=pid)
         elif kind == "started" and name in self.inflight:
-            self._emit(name, "running", worker_pid=pid)
+            starts = ledger_starts(self.run_dir, self.batch.jobs[name].slug)
+            self._emit(name, "running", worker_pid=pid, worker=rest[0] if rest else None, attempt=len(starts) or None)
+        elif kind == "worker-lost":
+            address = name
+            running = [job for job in self.inflight
+                       if (ledger_starts(self.run_dir, self.batch.jobs[job].slug) or [{}])[-1].get("address") == address]
+            for job in running or [""]:
+                self._emit(job, "worker-lost", worker=f"{address} ({pid})" if pid and pid != address else address)
+
+    def _lost(self, name: str, ex) -> None:
+        """The Dask scheduler gave up on a job whose workers died: once more, unless it ran twice."""
+        starts = ledger_starts(self.run_dir, self.batch.jobs[name].slug)
+        if len(starts) < MAX_STARTS:
+            self._submit(name, ex)
+        else:
+            where = ", ".join(s.get("address") or f"{s.get('host')} pid {s.get('pid')}" for s in starts)
+            self._record(name, FAILED, prep=self.prepared[name],
+                         error=f"WorkerDied: the job's worker died on each of its {len(starts)} starts ({where})")
 
     def _finished(self, name: str, result: dict | None, exc: BaseException | None) -> None:
         prep = self.prepared[name]
@@ -284,12 +311,13 @@ class _Run:
         a, inputs, paths = job.args, [], {}
         if job.kind == "generate":
             digest, directory, name = self._scenario(a["scenario"])
-            inputs.append({"role": "scenario", "name": name, "path": directory, "hash": digest})
+            inputs.append({"role": "scenario", "name": name, "path": relative_path(directory, self.out),
+                           "hash": digest})
         elif job.kind == "cycle":
             csv = a["cycle"].endswith(".csv")
             digest = file_sha256(a["cycle"]) if csv else sha256_text(f"built-in cycle {a['cycle']}")
-            inputs.append({"role": "cycle", "name": job.params["cycle"], "path": a["cycle"] if csv else None,
-                           "hash": digest})
+            inputs.append({"role": "cycle", "name": job.params["cycle"],
+                           "path": relative_path(a["cycle"], self.out) if csv else None, "hash": digest})
         if "vehicle" in a:
             inputs.append({"role": "vehicle", "name": job.params["vehicle"], "hash": self._vehicle(a["vehicle"])})
         key_inputs = [[i["role"], i["hash"]] for i in inputs]
@@ -300,7 +328,7 @@ class _Run:
                 # with its place in the batch folder: the partition names the dataset's source
                 key_inputs.append([ref.role, digest, rel])
             else:
-                path = rel = ref.path
+                path, rel = ref.path, relative_path(ref.path, self.out)
                 digest = (model_hash(path) if ref.role == "model" else
                           dataset_file_hash(path) if path.endswith(".parquet") else file_sha256(path))
                 key_inputs.append([ref.role, digest])
@@ -308,7 +336,7 @@ class _Run:
             paths.setdefault(ref.role, []).append(str(path))
         key_doc = {"format": KEY_FORMAT, "kind": job.kind, "params": job.params, "evtorque": evtorque_version(),
                    "inputs": key_inputs}
-        task = {"name": job.name, "kind": job.kind, "slug": job.slug, "out": str(self.out),
+        task = {"name": job.name, "kind": job.kind, "slug": job.slug, "entry": job.entry, "out": str(self.out),
                 "run_dir": str(self.run_dir), "args": job.args, "inputs": paths}
         return _Prepared(sha256_text(json.dumps(key_doc, sort_keys=True)), inputs, task)
 
@@ -344,12 +372,17 @@ class _Run:
                 error: str | None = None) -> None:
         job, result = self.batch.jobs[name], result or {}
         ok = status in OK
+        starts = ledger_starts(self.run_dir, job.slug)
+        if status == UP_TO_DATE:  # as it was recorded when it ran
+            attempts, workers = result.get("attempts", 1), result.get("workers", [])
+        else:
+            attempts, workers = len(starts), [{k: s.get(k) for k in ("host", "pid", "address")} for s in starts]
         self.records[name] = {
             "kind": job.kind, "status": status, "key": prep.key if prep else None, "params": job.params,
             "depends_on": list(job.deps), "inputs": prep.inputs if prep else [],
             "outputs": result.get("outputs", {}) if ok else {}, "summary": result.get("summary", {}) if ok else {},
             "wall_s": result.get("wall_s"), "run": result.get("run", self.run_id) if ok else self.run_id,
-            "attempts": self.attempts.get(name, 0), "worker": result.get("worker"), "error": error,
+            "attempts": attempts, "workers": workers, "worker": result.get("worker"), "error": error,
             "traceback": result.get("traceback") if status == FAILED else None,
         }
         self._emit(name, status, error=error)
@@ -396,7 +429,7 @@ class _Run:
     def _write_manifest(self, status: str, jobs: dict | None = None, *, finished: bool = False) -> None:
         jobs = jobs if jobs is not None else self._job_records("running")
         self.manifest = manifest_doc(
-            status, jobs, batch_file=str(self.batch.path), batch_sha256=self.batch.sha256, out_dir=str(self.out),
+            status, jobs, batch_file=relative_path(self.batch.path, self.out), batch_sha256=self.batch.sha256,
             executor=self.executor, run=self.run_id, started=self.started, finished=now() if finished else None,
             wall_s=round(time.perf_counter() - self.t0, 3))
         write_manifest(self.out, self.manifest)

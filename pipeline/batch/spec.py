@@ -26,23 +26,30 @@ A batch file has an optional ``[batch]`` table and one ``[[job]]`` table per ent
     [[job]]
     kind = "coverage"
     name = "cov"
-    datasets = ["lap", "artemis/*"]      # job names, entry names, globs or .parquet files
+    data = ["lap", "artemis/*"]          # job names, entry names, globs or .parquet files
     vehicle = "leaf_2011"                # optional: whose reachable region
     options = {pedal_bin_pct = 5.0}      # optional: keywords of pipeline.coverage.analysis.coverage
 
     [[job]]
     kind = "train"
     name = "model"
-    train = ["lap"]
-    val = ["artemis"]                    # optional
+    data = ["lap"]                       # the training datasets
+    val = ["artemis"]                    # optional: validation (choose among restarts, stop early)
+    test = ["artemis-motorway150"]       # optional: held out, only reported
     options = {units = 10}               # optional: keywords of pipeline.jobs.identify.train
 
     [[job]]
     kind = "evaluate"
     name = "eval"
     model = "model"              # a train job (or a model folder)
-    datasets = ["artemis"]
+    data = ["artemis"]
     figures = true               # optional
+
+Keys are spelled as the command line spells the same option, with ``_`` for ``-`` (``data``
+is ``--data``, ``duration_s`` is ``--duration-s``, ``fill_gaps`` is ``--fill-gaps``); lists
+that expand into several jobs are plural (``scenarios``, ``cycles``, ``seeds``, ``vehicles``).
+The older ``train = [...]`` (train jobs) and ``datasets = [...]`` (coverage, evaluate) are
+read as ``data`` with a deprecation note (`Batch.notes`).
 
 A reference matches a job by its full name, by the name of the entry that made it, or as a
 glob (``fnmatch``) over full names; a glob takes only the jobs of the kinds that fit (datasets:
@@ -72,12 +79,14 @@ _COMMON = {"kind", "name"}
 _KEYS = {
     "generate": _COMMON | {"scenarios", "seeds", "vehicles", "duration_s", "regen", "plots", "fill_gaps"},
     "cycle": _COMMON | {"cycles", "seeds", "vehicles", "regen", "plots", "csv"},
-    "coverage": _COMMON | {"datasets", "vehicle", "options"},
-    "train": _COMMON | {"train", "val", "options"},
-    "evaluate": _COMMON | {"model", "datasets", "figures"},
+    "coverage": _COMMON | {"data", "vehicle", "options"},
+    "train": _COMMON | {"data", "val", "test", "options"},
+    "evaluate": _COMMON | {"model", "data", "figures"},
 }
-_REQUIRED = {"generate": ("scenarios",), "cycle": ("cycles",), "coverage": ("datasets",),
-             "train": ("train",), "evaluate": ("model", "datasets")}
+_REQUIRED = {"generate": ("scenarios",), "cycle": ("cycles",), "coverage": ("data",),
+             "train": ("data",), "evaluate": ("model", "data")}
+# older spellings: kind -> {old key: key}; read with a deprecation note
+_DEPRECATED = {"coverage": {"datasets": "data"}, "train": {"train": "data"}, "evaluate": {"datasets": "data"}}
 
 
 @dataclass(frozen=True)
@@ -120,6 +129,7 @@ class Batch:
     order: tuple[str, ...]
     sha256: str
     vehicle: str | None = None
+    notes: tuple[str, ...] = ()  # deprecation notes: old spellings the file used
 
 
 def load_batch(batch_toml: str | Path) -> Batch:
@@ -166,11 +176,13 @@ def load_batch(batch_toml: str | Path) -> Batch:
     jobs: dict[str, Job] = {}
     pending_refs: list[tuple[Job, dict]] = []
     entry_names: dict[str, int] = {}
+    notes: list[str] = []
     for index, entry in enumerate(entries):
         ctx = where.entry(index, entry)
         kind = entry.get("kind")
         if kind not in KINDS:
             raise InputError(f"{ctx}: kind = {kind!r}; expected one of {', '.join(KINDS)}")
+        entry = _respell(entry, kind, ctx, notes)
         name = entry.get("name")
         if not isinstance(name, str) or not _ENTRY_NAME.match(name):
             raise InputError(f"{ctx}: name = {name!r}; expected letters, digits, '_', '-' or '.'")
@@ -202,7 +214,20 @@ def load_batch(batch_toml: str | Path) -> Batch:
         jobs[job.name] = dataclasses.replace(job, refs=_resolve_refs(job, refs, jobs, where, path.parent))
     order = _topological(jobs, where)
     return Batch(path=path, out_dir=out_dir.resolve(), jobs=jobs, order=order,
-                 sha256=hashlib.sha256(raw).hexdigest(), vehicle=vehicle)
+                 sha256=hashlib.sha256(raw).hexdigest(), vehicle=vehicle, notes=tuple(notes))
+
+
+def _respell(entry: dict, kind: str, ctx: str, notes: list[str]) -> dict:
+    """The entry with older key spellings read as today's (a note for each)."""
+    entry = dict(entry)
+    for old, new in _DEPRECATED.get(kind, {}).items():
+        if old in entry:
+            if new in entry:
+                raise InputError(f"{ctx}: both {old!r} and {new!r}; expected {new!r} only ({old!r} is its "
+                                 "older spelling)")
+            entry[new] = entry.pop(old)
+            notes.append(f"{ctx}: key {old!r} is deprecated; write {new!r}")
+    return entry
 
 
 class _Where:
@@ -346,22 +371,23 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
             raise InputError(f"{ctx}: vehicle = {vehicle!r}; expected a vehicle name or .toml file")
         params = {"vehicle": vehicle, "options": options}
         args = {**params, "vehicle": _vehicle_arg(base, vehicle)}
-        yield Job(name, kind, name, index, params, args), {"datasets": _str_list(entry, "datasets", ctx)}
+        yield Job(name, kind, name, index, params, args), {"datasets": _str_list(entry, "data", ctx)}
     elif kind == "train":
         from ident.models import NarxModel
 
         allowed = _keywords(NarxModel.__init__) | {"inputs", "output", "figures"}
         params = {"options": _table(entry, "options", ctx, allowed)}
-        refs = {"train": _str_list(entry, "train", ctx)}
-        if "val" in entry:
-            refs["val"] = _str_list(entry, "val", ctx)
+        refs = {"train": _str_list(entry, "data", ctx)}
+        for key in ("val", "test"):
+            if key in entry:
+                refs[key] = _str_list(entry, key, ctx)
         yield Job(name, kind, name, index, params, dict(params)), refs
     else:  # evaluate
         model = _str_list(entry, "model", ctx)
         if len(model) != 1:
             raise InputError(f"{ctx}: model = {entry['model']!r}; expected one train job or model folder")
         params = {"figures": _flag(entry, "figures", ctx, True)}
-        refs = {"model": model, "datasets": _str_list(entry, "datasets", ctx)}
+        refs = {"model": model, "datasets": _str_list(entry, "data", ctx)}
         yield Job(name, kind, name, index, params, dict(params)), refs
 
 
@@ -369,22 +395,24 @@ def _match(pattern: str, jobs: dict[str, Job]) -> list[str]:
     return [n for n, j in jobs.items() if n == pattern or j.entry == pattern or fnmatch.fnmatchcase(n, pattern)]
 
 
-_ROLE_KINDS = {"datasets": DATASET_KINDS, "train": DATASET_KINDS, "val": DATASET_KINDS,
+_ROLE_KINDS = {"datasets": DATASET_KINDS, "train": DATASET_KINDS, "val": DATASET_KINDS, "test": DATASET_KINDS,
                "model": ("train",), "fill_gaps": ("coverage",)}
-_ROLE_FILES = {"datasets": ".parquet", "train": ".parquet", "val": ".parquet", "fill_gaps": ".json"}
+_ROLE_KEY = {"datasets": "data", "train": "data"}  # the batch file's key of a role (messages)
+_ROLE_FILES = {"datasets": ".parquet", "train": ".parquet", "val": ".parquet", "test": ".parquet",
+               "fill_gaps": ".json"}
 
 
 def _resolve_refs(job: Job, refs: dict, jobs: dict[str, Job], where: _Where, base: Path) -> tuple[Ref, ...]:
     out: list[Ref] = []
     for role, patterns in refs.items():
-        kinds = _ROLE_KINDS[role]
+        kinds, key = _ROLE_KINDS[role], _ROLE_KEY.get(role, role)
         for pattern in patterns:
             suffix = _ROLE_FILES.get(role)
             if suffix and pattern.endswith(suffix) or role == "model" and not _match(pattern, jobs) \
                     and (base / pattern).is_dir():
                 target = (base / pattern).resolve()
                 if not target.exists():
-                    raise InputError(f"{where.job(job)}: {role} file {pattern!r} not found (looked in "
+                    raise InputError(f"{where.job(job)}: {key} file {pattern!r} not found (looked in "
                                      f"{target.parent}); expected an existing file")
                 out.append(Ref(role, path=str(target)))
                 continue
@@ -392,15 +420,15 @@ def _resolve_refs(job: Job, refs: dict, jobs: dict[str, Job], where: _Where, bas
             if any(c in pattern for c in "*?["):  # a glob takes the jobs of the kinds that fit
                 names = [n for n in names if jobs[n].kind in kinds]
             if not names:
-                raise InputError(f"{where.job(job)}: {role} reference {pattern!r} matches no "
+                raise InputError(f"{where.job(job)}: {key} reference {pattern!r} matches no "
                                  f"{' or '.join(kinds)} job; expected a job name, entry name or glob over "
                                  f"{', '.join(list(jobs)[:6])}" + (", ..." if len(jobs) > 6 else ""))
             wrong = [n for n in names if jobs[n].kind not in kinds]
             if wrong:
-                raise InputError(f"{where.job(job)}: {role} reference {pattern!r} matches {wrong[0]!r} "
+                raise InputError(f"{where.job(job)}: {key} reference {pattern!r} matches {wrong[0]!r} "
                                  f"of kind {jobs[wrong[0]].kind!r}; expected jobs of kind {' or '.join(kinds)}")
             if role in ("model", "fill_gaps") and len(names) != 1:
-                raise InputError(f"{where.job(job)}: {role} reference {pattern!r} matches {len(names)} "
+                raise InputError(f"{where.job(job)}: {key} reference {pattern!r} matches {len(names)} "
                                  "jobs; expected exactly one")
             out.extend(Ref(role, job=n) for n in names)
     unique = list(dict.fromkeys(out))

@@ -19,15 +19,15 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 from pipeline.coverage.grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts, bin_means, check_bin_width,
                                     label_components, make_grid, nearest_source, reachable_region)
+from pipeline.dataset.io import dataset_paths as expand_dataset_paths
 from pipeline.dataset.io import read_dataset
 from pipeline.errors import InputError
-from pipeline.outputs import staged_output, write_json
+from pipeline.outputs import relative_path, staged_output, write_json
 from vehicle.constants import GRAVITY_MPS2, KMH_PER_MPS
 from vehicle.parameters import DEFAULT_VEHICLE
 
@@ -69,8 +69,9 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
     Parameters
     ----------
     dataset_paths : path or sequence of paths
-        Dataset Parquet files (spec columns; pedal_pct, omega_radps, torque_nm, vx_mps and
-        grade_pct are used).
+        Dataset Parquet files, folders of them (a batch's ``datasets/``) or globs
+        (`pipeline.dataset.io.dataset_paths`; spec columns: pedal_pct, omega_radps, torque_nm,
+        vx_mps and grade_pct are used).
     out_dir : path
         Output folder; written through a staging folder, so nothing half-written is left.
     vehicle : str, Path or vehicle.VehicleParams
@@ -99,11 +100,13 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
     if isinstance(min_dwell_samples, bool) or not isinstance(min_dwell_samples, (int, np.integer)) \
             or min_dwell_samples < 1:
         raise InputError(f"min_dwell_samples: got {min_dwell_samples!r}; expected an integer >= 1")
-    paths = [dataset_paths] if isinstance(dataset_paths, (str, Path)) else list(dataset_paths)
+    paths = expand_dataset_paths(dataset_paths) if dataset_paths else []
     if not paths:
         raise InputError("dataset_paths: got no dataset; expected at least one dataset.parquet")
     params = _vehicle_params(vehicle)
     data = _unique_names([load_coverage_data(p) for p in paths])
+    for d in data:  # coverage.json says where each came from, relative to its own folder
+        d.path = relative_path(d.path, out_dir)
     result = analyse_coverage(data, params, widths, min_dwell_samples=int(min_dwell_samples))
     summary = result.summary
     summary["vehicle"] = params.name

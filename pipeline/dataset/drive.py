@@ -8,8 +8,6 @@ import pandas as pd
 from pipeline.dataset.schema import DATASET_COLUMNS, ROAD_CLASS_CATEGORIES
 
 
-
-
 def _lookup_by_distance(trace: pd.DataFrame, distance_m: np.ndarray, column: str) -> np.ndarray:
     dist = trace["distance_m"].to_numpy()
     idx = np.clip(np.searchsorted(dist, distance_m, side="right") - 1, 0, len(dist) - 1)
@@ -20,7 +18,8 @@ def drive_to_frame(columns: dict[str, np.ndarray], *, speed_limit_mps, road_clas
     """The vehicle's output columns + limit and class, in the spec's column order."""
     data = {name: columns[name] for name in DATASET_COLUMNS if name in columns}
     data["speed_limit_mps"] = np.asarray(speed_limit_mps, dtype=float)
-    data["road_class"] = pd.Categorical(np.asarray(road_class, dtype=object), categories=ROAD_CLASS_CATEGORIES)
+    # a plain string column (see pipeline.dataset.io.write_dataset): one of ROAD_CLASS_CATEGORIES
+    data["road_class"] = pd.array(np.asarray(road_class, dtype=object), dtype="str")
     return pd.DataFrame({name: data[name] for name in DATASET_COLUMNS})
 
 

@@ -7,7 +7,11 @@ that is not evenly spaced gives the same one-line :class:`~pipeline.errors.Input
 
 from __future__ import annotations
 
+import glob
 import json
+import os
+import re
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -31,7 +35,7 @@ class DatasetFile:
 
     @property
     def name(self) -> str:
-        """The ``source`` metadata, else the folder's name, else the file stem."""
+        """``<source>/seed=<n>`` from the metadata (else the folder's name, else the file stem)."""
         return dataset_name(self.path, self.meta)
 
     @property
@@ -96,13 +100,105 @@ def read_dataset(path: str | Path, columns: Sequence[str] | None = None, *, opti
 
 
 def write_dataset(df: pd.DataFrame, path: Path, metadata: dict[str, object], vehicle) -> str:
-    """Write a dataset table with its provenance; returns the content hash."""
+    """Write a dataset table with its provenance; returns the content hash.
+
+    road_class is a plain string column (`pipeline.dataset.drive.drive_to_frame`) with
+    dictionary-encoded pages: a Parquet dictionary type would read back as a categorical whose
+    categories dask.dataframe cannot know before it reads every file, so its lazy frames would
+    disagree with their results.
+    """
     return write_table(df, path, {**metadata, "kind": "dataset", "vehicle": vehicle_metadata(vehicle),
-                                  "columns": DATASET_COLUMNS})
+                                  "columns": DATASET_COLUMNS}, dictionary=("road_class",))
 
 
 def dataset_name(path: Path, meta: dict) -> str:
-    return meta.get("source") or Path(path).parent.name or Path(path).stem
+    """``<source>/seed=<n>`` (the seed where the metadata has one), else the folder's name, else the stem."""
+    base = meta.get("source") or Path(path).parent.name or Path(path).stem
+    return f"{base}/seed={meta['seed']}" if meta.get("seed") not in (None, "") else base
+
+
+def distinct_names(files: Sequence[DatasetFile], reserved: Sequence[str] = ()) -> list[str]:
+    """Names that tell `files` apart: `DatasetFile.name`, then for files that share one their
+    vehicle (``/vehicle=<name>``) and regen (``/regen=true``), then ``#2``, ``#3``; a name in
+    `reserved` counts as taken."""
+    names = [f.name for f in files]
+    for extra in (_vehicle_part, _regen_part):
+        counts = Counter(list(names) + list(reserved))
+        names = [n + extra(f) if counts[n] > 1 else n for n, f in zip(names, files)]
+    taken, out = set(reserved), []
+    for name in names:
+        unique, k = name, 2
+        while unique in taken:
+            unique, k = f"{name}#{k}", k + 1
+        taken.add(unique)
+        out.append(unique)
+    return out
+
+
+def _vehicle_part(f: DatasetFile) -> str:
+    try:
+        return f"/vehicle={json.loads(f.meta['vehicle'])['name']}"
+    except (KeyError, TypeError, ValueError):
+        return ""
+
+
+def _regen_part(f: DatasetFile) -> str:
+    return f"/regen={f.meta['regen'].lower()}" if f.meta.get("regen") else ""
+
+
+def dataset_paths(items, *, what: str = "datasets") -> list[Path]:
+    """The dataset files that command-line style arguments name, in order, each once.
+
+    Each item is a dataset file, a folder or a glob (``*``, ``?``, ``[``; ``**`` spans folders).
+    A folder with a ``dataset.parquet`` (a generate or cycle output) gives that file; any other
+    folder gives every evtorque dataset below it (a batch folder, its hive-partitioned
+    ``datasets/``, one partition, a folder of files), in natural order (seed=2 before seed=10);
+    trace files and other Parquet files there are left out. Raises InputError for an item that
+    matches nothing.
+    """
+    items = [items] if isinstance(items, (str, os.PathLike)) else list(items or [])
+    found: list[Path] = []
+    for item in items:
+        text = os.fspath(item)
+        path = Path(text)
+        if path.exists():
+            found += _expand(path)
+        elif any(c in text for c in "*?["):
+            matches = sorted(glob.glob(text, recursive=True), key=_natural)
+            if not matches:
+                raise InputError(f"{text}: the pattern matches no file or folder; expected {what} "
+                                 "(dataset.parquet files, their folders or globs over them)")
+            for match in matches:
+                found += _expand(Path(match))
+        else:
+            raise InputError(f"{text}: no such file or folder; expected {what} (a dataset.parquet, "
+                             "a folder of datasets such as a batch's datasets/, or a glob)")
+    return list(dict.fromkeys(found))
+
+
+def _expand(path: Path) -> list[Path]:
+    if not path.is_dir():
+        return [path]
+    if (path / "dataset.parquet").is_file():
+        return [path / "dataset.parquet"]
+    files = [p for p in sorted(path.rglob("*.parquet"), key=_natural) if _is_dataset(p)]
+    if not files:
+        raise InputError(f"{path}: no evtorque dataset in this folder or below it; expected a dataset.parquet, "
+                         "a generate or cycle output folder or a batch's datasets/ folder")
+    return files
+
+
+def _is_dataset(path: Path) -> bool:
+    """An evtorque dataset (metadata kind), or a Parquet file without that key that is not a trace."""
+    try:
+        meta = decode_metadata(pq.read_schema(path).metadata)
+    except Exception:  # not Parquet: read_dataset names it when asked for it directly
+        return False
+    return meta.get("kind", "dataset") == "dataset"
+
+
+def _natural(text) -> list:
+    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", os.fspath(text))]
 
 
 def vehicle_metadata(vehicle) -> str:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
 from pipeline.dataset.io import write_dataset
-from pipeline.outputs import staged_output, write_json, write_table
+from pipeline.outputs import relative_path, staged_output, write_json, write_table
 from pipeline.scenario.model import build_scenario, resolve_scenario
 from pipeline.sumo.replay import LAP_FOLDER, write_lap_files
 from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
@@ -25,6 +25,15 @@ def _vehicle(name_or_path):
     from vehicle import load_vehicle_params
 
     return load_vehicle_params(name_or_path or DEFAULT_VEHICLE)
+
+
+def _vehicle_keys(vehicle, params, out_dir) -> dict:
+    """summary.json's vehicle: its name, and the parameter file relative to the output folder if
+    one was given."""
+    keys = {"vehicle": params.name}
+    if vehicle is not None and Path(vehicle).suffix == ".toml":
+        keys["vehicle_file"] = relative_path(vehicle, out_dir)
+    return keys
 
 
 def _realism(df) -> dict | None:
@@ -95,8 +104,9 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         summary["gap_filling"] = {"events_planned": stats["gap_events_planned"],
                                   "events_done": stats["gap_events_done"],
                                   "events_skipped": stats["gap_events_skipped"],
-                                  "from": str(fill_gaps) if fill_gaps else "scenario [gap_filling]"}
-    summary.update(scenario=sc.name, seed=int(seed), vehicle=str(vehicle or DEFAULT_VEHICLE),
+                                  "from": relative_path(fill_gaps, out_dir) if fill_gaps
+                                  else "scenario [gap_filling]"}
+    summary.update(scenario=sc.name, seed=int(seed), **_vehicle_keys(vehicle, params, out_dir),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
     common = {"source": sc.name, "seed": str(int(seed)), "sample_time_s": str(sc.step_length_s),
               "gap_plan": json.dumps(plan.as_dict() if plan else None, sort_keys=True),
@@ -129,7 +139,7 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
     summary = dataset_summary(df)
     summary["realism"] = _realism(df)
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
-                   vehicle=str(vehicle or DEFAULT_VEHICLE), regen=bool(regen),
+                   **_vehicle_keys(vehicle, params, out_dir), regen=bool(regen),
                    cycle_metadata=trace.metadata)
     with staged_output(out_dir) as stage:
         summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet", {

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import inspect
 import json
-import os
 import time
 from pathlib import Path
 from typing import Sequence
@@ -25,16 +24,18 @@ from ident.fmu import export_fmu
 from ident.metrics import evaluate_model
 from ident.models import ArxModel, NarxModel
 from ident.persist import MODEL_FILE, load_model, save_model
-from pipeline.dataset.io import read_dataset
+from ident.threads import blas_threads
+from pipeline.dataset.io import dataset_paths, distinct_names, read_dataset
 from pipeline.dataset.schema import DATASET_COLUMNS
 from pipeline.errors import InputError
-from pipeline.outputs import slug, staged_output, write_json
+from pipeline.outputs import relative_path, slug, staged_output, write_json
 
 MODEL_KEYS = {"arx": "linear", "narx": "narx"}
 FORMATS = ("c", "json", "fmu")
 # The FMU of the NARX that `evtorque run` writes into the training output (model/narx.fmu);
 # train() removes one an earlier run left, so it never sits beside another model.
 FMU_FILE = "narx.fmu"
+METRICS_CSV = "metrics.csv"  # beside metrics.json: one row per model and dataset
 # Defaults of the torque model, chosen on a 5,000 s synthetic lap (city, rural, highway to top
 # speed, hills) and the Artemis-style cycles made with vehicle.simulate_drive (bench/train.py):
 # - orders: the pedal map acts through gradient limits, two anti-jerk lags and the motor lag
@@ -77,21 +78,41 @@ _NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters)
 
 # ----------------------------------------------------------------------------- datasets
 class _Dataset:
-    """One dataset file: the identification data and its provenance."""
+    """One dataset file: the identification data and its provenance.
 
-    def __init__(self, data: IdentData, path: Path, content_hash):
+    ``label`` is the name it is reported under (``<source>/seed=<n>``, told apart from the other
+    datasets of the job: `pipeline.dataset.io.distinct_names`).
+    """
+
+    def __init__(self, data: IdentData, path: Path, content_hash, meta: dict):
         self.data = data
         self.path = path
         self.content_hash = content_hash
+        self.meta = meta
+        self.label = data.name
 
-    def provenance(self, role: str) -> dict:
+    @property
+    def name(self) -> str:
+        return self.data.name
+
+    def provenance(self, role: str, root: Path) -> dict:
+        """What the outputs record of it; the path relative to the output folder `root`."""
         return {
-            "name": self.data.name,
+            "name": self.label,
             "role": role,
-            "path": str(self.path),
+            "source": self.meta.get("source"),
+            "seed": _int_or_none(self.meta.get("seed")),
+            "path": relative_path(self.path, root),
             "content_hash": self.content_hash,
             "samples": self.data.n_samples,
         }
+
+
+def _int_or_none(text):
+    try:
+        return int(text)
+    except (TypeError, ValueError):
+        return None
 
 
 def read_ident_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
@@ -117,28 +138,18 @@ def read_ident_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
                          sample_time_s=round(sample_time_s, 9))
     except IdentError as exc:
         raise InputError(f"{probe.path}: {exc}") from None
-    return _Dataset(data, probe.path, probe.content_hash)
+    return _Dataset(data, probe.path, probe.content_hash, probe.meta)
 
 
-def _unique_names(datasets: list[_Dataset], reserved: set[str]) -> list[str]:
-    """Dataset names as metrics keys: duplicates (and reserved keys) get a suffix."""
-    seen = set(reserved)
-    names = []
-    for d in datasets:
-        base, name, k = d.data.name, d.data.name, 2
-        while name in seen:
-            name, k = f"{base}#{k}", k + 1
-        seen.add(name)
-        names.append(name)
-    return names
+def _label(datasets: list[_Dataset], reserved=()) -> None:
+    """Give every dataset the name it is reported under (distinct among them, none in `reserved`)."""
+    for d, name in zip(datasets, distinct_names(datasets, reserved)):
+        d.label = name
 
 
-def _paths(paths) -> list[Path]:
-    if paths is None:
-        return []
-    if isinstance(paths, (str, os.PathLike)):
-        paths = [paths]
-    return [Path(p) for p in paths]
+def _paths(paths, what: str) -> list[Path]:
+    """Files, folders and globs (`pipeline.dataset.io.dataset_paths`); none is an empty list."""
+    return dataset_paths(paths, what=what) if paths else []
 
 
 # ----------------------------------------------------------------------------- outputs
@@ -184,13 +195,14 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
     Parameters
     ----------
     train_paths : path or sequence of paths
-        Training datasets (Parquet); several are used together, never joined.
+        Training datasets (Parquet files, folders of them such as a batch's ``datasets/``, or
+        globs: `pipeline.dataset.io.dataset_paths`); several are used together, never joined.
     val_paths : path or sequence of paths
         Validation datasets: the choice among restarts, early stopping and validation metrics
         (may be empty).
     out_dir : path
         Output directory: ``linear/`` and ``narx/`` model directories, ``metrics.json``,
-        ``figures/``.
+        ``metrics.csv``, ``figures/``. Dataset paths in them are relative to it.
     test_paths : path or sequence of paths
         Held-out datasets: reported like the validation ones, never used to choose weights
         (a case outside the training data's coverage belongs here, not among the validation
@@ -231,52 +243,91 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), **options) -> dict:
     if "horizons" in opts and "free_run_iters" not in opts:
         del defaults["free_run_iters"]  # one per default horizon: the class default instead
     narx_opts = {**defaults, **opts}
-    train_paths, val_paths, test_paths = _paths(train_paths), _paths(val_paths), _paths(test_paths)
+    train_paths = _paths(train_paths, "training datasets")
+    val_paths, test_paths = _paths(val_paths, "validation datasets"), _paths(test_paths, "test datasets")
     if not train_paths:
         raise InputError("train_paths: no dataset given; expected at least one Parquet file")
     out_dir = Path(out_dir)
     train_sets = [read_ident_dataset(p, inputs, output) for p in train_paths]
     val_sets = [read_ident_dataset(p, inputs, output) for p in val_paths]
     test_sets = [read_ident_dataset(p, inputs, output) for p in test_paths]
+    _label(train_sets, reserved=("train",))  # reported as train:<label>
+    _label(val_sets + test_sets, reserved=("train",))
 
-    t0 = time.perf_counter()
-    try:
-        arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"])
-        arx.fit([d.data for d in train_sets])
-        narx = NarxModel(**narx_opts)
-        narx.fit([d.data for d in train_sets], [d.data for d in val_sets] or None, progress=progress)
-    except IdentError as exc:
-        raise InputError(str(exc)) from None
-    train_wall_s = time.perf_counter() - t0
+    # numpy's BLAS on the training's threads: the same bits on every machine and executor
+    with blas_threads(int(narx_opts["n_threads"])):
+        t0 = time.perf_counter()
+        try:
+            arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"])
+            arx.fit([d.data for d in train_sets])
+            narx = NarxModel(**narx_opts)
+            narx.fit([d.data for d in train_sets], [d.data for d in val_sets] or None, progress=progress)
+        except IdentError as exc:
+            raise InputError(str(exc)) from None
+        train_wall_s = time.perf_counter() - t0
 
-    groups: dict[str, list[_Dataset]] = {"train": train_sets}
-    if len(train_sets) > 1:
-        for name, d in zip(_unique_names(train_sets, {"train"}), train_sets):
-            groups[f"train:{name}"] = [d]
-    for name, d in zip(_unique_names(val_sets + test_sets, set(groups)), val_sets + test_sets):
-        groups[name] = [d]
+        groups: dict[str, list[_Dataset]] = {"train": train_sets}
+        roles = {"train": "train"}
+        if len(train_sets) > 1:
+            for d in train_sets:
+                groups[f"train:{d.label}"], roles[f"train:{d.label}"] = [d], "train"
+        for role, sets in (("validation", val_sets), ("test", test_sets)):
+            for d in sets:
+                groups[d.label], roles[d.label] = [d], role
 
-    provenance = {
-        "datasets": [d.provenance("train") for d in train_sets]
-        + [d.provenance("validation") for d in val_sets] + [d.provenance("test") for d in test_sets],
-        "options": {"inputs": list(inputs), "output": output, **narx_opts},
-    }
-    with staged_output(out_dir, owned=("linear", "narx", "metrics.json", "figures", FMU_FILE)) as tmp:
-        fig_dir = tmp / "figures" if make_figures else None
-        models = {"linear": arx, "narx": narx}
-        metrics, figures = _metrics_for(models, groups, fig_dir)
-        for key, model in models.items():
-            save_model(model, tmp / key, provenance)
-        doc = {
-            **metrics,
-            "train_wall_s": train_wall_s,
-            "structure": {key: m.structure() for key, m in models.items()},
-            "datasets": provenance["datasets"],
-            "best_check": narx.history_.get("best"),
-            "figures": figures,
+        provenance = {
+            "datasets": [d.provenance("train", out_dir) for d in train_sets]
+            + [d.provenance("validation", out_dir) for d in val_sets]
+            + [d.provenance("test", out_dir) for d in test_sets],
+            "options": {"inputs": list(inputs), "output": output, **narx_opts},
         }
-        write_json(tmp / "metrics.json", _clean(doc))
+        with staged_output(out_dir, owned=("linear", "narx", "metrics.json", METRICS_CSV, "figures", FMU_FILE)) as tmp:
+            fig_dir = tmp / "figures" if make_figures else None
+            models = {"linear": arx, "narx": narx}
+            metrics, figures = _metrics_for(models, groups, fig_dir)
+            for key, model in models.items():
+                save_model(model, tmp / key, provenance)
+            doc = {
+                **metrics,
+                "train_wall_s": train_wall_s,
+                "structure": {key: m.structure() for key, m in models.items()},
+                "datasets": provenance["datasets"],
+                "best_check": narx.history_.get("best"),
+                "figures": figures,
+            }
+            write_json(tmp / "metrics.json", _clean(doc))
+            (tmp / METRICS_CSV).write_text(metrics_table(metrics, groups, roles, out_dir))
     return _clean(doc)
+
+
+_CSV_METRICS = ("fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples")
+
+
+def metrics_table(metrics: dict, groups: dict[str, list[_Dataset]], roles: dict[str, str], root: Path) -> str:
+    """``metrics.csv``: one row per model and dataset key of metrics.json, with the dataset's role,
+    source, seed, content hash and path relative to `root` (empty for the pooled ``train`` row of
+    several datasets)."""
+    import csv
+    import io
+
+    text = io.StringIO()
+    writer = csv.writer(text, lineterminator="\n")
+    writer.writerow(["model", "dataset", "role", "source", "seed", *_CSV_METRICS, "content_hash", "path"])
+    for model, blocks in metrics.items():
+        for key, block in blocks.items():
+            group = groups[key]
+            one = group[0] if len(group) == 1 else None
+            info = one.provenance(roles[key], root) if one else {}
+            values = [_csv_value(block.get(m)) for m in _CSV_METRICS]
+            writer.writerow([model, key, roles[key], info.get("source") or "", _csv_value(info.get("seed")),
+                             *values, info.get("content_hash") or "", info.get("path") or ""])
+    return text.getvalue()
+
+
+def _csv_value(value) -> str:
+    if value is None or (isinstance(value, float) and not np.isfinite(value)):
+        return ""
+    return repr(float(value)) if isinstance(value, (float, np.floating)) else str(value)
 
 
 def _clean(obj):
@@ -331,34 +382,37 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True) -> dict:
     -------
     dict
         The content of ``metrics.json``: per model (``linear``, ``narx``) and dataset name the
-        spec's metrics, the structure and the training wall time recorded with the model.
+        spec's metrics, the structure, the datasets (paths relative to `out_dir`) and the
+        evaluation's wall time; ``metrics.csv`` beside it has one row per model and dataset.
     """
     models = _load_models(model_dir)
     if Path(out_dir).resolve() == Path(model_dir).resolve():
         raise InputError(f"{out_dir}: is the model directory; expected another output directory "
                          "(evaluate would replace the training metrics.json)")
     ref = next(iter(models.values()))
-    paths = _paths(data_paths)
+    paths = _paths(data_paths, "datasets to evaluate on")
     if not paths:
         raise InputError("data_paths: no dataset given; expected at least one Parquet file")
     sets = [read_ident_dataset(p, ref.input_names_, ref.output_name_) for p in paths]
-    t0 = time.perf_counter()
-    groups = {name: [d] for name, d in zip(_unique_names(sets, set()), sets)}
-    with staged_output(out_dir, owned=("metrics.json", "figures")) as tmp:
-        try:
-            metrics, figs = _metrics_for(models, groups, tmp / "figures" if figures else None)
-        except IdentError as exc:
-            raise InputError(str(exc)) from None
-        doc = {
-            **metrics,
-            "structure": {k: m.structure() for k, m in models.items()},
-            "train_wall_s": getattr(models.get("narx", ref), "fit_wall_s_", None),
-            "model_dir": str(model_dir),
-            "datasets": [d.provenance("evaluation") for d in sets],
-            "figures": figs,
-        }
-        doc["wall_s"] = time.perf_counter() - t0
-        write_json(tmp / "metrics.json", _clean(doc))
+    _label(sets)
+    with blas_threads(int(getattr(models.get("narx", ref), "n_threads", 1) or 1)):  # as the training had it
+        t0 = time.perf_counter()
+        groups = {d.label: [d] for d in sets}
+        with staged_output(out_dir, owned=("metrics.json", METRICS_CSV, "figures")) as tmp:
+            try:
+                metrics, figs = _metrics_for(models, groups, tmp / "figures" if figures else None)
+            except IdentError as exc:
+                raise InputError(str(exc)) from None
+            doc = {
+                **metrics,
+                "structure": {k: m.structure() for k, m in models.items()},
+                "model_dir": relative_path(model_dir, out_dir),
+                "datasets": [d.provenance("evaluation", out_dir) for d in sets],
+                "figures": figs,
+            }
+            doc["wall_s"] = time.perf_counter() - t0
+            write_json(tmp / "metrics.json", _clean(doc))
+            (tmp / METRICS_CSV).write_text(metrics_table(metrics, groups, {k: "evaluation" for k in groups}, out_dir))
     return _clean(doc)
 
 

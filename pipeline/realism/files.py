@@ -91,7 +91,7 @@ def realism_job(paths, out_dir=None) -> dict:
     Returns
     -------
     dict
-        ``files`` (list of ``{"name", "path"}``), ``realism`` (name -> trip / dynamics /
+        ``files`` (list of ``{"name", "path"}``; with `out_dir` the paths are relative to it), ``realism`` (name -> trip / dynamics /
         human), ``figures`` (file names written, empty without ``out_dir``). Names are unique
         (a repeated name gets ``-2``, ``-3``, ...). The same dict is realism.json.
 
@@ -112,9 +112,11 @@ def realism_job(paths, out_dir=None) -> dict:
         "figures": [],
     }
     if out_dir is not None:
-        from pipeline.outputs import staged_output, write_json
+        from pipeline.outputs import relative_path, staged_output, write_json
         from pipeline.realism.plots import safd_figure
 
+        for item in result["files"]:  # realism.json: where the files are, relative to its folder
+            item["path"] = relative_path(item["path"], out_dir)
         with staged_output(out_dir) as stage:
             figure = safd_figure([(tr.name, tr.t_s, tr.speed_mps) for tr in traces], stage)
             result["figures"] = [figure.name]

@@ -130,7 +130,7 @@ def test_rerun_into_the_same_directory_leaves_one_run(files, tmp_path):
     train([files[0]], [], out, **QUICK)
     assert (out / "figures").is_dir()
     doc = train([files[0]], [], out, figures=False, **{**QUICK, "units": 2})
-    assert sorted(p.name for p in out.iterdir()) == ["linear", "metrics.json", "narx"]
+    assert sorted(p.name for p in out.iterdir()) == ["linear", "metrics.csv", "metrics.json", "narx"]
     assert json.loads((out / "narx" / "model.json").read_text())["structure"]["units"] == 2
     assert doc["figures"] == []
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m"]

@@ -53,13 +53,13 @@ cycles = ["artemis-urban"]
 [[job]]
 kind = "coverage"
 name = "cov"
-datasets = ["lap", "cyc"]
+data = ["lap", "cyc"]
 options = {{figures = false}}
 
 [[job]]
 kind = "train"
 name = "model"
-train = ["lap/*/seed=0", "lap/*/seed=1"]
+data = ["lap/*/seed=0", "lap/*/seed=1"]
 val = ["cyc"]
 options = {TINY_NARX}
 
@@ -67,7 +67,7 @@ options = {TINY_NARX}
 kind = "evaluate"
 name = "eval"
 model = "model"
-datasets = ["lap/*/seed=2"]
+data = ["lap/*/seed=2"]
 figures = false
 """
 
@@ -118,7 +118,8 @@ def test_dataset_jobs_on_two_workers_match_single_runs(local_run, small_scenario
         assert rec["outputs"]["dataset"]["hash"] == single["dataset_hash"]
         assert rec["outputs"]["trace"]["hash"] == single["trace_hash"]
         path = out / rec["outputs"]["dataset"]["path"]
-        assert path.parent.name == f"seed={seed}" and path.parent.parent.name == "source=small_loop"
+        assert path.relative_to(out / "datasets").parts[:-1] == (
+            "source=small_loop", f"seed={seed}", "vehicle=leaf_2011", "regen=false", "job=lap")
         assert read_metadata(path)["content_hash"] == single["dataset_hash"]
     single = cycle("artemis-urban", tmp_path / "cyc")
     assert manifest["jobs"]["cyc/artemis-urban/seed=0"]["outputs"]["dataset"]["hash"] == single["dataset_hash"]
@@ -143,7 +144,7 @@ def test_batch_folder_reads_as_one_hive_partitioned_dataset(local_run):
     for rec in manifest["jobs"].values():
         if "dataset" in rec["outputs"]:
             path = rec["outputs"]["dataset"]["path"]
-            source, seed = re.match(r"datasets/source=([^/]+)/seed=(\d+)/", path).groups()
+            source, seed = re.match(r"datasets/source=([^/]+)/seed=(\d+)/vehicle=leaf_2011/regen=false/job=", path).groups()
             samples[(source, int(seed))] = rec["summary"]["samples"]
     assert sorted(samples) == [("artemis-urban", 0), ("small_loop", 0), ("small_loop", 1), ("small_loop", 2)]
     frame = pd.read_parquet(out / "datasets")
@@ -207,7 +208,7 @@ cycles = ["hill.csv"]
 [[job]]
 kind = "coverage"
 name = "cov"
-datasets = ["lap", "cyc"]
+data = ["lap", "cyc"]
 options = {{figures = false}}
 
 [[job]]
@@ -318,17 +319,18 @@ seeds = [5]
 
 
 @pytest.mark.parametrize("jobs, message", [
-    ('[[job]]\nkind = "coverage"\nname = "cov"\ndatasets = ["nothing*"]\n', "matches no generate or cycle job"),
+    ('[[job]]\nkind = "coverage"\nname = "cov"\ndata = ["nothing*"]\n', "data reference 'nothing*' matches no"),
     ('[[job]]\nkind = "generate"\nname = "lap"\nscenarios = ["rwd_loop"]\nfill_gaps = "cov"\n'
-     '[[job]]\nkind = "coverage"\nname = "cov"\ndatasets = ["lap"]\n', "depends on itself"),
+     '[[job]]\nkind = "coverage"\nname = "cov"\ndata = ["lap"]\n', "depends on itself"),
     ('[[job]]\nkind = "cycle"\nname = "cyc"\ncycles = ["artemis-urban"]\nseed = 1\n', "key 'seed' unknown"),
     ('[[job]]\nkind = "cycle"\nname = "a"\ncycles = ["artemis-urban"]\n'
      '[[job]]\nkind = "cycle"\nname = "a"\ncycles = ["artemis-rural"]\n', "already used"),
     ('[[job]]\nkind = "cycle"\nname = "a"\ncycles = ["artemis-urban"]\n'
-     '[[job]]\nkind = "evaluate"\nname = "e"\nmodel = "a"\ndatasets = ["a"]\n', "expected jobs of kind train"),
-    ('[[job]]\nkind = "train"\nname = "m"\ntrain = ["x.parquet"]\n', "not found"),
-    ('[[job]]\nkind = "coverage"\nname = "c"\ndatasets = ["x.parquet"]\noptions = {bins = 3}\n',
+     '[[job]]\nkind = "evaluate"\nname = "e"\nmodel = "a"\ndata = ["a"]\n', "expected jobs of kind train"),
+    ('[[job]]\nkind = "train"\nname = "m"\ndata = ["x.parquet"]\n', "data file 'x.parquet' not found"),
+    ('[[job]]\nkind = "coverage"\nname = "c"\ndata = ["x.parquet"]\noptions = {bins = 3}\n',
      "options.bins unknown"),
+    ('[[job]]\nkind = "train"\nname = "m"\ndata = ["x.parquet"]\ntrain = ["y.parquet"]\n', "both 'train' and 'data'"),
     ('[[job]]\nkind = "sweep"\nname = "s"\n', "kind = 'sweep'"),
     ('[[job]]\nkind = "cycle"\nname = "c"\ncycles = ["a.csv"]\ncsv = {delimiter = ";"}\n',
      "csv.delimiter unknown"),
@@ -356,7 +358,7 @@ vehicles = ["leaf_2011", "compact_150kw"]
 [[job]]
 kind = "coverage"
 name = "all"
-datasets = ["*"]
+data = ["*"]
 
 [[job]]
 kind = "coverage"
@@ -369,6 +371,8 @@ datasets = ["laps/*/compact_150kw"]
     assert batch.jobs["all"].deps == tuple(laps)  # a glob takes the jobs of the kinds that fit
     assert batch.jobs["cov"].deps == (laps[1], laps[3])
     assert batch.order[:4] == tuple(laps) and batch.out_dir == (tmp_path / "x_out").resolve()
+    # the older spelling is read, with a note naming the file, the job and the key to write
+    assert batch.notes == (f"{tmp_path / 'x.toml'}: job[2] 'cov': key 'datasets' is deprecated; write 'data'",)
 
 
 def test_cli_batch_exit_status_names_the_failed_job(tmp_path, capsys):

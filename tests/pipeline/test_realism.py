@@ -203,7 +203,7 @@ def test_realism_job_writes_json_and_safd(tmp_path):
                       parse_constant=lambda c: pytest.fail(f"{c} in JSON"))
     assert data == json.loads(json.dumps(result))
     assert set(data) == {"files", "realism", "figures"}
-    assert data["files"] == [{"name": "demo_lap", "path": str(p)}]
+    assert data["files"] == [{"name": "demo_lap", "path": "../dataset.parquet"}]  # relative to out
     assert set(data["realism"]["demo_lap"]) == {"trip", "dynamics", "human"}
     assert set(data["realism"]["demo_lap"]["dynamics"]) == {"urban", "rural", "motorway"}
     assert (out / "safd.png").stat().st_size > 0 and data["figures"] == ["safd.png"]

@@ -92,7 +92,7 @@ def test_small_loop_full_lap_in_a_lean_worker(small_scenario):
 
 def test_generate_cli_writes_and_reports(tmp_path, capsys):
     assert main(["generate", "--scenario", "rwd_loop", "--seed", "2", "--out", str(tmp_path / "o"),
-                 "--duration", "60"]) == 0
+                 "--duration-s", "60"]) == 0
     out = capsys.readouterr().out
     assert "trace.parquet" in out and "samples: 600" in out
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["dataset.parquet", "summary.json", "sumo",

@@ -1,0 +1,70 @@
+"""The command line's manners: a version, help on every option, one spelling per option (the
+batch file's keys with "-" for "_"), older spellings read with a note, progress bars that end
+at what was asked for."""
+
+import argparse
+import re
+
+import pytest
+
+from pipeline.cli import DEPRECATED_OPTIONS, _lap_progress, build_parser, main
+
+
+def _subparsers(parser: argparse.ArgumentParser, path=()):
+    yield path, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, child in action.choices.items():
+                yield from _subparsers(child, path + (name,))
+
+
+def test_version_and_help_on_every_option(capsys):
+    with pytest.raises(SystemExit) as done:
+        main(["--version"])
+    assert done.value.code == 0 and re.fullmatch(r"evtorque \d+\.\d+\.\d+\S*\n", capsys.readouterr().out)
+    missing = [f"{' '.join(path) or 'evtorque'} {action.option_strings or action.dest}"
+               for path, parser in _subparsers(build_parser()) for action in parser._actions
+               if not isinstance(action, argparse._SubParsersAction)
+               and action.help in (None, "", argparse.SUPPRESS)]
+    assert missing == []
+
+
+def test_one_spelling_per_option_as_the_batch_file_and_the_library_spell_it():
+    parser = build_parser()
+    commands = dict(_subparsers(parser))
+    generate, coverage = commands[("generate",)], commands[("coverage",)]
+    assert generate.parse_args(["--scenario", "x", "--seed", "1", "--out", "o", "--duration-s", "60"]).duration_s == 60
+    args = coverage.parse_args(["d.parquet", "--out", "o", "--pedal-bin-pct", "2.5", "--min-dwell-samples", "4"])
+    assert (args.pedal_bin_pct, args.min_dwell_samples) == (2.5, 4)
+    from pipeline.coverage.analysis import coverage as coverage_fn
+    import inspect
+
+    keywords = set(inspect.signature(coverage_fn).parameters)
+    flags = {a.dest for a in coverage._actions if a.option_strings and a.dest not in ("help", "out")}
+    assert flags <= keywords  # the CLI names are the library's (and the batch options')
+
+
+def test_older_spellings_work_with_a_note(tmp_path, capsys, small_scenario):
+    assert set(DEPRECATED_OPTIONS) == {"--duration", "--pedal-bin", "--omega-bin", "--torque-bin", "--min-dwell"}
+    assert main(["generate", "--scenario", str(small_scenario), "--seed", "0", "--out", str(tmp_path / "g"),
+                 "--duration", "20"]) == 0
+    captured = capsys.readouterr()
+    assert "note: option --duration is deprecated; write --duration-s" in captured.err
+    assert "samples: 200" in captured.out
+
+
+def test_the_progress_bar_of_a_short_run_ends_at_its_duration(small_scenario):
+    bar, update = _lap_progress(str(small_scenario), 600.0)
+    try:
+        assert bar.total == 600  # seconds of simulated time
+        update(300.0, 4000.0)
+        assert bar.n == 300
+        update(600.0, 8000.0)
+        assert bar.n == bar.total
+    finally:
+        bar.close()
+    bar, update = _lap_progress(str(small_scenario))  # the whole lap: metres of the route
+    try:
+        assert bar.total > 10_000
+    finally:
+        bar.close()
