@@ -18,7 +18,7 @@ import numpy as np
 from safetensors.numpy import load_file, save_file
 
 from ident.errors import ModelFormatError, NotFittedError
-from ident.files import make_temp_dir
+from ident.files import make_temp_dir, ordinary_mode
 from ident.models import ArxModel, NarxModel, RegressorModel
 from ident.network import NetParams
 from ident.regressors import Orders, Scaler
@@ -112,6 +112,7 @@ def save_model(model: RegressorModel, directory, provenance: dict | None = None)
         if isinstance(model, NarxModel):
             tensors.update({f"arx.{k}": v for k, v in model.arx_params_.arrays().items()})
         save_file(tensors, str(tmp / WEIGHTS_FILE), metadata={"format": FORMAT_NAME})
+        ordinary_mode(tmp / WEIGHTS_FILE)  # safetensors writes 0600
         prov = dict(provenance or {})
         if isinstance(model, NarxModel):
             prov.setdefault("seed", model.seed)

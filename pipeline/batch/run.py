@@ -256,8 +256,9 @@ class _Run:
             self._emit(name, "running", worker_pid=pid, worker=rest[0] if rest else None, attempt=len(starts) or None)
         elif kind == "worker-lost":
             address = name
-            running = [job for job in self.inflight
-                       if (ledger_starts(self.run_dir, self.batch.jobs[job].slug) or [{}])[-1].get("address") == address]
+            running = [job for job in self.inflight  # started there (and maybe already again elsewhere)
+                       if any(s.get("address") == address
+                              for s in ledger_starts(self.run_dir, self.batch.jobs[job].slug))]
             for job in running or [""]:
                 self._emit(job, "worker-lost", worker=f"{address} ({pid})" if pid and pid != address else address)
 

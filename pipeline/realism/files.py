@@ -91,7 +91,8 @@ def realism_job(paths, out_dir=None) -> dict:
     Returns
     -------
     dict
-        ``files`` (list of ``{"name", "path"}``; with `out_dir` the paths are relative to it), ``realism`` (name -> trip / dynamics /
+        ``files`` (list of ``{"name", "path"}``; with `out_dir` the paths are relative to it),
+        ``realism`` (name -> trip / dynamics /
         human), ``figures`` (file names written, empty without ``out_dir``). Names are unique
         (a repeated name gets ``-2``, ``-3``, ...). The same dict is realism.json.
 

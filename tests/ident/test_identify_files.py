@@ -167,3 +167,22 @@ def test_held_out_datasets_are_reported_but_never_choose_the_weights(trained, fi
     assert held["best_check"] == again["best_check"]
     roles = [d["role"] for d in held["datasets"]]
     assert roles == ["train", "validation", "test"]
+
+
+def test_outputs_have_the_umask_mode_not_tempfile_privacy(files, tmp_path):
+    """Model, evaluation and export outputs are written under temporary names (0700 folders, 0600
+    files from tempfile) and renamed: renamed into place they carry the umask's mode."""
+    import os
+    import stat
+
+    old = os.umask(0o027)
+    try:
+        train([files[0]], [files[1]], tmp_path / "m", **QUICK)
+        evaluate(tmp_path / "m", [files[1]], tmp_path / "e")
+        export(tmp_path / "m", "c", tmp_path / "x" / "torque.c")
+    finally:
+        os.umask(old)
+    modes = {str(p.relative_to(tmp_path)): stat.S_IMODE(p.stat().st_mode) for p in tmp_path.rglob("*")
+             if p.parent != tmp_path or p.name in ("m", "e", "x")}
+    assert modes and {p: m for p, m in modes.items() if m != (0o750 if (tmp_path / p).is_dir() else 0o640)} == {}
+    assert {"m/narx", "m/narx/model.json", "e/figures", "x/torque.c"} <= set(modes)

@@ -144,7 +144,8 @@ def test_batch_folder_reads_as_one_hive_partitioned_dataset(local_run):
     for rec in manifest["jobs"].values():
         if "dataset" in rec["outputs"]:
             path = rec["outputs"]["dataset"]["path"]
-            source, seed = re.match(r"datasets/source=([^/]+)/seed=(\d+)/vehicle=leaf_2011/regen=false/job=", path).groups()
+            source, seed = re.match(r"datasets/source=([^/]+)/seed=(\d+)/vehicle=leaf_2011/regen=false/job=",
+                                    path).groups()
             samples[(source, int(seed))] = rec["summary"]["samples"]
     assert sorted(samples) == [("artemis-urban", 0), ("small_loop", 0), ("small_loop", 1), ("small_loop", 2)]
     frame = pd.read_parquet(out / "datasets")
@@ -152,13 +153,64 @@ def test_batch_folder_reads_as_one_hive_partitioned_dataset(local_run):
     assert {(str(s), int(n)): int(c) for (s, n), c in counts.items()} == samples
     table = pads.dataset(out / "datasets", format="parquet", partitioning="hive").to_table()
     assert table.num_rows == sum(samples.values()) and {"source", "seed", "torque_nm"} <= set(table.column_names)
+    # the partitions say what made each row: the vehicle, regen and the batch entry too
+    assert set(frame["vehicle"].astype(str)) == {"leaf_2011"} and set(frame["regen"].astype(str)) == {"false"}
+    assert dict(frame.groupby("job", observed=True).size()) == {"cyc": samples[("artemis-urban", 0)],
+                                                                "lap": sum(n for (s, _), n in samples.items()
+                                                                           if s == "small_loop")}
+    assert read_metadata(next((out / "datasets").rglob("*.parquet")))["kind"] == "dataset"
     import dask.dataframe as dd
 
     lazy = dd.read_parquet(out / "datasets")
     got = lazy.groupby(["source", "seed"], observed=True)["torque_nm"].max().compute()
     expected = frame.groupby(["source", "seed"], observed=True)["torque_nm"].max()
     np.testing.assert_array_equal(got.sort_index().to_numpy(), expected.sort_index().to_numpy())
+    # road_class is a plain string column: the lazy frame's schema is its result's (no categories
+    # to learn first), and grouping by it gives what pandas gives
+    assert pd.api.types.is_string_dtype(lazy.dtypes["road_class"])
+    by_class = lazy.groupby("road_class")["torque_nm"].count().compute().sort_index()
+    assert by_class.to_dict() == frame.groupby("road_class")["torque_nm"].count().sort_index().to_dict()
+    assert "cycle" in by_class.index and set(by_class.index) <= {"urban", "suburban", "highway", "cycle"}
     # polars and DuckDB read the same layout (hive partitions); they are not installed here
+
+
+def test_coverage_train_and_evaluate_take_the_batch_folder_and_globs(local_run, tmp_path):
+    from pipeline.coverage.analysis import coverage
+    from pipeline.jobs.identify import evaluate, train
+
+    manifest, out, _ = local_run
+    folder = coverage([out / "datasets"], tmp_path / "cov", figures=False)
+    whole = coverage([out], tmp_path / "cov_all", figures=False)  # the batch folder: its datasets, no traces
+    files = sorted(rec["outputs"]["dataset"]["path"] for rec in manifest["jobs"].values() if "dataset" in rec["outputs"])
+    assert sorted((tmp_path / "cov" / d["path"]).resolve() for d in folder["datasets"]) == sorted(
+        (out / f).resolve() for f in files)  # relative to coverage.json's folder
+    assert [d["name"] for d in whole["datasets"]] == [d["name"] for d in folder["datasets"]]
+    assert sorted(d["name"] for d in folder["datasets"]) == ["artemis-urban/seed=0", "small_loop/seed=0",
+                                                            "small_loop/seed=1", "small_loop/seed=2"]
+    laps = str(out / "datasets" / "source=small_loop" / "seed=[01]")
+    model = train([laps], [out / "datasets" / "source=artemis-urban"], tmp_path / "m", figures=False,
+                  **{"units": 2, "one_step_iters": 20, "horizons": [20], "free_run_iters": 3, "check_every": 5})
+    assert set(model["narx"]) == {"train", "train:small_loop/seed=0", "train:small_loop/seed=1",
+                                  "artemis-urban/seed=0"}
+    doc = json.loads((tmp_path / "m" / "metrics.json").read_text())
+    assert all(not Path(d["path"]).is_absolute() for d in doc["datasets"])
+    assert (tmp_path / "m" / Path(doc["datasets"][0]["path"])).resolve() == next(
+        (out / "datasets" / "source=small_loop" / "seed=0").rglob("*.parquet")).resolve()
+    ev = evaluate(tmp_path / "m", [str(out / "datasets" / "**" / "seed=2" / "**" / "*.parquet")], tmp_path / "e",
+                  figures=False)
+    assert set(ev["narx"]) == {"small_loop/seed=2"} and "train_wall_s" not in ev
+    rows = (tmp_path / "e" / "metrics.csv").read_text().splitlines()
+    assert rows[0].split(",")[:5] == ["model", "dataset", "role", "source", "seed"]
+    assert [r.split(",")[:5] for r in rows[1:]] == [["linear", "small_loop/seed=2", "evaluation", "small_loop", "2"],
+                                                    ["narx", "small_loop/seed=2", "evaluation", "small_loop", "2"]]
+    fit = float(rows[2].split(",")[5])
+    assert fit == ev["narx"]["small_loop/seed=2"]["fit_sim_pct"]
+    train_rows = (tmp_path / "m" / "metrics.csv").read_text().splitlines()[1:]
+    assert len(train_rows) == 2 * 4 and {r.split(",")[2] for r in train_rows} == {"train", "validation"}
+    with pytest.raises(InputError, match=r"nothing\*\.parquet: the pattern matches no file"):
+        coverage([str(tmp_path / "nothing*.parquet")], tmp_path / "c2")
+    with pytest.raises(InputError, match=r"no evtorque dataset in this folder"):
+        coverage([tmp_path / "e"], tmp_path / "c3")
 
 
 def test_same_batch_on_a_dask_local_cluster_gives_the_same_hashes(local_run, small_scenario, tmp_path):
@@ -389,3 +441,62 @@ def test_cli_batch_exit_status_names_the_failed_job(tmp_path, capsys):
     captured = capsys.readouterr()
     assert "missing.nod.xml" in captured.err and "bad" in captured.err
     assert "1 done" in captured.out and "1 failed" in captured.out
+
+
+def _kill_batch(scenario: Path) -> str:
+    return f"""
+[[job]]
+kind = "generate"
+name = "short"
+scenarios = [{json.dumps(str(scenario))}]
+seeds = {{first = 0, count = 4}}
+duration_s = 60
+
+[[job]]
+kind = "generate"
+name = "long"
+scenarios = [{json.dumps(str(scenario))}]
+seeds = [9]
+duration_s = 900
+"""
+
+
+def test_a_dask_worker_killed_mid_batch_costs_one_rerun_of_its_job_and_nothing_else(small_scenario, tmp_path):
+    """A LocalCluster of two nanny-watched workers; the worker running the long lap is killed
+    (SIGKILL) once its job has started: that job runs again elsewhere and is counted, the finished
+    ones are neither rerun nor rewritten, the lost worker is named, and the bytes are the local pool's."""
+    from distributed import LocalCluster
+
+    batch = _batch(tmp_path, "kill.toml", _kill_batch(small_scenario))
+    victim, killed, events = "long/small_loop/seed=9", {}, []
+    written: dict[str, tuple] = {}  # path -> (inode, mtime) of every finished dataset when the victim is killed
+
+    def progress(event):
+        events.append(event)
+        if event.job == victim and event.status == "running" and not killed and event.worker_pid:
+            for path in (tmp_path / "out" / "datasets").rglob("*.parquet"):
+                stat = path.stat()
+                written[str(path)] = (stat.st_ino, stat.st_mtime_ns)
+            killed.update(pid=event.worker_pid, worker=event.worker)
+            os.kill(event.worker_pid, signal.SIGKILL)
+
+    with LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        manifest = run_batch(batch, scheduler=cluster.scheduler_address, out_dir=tmp_path / "out", progress=progress)
+    assert killed, "the long lap never reported running"
+    assert manifest["status"] == "done", _errors(manifest)
+    rec = manifest["jobs"][victim]
+    assert rec["attempts"] == 2 and [w["pid"] for w in rec["workers"]][0] == killed["pid"]
+    assert rec["workers"][1]["pid"] != killed["pid"] and rec["workers"][0]["address"] == killed["worker"]
+    assert all(r["attempts"] == 1 and len(r["workers"]) == 1 for n, r in manifest["jobs"].items() if n != victim)
+    lost = [e for e in events if e.status == "worker-lost"]
+    assert lost and lost[0].worker.startswith(killed["worker"]) and lost[0].job == victim
+    again = [e for e in events if e.job == victim and e.status == "running" and e.attempt == 2]
+    assert again and again[0].worker_pid != killed["pid"]
+    # the finished jobs were not run again: their files are the very files written before the kill
+    assert written and all(
+        (Path(p).stat().st_ino, Path(p).stat().st_mtime_ns) == stamp for p, stamp in written.items())
+    _assert_folder_matches_manifest(tmp_path / "out", manifest)
+    local = run_batch(batch, workers=2, out_dir=tmp_path / "local")
+    assert _hashes(local) == _hashes(manifest)
+    assert not (tmp_path / "out" / ".batch.lock").exists() and not (tmp_path / "out" / ".tmp").exists()

@@ -1,6 +1,8 @@
 """SUMO's own files: plain `sumo` (no libsumo, no TraCI, no evtorque) runs a built scenario and
 replays a generated lap from the files alone."""
 
+import os
+import stat
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -47,6 +49,9 @@ def test_a_built_scenario_opens_in_plain_sumo(small_scenario, tmp_path):
     built = build_scenario(load_scenario(small_scenario))
     cfg = built.net_path.parent / "small_loop.sumocfg"
     assert cfg.is_file() and (built.net_path.parent / "small_loop.rou.xml").is_file()
+    mask = os.umask(0)
+    os.umask(mask)
+    assert stat.S_IMODE(built.net_path.parent.stat().st_mode) == 0o777 & ~mask  # not tempfile's 0700
     ego = _sumo_fcd(cfg, tmp_path, "--end", "120")
     edges = [e["id"] for e in built.route_info()["edges"]]
     assert ego["lane"].iloc[0].rsplit("_", 1)[0] == edges[0]  # it departs on the lap's first edge
