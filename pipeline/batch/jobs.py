@@ -119,7 +119,7 @@ def run_job(task: dict) -> dict:
         return recorded
     starts = _record_start(ledger, task["name"])
     if len(starts) > MAX_STARTS:
-        where = ", ".join(_worker_label(s) for s in starts[:-1])
+        where = ", ".join(worker_label(s) for s in starts[:-1])
         return {"error": f"WorkerDied: the job's worker died {len(starts) - 1} times ({where}); not run again",
                 "traceback": None, "outputs": {}, "summary": {}, "wall_s": 0.0, "worker": _worker_info()}
     result = {"error": None, "traceback": None, "outputs": {}, "summary": {}}
@@ -195,7 +195,7 @@ def _worker_identity() -> dict:
     return info
 
 
-def _worker_label(start: dict) -> str:
+def worker_label(start: dict) -> str:
     return start.get("address") or f"{start.get('host')} pid {start.get('pid')}"
 
 

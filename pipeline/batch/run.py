@@ -44,7 +44,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pipeline.batch.executors import DaskExecutor, LocalExecutor, default_workers, outcome
-from pipeline.batch.jobs import MAX_STARTS, dataset_file_hash, ledger_starts, model_hash
+from pipeline.batch.jobs import MAX_STARTS, dataset_file_hash, ledger_starts, model_hash, worker_label
 from pipeline.batch.manifest import (BAD, CANCELLED, DONE, FAILED, MANIFEST_FILE, OK, SKIPPED, UP_TO_DATE,
                                      exclusive, manifest_doc, now, previous_records, sha256_text, sweep,
                                      write_manifest)
@@ -268,7 +268,7 @@ class _Run:
         if len(starts) < MAX_STARTS:
             self._submit(name, ex)
         else:
-            where = ", ".join(s.get("address") or f"{s.get('host')} pid {s.get('pid')}" for s in starts)
+            where = ", ".join(worker_label(s) for s in starts)
             self._record(name, FAILED, prep=self.prepared[name],
                          error=f"WorkerDied: the job's worker died on each of its {len(starts)} starts ({where})")
 

@@ -36,7 +36,7 @@ def test_every_stage_wrote_its_outputs(short_run):
     on_disk = json.loads((out / "run.json").read_text())
     assert on_disk["lap"]["samples"] == summary["lap"]["samples"] > 1000
     assert set(on_disk["metrics"]) == {"linear", "narx"}
-    assert "artemis-motorway130" in on_disk["metrics"]["narx"]
+    assert "artemis-motorway130/seed=0" in on_disk["metrics"]["narx"]  # <source>/seed=<n>
 
 
 def test_the_fmu_beside_the_model_is_in_run_json_and_the_report(short_run):
