@@ -22,13 +22,14 @@ the run sets through TraCI.
   can express that, so the replay moves the ego where it was and SUMO simulates the traffic
   around it.
 
-``sumo -c sumo/lap.sumocfg`` then runs the very lap. Measured (tests/pipeline/test_sumo_replay.py):
-the ego's x and y within 1 mm and its speed within 1e-4 m/s of trace.parquet at every step but
-the departure one (the fcd-replay device inserts the ego at the lane's speed limit for that one
-step); the background is the same, vehicle for vehicle, until the first vehicle the bubble
-removed on a junction (the replay can end a trip only at an edge: that vehicle lives a few
-steps longer); on the small test loop (seed 0) the ego's leader and its gap were the same for
-the first 790 s, and the ego's leader was the same vehicle 88 % of the lap.
+``sumo -c sumo/lap.sumocfg`` then runs the very lap. Measured (tests/pipeline/test_sumo_replay.py
+checks the first 600 s of the test loop): the ego's x and y within 1 mm and its speed within
+1e-4 m/s of trace.parquet at every step but the departure one (the fcd-replay device inserts the
+ego at the lane's speed limit for that one step); the background is the same, vehicle for
+vehicle, until the first vehicle the bubble removed on a junction (a route file can end a trip
+only at an edge: that vehicle lives a few steps longer), and diverges from there: after 790 s on
+the test loop (seed 0), after 552 s on the default lap (seed 0), whose ego then has the same
+leader at the same gap for 23 % of the lap (within 1 m for 54 %).
 """
 
 from __future__ import annotations

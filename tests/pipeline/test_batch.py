@@ -336,20 +336,7 @@ cycles = ["artemis-urban"]
 
 
 def test_ctrl_c_leaves_no_half_written_file_and_the_run_resumes(small_scenario, tmp_path):
-    batch = _batch(tmp_path, "intr.toml", f"""
-[[job]]
-kind = "generate"
-name = "short"
-scenarios = [{json.dumps(str(small_scenario))}]
-seeds = [0, 1]
-duration_s = 60
-
-[[job]]
-kind = "generate"
-name = "full"
-scenarios = [{json.dumps(str(small_scenario))}]
-seeds = [5]
-""")
+    batch = _batch(tmp_path, "intr.toml", _short_and_long(small_scenario, "[0, 1]", "full", 5))
 
     def interrupt(event):  # Ctrl-C while the full lap is on its way
         if event.job == "full/small_loop/seed=5" and (event.sim_time_s or 0.0) >= 100.0 and event.done == 2:
@@ -443,21 +430,22 @@ def test_cli_batch_exit_status_names_the_failed_job(tmp_path, capsys):
     assert "1 done" in captured.out and "1 failed" in captured.out
 
 
-def _kill_batch(scenario: Path) -> str:
+def _short_and_long(scenario: Path, short_seeds: str, long_name: str, long_seed: int, long_duration: str = "") -> str:
+    """Short generate jobs (60 s of the lap) and one long one (`long_duration`, else the whole lap)."""
     return f"""
 [[job]]
 kind = "generate"
 name = "short"
 scenarios = [{json.dumps(str(scenario))}]
-seeds = {{first = 0, count = 4}}
+seeds = {short_seeds}
 duration_s = 60
 
 [[job]]
 kind = "generate"
-name = "long"
+name = "{long_name}"
 scenarios = [{json.dumps(str(scenario))}]
-seeds = [9]
-duration_s = 900
+seeds = [{long_seed}]
+{long_duration}
 """
 
 
@@ -467,7 +455,8 @@ def test_a_dask_worker_killed_mid_batch_costs_one_rerun_of_its_job_and_nothing_e
     ones are neither rerun nor rewritten, the lost worker is named, and the bytes are the local pool's."""
     from distributed import LocalCluster
 
-    batch = _batch(tmp_path, "kill.toml", _kill_batch(small_scenario))
+    batch = _batch(tmp_path, "kill.toml", _short_and_long(small_scenario, "{first = 0, count = 4}", "long", 9,
+                                                          "duration_s = 900"))
     victim, killed, events = "long/small_loop/seed=9", {}, []
     written: dict[str, tuple] = {}  # path -> (inode, mtime) of every finished dataset when the victim is killed
 
