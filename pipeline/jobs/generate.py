@@ -1,6 +1,7 @@
 """`evtorque generate` and `evtorque cycle`: target speed -> driver + BEV -> dataset files.
 
-generate: a scenario lap in SUMO -> trace.parquet, dataset.parquet, summary.json.
+generate: a scenario lap in SUMO -> trace.parquet, dataset.parquet, summary.json, and sumo/ (the lap
+as SUMO's own files: `pipeline.sumo.replay`).
 cycle: a drive cycle (built-in Artemis-style or CSV) -> dataset.parquet, summary.json.
 """
 
@@ -19,8 +20,9 @@ from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summa
 from pipeline.dataset.io import SEGMENT_COLUMN, write_dataset
 from pipeline.errors import InputError
 from pipeline.limits import check_duration, check_seed
-from pipeline.outputs import check_output_dir, staged_output, write_json, write_table
+from pipeline.outputs import check_output_dir, relative_path, staged_output, write_json, write_table
 from pipeline.scenario.model import build_scenario, resolve_scenario
+from pipeline.sumo.replay import LAP_FOLDER, write_lap_files
 from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
 from vehicle.parameters import DEFAULT_VEHICLE
 
@@ -49,6 +51,15 @@ def _lap_place(trace, df):
         return f"edge {edges[j]!r} ({classes[j]}, {d / 1000:.2f} km into the lap)"
 
     return place
+
+
+def _vehicle_keys(vehicle, params, out_dir) -> dict:
+    """summary.json's vehicle: its name, and the parameter file relative to the output folder if
+    one was given."""
+    keys = {"vehicle": params.name}
+    if vehicle is not None and Path(vehicle).suffix == ".toml":
+        keys["vehicle_file"] = relative_path(vehicle, out_dir)
+    return keys
 
 
 def _realism(df) -> dict | None:
@@ -121,7 +132,8 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         plan = plan_manoeuvres(load_coverage_doc(fill_gaps, vehicle_name=params.name), params, seed=seed)
     built = build_scenario(resolve_scenario(scenario))
     lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
-                     progress=progress, overlap=overlap, plan_source=str(fill_gaps) if fill_gaps else None,
+                     progress=progress, overlap=overlap, out_dir=out_dir,
+                     plan_source=relative_path(fill_gaps, out_dir) if fill_gaps else None,
                      accept_infeasible=accept_infeasible)
     with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary = _write_lap(stage, lap, plots=plots)
@@ -130,7 +142,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     return summary
 
 
-def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source,
+def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source, out_dir,
                accept_infeasible: bool = False) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
     from pipeline.scenario.manoeuvres import ManoeuvrePlan
@@ -146,7 +158,7 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen,
                        ready=lambda: overlap and not warm.is_alive())
     trace, stats, built = run_scenario_trace(built, seed, duration_s=duration_s, progress=progress,
-                                             on_rows=drive, gap_plan=plan,
+                                             on_rows=drive, gap_plan=plan, record_replay=True,
                                              ego_max_speed_mps=round(float(top_speed_mps(params)), 3))
     warm.join()
     sc = built.scenario
@@ -159,7 +171,7 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     summary["road_class_share"] = tsum["road_class_share"]
     if plan is not None:
         summary["gap_filling"] = _manoeuvre_report(plan, stats, summary["duration_s"], plan_source)
-    summary.update(scenario=sc.name, seed=int(seed), vehicle=str(vehicle or DEFAULT_VEHICLE),
+    summary.update(scenario=sc.name, seed=int(seed), **_vehicle_keys(vehicle, params, out_dir),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
     sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
     summary["physics"] = enforce(physics_check(df, target_distance_m=sumo_m, place=_lap_place(trace, df),
@@ -171,7 +183,7 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
               "scenario": json.dumps(sc.config, sort_keys=True, default=str),
               "scenario_sources_hash": built.sources_hash}
     return {"trace": trace, "df": df, "summary": summary, "common": common, "params": params,
-            "regen": regen, "title": f"{sc.name}, seed {seed}"}
+            "regen": regen, "title": f"{sc.name}, seed {seed}", "built": built, "seed": seed, "stats": stats}
 
 
 def _write_lap(stage: Path, lap: dict, *, plots: bool) -> dict:
@@ -180,6 +192,7 @@ def _write_lap(stage: Path, lap: dict, *, plots: bool) -> dict:
         **common, "kind": "sumo-ego-trace", "columns": TRACE_COLUMNS})
     summary["dataset_hash"] = write_dataset(lap["df"], stage / "dataset.parquet",
                                             {**common, "regen": str(bool(lap["regen"]))}, lap["params"])
+    summary["sumo_files"] = write_lap_files(stage / LAP_FOLDER, lap["built"], lap["seed"], lap["trace"], lap["stats"])
     if plots:
         from pipeline.report.figures import dataset_figures
 
@@ -278,7 +291,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     built = build_scenario(resolve_scenario(scenario))
     history = [_round_entry(0, doc)]
     base_s = _base_lap_s(base, built.scenario.name, seed)
-    paths = list(base)
+    paths, final_paths = list(base), list(base)
     with staged_output(out_dir, "rounds", overwrite=overwrite, inputs=inputs + base) as stage:
         for r in range(1, rounds + 1):
             if target_pct is not None and history[-1]["coverage_drivable_pct"] >= target_pct:
@@ -288,7 +301,9 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                     f"coverage {history[-1]['coverage_drivable_pct']:.1f} %")
             plan = plan_manoeuvres(doc, params, seed=seed * 1000 + r)
             lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
-                             progress=None, overlap=overlap, plan_source=str(fill_gaps) if r == 1 else f"round {r - 1}",
+                             progress=None, overlap=overlap, out_dir=Path(out_dir) / f"round_{r}",
+                             plan_source=relative_path(fill_gaps, Path(out_dir) / f"round_{r}") if r == 1
+                             else f"round {r - 1}",
                              accept_infeasible=accept_infeasible)
             rdir = stage / f"round_{r}"
             rdir.mkdir()
@@ -300,9 +315,14 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                                                                      "segments": "manoeuvre stretches"}, params)
             write_json(rdir / "summary.json", lap_summary)
             paths.append(rdir / "dataset.parquet")
+            final_paths.append(Path(out_dir) / f"round_{r}" / "dataset.parquet")
             doc = coverage(paths, rdir / "coverage", vehicle=params, pedal_bin_pct=widths["pedal_pct"],
                            omega_bin_radps=widths["omega_radps"], torque_bin_nm=widths["torque_nm"],
                            min_dwell_samples=doc["min_dwell_samples"], figures=False)
+            # its dataset paths as seen from where the folder will be (not the staging folder)
+            for d, final in zip(doc["datasets"], final_paths):
+                d["path"] = relative_path(final, Path(out_dir) / f"round_{r}" / "coverage")
+            write_json(rdir / "coverage" / "coverage.json", doc)
             entry = _round_entry(r, doc)
             gf = lap_summary["gap_filling"]
             entry.update({k: gf[k] for k in ("events_planned", "events_placed", "events_done", "events_failed",
@@ -316,7 +336,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
 
         figure = coverage_rounds_figure(history, stage / "coverage_rounds.png", target_pct=target_pct)
         summary = {"scenario": built.scenario.name, "seed": int(seed), "vehicle": str(vehicle or DEFAULT_VEHICLE),
-                   "from": str(fill_gaps), "rounds_requested": rounds, "target_pct": target_pct,
+                   "from": relative_path(fill_gaps, out_dir), "rounds_requested": rounds, "target_pct": target_pct,
                    "rounds_done": len(history) - 1, "rounds": history,
                    "target_reached": None if target_pct is None else history[-1]["coverage_drivable_pct"] >= target_pct,
                    "datasets": [e["dataset"] for e in history[1:]], "figures": [figure.name],
@@ -381,7 +401,7 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
         accept_infeasible=accept_infeasible, what=f"cycle {trace.name}")
     summary["realism"] = _realism(df)
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
-                   vehicle=str(vehicle or DEFAULT_VEHICLE), regen=bool(regen),
+                   **_vehicle_keys(vehicle, params, out_dir), regen=bool(regen),
                    cycle_metadata=trace.metadata)
     with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet", {

@@ -8,7 +8,7 @@ import pytest
 
 
 @pytest.mark.parametrize("argv, pattern", [
-    ([], "the following arguments are required: command"),
+    ([], "the following arguments are required: COMMAND"),
     (["cycle", "artemis-urban"], "the following arguments are required: --out"),
     (["generate", "--scenario", "rwd_loop", "--seed", "zero", "--out", "x"], "argument --seed: invalid int value: 'zero'"),
     (["coverage", "a.parquet", "--out", "x", "--bogus"], "unrecognized arguments: --bogus"),

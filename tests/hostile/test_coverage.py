@@ -14,12 +14,12 @@ def _variant(urban_dataset, tmp_path, name, change):
 
 
 @pytest.mark.parametrize("option, value, pattern", [
-    ("--torque-bin", "1e-6", r"a grid of 20 x 44 x 280000000 = 2\.46e\+11 bins; expected at most 2,000,000"),
-    ("--omega-bin", "1e-9", r"bins; expected at most 2,000,000"),
-    ("--pedal-bin", "0", r"pedal_bin_pct: got 0\.0; expected a bin width > 0"),
-    ("--pedal-bin", "nan", r"pedal_bin_pct: got nan; expected a bin width > 0"),
-    ("--torque-bin", "-10", r"torque_bin_nm: got -10\.0; expected a bin width > 0"),
-    ("--min-dwell", "0", r"min_dwell_samples: got 0; expected an integer >= 1"),
+    ("--torque-bin-nm", "1e-6", r"a grid of 20 x 44 x 280000000 = 2\.46e\+11 bins; expected at most 2,000,000"),
+    ("--omega-bin-radps", "1e-9", r"bins; expected at most 2,000,000"),
+    ("--pedal-bin-pct", "0", r"pedal_bin_pct: got 0\.0; expected a bin width > 0"),
+    ("--pedal-bin-pct", "nan", r"pedal_bin_pct: got nan; expected a bin width > 0"),
+    ("--torque-bin-nm", "-10", r"torque_bin_nm: got -10\.0; expected a bin width > 0"),
+    ("--min-dwell-samples", "0", r"min_dwell_samples: got 0; expected an integer >= 1"),
 ])
 def test_bin_sizes(cli, urban_dataset, tmp_path, option, value, pattern):
     cli.refused(pattern, "coverage", urban_dataset, "--out", tmp_path / "cov", option, value, watch=[tmp_path])
@@ -54,8 +54,10 @@ def test_not_parquet_folder_fifo_missing(cli, tmp_path, fifo):
     (tmp_path / "notes.parquet").write_text("these are notes")
     cli.refused(r"notes\.parquet: not a readable Parquet file", "coverage", tmp_path / "notes.parquet",
                 "--out", tmp_path / "cov", watch=[tmp_path])
-    cli.refused(r"is a directory; expected a dataset\.parquet file", "coverage", tmp_path, "--out",
-                tmp_path / "cov", watch=[tmp_path])
+    # a folder is read as a folder of datasets (a batch's, a lap's): here none, and the FIFO in it
+    # is not opened (it would block)
+    cli.refused(r"no evtorque dataset in this folder", "coverage", tmp_path, "--out", tmp_path / "cov",
+                watch=[tmp_path])
     cli.refused(r"pipe\.parquet: is a FIFO \(named pipe\); expected a dataset\.parquet file", "coverage", fifo,
                 "--out", tmp_path / "cov", watch=[tmp_path])
     cli.refused(r"gone\.parquet: no such file", "coverage", tmp_path / "gone.parquet", "--out", tmp_path / "cov",
@@ -81,6 +83,6 @@ def test_earlier_coverage_is_replaced_as_a_whole(cli, urban_dataset, tmp_path):
     out = tmp_path / "cov"
     assert cli("coverage", urban_dataset, "--out", out)[0] == 0
     (out / "stale.png").write_bytes(b"from before")  # a figure an older version wrote
-    code, printed, _ = cli("coverage", urban_dataset, "--out", out, "--pedal-bin", "10")
+    code, printed, _ = cli("coverage", urban_dataset, "--out", out, "--pedal-bin-pct", "10")
     assert code == 0 and not (out / "stale.png").exists()
     assert "coverage.json" in printed

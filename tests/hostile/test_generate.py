@@ -9,7 +9,7 @@ import pytest
 
 from tests.hostile.conftest import edit_toml, snapshot
 
-SHORT = ("--duration", "20")
+SHORT = ("--duration-s", "20")
 
 
 def _gen(scenario, out, *extra, seed="0"):
@@ -27,7 +27,7 @@ def test_seed_out_of_range(cli, small_scenario, tmp_path, seed, pattern):
 @pytest.mark.parametrize("duration", ["nan", "0", "inf", "-5", "1e9"])
 def test_duration_not_a_sane_span(cli, small_scenario, tmp_path, duration):
     cli.refused(r"duration_s: .*; expected simulated seconds in 1\.\.86400",
-                *_gen(small_scenario, tmp_path / "out", "--duration", duration), watch=[tmp_path])
+                *_gen(small_scenario, tmp_path / "out", "--duration-s", duration), watch=[tmp_path])
 
 
 def test_out_is_a_plain_file(cli, small_scenario, tmp_path):
@@ -208,10 +208,10 @@ def weak_car(tmp_path_factory) -> Path:
 def test_a_car_that_cannot_follow_fails_its_physics_check(cli, small_scenario, weak_car, tmp_path):
     line = cli.refused(r"physics check failed: tracking RMSE \d+\.\d+ m/s is above 1 m/s \(worst -\d+\.\d m/s at "
                        r"t=\d+\.\d s, edge '[^']+' \(urban, \d\.\d\d km into the lap\)\)",
-                       *_gen(small_scenario, tmp_path / "out", "--duration", "120", "--vehicle", weak_car),
+                       *_gen(small_scenario, tmp_path / "out", "--duration-s", "120", "--vehicle", weak_car),
                        watch=[tmp_path], code=1)
     assert "--accept-infeasible" in line
-    code, out, err = cli(*_gen(small_scenario, tmp_path / "out", "--duration", "120", "--vehicle", weak_car,
+    code, out, err = cli(*_gen(small_scenario, tmp_path / "out", "--duration-s", "120", "--vehicle", weak_car,
                                "--accept-infeasible"))
     assert code == 0 and "FAILED, accepted" in out and "warning: physics check" in err
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
@@ -227,9 +227,9 @@ def test_earlier_output_is_replaced_as_a_whole_and_the_list_is_what_was_written(
     assert (out / "timeseries.png").is_file()
     code, printed, err = cli(*_gen(small_scenario, out, *SHORT))
     assert code == 0, err
-    assert sorted(p.name for p in out.iterdir()) == ["dataset.parquet", "summary.json", "trace.parquet"]
+    assert sorted(p.name for p in out.iterdir()) == ["dataset.parquet", "summary.json", "sumo", "trace.parquet"]
     listed = sorted(Path(line.split("wrote ", 1)[1]).name for line in printed.splitlines() if "  wrote " in line)
-    assert listed == ["dataset.parquet", "summary.json", "trace.parquet"]  # no stale figure listed
+    assert listed == ["dataset.parquet", "summary.json", "sumo", "trace.parquet"]  # no stale figure listed
     physics = json.loads((out / "summary.json").read_text())["physics"]
     assert physics["ok"] and physics["tracking_rmse_mps"] < 0.5
     # a folder of someone else's files only with --overwrite, and then as a whole
@@ -245,7 +245,7 @@ def test_failed_run_leaves_the_earlier_output_as_it_was(cli, small_scenario, wea
     out = tmp_path / "out"
     assert cli(*_gen(small_scenario, out, *SHORT))[0] == 0
     before = snapshot(out)
-    cli.refused(r"physics check failed", *_gen(small_scenario, out, "--duration", "120", "--vehicle", weak_car),
+    cli.refused(r"physics check failed", *_gen(small_scenario, out, "--duration-s", "120", "--vehicle", weak_car),
                 watch=[tmp_path], code=1)
     assert snapshot(out) == before
 

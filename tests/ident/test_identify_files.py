@@ -130,7 +130,7 @@ def test_rerun_into_the_same_directory_leaves_one_run(files, tmp_path):
     train([files[0]], [], out, **QUICK)
     assert (out / "figures").is_dir()
     doc = train([files[0]], [], out, figures=False, **{**QUICK, "units": 2})
-    assert sorted(p.name for p in out.iterdir()) == ["linear", "metrics.json", "narx"]
+    assert sorted(p.name for p in out.iterdir()) == ["linear", "metrics.csv", "metrics.json", "narx"]
     assert json.loads((out / "narx" / "model.json").read_text())["structure"]["units"] == 2
     assert doc["figures"] == []
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m"]
@@ -182,7 +182,7 @@ def test_a_segmented_dataset_is_one_experiment_per_segment(torque_like_data, tmp
     ds = read_ident_dataset(path)
     assert [p.n_samples for p in ds.parts] == [n // 3, n // 3, n - 2 * (n // 3)]
     np.testing.assert_array_equal(np.concatenate([p.y for p in ds.parts]), data.y)
-    assert ds.provenance("train")["segments"] == 3 and ds.provenance("train")["samples"] == n
+    assert ds.provenance("train", tmp_path)["segments"] == 3 and ds.provenance("train", tmp_path)["samples"] == n
     # the jumps would make one experiment's free run wrong: a model of the parts fits as well as
     # one of the whole file, and the metrics pool the parts
     doc = train([path], [write_dataset(tmp_path / "val.parquet", val, "artemis-urban")], tmp_path / "m", **QUICK)
@@ -190,3 +190,22 @@ def test_a_segmented_dataset_is_one_experiment_per_segment(torque_like_data, tmp
     uneven = write_dataset(tmp_path / "uneven.parquet", data, "rwd_loop", t_s=t)
     with pytest.raises(InputError, match="not evenly spaced"):
         read_ident_dataset(uneven)
+
+
+def test_outputs_have_the_umask_mode_not_tempfile_privacy(files, tmp_path):
+    """Model, evaluation and export outputs are written under temporary names (0700 folders, 0600
+    files from tempfile) and renamed: renamed into place they carry the umask's mode."""
+    import os
+    import stat
+
+    old = os.umask(0o027)
+    try:
+        train([files[0]], [files[1]], tmp_path / "m", **QUICK)
+        evaluate(tmp_path / "m", [files[1]], tmp_path / "e")
+        export(tmp_path / "m", "c", tmp_path / "x" / "torque.c")
+    finally:
+        os.umask(old)
+    modes = {str(p.relative_to(tmp_path)): stat.S_IMODE(p.stat().st_mode) for p in tmp_path.rglob("*")
+             if p.parent != tmp_path or p.name in ("m", "e", "x")}
+    assert modes and {p: m for p, m in modes.items() if m != (0o750 if (tmp_path / p).is_dir() else 0o640)} == {}
+    assert {"m/narx", "m/narx/model.json", "e/figures", "x/torque.c"} <= set(modes)

@@ -53,13 +53,13 @@ cycles = ["artemis-urban"]
 [[job]]
 kind = "coverage"
 name = "cov"
-datasets = ["lap", "cyc"]
+data = ["lap", "cyc"]
 options = {{figures = false}}
 
 [[job]]
 kind = "train"
 name = "model"
-train = ["lap/*/seed=0", "lap/*/seed=1"]
+data = ["lap/*/seed=0", "lap/*/seed=1"]
 val = ["cyc"]
 options = {TINY_NARX}
 
@@ -67,7 +67,7 @@ options = {TINY_NARX}
 kind = "evaluate"
 name = "eval"
 model = "model"
-datasets = ["lap/*/seed=2"]
+data = ["lap/*/seed=2"]
 figures = false
 """
 
@@ -118,7 +118,8 @@ def test_dataset_jobs_on_two_workers_match_single_runs(local_run, small_scenario
         assert rec["outputs"]["dataset"]["hash"] == single["dataset_hash"]
         assert rec["outputs"]["trace"]["hash"] == single["trace_hash"]
         path = out / rec["outputs"]["dataset"]["path"]
-        assert path.parent.name == f"seed={seed}" and path.parent.parent.name == "source=small_loop"
+        assert path.relative_to(out / "datasets").parts[:-1] == (
+            "source=small_loop", f"seed={seed}", "vehicle=leaf_2011", "regen=false", "job=lap")
         assert read_metadata(path)["content_hash"] == single["dataset_hash"]
     single = cycle("artemis-urban", tmp_path / "cyc")
     assert manifest["jobs"]["cyc/artemis-urban/seed=0"]["outputs"]["dataset"]["hash"] == single["dataset_hash"]
@@ -143,7 +144,8 @@ def test_batch_folder_reads_as_one_hive_partitioned_dataset(local_run):
     for rec in manifest["jobs"].values():
         if "dataset" in rec["outputs"]:
             path = rec["outputs"]["dataset"]["path"]
-            source, seed = re.match(r"datasets/source=([^/]+)/seed=(\d+)/", path).groups()
+            source, seed = re.match(r"datasets/source=([^/]+)/seed=(\d+)/vehicle=leaf_2011/regen=false/job=",
+                                    path).groups()
             samples[(source, int(seed))] = rec["summary"]["samples"]
     assert sorted(samples) == [("artemis-urban", 0), ("small_loop", 0), ("small_loop", 1), ("small_loop", 2)]
     frame = pd.read_parquet(out / "datasets")
@@ -151,13 +153,64 @@ def test_batch_folder_reads_as_one_hive_partitioned_dataset(local_run):
     assert {(str(s), int(n)): int(c) for (s, n), c in counts.items()} == samples
     table = pads.dataset(out / "datasets", format="parquet", partitioning="hive").to_table()
     assert table.num_rows == sum(samples.values()) and {"source", "seed", "torque_nm"} <= set(table.column_names)
+    # the partitions say what made each row: the vehicle, regen and the batch entry too
+    assert set(frame["vehicle"].astype(str)) == {"leaf_2011"} and set(frame["regen"].astype(str)) == {"false"}
+    assert dict(frame.groupby("job", observed=True).size()) == {"cyc": samples[("artemis-urban", 0)],
+                                                                "lap": sum(n for (s, _), n in samples.items()
+                                                                           if s == "small_loop")}
+    assert read_metadata(next((out / "datasets").rglob("*.parquet")))["kind"] == "dataset"
     import dask.dataframe as dd
 
     lazy = dd.read_parquet(out / "datasets")
     got = lazy.groupby(["source", "seed"], observed=True)["torque_nm"].max().compute()
     expected = frame.groupby(["source", "seed"], observed=True)["torque_nm"].max()
     np.testing.assert_array_equal(got.sort_index().to_numpy(), expected.sort_index().to_numpy())
+    # road_class is a plain string column: the lazy frame's schema is its result's (no categories
+    # to learn first), and grouping by it gives what pandas gives
+    assert pd.api.types.is_string_dtype(lazy.dtypes["road_class"])
+    by_class = lazy.groupby("road_class")["torque_nm"].count().compute().sort_index()
+    assert by_class.to_dict() == frame.groupby("road_class")["torque_nm"].count().sort_index().to_dict()
+    assert "cycle" in by_class.index and set(by_class.index) <= {"urban", "suburban", "highway", "cycle"}
     # polars and DuckDB read the same layout (hive partitions); they are not installed here
+
+
+def test_coverage_train_and_evaluate_take_the_batch_folder_and_globs(local_run, tmp_path):
+    from pipeline.coverage.analysis import coverage
+    from pipeline.jobs.identify import evaluate, train
+
+    manifest, out, _ = local_run
+    folder = coverage([out / "datasets"], tmp_path / "cov", figures=False)
+    whole = coverage([out], tmp_path / "cov_all", figures=False)  # the batch folder: its datasets, no traces
+    files = sorted(rec["outputs"]["dataset"]["path"] for rec in manifest["jobs"].values() if "dataset" in rec["outputs"])
+    assert sorted((tmp_path / "cov" / d["path"]).resolve() for d in folder["datasets"]) == sorted(
+        (out / f).resolve() for f in files)  # relative to coverage.json's folder
+    assert [d["name"] for d in whole["datasets"]] == [d["name"] for d in folder["datasets"]]
+    assert sorted(d["name"] for d in folder["datasets"]) == ["artemis-urban/seed=0", "small_loop/seed=0",
+                                                            "small_loop/seed=1", "small_loop/seed=2"]
+    laps = str(out / "datasets" / "source=small_loop" / "seed=[01]")
+    model = train([laps], [out / "datasets" / "source=artemis-urban"], tmp_path / "m", figures=False,
+                  **{"units": 2, "one_step_iters": 20, "horizons": [20], "free_run_iters": 3, "check_every": 5})
+    assert set(model["narx"]) == {"train", "train:small_loop/seed=0", "train:small_loop/seed=1",
+                                  "artemis-urban/seed=0"}
+    doc = json.loads((tmp_path / "m" / "metrics.json").read_text())
+    assert all(not Path(d["path"]).is_absolute() for d in doc["datasets"])
+    assert (tmp_path / "m" / Path(doc["datasets"][0]["path"])).resolve() == next(
+        (out / "datasets" / "source=small_loop" / "seed=0").rglob("*.parquet")).resolve()
+    ev = evaluate(tmp_path / "m", [str(out / "datasets" / "**" / "seed=2" / "**" / "*.parquet")], tmp_path / "e",
+                  figures=False)
+    assert set(ev["narx"]) == {"small_loop/seed=2"} and "train_wall_s" not in ev
+    rows = (tmp_path / "e" / "metrics.csv").read_text().splitlines()
+    assert rows[0].split(",")[:5] == ["model", "dataset", "role", "source", "seed"]
+    assert [r.split(",")[:5] for r in rows[1:]] == [["linear", "small_loop/seed=2", "evaluation", "small_loop", "2"],
+                                                    ["narx", "small_loop/seed=2", "evaluation", "small_loop", "2"]]
+    fit = float(rows[2].split(",")[5])
+    assert fit == ev["narx"]["small_loop/seed=2"]["fit_sim_pct"]
+    train_rows = (tmp_path / "m" / "metrics.csv").read_text().splitlines()[1:]
+    assert len(train_rows) == 2 * 4 and {r.split(",")[2] for r in train_rows} == {"train", "validation"}
+    with pytest.raises(InputError, match=r"nothing\*\.parquet: the pattern matches no file"):
+        coverage([str(tmp_path / "nothing*.parquet")], tmp_path / "c2")
+    with pytest.raises(InputError, match=r"no evtorque dataset in this folder"):
+        coverage([tmp_path / "e"], tmp_path / "c3")
 
 
 def test_same_batch_on_a_dask_local_cluster_gives_the_same_hashes(local_run, small_scenario, tmp_path):
@@ -207,7 +260,7 @@ cycles = ["hill.csv"]
 [[job]]
 kind = "coverage"
 name = "cov"
-datasets = ["lap", "cyc"]
+data = ["lap", "cyc"]
 options = {{figures = false}}
 
 [[job]]
@@ -283,20 +336,7 @@ cycles = ["artemis-urban"]
 
 
 def test_ctrl_c_leaves_no_half_written_file_and_the_run_resumes(small_scenario, tmp_path):
-    batch = _batch(tmp_path, "intr.toml", f"""
-[[job]]
-kind = "generate"
-name = "short"
-scenarios = [{json.dumps(str(small_scenario))}]
-seeds = [0, 1]
-duration_s = 60
-
-[[job]]
-kind = "generate"
-name = "full"
-scenarios = [{json.dumps(str(small_scenario))}]
-seeds = [5]
-""")
+    batch = _batch(tmp_path, "intr.toml", _short_and_long(small_scenario, "[0, 1]", "full", 5))
 
     def interrupt(event):  # Ctrl-C while the full lap is on its way
         if event.job == "full/small_loop/seed=5" and (event.sim_time_s or 0.0) >= 100.0 and event.done == 2:
@@ -318,17 +358,18 @@ seeds = [5]
 
 
 @pytest.mark.parametrize("jobs, message", [
-    ('[[job]]\nkind = "coverage"\nname = "cov"\ndatasets = ["nothing*"]\n', "matches no generate or cycle job"),
+    ('[[job]]\nkind = "coverage"\nname = "cov"\ndata = ["nothing*"]\n', "data reference 'nothing*' matches no"),
     ('[[job]]\nkind = "generate"\nname = "lap"\nscenarios = ["rwd_loop"]\nfill_gaps = "cov"\n'
-     '[[job]]\nkind = "coverage"\nname = "cov"\ndatasets = ["lap"]\n', "depends on itself"),
+     '[[job]]\nkind = "coverage"\nname = "cov"\ndata = ["lap"]\n', "depends on itself"),
     ('[[job]]\nkind = "cycle"\nname = "cyc"\ncycles = ["artemis-urban"]\nseed = 1\n', "key 'seed' unknown"),
     ('[[job]]\nkind = "cycle"\nname = "a"\ncycles = ["artemis-urban"]\n'
      '[[job]]\nkind = "cycle"\nname = "a"\ncycles = ["artemis-rural"]\n', "already used"),
     ('[[job]]\nkind = "cycle"\nname = "a"\ncycles = ["artemis-urban"]\n'
-     '[[job]]\nkind = "evaluate"\nname = "e"\nmodel = "a"\ndatasets = ["a"]\n', "expected jobs of kind train"),
-    ('[[job]]\nkind = "train"\nname = "m"\ntrain = ["x.parquet"]\n', "not found"),
-    ('[[job]]\nkind = "coverage"\nname = "c"\ndatasets = ["x.parquet"]\noptions = {bins = 3}\n',
+     '[[job]]\nkind = "evaluate"\nname = "e"\nmodel = "a"\ndata = ["a"]\n', "expected jobs of kind train"),
+    ('[[job]]\nkind = "train"\nname = "m"\ndata = ["x.parquet"]\n', "data file 'x.parquet' not found"),
+    ('[[job]]\nkind = "coverage"\nname = "c"\ndata = ["x.parquet"]\noptions = {bins = 3}\n',
      "options.bins unknown"),
+    ('[[job]]\nkind = "train"\nname = "m"\ndata = ["x.parquet"]\ntrain = ["y.parquet"]\n', "both 'train' and 'data'"),
     ('[[job]]\nkind = "sweep"\nname = "s"\n', "kind = 'sweep'"),
     ('[[job]]\nkind = "cycle"\nname = "c"\ncycles = ["a.csv"]\ncsv = {delimiter = ";"}\n',
      "csv.delimiter unknown"),
@@ -356,7 +397,7 @@ vehicles = ["leaf_2011", "compact_150kw"]
 [[job]]
 kind = "coverage"
 name = "all"
-datasets = ["*"]
+data = ["*"]
 
 [[job]]
 kind = "coverage"
@@ -369,6 +410,8 @@ datasets = ["laps/*/compact_150kw"]
     assert batch.jobs["all"].deps == tuple(laps)  # a glob takes the jobs of the kinds that fit
     assert batch.jobs["cov"].deps == (laps[1], laps[3])
     assert batch.order[:4] == tuple(laps) and batch.out_dir == (tmp_path / "x_out").resolve()
+    # the older spelling is read, with a note naming the file, the job and the key to write
+    assert batch.notes == (f"{tmp_path / 'x.toml'}: job[2] 'cov': key 'datasets' is deprecated; write 'data'",)
 
 
 def test_cli_batch_exit_status_names_the_failed_job(tmp_path, capsys):
@@ -385,3 +428,64 @@ def test_cli_batch_exit_status_names_the_failed_job(tmp_path, capsys):
     captured = capsys.readouterr()
     assert "missing.nod.xml" in captured.err and "bad" in captured.err
     assert "1 done" in captured.out and "1 failed" in captured.out
+
+
+def _short_and_long(scenario: Path, short_seeds: str, long_name: str, long_seed: int, long_duration: str = "") -> str:
+    """Short generate jobs (60 s of the lap) and one long one (`long_duration`, else the whole lap)."""
+    return f"""
+[[job]]
+kind = "generate"
+name = "short"
+scenarios = [{json.dumps(str(scenario))}]
+seeds = {short_seeds}
+duration_s = 60
+
+[[job]]
+kind = "generate"
+name = "{long_name}"
+scenarios = [{json.dumps(str(scenario))}]
+seeds = [{long_seed}]
+{long_duration}
+"""
+
+
+def test_a_dask_worker_killed_mid_batch_costs_one_rerun_of_its_job_and_nothing_else(small_scenario, tmp_path):
+    """A LocalCluster of two nanny-watched workers; the worker running the long lap is killed
+    (SIGKILL) once its job has started: that job runs again elsewhere and is counted, the finished
+    ones are neither rerun nor rewritten, the lost worker is named, and the bytes are the local pool's."""
+    from distributed import LocalCluster
+
+    batch = _batch(tmp_path, "kill.toml", _short_and_long(small_scenario, "{first = 0, count = 4}", "long", 9,
+                                                          "duration_s = 900"))
+    victim, killed, events = "long/small_loop/seed=9", {}, []
+    written: dict[str, tuple] = {}  # path -> (inode, mtime) of every finished dataset when the victim is killed
+
+    def progress(event):
+        events.append(event)
+        if event.job == victim and event.status == "running" and not killed and event.worker_pid:
+            for path in (tmp_path / "out" / "datasets").rglob("*.parquet"):
+                stat = path.stat()
+                written[str(path)] = (stat.st_ino, stat.st_mtime_ns)
+            killed.update(pid=event.worker_pid, worker=event.worker)
+            os.kill(event.worker_pid, signal.SIGKILL)
+
+    with LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        manifest = run_batch(batch, scheduler=cluster.scheduler_address, out_dir=tmp_path / "out", progress=progress)
+    assert killed, "the long lap never reported running"
+    assert manifest["status"] == "done", _errors(manifest)
+    rec = manifest["jobs"][victim]
+    assert rec["attempts"] == 2 and [w["pid"] for w in rec["workers"]][0] == killed["pid"]
+    assert rec["workers"][1]["pid"] != killed["pid"] and rec["workers"][0]["address"] == killed["worker"]
+    assert all(r["attempts"] == 1 and len(r["workers"]) == 1 for n, r in manifest["jobs"].items() if n != victim)
+    lost = [e for e in events if e.status == "worker-lost"]
+    assert lost and lost[0].worker.startswith(killed["worker"]) and lost[0].job == victim
+    again = [e for e in events if e.job == victim and e.status == "running" and e.attempt == 2]
+    assert again and again[0].worker_pid != killed["pid"]
+    # the finished jobs were not run again: their files are the very files written before the kill
+    assert written and all(
+        (Path(p).stat().st_ino, Path(p).stat().st_mtime_ns) == stamp for p, stamp in written.items())
+    _assert_folder_matches_manifest(tmp_path / "out", manifest)
+    local = run_batch(batch, workers=2, out_dir=tmp_path / "local")
+    assert _hashes(local) == _hashes(manifest)
+    assert not (tmp_path / "out" / ".batch.lock").exists() and not (tmp_path / "out" / ".tmp").exists()

@@ -37,7 +37,7 @@ def test_every_stage_wrote_its_outputs(short_run):
     on_disk = json.loads((out / "run.json").read_text())
     assert on_disk["lap"]["samples"] == summary["lap"]["samples"] > 1000
     assert set(on_disk["metrics"]) == {"linear", "narx"}
-    assert "artemis-motorway130" in on_disk["metrics"]["narx"]
+    assert "artemis-motorway130/seed=0" in on_disk["metrics"]["narx"]  # <source>/seed=<n>
 
 
 def test_the_main_job_fills_the_gaps_and_trains_on_the_manoeuvre_stretches(short_run):
