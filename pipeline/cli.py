@@ -75,8 +75,9 @@ def cmd_scenario(args) -> int:
             from vehicle.parameters import load_vehicle_params
 
             doc = load_coverage_doc(args.fill_gaps)
-            plan = plan_manoeuvres(doc, load_vehicle_params(doc["vehicle"]), seed=params.seed)
-            params = profile_params(args.profile, **{**scenario_adjustments(doc, params), **fields})
+            car = load_vehicle_params(doc["vehicle"])
+            plan = plan_manoeuvres(doc, car, seed=params.seed)
+            params = profile_params(args.profile, **{**scenario_adjustments(doc, params, car), **fields})
         description = PROFILE_DESCRIPTIONS[args.profile].format(seed=params.seed)
         out = write_loop_scenario(Path(args.target), params, gap_plan=plan, description=description,
                                   overwrite=args.overwrite, inputs=[args.fill_gaps] if args.fill_gaps else [])

@@ -170,23 +170,18 @@ def _rounded(phases) -> tuple:
     return tuple((round(a, 2), round(b, 3), round(c, 2)) for a, b, c in phases)
 
 
-def scenario_adjustments(doc: dict, params) -> dict:
+MOTORWAY_MIN_MPS = 90.0 / 3.6     # motorway speed: above the RDE rural bin (60-90 km/h)
+
+
+def scenario_adjustments(doc: dict, params, vehicle) -> dict:
     """Generator parameters that help with bins no road of the scenario holds.
 
-    Bins that need a climb steeper than the motorway's at motorway speed: steeper motorway
-    grades (up to 6 %).
+    Bins that need a climb at motorway speed: steeper motorway grades (up to 6 %).
     """
+    r_i = vehicle.wheel_radius_m / vehicle.gear_ratio
     fast_climbs = sum(n["size_bins"] for n in doc.get("needs_another_road", [])
                       if n.get("grade_needed_pct") and n["grade_needed_pct"][0] > 0
-                      and n["bounds"]["omega_radps"][0] * params_r_over_i(doc) > 25.0)
+                      and n["bounds"]["omega_radps"][0] * r_i > MOTORWAY_MIN_MPS)
     if fast_climbs >= 10:
         return {"highway_max_grade_pct": min(6.0, params.highway_max_grade_pct + 1.5)}
     return {}
-
-
-def params_r_over_i(doc: dict) -> float:
-    """r / i of the coverage's car, from its vehicle name (the planner's speeds from omega)."""
-    from vehicle.parameters import load_vehicle_params
-
-    car = load_vehicle_params(doc["vehicle"])
-    return car.wheel_radius_m / car.gear_ratio

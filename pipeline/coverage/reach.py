@@ -42,6 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pipeline.coverage.grid import CoverageGrid
+from pipeline.scenario.model import EgoStyle
 
 KINDS = ("steady", "accelerate", "decelerate", "needs_road")
 KIND_CODE = {k: i for i, k in enumerate(KINDS)}
@@ -51,7 +52,7 @@ SEARCH_GRADE_MAX_PCT = 30.0     # the grade a needs_road bin asks for is searche
 GENERIC_GRADE_MAX_PCT = 8.0     # roads assumed for data that drove nowhere: the design grades of
 #                                 rural roads and motorways in hilly terrain (RAA 2008 / RAL 2012,
 #                                 FGSV: 8 % on rural roads of the lowest class, 4-6 % on motorways)
-SPEED_FACTOR_MAX = 1.12         # the ego's highest desired speed over the posted limit (EgoStyle)
+SPEED_FACTOR_MAX = EgoStyle.speed_factor_max  # the ego's highest desired speed over the posted limit
 MOVING_MIN_MPS = 1.0
 
 

@@ -145,12 +145,11 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
 def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source, out_dir,
                accept_infeasible: bool = False) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
-    from pipeline.scenario.manoeuvres import ManoeuvrePlan
+    from pipeline.scenario.manoeuvres import scenario_plan
     from vehicle import top_speed_mps
 
-    if plan is None and built.scenario.config.get("gap_filling"):  # baked in by scenario new --fill-gaps
-        plan = ManoeuvrePlan.from_dict(built.scenario.config["gap_filling"],
-                                       where=f"scenario {built.scenario.name}: [gap_filling]")
+    if plan is None:  # baked in by scenario new --fill-gaps (reported like a given plan)
+        plan = scenario_plan(built.scenario)
     # the BEV kernel loads in a thread while SUMO starts, then drives each chunk of the trace as
     # it arrives (SUMO runs on in its own process): the lap's BEV run is done when SUMO is
     warm = threading.Thread(target=_warm_vehicle, args=(params,), daemon=True)

@@ -93,6 +93,12 @@ class ManoeuvrePlan:
         return plan
 
 
+def scenario_plan(scenario) -> ManoeuvrePlan | None:
+    """The plan a scenario carries in its [gap_filling] table (`scenario new --fill-gaps`), if any."""
+    table = scenario.config.get("gap_filling")
+    return ManoeuvrePlan.from_dict(table, where=f"scenario {scenario.name}: [gap_filling]") if table else None
+
+
 def _route_grades(route_info: dict) -> tuple[np.ndarray, np.ndarray]:
     """(distance m, grade %) along the route from its elevation profile."""
     d = np.asarray(route_info.get("profile_distance_m") or [0.0, route_info["length_m"]], dtype=float)

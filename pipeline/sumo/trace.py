@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
+from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events, scenario_plan
 from pipeline.scenario.model import BuiltScenario, build_scenario, resolve_scenario
 from pipeline.sumo.run import RunRequest, run_trace
 
@@ -56,9 +56,8 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
     wall0 = time.perf_counter()
     built = scenario if isinstance(scenario, BuiltScenario) else build_scenario(resolve_scenario(scenario))
     plan = gap_plan
-    if plan is None and built.scenario.config.get("gap_filling"):
-        plan = ManoeuvrePlan.from_dict(built.scenario.config["gap_filling"],
-                                       where=f"scenario {built.scenario.name}: [gap_filling]")
+    if plan is None:
+        plan = scenario_plan(built.scenario)
     events = place_events(plan, built.route_info(), seed=seed) if plan else ()
     req = make_request(built, seed, duration_s=duration_s, events=events, record_replay=record_replay, **ego)
     if plan and plan.sporty_share is not None:
