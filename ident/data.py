@@ -41,6 +41,10 @@ class IdentData:
         Name of the output, default ``"torque_nm"``.
     sample_time_s : float, optional
         Sample time in s, default 0.1.
+    group : str, optional
+        The dataset this experiment was cut from (stretches of one lap): experiments of one group
+        count once, together, where training weighs datasets against each other (default: none,
+        the experiment is its own).
 
     Raises
     ------
@@ -54,6 +58,7 @@ class IdentData:
     input_names: tuple[str, ...] = DEFAULT_INPUTS
     output_name: str = DEFAULT_OUTPUT
     sample_time_s: float = DEFAULT_SAMPLE_TIME_S
+    group: str | None = None
 
     def __post_init__(self) -> None:
         # private read-only copies: the caller's arrays stay as they were

@@ -314,9 +314,19 @@ class NarxModel(RegressorModel):
         free-run stages continue from the one with the best selection free-run fit (see select_with_train), >= 1.
     n_threads : int
         Torch intra-op threads during fit (1 or 2 on these machines); restored afterwards.
+    batch_rows : int or None
+        Most rows in one batch of the one-step stage: larger data get more ``batches`` (None: no
+        limit). Each iteration then costs the same however much data there is.
+    screen_iters : int
+        With ``restarts > 1``: one-step iterations every start gets; only the best start (by the
+        selection fit) goes on to ``one_step_iters`` (0: every start gets them all).
+    window_samples : int or None
+        Most samples the windows of one free-run stage hold: larger data give evenly spaced
+        windows over all of it (None: every window).
     select_with_train : bool
         Choose among restarts and checkpoints by the mean free-run fit over the validation
-        *and* the training experiments (each counts once), not the validation ones alone.
+        *and* the training experiments (each counts once; the stretches cut from one dataset,
+        IdentData ``group``, count once together), not the validation ones alone.
         Validation cycles rarely reach every regime of a training lap (full-pedal launches at
         the motor's maximum moment, say); a weight set whose free run oscillates there must
         not win on validation data that never go there. Measured on rwd_loop seed 0 with the
@@ -357,6 +367,9 @@ class NarxModel(RegressorModel):
         restarts=1,
         n_threads=1,
         select_with_train=True,
+        batch_rows=None,
+        screen_iters=0,
+        window_samples=None,
     ):
         self.na = na
         self.nb = nb
@@ -375,6 +388,9 @@ class NarxModel(RegressorModel):
         self.restarts = restarts
         self.n_threads = n_threads
         self.select_with_train = select_with_train
+        self.batch_rows = batch_rows
+        self.screen_iters = screen_iters
+        self.window_samples = window_samples
 
     def _planned_params(self, orders: Orders) -> int:
         """Offset + linear part + hidden layer (weights and biases) + output weights."""
@@ -402,6 +418,9 @@ class NarxModel(RegressorModel):
             "restarts": self.restarts,
             "n_threads": self.n_threads,
             "select_with_train": self.select_with_train,
+            "batch_rows": self.batch_rows,
+            "screen_iters": self.screen_iters,
+            "window_samples": self.window_samples,
         }
 
     def _check_hyperparameters(self) -> None:
@@ -430,6 +449,12 @@ class NarxModel(RegressorModel):
                 f"free_run_iters: got {list(iters)!r}; expected one integer >= 0 or one per "
                 f"horizon ({len(hs)})"
             )
+        if not is_count(self.screen_iters, 0):
+            raise IdentError(f"screen_iters: got {self.screen_iters!r}; expected an integer >= 0")
+        for name in ("batch_rows", "window_samples"):
+            v = getattr(self, name)
+            if v is not None and not is_count(v, 1):
+                raise IdentError(f"{name}: got {v!r}; expected None or an integer >= 1")
         for name in ("one_step_feedback", "select_with_train"):
             if not isinstance(getattr(self, name), (bool, np.bool_)):
                 raise IdentError(f"{name}: got {getattr(self, name)!r}; expected a bool")
@@ -476,16 +501,27 @@ class NarxModel(RegressorModel):
         self.arx_params_ = NetParams(offset, linear, np.zeros((d, 0)), np.zeros(0), np.zeros(0))
         train_seqs = [self._normalised(it) for it in items]
         val_seqs = [self._normalised(it) for it in val_items]
+        val_groups = _groups(val_items)
         if self.select_with_train and validation is not None:
             val_seqs = val_seqs + train_seqs
+            val_groups = _groups(val_items + items)
         self.params_, self.history_ = training.train_narx(
             self.arx_params_,
             rows=(x, target),
             train_seqs=train_seqs,
             val_seqs=val_seqs,
+            val_groups=val_groups,
             orders=self.orders_,
             config=self.get_params(),
             progress=progress,
         )
         self.fit_wall_s_ = time.perf_counter() - t0
         return self
+
+
+def _groups(items) -> list[int]:
+    """Per experiment, the index of its group: experiments cut from one dataset (``group``) share
+    one; every other experiment is its own."""
+    index: dict = {}
+    return [index.setdefault(("group", it.group) if it.group is not None else ("own", k), len(index))
+            for k, it in enumerate(items)]

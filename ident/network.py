@@ -137,6 +137,58 @@ def _free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray) -> np.ndarray:
     return out
 
 
+# sequences up to this long are simulated side by side (one numpy step for all of them)
+LOCKSTEP_MAX_SAMPLES = 2_000
+
+
+def free_run_many(p: NetParams, xus, y_inits) -> list[np.ndarray]:
+    """`free_run` of several sequences: the same outputs, faster for many short ones.
+
+    Without output feedback (weights on the past outputs all zero) every sequence is one
+    vectorised evaluation. Otherwise the sequences of at most ``LOCKSTEP_MAX_SAMPLES`` samples
+    run side by side, one numpy step for all of them (many stretches cut from laps cost as much
+    as the longest), and longer ones one by one.
+    """
+    na = len(y_inits[0]) if len(y_inits) else 0
+    if not (np.any(p.linear[:na]) or (p.units and np.any(p.hidden_weight[:na]))):
+        x0 = np.zeros(na)
+        return [one_step(p, np.concatenate([np.broadcast_to(x0, (xu.shape[0], na)), xu], axis=1))
+                for xu in xus]
+    out: list = [None] * len(xus)
+    short = [i for i, xu in enumerate(xus) if xu.shape[0] <= LOCKSTEP_MAX_SAMPLES]
+    for i in set(range(len(xus))) - set(short):
+        out[i] = free_run(p, xus[i], y_inits[i])
+    if short:
+        with np.errstate(over="ignore", invalid="ignore"):
+            for i, sim in zip(short, _lockstep(p, [xus[i] for i in short], [y_inits[i] for i in short])):
+                out[i] = sim
+    return out
+
+
+def _lockstep(p: NetParams, xus, y_inits) -> list[np.ndarray]:
+    na = len(y_inits[0])
+    lens = [xu.shape[0] for xu in xus]
+    n_steps, n_seq = max(lens), len(xus)
+    ext = np.zeros((n_steps, n_seq))
+    half_pre = np.zeros((n_steps, n_seq, p.units))
+    for b, xu in enumerate(xus):  # past a sequence's end: zeros, simulated and dropped
+        ext[: lens[b], b] = p.offset + xu @ p.linear[na:]
+        if p.units:
+            half_pre[: lens[b], b] = 0.5 * (xu @ p.hidden_weight[na:] + p.hidden_bias)
+    lin_y, half_w, half_a = p.linear[:na], 0.5 * p.hidden_weight[:na], 0.5 * p.output_weight
+    ext += float(half_a.sum())
+    hist = np.array(y_inits, dtype=np.float64)  # (n_seq, na), most recent first
+    out = np.empty((n_steps, n_seq))
+    for t in range(n_steps):
+        y = ext[t] + hist @ lin_y
+        if p.units:
+            y += np.tanh(half_pre[t] + hist @ half_w) @ half_a
+        hist[:, 1:] = hist[:, :-1]
+        hist[:, 0] = y
+        out[t] = y
+    return [out[: lens[b], b].copy() for b in range(n_seq)]
+
+
 def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int) -> np.ndarray:
     """k-step-ahead prediction: y(t) from measured outputs up to t-k and inputs up to t.
 

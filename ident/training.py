@@ -139,8 +139,9 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
     return ys, jac_out
 
 
-def _windows(seqs, orders: Orders, horizon: int):
-    """Cut every training sequence into windows of ``horizon`` samples (the last one padded).
+def _windows(seqs, orders: Orders, horizon: int, max_samples: int | None = None):
+    """Cut every training sequence into windows of ``horizon`` samples (the last one padded);
+    at most ``max_samples // horizon`` of them, evenly spaced over all (None: all).
 
     Returns xu (B, H, sum nb), y0 (B, na), target (B, H), mask (B, H) tensors.
     """
@@ -162,6 +163,10 @@ def _windows(seqs, orders: Orders, horizon: int):
             xs.append(x)
             targets.append(tgt)
             masks.append(mask)
+    max_windows = max(1, int(max_samples) // horizon) if max_samples else len(xs)
+    if len(xs) > max_windows:
+        keep = np.unique(np.linspace(0, len(xs) - 1, max_windows).round().astype(int))
+        xs, inits, targets, masks = ([a[i] for i in keep] for a in (xs, inits, targets, masks))
     t = lambda a: torch.tensor(np.asarray(a), dtype=_DTYPE)  # noqa: E731
     return t(xs), t(inits), t(targets), t(masks)
 
@@ -227,16 +232,25 @@ class _LM:
         return theta, base, False
 
 
-def _val_fit(p: NetParams, val_seqs, orders: Orders) -> float:
-    """Mean free-run fit (%) over the validation sequences; -inf if one diverges."""
-    fits = []
+def _val_fit(p: NetParams, val_seqs, orders: Orders, groups=None) -> float:
+    """Mean free-run fit (%) over the validation groups; -inf if a sequence diverges.
+
+    ``groups``: the group index of every sequence (default: each its own). A group's fit is over
+    all of its sequences together (stretches cut from one lap count once, as the lap would).
+    """
     w = orders.window
-    for xu, y_n in val_seqs:
-        sim = network.free_run(p, xu, initial_history(y_n, orders))
-        y = y_n[w:]
+    sims = network.free_run_many(p, [xu for xu, _ in val_seqs], [initial_history(y_n, orders) for _, y_n in val_seqs])
+    groups = list(range(len(val_seqs))) if groups is None else list(groups)
+    ys, errs = {}, {}
+    for (_, y_n), sim, g in zip(val_seqs, sims, groups):
         if not np.isfinite(sim).all():
             return -math.inf
-        fits.append(100.0 * (1.0 - np.linalg.norm(y - sim) / np.linalg.norm(y - y.mean())))
+        ys.setdefault(g, []).append(y_n[w:])
+        errs.setdefault(g, []).append(y_n[w:] - sim)
+    fits = []
+    for g in ys:
+        y, err = np.concatenate(ys[g]), np.concatenate(errs[g])
+        fits.append(100.0 * (1.0 - np.linalg.norm(err) / np.linalg.norm(y - y.mean())))
     return float(np.mean(fits))
 
 
@@ -270,7 +284,7 @@ def _initial_params(arx: NetParams, x: np.ndarray, target: np.ndarray, na: int, 
     for k in range(draws):
         w, b = hidden((1.0, 2.0, 4.0)[k % 3])  # sharper and smoother units in turn
         design = np.concatenate([np.ones((n, 1)), lin_x, network.sigmoid(x @ w + b)], axis=1)
-        coef = np.linalg.lstsq(design, target, rcond=1e-10)[0]
+        coef = _least_squares(design, target)
         sse = float(np.sum((design @ coef - target) ** 2))
         if sse < best_sse:
             lin = coef[1 : 1 + lin_x.shape[1]]
@@ -281,7 +295,17 @@ def _initial_params(arx: NetParams, x: np.ndarray, target: np.ndarray, na: int, 
     return best
 
 
-def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, config: dict, progress=None):
+def _least_squares(design: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Least-squares coefficients by the normal equations with a tiny ridge (1e-10 of the mean
+    diagonal): the 30 draws of a start on 113k rows took 52 s with the SVD-based ``lstsq`` and
+    take 4.5 s so (measured on the shared cores), and initial weights need no more accuracy."""
+    gram = design.T @ design
+    ridge = 1e-10 * float(np.mean(np.diag(gram))) + 1e-300
+    return np.linalg.solve(gram + ridge * np.eye(gram.shape[0]), design.T @ target)
+
+
+def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, config: dict, progress=None,
+               val_groups=None):
     """Train the NARX map.
 
     Parameters
@@ -292,6 +316,8 @@ def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, confi
         One-step regressor rows and targets of all training datasets (normalised).
     train_seqs, val_seqs : list of (input regressors, normalised output)
         Per-dataset sequences for the free-run stages and the validation checks.
+    val_groups : list of int, optional
+        The group of every validation sequence (`_val_fit`); default: each its own.
     orders : Orders
     config : dict
         The NarxModel hyperparameters.
@@ -306,12 +332,12 @@ def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, confi
     threads_before = torch.get_num_threads()
     torch.set_num_threads(int(config["n_threads"]))
     try:
-        return _train(arx, rows, train_seqs, val_seqs, orders, config, progress)
+        return _train(arx, rows, train_seqs, val_seqs, orders, config, progress, val_groups)
     finally:
         torch.set_num_threads(threads_before)
 
 
-def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None):
+def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_groups=None):
     say = progress or (lambda stage, fit: None)
     units, na = int(config["units"]), orders.na
     lay = _Layout(orders.n_regressors, units)
@@ -324,6 +350,8 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None):
     x_all = torch.tensor(rows[0], dtype=_DTYPE)
     t_all = torch.tensor(rows[1], dtype=_DTYPE)
     k_rows = n_batches if x_all.shape[0] >= 2 * n_batches * lay.n else 1
+    if config.get("batch_rows"):  # larger data: more batches, each no larger than batch_rows
+        k_rows = max(k_rows, math.ceil(x_all.shape[0] / int(config["batch_rows"])))
     row_batches = [(x_all[k::k_rows].contiguous(), t_all[k::k_rows].contiguous())
                    for k in range(k_rows)]
 
@@ -337,25 +365,38 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None):
     # on from the one whose weights simulate the validation data best (single starts from a
     # poor local minimum ended up to a point of validation fit lower in the measurements).
     seeds = np.random.SeedSequence(int(config["seed"])).generate_state(int(config["restarts"]))
+    n_iter = int(config["one_step_iters"])
+    screen = int(config.get("screen_iters") or 0)
+    screen = screen if 0 < screen < n_iter and len(seeds) > 1 else n_iter
+
+    def one_step_stage(theta, lm, losses, iters):
+        for _ in range(iters):
+            theta, loss, ok = lm.step(theta, len(losses) % k_rows)
+            losses.append(loss)
+            if not ok and lm.mu > 1e9:
+                break  # converged
+        return theta
+
     best, best_fit, best_losses = None, -math.inf, []
     for r, r_seed in enumerate(seeds):
         theta = lay.pack(_initial_params(arx, rows[0], rows[1], na, units, int(r_seed),
                                          int(config["init_draws"]), feedback))
         lm = _LM(one_step_residuals, [b[1].shape[0] for b in row_batches], decay, reg, free)
         losses = []
-        for it in range(int(config["one_step_iters"])):
-            theta, loss, ok = lm.step(theta, it % k_rows)
-            losses.append(loss)
-            if not ok and lm.mu > 1e9:
-                break  # converged
+        theta = one_step_stage(theta, lm, losses, screen)
         cand = lay.params(theta)
-        fit = _val_fit(cand, val_seqs, orders)
-        history["restarts"].append({"restart": r, "one_step_loss": losses[-1] if losses else None,
-                                    "val_fit_pct": fit})
+        fit = _val_fit(cand, val_seqs, orders, val_groups)
+        history["restarts"].append({"restart": r, "iters": len(losses), "one_step_loss": losses[-1] if losses
+                                    else None, "val_fit_pct": fit})
         say(f"one-step start {r + 1}/{len(seeds)}", fit)
         if fit > best_fit or best is None:
-            best, best_fit, best_losses, best_theta = cand, fit, losses, theta
+            best, best_fit, best_losses, best_theta, best_lm = cand, fit, losses, theta, lm
     theta = best_theta
+    if screen < n_iter:  # the best screened start goes on to the full one-step stage
+        theta = one_step_stage(theta, best_lm, best_losses, n_iter - len(best_losses))
+        best = lay.params(theta)
+        best_fit = _val_fit(best, val_seqs, orders, val_groups)
+        say("one-step stage", best_fit)
     history["one_step_loss"] = best_losses
     history["one_step_wall_s"] = time.perf_counter() - t_start
 
@@ -372,7 +413,7 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None):
         n_iter = int(n_iter)
         # One batch: all windows in every iteration. With the output feedback in the model,
         # steps built on half of the windows stalled on the other half in the measurements.
-        wins = _windows(train_seqs, orders, int(horizon))
+        wins = _windows(train_seqs, orders, int(horizon), config.get("window_samples"))
 
         def free_run_residuals(th, k, jac, wins=wins):
             xu_w, y0_w, tgt_w, mask_w = wins
@@ -393,7 +434,7 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None):
             if it % every and it != n_iter and not converged:
                 continue
             cand = lay.params(theta)
-            fit = _val_fit(cand, val_seqs, orders)
+            fit = _val_fit(cand, val_seqs, orders, val_groups)
             history["checks"].append({"horizon": int(horizon), "iter": it, "val_fit_pct": fit})
             say(f"free run, {int(horizon)}-sample windows, iteration {it}/{n_iter}", fit)
             if fit > best_fit + 1e-6:

@@ -212,7 +212,8 @@ def cmd_run(args) -> int:
     bar, update = _lap_progress(DEFAULT_SCENARIO)
     try:
         summary = run_main_job(out, progress=update, stage=lambda name: print(f"[evtorque run] {name}", flush=True),
-                               train_progress=_train_progress, fill_rounds=args.fill_rounds,
+                               train_progress=_train_progress,
+                               **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
                                overwrite=args.overwrite)
     finally:
         bar.close()
@@ -372,9 +373,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="main job on the built-in defaults")
     p.add_argument("--out", default="runs/default", help="output folder (default runs/default)")
-    p.add_argument("--fill-rounds", type=int, default=0, metavar="N",
-                   help="gap-filling rounds whose manoeuvre stretches join the training data (default 0: the lap "
-                   "alone; 3 covers about 78 %% of the drivable bins but trains several times longer)")
+    p.add_argument("--fill-rounds", type=int, metavar="N",
+                   help="gap-filling rounds whose manoeuvre stretches join the training data (default 3, "
+                   "pipeline.jobs.main.FILL_ROUNDS; 0: train on the lap alone)")
     _overwrite_option(p)
     p.set_defaults(func=cmd_run)
 

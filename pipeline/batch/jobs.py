@@ -259,6 +259,14 @@ def _generate(task: dict, dest: Path) -> dict:
     length_m = float(built.route_info()["length_m"])
     fill = task["inputs"].get("fill_gaps", [None])[0]
     # overlap=False: one core a job, the pool's other workers have the other cores
+    if a.get("rounds"):  # gap filling in rounds: the job's dataset is every round's manoeuvre stretches
+        doc = generate(a["scenario"], a["seed"], dest, vehicle=a["vehicle"], duration_s=a["duration_s"],
+                       regen=a["regen"], plots=a["plots"], fill_gaps=fill, rounds=a["rounds"],
+                       target_pct=a.get("target_pct"), overlap=False)
+        if doc["segments"] is None:
+            raise SimulationError(f"{name}: no manoeuvre of {doc['rounds_done']} rounds was carried out, so there "
+                                  "are no manoeuvre stretches to publish as the job's dataset")
+        return doc
     return generate(a["scenario"], a["seed"], dest, vehicle=a["vehicle"], duration_s=a["duration_s"],
                     regen=a["regen"], plots=a["plots"], fill_gaps=fill, overlap=False,
                     progress=lambda sim_time_s, distance_m: _tell("running", name, sim_time_s, distance_m,
@@ -276,8 +284,16 @@ def _cycle(task: dict, dest: Path) -> dict:
 def _coverage(task: dict, dest: Path) -> dict:
     from pipeline.coverage.analysis import coverage
 
+    from pipeline.outputs import relative_path, write_json
+
     a = task["args"]
-    return coverage(task["inputs"]["datasets"], dest, vehicle=a["vehicle"], **a["options"])
+    doc = coverage(task["inputs"]["datasets"], dest, vehicle=a["vehicle"], **a["options"])
+    # its dataset paths as seen from the folder it is published to (a gap-filling job reads them)
+    final = Path(task["out"]) / "jobs" / task["slug"]
+    for d in doc["datasets"]:
+        d["path"] = relative_path((dest / d["path"]).resolve(), final)
+    write_json(dest / "coverage.json", doc)
+    return doc
 
 
 def _train(task: dict, dest: Path) -> dict:
@@ -322,9 +338,10 @@ def _publish(task: dict, src: Path, doc: dict) -> dict:
         ds_rel = dataset_relpath(source, doc["seed"], doc["vehicle"], doc["regen"], task["entry"], job_slug)
         target = out / ds_rel
         target.parent.mkdir(parents=True, exist_ok=True)
-        os.replace(src / "dataset.parquet", target)
-        outputs["dataset"] = {"path": ds_rel, "hash": doc["dataset_hash"]}
-        if kind == "generate":
+        rounds = "rounds" in doc  # gap filling in rounds: the manoeuvre stretches of every round
+        os.replace(src / (doc["segments"] if rounds else "dataset.parquet"), target)
+        outputs["dataset"] = {"path": ds_rel, "hash": doc["segments_hash" if rounds else "dataset_hash"]}
+        if kind == "generate" and not rounds:
             outputs["trace"] = {"path": f"{dir_rel}/trace.parquet", "hash": doc["trace_hash"]}
         outputs["summary"] = {"path": f"{dir_rel}/summary.json", "hash": stable_hash(doc)}
     elif kind == "coverage":
@@ -342,6 +359,8 @@ def _publish(task: dict, src: Path, doc: dict) -> dict:
 
 def _headline(kind: str, doc: dict) -> dict:
     """A few figures of the job's summary for the manifest."""
+    if kind == "generate" and "rounds" in doc:
+        return {k: doc["rounds"][-1][k] for k in ("round", "coverage_drivable_pct", "coverage_2d_pct", "coverage_pct")}
     if kind in ("generate", "cycle"):
         keys = ("samples", "duration_s", "distance_m", "pedal_max_pct", "torque_max_nm", "lap_completed")
         return {k: doc[k] for k in keys if k in doc}

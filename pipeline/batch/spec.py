@@ -16,6 +16,9 @@ A batch file has an optional ``[batch]`` table and one ``[[job]]`` table per ent
     regen = false                # optional: regenerative braking
     plots = false                # optional: the dataset figures
     fill_gaps = "cov"            # optional: a coverage job (or a coverage.json file)
+    rounds = 3                   # optional, with fill_gaps: gap filling in rounds; the job's
+                                 # dataset is then every round's manoeuvre stretches
+    target_pct = 90              # optional, with rounds: stop at this drivable-bin coverage
 
     [[job]]
     kind = "cycle"               # cycles x seeds x vehicles (seeds, vehicles, regen, plots)
@@ -78,7 +81,8 @@ DATASET_KINDS = ("generate", "cycle")
 _ENTRY_NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
 _COMMON = {"kind", "name"}
 _KEYS = {
-    "generate": _COMMON | {"scenarios", "seeds", "vehicles", "duration_s", "regen", "plots", "fill_gaps"},
+    "generate": _COMMON | {"scenarios", "seeds", "vehicles", "duration_s", "regen", "plots", "fill_gaps", "rounds",
+                           "target_pct"},
     "cycle": _COMMON | {"cycles", "seeds", "vehicles", "regen", "plots", "csv"},
     "coverage": _COMMON | {"data", "vehicle", "options"},
     "train": _COMMON | {"data", "val", "test", "options"},
@@ -288,6 +292,25 @@ def _is_int(value) -> bool:
     return isinstance(value, int) and not isinstance(value, bool)
 
 
+def _rounds(entry: dict, ctx: str) -> dict:
+    """A generate entry's ``rounds`` and ``target_pct`` (gap filling in rounds), checked."""
+    from pipeline.jobs.generate import MAX_ROUNDS
+
+    if "rounds" not in entry and "target_pct" not in entry:
+        return {}
+    if "fill_gaps" not in entry:
+        key = "rounds" if "rounds" in entry else "target_pct"
+        raise InputError(f"{ctx}: {key} without fill_gaps; expected fill_gaps = a coverage job or coverage.json")
+    rounds = entry.get("rounds", 1)
+    if not _is_int(rounds) or not 1 <= rounds <= MAX_ROUNDS:
+        raise InputError(f"{ctx}: rounds = {rounds!r}; expected a whole number of rounds, 1..{MAX_ROUNDS}")
+    target = entry.get("target_pct")
+    if target is not None and (isinstance(target, bool) or not isinstance(target, (int, float))
+                               or not 0.0 < target <= 100.0):
+        raise InputError(f"{ctx}: target_pct = {target!r}; expected a coverage in (0, 100] %")
+    return {"rounds": rounds, "target_pct": None if target is None else float(target)}
+
+
 def _flag(entry: dict, key: str, ctx: str, default: bool) -> bool:
     value = entry.get(key, default)
     if not isinstance(value, bool):
@@ -342,6 +365,7 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
                 if len(refs["fill_gaps"]) != 1:
                     raise InputError(f"{ctx}: fill_gaps = {entry['fill_gaps']!r}; expected one coverage "
                                      "job or one coverage.json")
+            common.update(_rounds(entry, ctx))
         else:
             items = _str_list(entry, "cycles", ctx)
             from pipeline.cycles.csv_file import load_cycle_csv

@@ -250,6 +250,7 @@ def manoeuvre_segments(df, log: list[dict]):
 
 
 MAX_ROUNDS = 10
+SEGMENTS_FILE = "manoeuvres.parquet"  # a filled lap's (and a rounds folder's) manoeuvre stretches
 
 
 def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_gaps: str | Path, *,
@@ -264,7 +265,9 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     coverage of all of them together (``round_<k>/coverage/``, same bins as the given file).
     ``target_pct`` is the coverage of the drivable bins (`coverage.json: driver_reach`) at which
     to stop. Writes ``summary.json`` with every round's coverage, manoeuvres done / failed and
-    added lap time, and ``coverage_rounds.png``. ``say``: called with a line per round.
+    added lap time, ``coverage_rounds.png`` and ``manoeuvres.parquet``: every round's stretches
+    around its manoeuvres (`manoeuvre_segments`), one segmented dataset, the training data the
+    rounds add to the lap. ``say``: called with a line per round.
     """
     from pipeline.coverage.analysis import coverage
     from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
@@ -291,6 +294,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     history = [_round_entry(0, doc)]
     base_s = _base_lap_s(base, built.scenario.name, seed)
     paths, final_paths = list(base), list(base)
+    stretches, common = [], None  # every round's manoeuvre stretches, segments numbered on
     with staged_output(out_dir, "rounds", overwrite=overwrite, inputs=inputs + base) as stage:
         for r in range(1, rounds + 1):
             if target_pct is not None and history[-1]["coverage_drivable_pct"] >= target_pct:
@@ -310,8 +314,11 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
             segments = manoeuvre_segments(lap["df"], lap_summary["gap_filling"]["log"])
             if segments is not None:  # the stretches that hold the manoeuvres: compact training data
                 lap_summary["gap_filling"]["segments_samples"] = int(len(segments))
-                write_dataset(segments, rdir / "manoeuvres.parquet", {**lap["common"], "regen": str(bool(regen)),
-                                                                     "segments": "manoeuvre stretches"}, params)
+                common = {**lap["common"], "regen": str(bool(regen))}
+                write_dataset(segments, rdir / SEGMENTS_FILE, {**common, "segments": "manoeuvre stretches"},
+                              params)
+                offset = int(stretches[-1][SEGMENT_COLUMN].max()) + 1 if stretches else 0
+                stretches.append(segments.assign(**{SEGMENT_COLUMN: segments[SEGMENT_COLUMN] + offset}))
             write_json(rdir / "summary.json", lap_summary)
             paths.append(rdir / "dataset.parquet")
             final_paths.append(Path(out_dir) / f"round_{r}" / "dataset.parquet")
@@ -329,12 +336,20 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                          duration_s=lap_summary["duration_s"], tracking_rmse_mps=lap_summary["tracking_rmse_mps"],
                          added_lap_time_s=None if base_s is None else round(lap_summary["duration_s"] - base_s, 1),
                          dataset=f"round_{r}/dataset.parquet",
-                         segments=f"round_{r}/manoeuvres.parquet" if segments is not None else None)
+                         segments=f"round_{r}/{SEGMENTS_FILE}" if segments is not None else None)
             history.append(entry)
         from pipeline.coverage.plots import coverage_rounds_figure
 
         figure = coverage_rounds_figure(history, stage / "coverage_rounds.png", target_pct=target_pct)
+        segments_hash = None
+        if stretches:  # all rounds' stretches in one file: the training data the rounds add
+            import pandas as pd
+
+            segments_hash = write_dataset(pd.concat(stretches, ignore_index=True), stage / SEGMENTS_FILE, {
+                **common, "segments": f"manoeuvre stretches of rounds 1-{len(history) - 1}"}, params)
         summary = {"scenario": built.scenario.name, "seed": int(seed), "vehicle": str(vehicle or DEFAULT_VEHICLE),
+                   "regen": bool(regen), "segments": SEGMENTS_FILE if stretches else None,
+                   "segments_hash": segments_hash,
                    "from": relative_path(fill_gaps, out_dir), "rounds_requested": rounds, "target_pct": target_pct,
                    "rounds_done": len(history) - 1, "rounds": history,
                    "target_reached": None if target_pct is None else history[-1]["coverage_drivable_pct"] >= target_pct,

@@ -72,6 +72,11 @@ DEFAULT_OPTIONS = {
     "horizons": (20, 100),
     "free_run_iters": (60, 120),
     "n_threads": 2,
+    # cost caps for larger data (a lap and its gap-filled stretches, several laps): the one-step
+    # iterations use batches of at most 30,000 rows and the free-run stages windows of at most
+    # 60,000 samples, evenly spread over all, so the training costs about what one lap's does
+    "batch_rows": 30_000,
+    "window_samples": 60_000,
 }
 # the keyword options of NarxModel, read from its signature (one list, not retyped here)
 _NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters)
@@ -152,7 +157,8 @@ def read_ident_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
     for name, a, b in pieces:
         try:
             parts.append(IdentData(u_all[a:b], y_all[a:b], name, input_names=tuple(inputs), output_name=output,
-                                   sample_time_s=round(sample_time_s, 9)))
+                                   sample_time_s=round(sample_time_s, 9),
+                                   group=probe.name if len(pieces) > 1 else None))
         except IdentError as exc:
             raise InputError(f"{probe.path}: {exc}") from None
     return _Dataset(parts, probe.path, probe.content_hash, probe.meta, probe.name)

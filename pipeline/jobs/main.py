@@ -14,16 +14,17 @@ import time
 from pathlib import Path
 
 from pipeline.cycles import CYCLE_NAMES
+from pipeline.errors import InputError
 from pipeline.jobs.generate import cycle, generate
 from pipeline.outputs import replacing_output, write_json
 from pipeline.scenario.model import DEFAULT_SCENARIO
 
 HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
-# Gap-filling rounds of the main job. Off by default for now: with 3 rounds the training data
-# (lap + manoeuvre stretches, ~125k samples against the lap's 59k) made the NARX training several
-# times slower than the 5-minute budget of `evtorque run` allows (measured in issue 14's work);
-# `evtorque run --fill-rounds 3` runs it.
-FILL_ROUNDS = 0
+# Gap-filling rounds of the main job: three take the lap's 46.7 % of the drivable bins to 77.9 %
+# (rwd_loop seed 0); the training data (lap + manoeuvre stretches) double, and the training's
+# cost caps (batch_rows, window_samples in pipeline.jobs.identify.DEFAULT_OPTIONS) keep it near
+# the lap's own.
+FILL_ROUNDS = 3
 
 
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
@@ -37,6 +38,10 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     `out_dir` is new, empty or an earlier run (replaced as a whole; on failure it is put back);
     any other folder only with `overwrite` (`pipeline.outputs.replacing_output`).
     """
+    from pipeline.jobs.generate import MAX_ROUNDS
+
+    if isinstance(fill_rounds, bool) or not isinstance(fill_rounds, int) or not 0 <= fill_rounds <= MAX_ROUNDS:
+        raise InputError(f"fill_rounds: got {fill_rounds!r}; expected a whole number of rounds, 0..{MAX_ROUNDS}")
     with replacing_output(out_dir, "run", overwrite=overwrite) as out:
         return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
                            train_options=train_options, fill_rounds=fill_rounds, progress=progress,
@@ -69,7 +74,7 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         fill = generate_rounds(scenario, seed, out / "gapfill", out / "coverage_lap" / "coverage.json",
                                rounds=fill_rounds, duration_s=duration_s)
         # the filled laps' stretches around their manoeuvres (the rest is the lap again)
-        train_paths += [out / "gapfill" / e["segments"] for e in fill["rounds"][1:] if e.get("segments")]
+        train_paths += [out / "gapfill" / fill["segments"]] if fill["segments"] else []
         train_cov = coverage([out / "lap" / "dataset.parquet"]
                              + [out / "gapfill" / e["dataset"] for e in fill["rounds"][1:]], out / "coverage_train")
     say("identification: linear ARX and NARX")

@@ -58,3 +58,9 @@ def test_run_into_a_folder_of_other_files(cli, tmp_path):
     (tmp_path / "run" / "data.csv").write_text("mine")
     cli.refused(r"holds other files \(first: data\.csv\); expected a new or empty folder or an earlier run output",
                 "run", "--out", tmp_path / "run", watch=[tmp_path])
+
+
+@pytest.mark.parametrize("rounds", ["-1", "11"])
+def test_run_with_fill_rounds_out_of_range(cli, tmp_path, rounds):
+    cli.refused(rf"fill_rounds: got {rounds}; expected a whole number of rounds, 0\.\.10", "run", "--out",
+                tmp_path / "run", "--fill-rounds", rounds, watch=[tmp_path])

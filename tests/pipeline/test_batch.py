@@ -371,6 +371,13 @@ def test_ctrl_c_leaves_no_half_written_file_and_the_run_resumes(small_scenario, 
      "options.bins unknown"),
     ('[[job]]\nkind = "train"\nname = "m"\ndata = ["x.parquet"]\ntrain = ["y.parquet"]\n', "both 'train' and 'data'"),
     ('[[job]]\nkind = "sweep"\nname = "s"\n', "kind = 'sweep'"),
+    ('[[job]]\nkind = "generate"\nname = "f"\nscenarios = ["rwd_loop"]\nrounds = 2\n', "rounds without fill_gaps"),
+    ('[[job]]\nkind = "generate"\nname = "f"\nscenarios = ["rwd_loop"]\nfill_gaps = "c.json"\nrounds = 0\n',
+     "rounds = 0; expected a whole number of rounds, 1..10"),
+    ('[[job]]\nkind = "generate"\nname = "f"\nscenarios = ["rwd_loop"]\nfill_gaps = "c.json"\nrounds = 2\n'
+     'target_pct = 0\n', "target_pct = 0; expected a coverage in (0, 100] %"),
+    ('[[job]]\nkind = "generate"\nname = "f"\nscenarios = ["rwd_loop"]\nfill_gaps = "c.json"\n'
+     'target_pct = 101\n', "target_pct = 101; expected a coverage in (0, 100] %"),
     ('[[job]]\nkind = "cycle"\nname = "c"\ncycles = ["a.csv"]\ncsv = {delimiter = ";"}\n',
      "csv.delimiter unknown"),
 ])
@@ -489,3 +496,55 @@ def test_a_dask_worker_killed_mid_batch_costs_one_rerun_of_its_job_and_nothing_e
     local = run_batch(batch, workers=2, out_dir=tmp_path / "local")
     assert _hashes(local) == _hashes(manifest)
     assert not (tmp_path / "out" / ".batch.lock").exists() and not (tmp_path / "out" / ".tmp").exists()
+
+
+def test_gap_filling_rounds_in_a_batch_publish_every_rounds_manoeuvre_stretches(small_scenario, tmp_path):
+    batch = _batch(tmp_path, "fill.toml", f"""
+[[job]]
+kind = "generate"
+name = "lap"
+scenarios = ["{small_scenario}"]
+seeds = [1]
+duration_s = 600
+
+[[job]]
+kind = "coverage"
+name = "cov"
+data = ["lap"]
+
+[[job]]
+kind = "generate"
+name = "fill"
+scenarios = ["{small_scenario}"]
+seeds = [1]
+duration_s = 600
+fill_gaps = "cov"
+rounds = 2
+target_pct = 100
+
+[[job]]
+kind = "train"
+name = "model"
+data = ["lap", "fill"]
+options = {TINY_NARX}
+""")
+    out = tmp_path / "out"
+    manifest = run_batch(batch, workers=1, out_dir=out)
+    assert set(_statuses(manifest).values()) == {"done"}, _errors(manifest)
+    _assert_folder_matches_manifest(out, manifest)
+    fill = manifest["jobs"]["fill/small_loop/seed=1"]
+    summary = json.loads((out / fill["outputs"]["summary"]["path"]).read_text())
+    assert summary["rounds_done"] == 2 and summary["target_reached"] is False
+    assert fill["summary"]["round"] == 2
+    assert fill["summary"]["coverage_drivable_pct"] == summary["rounds"][-1]["coverage_drivable_pct"]
+    # the job's dataset: both rounds' stretches, segments numbered on, in the hive partitions
+    published = pd.read_parquet(out / fill["outputs"]["dataset"]["path"])
+    rounds = [json.loads((out / fill["outputs"]["dir"]["path"] / f"round_{r}" / "summary.json").read_text())
+              for r in (1, 2)]
+    assert len(published) == sum(r["gap_filling"]["segments_samples"] for r in rounds)
+    segs = published["segment"].to_numpy()
+    assert segs[0] == 0 and (np.diff(segs) >= 0).all() and np.unique(segs).size == segs.max() + 1
+    assert "/job=fill/" in fill["outputs"]["dataset"]["path"]
+    model = json.loads((out / manifest["jobs"]["model"]["outputs"]["dir"]["path"] / "narx" / "model.json").read_text())
+    trained = [d for d in model["provenance"]["datasets"] if d["role"] == "train"]
+    assert [d.get("segments", 1) for d in trained] == [1, np.unique(segs).size]

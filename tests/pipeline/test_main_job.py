@@ -3,6 +3,7 @@
 import json
 import re
 
+import pandas as pd
 import pytest
 
 from ident.fmu import read_fmu_info
@@ -50,11 +51,15 @@ def test_the_main_job_fills_the_gaps_and_trains_on_the_manoeuvre_stretches(short
     assert len(train_cov["datasets"]) == 4 and train_cov["coverage_pct"] == tc["coverage_pct"]
     model = json.loads((out / "model" / "narx" / "model.json").read_text())
     trained = [d for d in model["provenance"]["datasets"] if d["role"] == "train"]
-    assert len(trained) == 4 and all(d.get("segments", 0) >= 1 for d in trained[1:])
-    # the stretches are a fraction of the filled laps
+    # the lap and one file of every round's stretches (segments numbered on from round to round)
+    assert len(trained) == 2 and trained[1]["path"].endswith("gapfill/manoeuvres.parquet")
+    per_round = []
     for r in (1, 2, 3):
         lap = json.loads((out / "gapfill" / f"round_{r}" / "summary.json").read_text())
-        assert 0 < lap["gap_filling"]["segments_samples"] < lap["samples"]
+        assert 0 < lap["gap_filling"]["segments_samples"] < lap["samples"]  # a fraction of the filled lap
+        per_round.append(pd.read_parquet(out / "gapfill" / f"round_{r}" / "manoeuvres.parquet"))
+    assert trained[1]["segments"] == sum(df["segment"].nunique() for df in per_round)
+    assert trained[1]["samples"] == sum(len(df) for df in per_round)
     page = (out / "report.html").read_text()
     section = page.split("<h2>Gap filling</h2>", 1)[1].split("</section>", 1)[0]
     assert section.count("<tr>") == 5 and "before: the lap" in section and "after: the lap and its" in section
