@@ -19,11 +19,17 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
 from pipeline.jobs.main import run_main_job  # noqa: E402
 
 
-def main() -> dict:
+def main(argv=None) -> dict:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", help="keep the run in this folder (default: a temporary one)")
+    args = parser.parse_args(argv)
     stages: list[tuple[str, float]] = []
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        summary = run_main_job(Path(tmp) / "run", stage=lambda name: stages.append((name, time.perf_counter())))
+        summary = run_main_job(Path(args.out) if args.out else Path(tmp) / "run", overwrite=bool(args.out),
+                               stage=lambda name: stages.append((name, time.perf_counter())))
         wall = time.perf_counter() - t0
     marks = [t for _, t in stages] + [t0 + wall]
     figures = {
@@ -32,6 +38,7 @@ def main() -> dict:
         "train_wall_s": summary["train_wall_s"],
         "lap": summary["lap"],
         "coverage_pct": summary["coverage_pct"],
+        "training_coverage": summary["training_coverage"],
         "narx": {k: {m: v.get(m) for m in ("fit_sim_pct", "max_abs_err_nm", "pearson_r")}
                  for k, v in (summary["metrics"]["narx"] or {}).items() if isinstance(v, dict)},
         "linear_train_fit_sim_pct": (summary["metrics"]["linear"] or {}).get("train", {}).get("fit_sim_pct"),

@@ -67,6 +67,7 @@ DEFAULT_OPTIONS = {
     "units": 15,
     "seed": 0,
     "restarts": 5,
+    "screen_iters": 50,  # every start gets 50 one-step iterations, the best one all 200
     "one_step_iters": 200,
     "batches": 2,
     "horizons": (20, 100),
@@ -158,7 +159,7 @@ def read_ident_dataset(path, inputs: Sequence[str] = DEFAULT_INPUTS,
         try:
             parts.append(IdentData(u_all[a:b], y_all[a:b], name, input_names=tuple(inputs), output_name=output,
                                    sample_time_s=round(sample_time_s, 9),
-                                   group=probe.name if len(pieces) > 1 else None))
+                                   group=str(probe.path) if len(pieces) > 1 else None))
         except IdentError as exc:
             raise InputError(f"{probe.path}: {exc}") from None
     return _Dataset(parts, probe.path, probe.content_hash, probe.meta, probe.name)

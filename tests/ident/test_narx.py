@@ -117,6 +117,12 @@ def test_unfitted_and_bad_hyperparameters(narx_data):
         NarxModel(one_step_feedback="yes").fit(train)
     with pytest.raises(IdentError, match=r"select_with_train: got 1; expected a bool"):
         NarxModel(select_with_train=1).fit(train)
+    with pytest.raises(IdentError, match=r"screen_iters: got -1; expected an integer >= 0"):
+        NarxModel(screen_iters=-1).fit(train)
+    with pytest.raises(IdentError, match=r"batch_rows: got 0; expected None or an integer >= 1"):
+        NarxModel(batch_rows=0).fit(train)
+    with pytest.raises(IdentError, match=r"window_samples: got 2.5; expected None or an integer >= 1"):
+        NarxModel(window_samples=2.5).fit(train)
     short = type(val)(val.u[:2], val.y[:2], "tiny", input_names=val.input_names,
                       output_name=val.output_name)
     with pytest.raises(IdentError, match=r"dataset 'tiny': 2 samples"):
@@ -129,3 +135,64 @@ def test_metrics_block_keys(small_narx, narx_data):
     assert block["samples"] == val.n_samples - small_narx.window_
     assert block["fit_sim_pct"] <= 100 and block["pearson_r"] <= 1
     np.testing.assert_array_equal(sims[0], small_narx.simulate(val))
+
+
+def test_cost_caps_on_larger_data(narx_data):
+    """batch_rows splits the one-step rows into more batches, window_samples keeps an even spread
+    of the free-run windows, screen_iters gives the starts a short stage and the best one the
+    rest: the same weights for the same seed, and the history says what ran."""
+    train, val = narx_data
+    kw = dict(na=2, nb=2, nk=1, units=3, one_step_iters=30, horizons=(20, 50), free_run_iters=4,
+              restarts=3, check_every=2, patience=10)
+    capped = NarxModel(batch_rows=500, window_samples=1000, screen_iters=8, **kw).fit(train, val)
+    starts = capped.history_["restarts"]
+    assert [r["iters"] for r in starts] == [8, 8, 8]
+    # the best start went on towards the full stage (LM may stop earlier once converged)
+    assert 8 < len(capped.history_["one_step_loss"]) <= 30
+    assert [st["windows"] for st in capped.history_["stages"]] == [1000 // 20, 1000 // 50]
+    # the one-step loss of the full rows after each iteration never rises (steps on one of
+    # ceil(2998 / 500) = 6 batches are accepted only if the loss over all rows falls)
+    losses = capped.history_["one_step_loss"]
+    assert all(b <= a for a, b in zip(losses, losses[1:]))
+    again = NarxModel(batch_rows=500, window_samples=1000, screen_iters=8, **kw).fit(train, val)
+    np.testing.assert_array_equal(capped.params_.hidden_weight, again.params_.hidden_weight)
+    w = capped.window_
+    assert fit_pct(val.y[w:], capped.simulate(val)[w:]) > 95.0
+
+
+def test_stretches_of_one_dataset_count_once_in_the_selection_fit(narx_data):
+    """Experiments of one group (stretches cut from one lap) are one experiment of the selection
+    fit: the fit over all of them together, beside each validation experiment."""
+    from ident.data import IdentData
+
+    train, val = narx_data
+    cuts = [(0, 700), (700, 1900), (1900, 3000)]
+    parts = [IdentData(train.u[a:b], train.y[a:b], f"lap[{k}]", input_names=train.input_names,
+                       output_name=train.output_name, group="lap") for k, (a, b) in enumerate(cuts)]
+    model = NarxModel(na=2, nb=2, nk=1, units=3, one_step_iters=30, horizons=(20,), free_run_iters=6,
+                      check_every=3).fit(parts, val)
+    w = model.window_
+    ys = np.concatenate([p.y[w:] for p in parts])
+    sims = np.concatenate([model.simulate(p)[w:] for p in parts])
+    expected = np.mean([fit_pct(val.y[w:], model.simulate(val)[w:]), fit_pct(ys, sims)])
+    assert model.history_["best"]["val_fit_pct"] == pytest.approx(expected, abs=1e-6)
+
+
+def test_free_run_of_many_stretches_is_the_free_run_of_each():
+    from ident import network
+    from ident.network import NetParams
+
+    rng = np.random.default_rng(3)
+    na, nu, units = 2, 4, 5
+    p = NetParams(0.1, rng.normal(0, 0.3, na + nu), rng.normal(0, 0.5, (na + nu, units)), rng.normal(0, 1, units),
+                  rng.normal(0, 0.5, units))
+    xus = [rng.normal(size=(n, nu)) for n in (5, 300, network.LOCKSTEP_MAX_SAMPLES + 10, 40)]
+    inits = [rng.normal(size=na) for _ in xus]
+    many = network.free_run_many(p, xus, inits)
+    for xu, y0, sim in zip(xus, inits, many):
+        np.testing.assert_allclose(sim, network.free_run(p, xu, y0), rtol=0, atol=1e-12)
+    # without output feedback the free run is the one-step map of the inputs
+    p.linear[:na] = 0.0
+    p.hidden_weight[:na] = 0.0
+    for xu, y0, sim in zip(xus, inits, network.free_run_many(p, xus, inits)):
+        np.testing.assert_allclose(sim, network.free_run(p, xu, y0), rtol=0, atol=1e-12)
