@@ -38,7 +38,10 @@ CH_ELEVATION = 9
 CH_DISTANCE = 10
 CH_SOC = 11
 CH_BATTERY_POWER = 12
-N_CHANNELS = 13
+CH_FRICTION = 13  # peak tyre-road friction under the driven axle (the road's, times the tyre's own)
+CH_SLIP = 14  # driven-axle longitudinal slip, %
+CH_TCS = 15  # 1.0 while traction control limits the motor moment, else 0.0
+N_CHANNELS = 16
 
 # Energy ledger entries of ``run`` (J). By construction
 #   chemical = battery_loss + terminal;  terminal = aux + motor_loss + mechanical;
@@ -85,8 +88,11 @@ class KVehicle(NamedTuple):
     transfer_sign: float
     cg_height_m: float
     wheelbase_m: float
-    tyre_friction_coef: float
-    tyre_b: float
+    driven_front: bool  # the driven axle is the front one
+    cg_to_front_m: float  # the axles' distances from the centre of gravity (the car's position s)
+    cg_to_rear_m: float
+    tyre_friction_coef: float  # the tyre's peak friction on a road of friction 1 (dry asphalt)
+    tyre_slip_stiffness: float  # dFx/dslip at zero slip per unit load, whatever the road (Pacejka: BCD)
     tyre_c: float
     brake_driven_share: float
     torque_peak_nm: float
@@ -212,12 +218,17 @@ def battery_current_a(power_w, ocv_v, resistance_ohm):
 
 
 @njit(cache=True)
-def tyre_slip(fx, fz, kv):
-    """Longitudinal slip for a tyre force: inverse of Fx = mu Fz sin(C atan(B slip))."""
+def tyre_slip(fx, fz, mu, kv):
+    """Longitudinal slip for a tyre force: inverse of Fx = mu Fz sin(C atan(B slip)).
+
+    mu is the peak friction of this tyre on this road (D = mu Fz); the slip stiffness B C D stays
+    that of the tyre (Pacejka's friction scaling acts on D), so B = K / (C mu): on a slippery road
+    the same small force needs the same small slip, and the peak comes at a smaller slip.
+    """
     if fz <= 1.0:
         return 0.0
-    ratio = clip(fx / (kv.tyre_friction_coef * fz), -0.999, 0.999)
-    return math.tan(math.asin(ratio) / kv.tyre_c) / kv.tyre_b
+    ratio = clip(fx / (mu * fz), -0.999, 0.999)
+    return math.tan(math.asin(ratio) / kv.tyre_c) / (kv.tyre_slip_stiffness / (kv.tyre_c * mu))
 
 
 @njit(cache=True)
@@ -267,6 +278,14 @@ def driven_axle_load_n(a, sin_t, cos_t, kv):
     static = m * kv.gravity_mps2 * cos_t * kv.driven_static_share
     transfer = kv.transfer_sign * m * (a + kv.gravity_mps2 * sin_t) * kv.cg_height_m / kv.wheelbase_m
     return max(static + transfer, 0.1 * m * kv.gravity_mps2)
+
+
+@njit(cache=True)
+def axle_loads_n(a, sin_t, cos_t, kv):
+    """(front, rear) axle normal loads with the load transfer of the driven axle's model, N."""
+    driven = driven_axle_load_n(a, sin_t, cos_t, kv)
+    other = kv.mass_kg * kv.gravity_mps2 * cos_t - driven
+    return (driven, other) if kv.driven_front else (other, driven)
 
 
 @njit(cache=True)
@@ -400,7 +419,7 @@ def steady_full_pedal_force_n(v, kv):
         t_min, t_max = battery_torque_limits(omega, kv)
         torque = min(torque, envelope_nm(omega, kv), t_max)
         force = wheel_force_n(torque, kv)
-        omega = motor_speed_radps(v, tyre_slip(force, fz, kv), kv)
+        omega = motor_speed_radps(v, tyre_slip(force, fz, kv.tyre_friction_coef, kv), kv)
     return force
 
 
@@ -530,11 +549,16 @@ class KTrace(NamedTuple):
 
 
 class KRoute(NamedTuple):
-    """Route profile over travelled distance, float arrays of shape (n_points,)."""
+    """Route profile over travelled distance, float arrays of shape (n_points,).
+
+    grade and elevation are interpolated between the points; the road friction is a step: each
+    value holds from its point to the next (a surface changes at a point, it does not blend).
+    """
 
     distance_m: np.ndarray
     grade_pct: np.ndarray
     elevation_m: np.ndarray
+    friction: np.ndarray
 
 
 class KCellTable(NamedTuple):
@@ -554,11 +578,14 @@ class KStep(NamedTuple):
 
 
 class Road(NamedTuple):
-    """The road at the car's position."""
+    """The road at the car's position (grade at the centre of gravity, friction under each axle)."""
 
     grade_pct: float
     sin_t: float
     cos_t: float
+    mu_front: float  # peak tyre-road friction under the front axle (road friction x the tyre's)
+    mu_rear: float
+    mu_driven: float
 
 
 class CarState(NamedTuple):
@@ -570,6 +597,7 @@ class CarState(NamedTuple):
     a_prev_mps2: float  # acceleration of the last step
     omega_radps: float
     torque_nm: float  # motor torque of the last step
+    slip: float  # driven-axle slip behind omega_radps, fraction
 
 
 class DriverState(NamedTuple):
@@ -602,7 +630,7 @@ class Resistance(NamedTuple):
     grade_n: float
     roll_n: float
     fric_n: float  # friction brakes
-    fric_driven_n: float  # their share on the driven axle
+    fric_driven_n: float  # their part on the driven axle
     total_n: float
 
 
@@ -631,7 +659,10 @@ ST_AJ2 = 11
 ST_TORQUE = 12  # motor torque, Nm
 ST_GAP = 13  # distance behind the target, m
 ST_J = 14  # the next internal step
-ST_DELAY = 15  # the driver's perception delay line starts here
+ST_RI_FRONT = 15  # route segment index of the front axle (friction lookup)
+ST_RI_REAR = 16  # and of the rear axle
+ST_SLIP = 17  # driven-axle slip, fraction
+ST_DELAY = 18  # the driver's perception delay line starts here
 N_STATE_FIXED = ST_DELAY
 
 
@@ -643,15 +674,20 @@ def delay_steps(kd, cfg):
 
 @njit(cache=True, inline="always")
 def load_state(state):
-    """(car, driver, vcu, route segment index, next step) from the state vector."""
-    car = CarState(state[ST_V], state[ST_S], state[ST_SOC], state[ST_A_PREV], state[ST_OMEGA], state[ST_TORQUE])
+    """(car, driver, vcu, route segment indexes (centre, front axle, rear axle), next step)."""
+    car = CarState(state[ST_V], state[ST_S], state[ST_SOC], state[ST_A_PREV], state[ST_OMEGA], state[ST_TORQUE],
+                   state[ST_SLIP])
     drv = DriverState(int(state[ST_MODE]), state[ST_PEDAL], state[ST_BRAKE], state[ST_GAP])
     vcu = VcuState(state[ST_T_RL], state[ST_AJ1], state[ST_AJ2])
-    return car, drv, vcu, int(state[ST_RI]), int(state[ST_J])
+    return car, drv, vcu, (int(state[ST_RI]), int(state[ST_RI_FRONT]), int(state[ST_RI_REAR])), int(state[ST_J])
 
 
 @njit(cache=True, inline="always")
-def store_state(state, car, drv, vcu, ri, j):
+def store_state(state, car, drv, vcu, ris, j):
+    ri, ri_front, ri_rear = ris
+    state[ST_RI_FRONT] = ri_front
+    state[ST_RI_REAR] = ri_rear
+    state[ST_SLIP] = car.slip
     state[ST_V] = car.v_mps
     state[ST_S] = car.s_m
     state[ST_SOC] = car.soc
@@ -683,11 +719,36 @@ def step_constants(kv, cfg):
 
 
 @njit(cache=True, inline="always")
-def road_at(route_s, route_grade, s, ri):
-    """Grade and its sine and cosine at distance s in route segment ri."""
+def step_value(route_s, values, s, i):
+    """The step profile's value at s in segment i (route_s[i] <= s < route_s[i + 1])."""
+    n = route_s.shape[0]
+    if s < route_s[0]:
+        return values[0]
+    if s >= route_s[n - 1]:
+        return values[n - 1]
+    return values[i]
+
+
+@njit(cache=True, inline="always")
+def road_at(kv, route_s, route_grade, route_friction, s, ris):
+    """The road at distance s: grade (and its sine and cosine) at s, friction under each axle.
+
+    ris: segment indexes of s and of the axles (see `axle_indexes`)."""
+    ri, ri_front, ri_rear = ris
     grade = route_value(route_s, route_grade, s, ri)
     theta = math.atan(grade * 0.01)
-    return Road(grade, math.sin(theta), math.cos(theta))
+    mu_front = kv.tyre_friction_coef * step_value(route_s, route_friction, s + kv.cg_to_front_m, ri_front)
+    mu_rear = kv.tyre_friction_coef * step_value(route_s, route_friction, s - kv.cg_to_rear_m, ri_rear)
+    return Road(grade, math.sin(theta), math.cos(theta), mu_front, mu_rear,
+                mu_front if kv.driven_front else mu_rear)
+
+
+@njit(cache=True, inline="always")
+def axle_indexes(kv, route_s, s, ris):
+    """Advance the segment indexes of s and of the axles (s - cg_to_rear .. s + cg_to_front)."""
+    ri, ri_front, ri_rear = ris
+    return (route_index(route_s, s, ri), route_index(route_s, s + kv.cg_to_front_m, ri_front),
+            route_index(route_s, s - kv.cg_to_rear_m, ri_rear))
 
 
 # ---- stage: driver -----------------------------------------------------------------------------
@@ -846,28 +907,55 @@ def friction_brake_n(kv, regen, force_drive, vcu, brake_demand_n):
 
 
 @njit(cache=True, inline="always")
-def resistances(kv, v, road, force_fric):
+def anti_lock_brakes(kv, force_fric, a_prev, road):
+    """Friction brake force after the anti-lock brakes: (total N, its part on the driven axle N).
+
+    The demand is split by the fixed proportioning; each axle's part is held at the slip
+    controller's share of mu Fz of that axle (mu under it, Fz with the load transfer), as ABS does.
+    """
+    share = kv.brake_driven_share
+    driven = force_fric * share
+    other = force_fric - driven
+    front, rear = axle_loads_n(a_prev, road.sin_t, road.cos_t, kv)
+    if kv.driven_front:
+        cap_driven = kv.tcs_friction_use * road.mu_front * front
+        cap_other = kv.tcs_friction_use * road.mu_rear * rear
+    else:
+        cap_driven = kv.tcs_friction_use * road.mu_rear * rear
+        cap_other = kv.tcs_friction_use * road.mu_front * front
+    if driven > cap_driven or other > cap_other:
+        driven = min(driven, cap_driven)
+        return driven + min(other, cap_other), driven
+    return force_fric, driven
+
+
+@njit(cache=True, inline="always")
+def resistances(kv, v, road, force_fric, fric_driven):
     force_aero = aero_drag_n(v, kv)
     force_grade = grade_force_n(road.sin_t, kv)
     force_roll = rolling_resistance_n(road.cos_t, kv)
     force_resist = force_aero + force_roll + force_grade + force_fric
-    return Resistance(force_aero, force_grade, force_roll, force_fric, force_fric * kv.brake_driven_share,
-                      force_resist)
+    return Resistance(force_aero, force_grade, force_roll, force_fric, fric_driven, force_resist)
 
 
 @njit(cache=True, inline="always")
 def traction_control(kv, step, force_drive, torque, res, a_prev, road):
-    """Cap the driven tyre's force at its friction share: (drive force N, motor torque Nm)."""
-    if force_drive > 0.0:
-        meq = kv.mass_equivalent_kg
-        fz = driven_axle_load_n(a_prev, road.sin_t, road.cos_t, kv)
-        limit_x = kv.tcs_friction_use * kv.tyre_friction_coef * fz
-        k_j = step.k_inertia / meq
-        fx = force_drive * (1.0 - k_j) + k_j * res.total_n - res.fric_driven_n
-        if fx > limit_x:
-            force_drive = max((limit_x + res.fric_driven_n - k_j * res.total_n) / (1.0 - k_j), 0.0)
-            torque = motor_torque_for_force(force_drive, kv)
-    return force_drive, torque
+    """Cap the driven tyre's force at its friction share, driving and regenerating:
+    (drive force N, motor torque Nm, whether it limited the moment)."""
+    if force_drive == 0.0:
+        return force_drive, torque, False
+    meq = kv.mass_equivalent_kg
+    fz = driven_axle_load_n(a_prev, road.sin_t, road.cos_t, kv)
+    limit_x = kv.tcs_friction_use * road.mu_driven * fz
+    k_j = step.k_inertia / meq
+    fx = force_drive * (1.0 - k_j) + k_j * res.total_n - res.fric_driven_n
+    if force_drive > 0.0 and fx > limit_x:
+        force_drive = max((limit_x + res.fric_driven_n - k_j * res.total_n) / (1.0 - k_j), 0.0)
+        return force_drive, motor_torque_for_force(force_drive, kv), True
+    if force_drive < 0.0 and fx < -limit_x:  # regen: the motor's drag torque control
+        force_drive = min((-limit_x + res.fric_driven_n - k_j * res.total_n) / (1.0 - k_j), 0.0)
+        return force_drive, motor_torque_for_force(force_drive, kv), True
+    return force_drive, torque, False
 
 
 # ---- stage: longitudinal step ------------------------------------------------------------------
@@ -895,10 +983,11 @@ def speed_after_step(kv, step, v, force_drive, res):
 
 @njit(cache=True, inline="always")
 def motor_speed_after_step(kv, step, v1, a_eff, force_drive, res, road):
-    """Motor speed at the end of the step from speed and driven-tyre slip, rad/s."""
+    """(motor speed rad/s, driven-tyre slip) at the end of the step."""
     fx_driven = force_drive - step.k_inertia * a_eff - res.fric_driven_n
     fz1 = driven_axle_load_n(a_eff, road.sin_t, road.cos_t, kv)
-    return motor_speed_radps(v1, tyre_slip(fx_driven, fz1, kv), kv)
+    slip = tyre_slip(fx_driven, fz1, road.mu_driven, kv)
+    return motor_speed_radps(v1, slip, kv), slip
 
 
 # ---- stage: powers, battery, energy ledger -----------------------------------------------------
@@ -941,7 +1030,7 @@ def add_to_ledger(ledger, kv, h, torque, force_drive, res, pw, v_mid, a_eff):
 
 
 @njit(cache=True, inline="always")
-def record_sample(out, k, t, car, drv, road, elevation, torque, torque_demand, v_target, battery_power):
+def record_sample(out, k, t, car, drv, road, elevation, torque, torque_demand, v_target, battery_power, tcs):
     """Row k of ``out``: the state at the start of the step with what acts during it."""
     out[k, CH_T] = t
     out[k, CH_VX] = car.v_mps
@@ -956,6 +1045,9 @@ def record_sample(out, k, t, car, drv, road, elevation, torque, torque_demand, v
     out[k, CH_DISTANCE] = car.s_m
     out[k, CH_SOC] = 100.0 * car.soc
     out[k, CH_BATTERY_POWER] = battery_power
+    out[k, CH_FRICTION] = road.mu_driven
+    out[k, CH_SLIP] = 100.0 * car.slip
+    out[k, CH_TCS] = 1.0 if tcs else 0.0
 
 
 # ---- the run -----------------------------------------------------------------------------------
@@ -972,8 +1064,8 @@ def init_state(kv, kd, cfg, trace, route, state):
     v = cfg.initial_speed_mps
     for i in range(ST_DELAY, state.shape[0]):
         state[i] = v
-    ri = 0
-    road = road_at(route.distance_m, route.grade_pct, 0.0, ri)
+    ris = axle_indexes(kv, route.distance_m, 0.0, (0, 0, 0))
+    road = road_at(kv, route.distance_m, route.grade_pct, route.friction, 0.0, ris)
     omega = kv.gear_ratio * v / kv.wheel_radius_m
     mode = MODE_ACCEL
     if cfg.closed_loop:
@@ -993,9 +1085,10 @@ def init_state(kv, kd, cfg, trace, route, state):
         torque0 = min(torque0, max(limiter_cap_nm(v, kv), 0.0))
     torque0 = limit_torque_nm(torque0, omega, kv)
     fz0 = driven_axle_load_n(0.0, road.sin_t, road.cos_t, kv)
-    omega = motor_speed_radps(v, tyre_slip(wheel_force_n(torque0, kv), fz0, kv), kv)
-    store_state(state, CarState(v, 0.0, cfg.initial_soc, 0.0, omega, torque0), DriverState(mode, pedal, brake, 0.0),
-                VcuState(torque0, torque0, torque0), ri, 0)
+    slip = tyre_slip(wheel_force_n(torque0, kv), fz0, road.mu_driven, kv)
+    omega = motor_speed_radps(v, slip, kv)
+    store_state(state, CarState(v, 0.0, cfg.initial_soc, 0.0, omega, torque0, slip),
+                DriverState(mode, pedal, brake, 0.0), VcuState(torque0, torque0, torque0), ris, 0)
 
 
 @njit(cache=True)
@@ -1049,17 +1142,19 @@ def run_steps(kv, kd, cfg, trace, route, table, final, state, out, ledger):
     last_sample = n_samples - 1.5  # a lookup beyond this would interpolate towards samples not there yet
     # the arrays out of their records once: a record read in the loop would count references
     v_target, pedal_in, brake_in, speed_limit = trace
-    route_s, route_grade, route_elev = route
+    route_s, route_grade, route_elev, route_friction = route
     ocv_soc, ocv_cell_v = table
     route_end = route_s[route_s.shape[0] - 1]
 
-    car, drv, vcu, ri, j = load_state(state)
+    car, drv, vcu, ris, j = load_state(state)
     while j < n_steps:
         t = j * h
-        if not final and ((t + look_ahead_s) / dt_out >= last_sample or car.s_m >= route_end):
+        # the front axle is the furthest ahead the step looks on the route
+        if not final and ((t + look_ahead_s) / dt_out >= last_sample or car.s_m + kv.cg_to_front_m >= route_end):
             break
-        ri = route_index(route_s, car.s_m, ri)
-        road = road_at(route_s, route_grade, car.s_m, ri)
+        ris = axle_indexes(kv, route_s, car.s_m, ris)
+        ri = ris[0]
+        road = road_at(kv, route_s, route_grade, route_friction, car.s_m, ris)
         if closed_loop:
             v_seen = perceived_speed(delay_line, j, car.v_mps)
             view = target_view(kd, dt_out, v_target, speed_limit, t)
@@ -1071,23 +1166,25 @@ def run_steps(kv, kd, cfg, trace, route, table, final, state, out, ledger):
         vcu, torque_cmd, brake_demand_n = vcu_step(kv, regen, step, drv, car.v_mps, car.omega_radps, vcu)
         torque = motor_step(kv, step, car.torque_nm, torque_cmd, car.omega_radps)
         force_drive = wheel_force_n(torque, kv)
-        res = resistances(kv, car.v_mps, road, friction_brake_n(kv, regen, force_drive, vcu, brake_demand_n))
-        force_drive, torque = traction_control(kv, step, force_drive, torque, res, car.a_prev_mps2, road)
+        force_fric, fric_driven = anti_lock_brakes(kv, friction_brake_n(kv, regen, force_drive, vcu, brake_demand_n),
+                                                   car.a_prev_mps2, road)
+        res = resistances(kv, car.v_mps, road, force_fric, fric_driven)
+        force_drive, torque, tcs = traction_control(kv, step, force_drive, torque, res, car.a_prev_mps2, road)
         v1 = speed_after_step(kv, step, car.v_mps, force_drive, res)
         a_eff = (v1 - car.v_mps) / h
         v_mid = 0.5 * (car.v_mps + v1)
-        omega1 = motor_speed_after_step(kv, step, v1, a_eff, force_drive, res, road)
+        omega1, slip1 = motor_speed_after_step(kv, step, v1, a_eff, force_drive, res, road)
         pw = step_powers(kv, ocv_soc, ocv_cell_v, torque, car.omega_radps, omega1, car.soc)
         if j % n_sub == 0:
             record_sample(out, j // n_sub, t, car, drv, road,
                           elevation=route_value(route_s, route_elev, car.s_m, ri), torque=torque,
-                          torque_demand=torque_cmd, v_target=v_target_now, battery_power=pw.terminal_w)
+                          torque_demand=torque_cmd, v_target=v_target_now, battery_power=pw.terminal_w, tcs=tcs)
         add_to_ledger(ledger, kv, h, torque, force_drive, res, pw, v_mid, a_eff)
         if closed_loop:
             gap = clip(drv.gap_m + (v_target_now - v_mid) * h, -kd.gap_max_m, kd.gap_max_m)
             drv = DriverState(drv.mode, drv.pedal_pct, drv.brake_pct, gap)
         car = CarState(v1, car.s_m + v_mid * h, car.soc - pw.current_a * h / kv.battery_capacity_as, a_eff, omega1,
-                       torque)
+                       torque, slip1)
         j += 1
-    store_state(state, car, drv, vcu, ri, j)
+    store_state(state, car, drv, vcu, ris, j)
     return (j + n_sub - 1) // n_sub

@@ -41,9 +41,13 @@ def kernel_vehicle(params: VehicleParams) -> KVehicle:
         transfer_sign=-1.0 if front else 1.0,
         cg_height_m=params.cg_height_m,
         wheelbase_m=params.wheelbase_m,
+        driven_front=front,
+        # the static front share is b / L (b: centre of gravity to the rear axle)
+        cg_to_front_m=params.wheelbase_m * (1.0 - params.front_axle_share),
+        cg_to_rear_m=params.wheelbase_m * params.front_axle_share,
         tyre_friction_coef=params.tyre_friction_coef,
-        # slip stiffness = B C D per unit load, with D = mu
-        tyre_b=params.tyre_slip_stiffness_coef / (tyre_c * params.tyre_friction_coef),
+        # slip stiffness = B C D per unit load (D = mu; the kernel takes B = K / (C mu) of the road)
+        tyre_slip_stiffness=params.tyre_slip_stiffness_coef,
         tyre_c=tyre_c,
         brake_driven_share=params.brake_front_share if front else 1.0 - params.brake_front_share,
         torque_peak_nm=params.motor_torque_peak_nm,

@@ -1,4 +1,4 @@
-"""Route profile: road grade and elevation over travelled distance."""
+"""Route profile: road grade, elevation and road friction over travelled distance."""
 
 from __future__ import annotations
 
@@ -28,9 +28,18 @@ def as_profile_array(name: str, values: object, n: int | None) -> np.ndarray:
     return arr
 
 
+def check_friction(name: str, arr: np.ndarray) -> np.ndarray:
+    """Road friction values: positive (finite is checked by `as_profile_array`)."""
+    bad = np.flatnonzero(arr <= 0.0)
+    if bad.size:
+        raise TraceError(f"{name}: {bad.size} values are <= 0 (first at index {bad[0]}: {arr[bad[0]]:g}); "
+                         "expected a peak friction coefficient > 0 (dry asphalt 1)")
+    return arr
+
+
 @dataclass(frozen=True, eq=False)
 class RouteProfile:
-    """Grade and elevation of the road over the distance travelled along it.
+    """Grade, elevation and friction of the road over the distance travelled along it.
 
     Parameters
     ----------
@@ -40,13 +49,19 @@ class RouteProfile:
         Road grade (100 x rise / run), positive uphill.
     elevation_m : array of shape (n_points,), m
         Elevation above sea level.
+    friction : array of shape (n_points,), or None
+        Peak tyre-road friction of the road relative to dry asphalt (1; wet about 0.7, snow 0.25,
+        ice 0.1): the car's tyre reaches ``tyre_friction_coef x friction``. Each value holds from
+        its point to the next (a step: surfaces do not blend). None: 1 everywhere (dry).
 
-    Between points both are interpolated linearly; beyond the ends the end values hold.
+    Between points grade and elevation are interpolated linearly; beyond the ends the end
+    values hold.
     """
 
     distance_m: np.ndarray
     grade_pct: np.ndarray
     elevation_m: np.ndarray
+    friction: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         distance = as_profile_array("distance_m", self.distance_m, None)
@@ -62,16 +77,22 @@ class RouteProfile:
             )
         grade = as_profile_array("grade_pct", self.grade_pct, distance.size)
         elevation = as_profile_array("elevation_m", self.elevation_m, distance.size)
-        for name, arr in (("distance_m", distance), ("grade_pct", grade), ("elevation_m", elevation)):
+        if self.friction is None:
+            friction = np.ones(distance.size)
+        else:
+            friction = check_friction("route.friction", as_profile_array("friction", self.friction, distance.size))
+        for name, arr in (("distance_m", distance), ("grade_pct", grade), ("elevation_m", elevation),
+                          ("friction", friction)):
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
 
     @classmethod
-    def flat(cls, length_m: float = 1.0e6, elevation_m: float = 0.0) -> "RouteProfile":
-        """A level road of the given length at a constant elevation."""
+    def flat(cls, length_m: float = 1.0e6, elevation_m: float = 0.0, friction: float = 1.0) -> "RouteProfile":
+        """A level road of the given length at a constant elevation and friction."""
         if not np.isfinite(length_m) or length_m <= 0.0:
             raise TraceError(f"length_m: {length_m!r}; expected a finite length > 0")
-        return cls(np.array([0.0, float(length_m)]), np.zeros(2), np.full(2, float(elevation_m)))
+        return cls(np.array([0.0, float(length_m)]), np.zeros(2), np.full(2, float(elevation_m)),
+                   np.full(2, float(friction)))
 
     @classmethod
     def from_elevation(cls, distance_m: object, elevation_m: object) -> "RouteProfile":
@@ -98,6 +119,11 @@ class RouteProfile:
     def grade_at(self, distance_m: object) -> np.ndarray:
         """Grade at the given travelled distances, % (linear interpolation)."""
         return np.interp(np.asarray(distance_m, dtype=np.float64), self.distance_m, self.grade_pct)
+
+    def friction_at(self, distance_m: object) -> np.ndarray:
+        """Road friction at the given travelled distances (the step profile)."""
+        k = np.searchsorted(self.distance_m, np.asarray(distance_m, dtype=np.float64), side="right") - 1
+        return self.friction[np.clip(k, 0, self.distance_m.size - 1)]
 
     def elevation_at(self, distance_m: object) -> np.ndarray:
         """Elevation at the given travelled distances, m (linear interpolation)."""

@@ -1,8 +1,9 @@
 """Simulation entry points: driver + VCU + BEV over a target speed trace, or open-loop pedals.
 
-Both return the dataset columns of the spec (float64 arrays, one value per input sample):
-``t_s, vx_mps, pedal_pct, brake_pct, omega_radps, torque_nm, torque_demand_nm, v_target_mps,
-grade_pct, elevation_m, distance_m, soc_pct, battery_power_w``.
+Both return the dataset columns of the spec (float64 arrays, one value per input sample, and
+``tcs_active`` as bool): ``t_s, vx_mps, pedal_pct, brake_pct, omega_radps, torque_nm,
+torque_demand_nm, v_target_mps, grade_pct, elevation_m, distance_m, soc_pct, battery_power_w,
+road_friction, wheel_slip_pct, tcs_active``.
 """
 
 from __future__ import annotations
@@ -16,11 +17,12 @@ from vehicle.driver import DriverParams
 from vehicle.errors import TraceError
 from vehicle.parameters import VehicleParams
 from vehicle.physics import kernel_driver, kernel_vehicle
-from vehicle.route import RouteProfile, as_profile_array
+from vehicle.route import RouteProfile, as_profile_array, check_friction
 
 COLUMNS = (
     "t_s", "vx_mps", "pedal_pct", "brake_pct", "omega_radps", "torque_nm", "torque_demand_nm",
     "v_target_mps", "grade_pct", "elevation_m", "distance_m", "soc_pct", "battery_power_w",
+    "road_friction", "wheel_slip_pct", "tcs_active",
 )
 _CHANNEL_OF = {
     "vx_mps": _kernel.CH_VX, "pedal_pct": _kernel.CH_PEDAL, "brake_pct": _kernel.CH_BRAKE,
@@ -28,7 +30,15 @@ _CHANNEL_OF = {
     "torque_demand_nm": _kernel.CH_TORQUE_DEMAND, "v_target_mps": _kernel.CH_V_TARGET,
     "grade_pct": _kernel.CH_GRADE, "elevation_m": _kernel.CH_ELEVATION, "distance_m": _kernel.CH_DISTANCE,
     "soc_pct": _kernel.CH_SOC, "battery_power_w": _kernel.CH_BATTERY_POWER,
+    "road_friction": _kernel.CH_FRICTION, "wheel_slip_pct": _kernel.CH_SLIP, "tcs_active": _kernel.CH_TCS,
 }
+
+
+def _columns_of(out: np.ndarray, n: int) -> dict[str, np.ndarray]:
+    """The named columns of the first n rows of the kernel's output (tcs_active as bool)."""
+    columns = {name: np.ascontiguousarray(out[:n, _CHANNEL_OF[name]]) for name in COLUMNS[1:]}
+    columns["tcs_active"] = columns["tcs_active"] > 0.5
+    return columns
 ENERGY_TERMS = (
     "chemical_j", "battery_loss_j", "terminal_j", "aux_j", "motor_loss_j", "mechanical_j", "gear_loss_j",
     "slip_loss_j", "wheel_j", "aero_j", "rolling_j", "potential_j", "kinetic_j", "brake_j",
@@ -125,7 +135,7 @@ def _kernel_route(route: RouteProfile | None) -> _kernel.KRoute:
     if not isinstance(route, RouteProfile):
         raise TypeError(f"route: got {type(route).__name__}; expected RouteProfile or None")
     return _kernel.KRoute(np.ascontiguousarray(route.distance_m), np.ascontiguousarray(route.grade_pct),
-                          np.ascontiguousarray(route.elevation_m))
+                          np.ascontiguousarray(route.elevation_m), np.ascontiguousarray(route.friction))
 
 
 def _cell_table(vehicle: VehicleParams) -> _kernel.KCellTable:
@@ -146,9 +156,7 @@ def _run(t: np.ndarray, dt_out: float, n_sub: int, vehicle: VehicleParams, drive
     ledger = np.zeros(_kernel.N_LEDGER)
     _kernel.run(kernel_vehicle(vehicle), kernel_driver(driver), cfg, trace, _kernel_route(route),
                 _cell_table(vehicle), out, ledger)
-    columns = {"t_s": t.copy()}
-    for name in COLUMNS[1:]:
-        columns[name] = np.ascontiguousarray(out[:, _CHANNEL_OF[name]])
+    columns = {"t_s": t.copy(), **_columns_of(out, t.size)}
     if closed_loop:
         columns["v_target_mps"] = v_target.copy()  # the samples themselves, free of time rounding
     energy = {name: float(ledger[i]) for i, name in enumerate(ENERGY_TERMS)}
@@ -183,8 +191,8 @@ def simulate_drive(t_s: object, v_target_mps: object, route: RouteProfile | None
         Speed the driver tracks (SUMO ego speed or drive-cycle speed), >= 0. The car starts at
         ``v_target_mps[0]`` in steady state.
     route : RouteProfile or None
-        Grade and elevation over travelled distance, looked up at the BEV's own distance; None
-        is a flat road at elevation 0.
+        Grade, elevation and road friction over travelled distance, looked up at the BEV's own
+        distance (the friction under each axle); None is a flat dry road at elevation 0.
     vehicle : VehicleParams
     driver : DriverParams
     regen : bool
@@ -281,8 +289,8 @@ class DriveStream:
     Examples
     --------
     >>> stream = DriveStream(0.1, vehicle=params)          # doctest: +SKIP
-    >>> for speed, dist, grade, elev in pieces:             # doctest: +SKIP
-    ...     stream.extend(speed, dist, grade, elev)
+    >>> for speed, dist, grade, elev, mu in pieces:         # doctest: +SKIP
+    ...     stream.extend(speed, dist, grade, elev, mu)
     >>> columns = stream.finish(t_s)                        # doctest: +SKIP
     """
 
@@ -300,7 +308,7 @@ class DriveStream:
         self._kd = kernel_driver(driver)
         self._table = _cell_table(vehicle)
         self._v = np.empty(4096)
-        self._route = np.empty((3, 4096))
+        self._route = np.empty((4, 4096))
         self._out = np.empty((4096, _kernel.N_CHANNELS))
         self._n = 0  # target samples so far
         self._m = 0  # route points so far
@@ -325,12 +333,12 @@ class DriveStream:
         return bigger
 
     def extend(self, v_target_mps: object, route_distance_m: object = (), route_grade_pct: object = (),
-               route_elevation_m: object = ()) -> int:
+               route_elevation_m: object = (), route_friction: object = None) -> int:
         """Append target samples and route profile points; drive as far as they allow.
 
         The route points continue the profile (strictly increasing distance, see
-        :class:`RouteProfile`); they may come in pieces of their own. Returns the samples driven
-        so far.
+        :class:`RouteProfile`; friction None: 1, dry); they may come in pieces of their own.
+        Returns the samples driven so far.
         """
         if self._finished:
             raise TraceError("DriveStream.extend: the stream is finished; expected a new DriveStream")
@@ -340,6 +348,10 @@ class DriveStream:
         dist = as_profile_array("distance_m", route_distance_m, None)
         grade = as_profile_array("grade_pct", route_grade_pct, dist.size)
         elev = as_profile_array("elevation_m", route_elevation_m, dist.size)
+        if route_friction is None:
+            mu = np.ones(dist.size)
+        else:
+            mu = check_friction("route.friction", as_profile_array("friction", route_friction, dist.size))
         if dist.size:
             joined = np.concatenate([self._route[0, self._m - 1:self._m], dist])
             bad = np.flatnonzero(np.diff(joined) <= 0.0)
@@ -350,7 +362,7 @@ class DriveStream:
         self._v[self._n:self._n + v.size] = v
         self._n += v.size
         self._route = self._grow(self._route, self._m + dist.size, 1)
-        self._route[:, self._m:self._m + dist.size] = (dist, grade, elev)
+        self._route[:, self._m:self._m + dist.size] = (dist, grade, elev, mu)
         self._m += dist.size
         if self._state is None and (self._n < self._MIN_START_SAMPLES or self._m < 2):
             return 0
@@ -359,7 +371,7 @@ class DriveStream:
     def _advance(self, final: bool) -> int:
         n, m = self._n, self._m
         v = self._v[:n]
-        route = _kernel.KRoute(*(np.ascontiguousarray(self._route[i, :m]) for i in range(3)))
+        route = _kernel.KRoute(*(np.ascontiguousarray(self._route[i, :m]) for i in range(4)))
         self._out = self._grow(self._out, n, 0)
         zeros = np.zeros(1)
         cfg = _kernel.KRun(regen=self._regen, closed_loop=True, sample_time_s=self.dt_out, n_sub=self.n_sub,
@@ -384,8 +396,6 @@ class DriveStream:
         t = np.round(np.arange(n) * self.dt_out, 9) if t_s is None else np.asarray(t_s, dtype=np.float64)
         if t.shape != (n,):
             raise TraceError(f"t_s: array of shape {t.shape}; expected shape ({n},), one value per target sample")
-        columns = {"t_s": t.copy()}
-        for name in COLUMNS[1:]:
-            columns[name] = np.ascontiguousarray(self._out[:n, _CHANNEL_OF[name]])
+        columns = {"t_s": t.copy(), **_columns_of(self._out, n)}
         columns["v_target_mps"] = self._v[:n].copy()
         return columns

@@ -18,10 +18,13 @@ def test_output_columns_are_the_contract(leaf):
     assert set(COLUMNS) == {
         "t_s", "vx_mps", "pedal_pct", "brake_pct", "omega_radps", "torque_nm", "torque_demand_nm", "v_target_mps",
         "grade_pct", "elevation_m", "distance_m", "soc_pct", "battery_power_w",
+        "road_friction", "wheel_slip_pct", "tcs_active",
     }
     for name, arr in out.items():
-        assert arr.dtype == np.float64 and arr.shape == t.shape, name
+        assert arr.dtype == (bool if name == "tcs_active" else np.float64) and arr.shape == t.shape, name
         assert np.all(np.isfinite(arr)), name
+    # no route: a dry road (the tyre's own peak friction), traction control idle at 10 m/s
+    assert np.all(out["road_friction"] == leaf.tyre_friction_coef) and not out["tcs_active"].any()
     np.testing.assert_array_equal(out["t_s"], t)
     np.testing.assert_array_equal(out["v_target_mps"], v)
     # no route: a flat road at elevation 0
