@@ -23,12 +23,15 @@ from pathlib import Path
 
 from ident.files import make_temp_dir
 from pipeline.errors import InputError, check_input_file
+from pipeline.scenario.surface import DRY_PLAN, SurfacePlan
 from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
 from pipeline.sumo.replay import write_scenario_files
 
 SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 DEFAULT_SCENARIO = "rwd_loop"
-BUILD_FORMAT = 4  # 3: grades checked against the road-class limits, vehicle types checked; 4: <name>.sumocfg and <name>.rou.xml
+# 3: grades checked against the road-class limits, vehicle types checked; 4: <name>.sumocfg and <name>.rou.xml;
+# 5: the road surface ([surface]): lane friction in net.net.xml, its profile in route.json
+BUILD_FORMAT = 5
 NETCONVERT_OPTIONS = (
     "--offset.disable-normalization", "true",
     "--no-turnarounds", "true",
@@ -100,6 +103,7 @@ class Scenario:
     ego_style: EgoStyle = EgoStyle()
     depart_pos_m: float = 20.0
     sources: dict[str, Path] = field(default_factory=dict)
+    surface: SurfacePlan = DRY_PLAN
 
     @property
     def build_dir(self) -> Path:
@@ -138,7 +142,7 @@ def _number(table: dict, key: str, default: float, where: str, lo: float = 0.0,
 
 
 # the tables of scenario.toml and what each holds; any other top-level key is refused
-_TABLES = ("network", "route", "traffic", "ego", "run", "signals", "gap_filling", "generator", "import")
+_TABLES = ("network", "route", "traffic", "ego", "run", "signals", "surface", "gap_filling", "generator", "import")
 _TOP_STRINGS = ("name", "description")
 STEP_LENGTH_MAX_S = 1.0  # SUMO's car following is calibrated at 0.1-1 s steps; at 7 s the ego collides
 MAX_DURATION_MAX_S = 86_400.0  # a day (pipeline.limits.DURATION_MAX_S)
@@ -245,6 +249,13 @@ def load_scenario(directory: Path) -> Scenario:
     vtype = ego_cfg.get("vtype", "ego")
     if not isinstance(vtype, str) or not vtype:
         raise InputError(f"{where} [ego]: field vtype = {vtype!r}; expected the id of a vType (a string)")
+    from pipeline.scenario.surface import plan_from_table
+
+    surface = DRY_PLAN
+    if "surface" in config:
+        surface = plan_from_table(tables["surface"], where, directory, source="scenario")
+        if "file" in tables["surface"]:
+            sources["surface"] = directory / tables["surface"]["file"]
     return Scenario(
         name=str(config.get("name", directory.name)),
         directory=directory,
@@ -258,6 +269,7 @@ def load_scenario(directory: Path) -> Scenario:
         ego_style=style,
         depart_pos_m=_number(route_cfg, "depart_pos_m", 20.0, f"{where} [route]"),
         sources=sources,
+        surface=surface,
     )
 
 
@@ -389,6 +401,7 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
         net = read_net(net_path)
         edges = stitch_route(scenario, net)
         info = route_info_from_net(scenario, net, edges)
+        info["surface"] = _build_surface(scenario, info, net_path)
         (tmp / "route.json").write_text(json.dumps(info))
         sumo_files = write_scenario_files(tmp, scenario, info)
         (tmp / "build.json").write_text(json.dumps({
@@ -406,6 +419,21 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return BuiltScenario(scenario, build_dir / "net.net.xml", build_dir / "route.json", digest)
+
+
+def _build_surface(scenario: Scenario, info: dict, net_path: Path) -> dict:
+    """The scenario's surface along its route (stretches checked against the route), and the lanes'
+    friction in the built network (a dry lap leaves the network as netconvert wrote it)."""
+    from pipeline.scenario.surface import edge_friction, patch_net_friction, surface_profile
+
+    where = str(scenario.directory / "scenario.toml")
+    if scenario.sources.get("surface"):
+        where = str(scenario.sources["surface"])
+    profile = surface_profile(scenario.surface, info, where)
+    if not scenario.surface.is_dry:
+        net_path.write_text(patch_net_friction(net_path.read_text(), edge_friction(profile, info),
+                                               scenario.surface.lap_friction))
+    return {"plan": scenario.surface.as_dict(), "profile": profile}
 
 
 def _netconvert(scenario: Scenario, net_path: Path) -> None:

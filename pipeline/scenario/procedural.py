@@ -28,6 +28,7 @@ from vehicle.constants import MPS_PER_KMH
 from pipeline.outputs import toml_value
 from pipeline.scenario.manoeuvres import ManoeuvrePlan
 from pipeline.scenario.model import EgoStyle
+from pipeline.scenario.surface import DRY_PLAN, SurfacePlan, toml_lines
 
 
 
@@ -534,7 +535,7 @@ def ego_style_lines(style: EgoStyle, vtype: str = "ego") -> list[str]:
 
 
 def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Net,
-                       gap_plan: ManoeuvrePlan | None = None) -> str:
+                       gap_plan: ManoeuvrePlan | None = None, surface: SurfacePlan = DRY_PLAN) -> str:
     """The scenario.toml of a generated loop: what made it, traffic, ego and run settings."""
     gen = dataclasses.asdict(params)
     out = [
@@ -580,6 +581,9 @@ def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Ne
         "# acceleration episodes capped by a specific power v*a, rare kick-downs (and every",
         "# on-ramp merge) at full pedal; see pipeline.scenario.model.EgoStyle for the sources",
         *ego_style_lines(EgoStyle()),
+        "",
+        "[surface]",
+        *toml_lines(surface),
         "",
         "[run]",
         "step_length_s = 0.1",
@@ -639,8 +643,11 @@ VTYPES_XML = """<?xml version="1.0" encoding="UTF-8"?>
 
 def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None = None,
                         description: str | None = None, overwrite: bool = False,
-                        gap_plan: ManoeuvrePlan | None = None, inputs=()) -> Path:
+                        gap_plan: ManoeuvrePlan | None = None, inputs=(), surface: SurfacePlan = DRY_PLAN) -> Path:
     """Write a complete scenario folder (sources, vehicle types, scenario.toml) for `params`.
+
+    surface: its [surface] (`pipeline.scenario.surface.surface_option` of `--surface`); the
+    stretches of a surface file are checked against the route when the scenario is built.
 
     The folder is new, empty or an earlier `scenario new` output (replaced as a whole); any other
     folder only with `overwrite` (`pipeline.outputs.check_output_dir`); `inputs`: files it was made
@@ -656,5 +663,13 @@ def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None
     with staged_output(directory, "new", overwrite=overwrite, inputs=inputs) as tmp:
         write_sources(net, tmp)
         (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
-        (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan))
+        (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan, surface))
+        if surface.stretches:  # they name route edges and km of the lap: checked on the built lap first
+            from pipeline.scenario.model import build_scenario, load_scenario
+
+            try:
+                build_scenario(load_scenario(tmp))
+            except InputError as exc:  # name the folder the user asked for, not the staging folder
+                raise InputError(str(exc).replace(str(Path(tmp).resolve()), str(directory))
+                                 .replace(str(tmp), str(directory))) from None
     return directory

@@ -140,7 +140,9 @@ def _shift_signals(root: ET.Element, seed: int) -> int:
 
 
 def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: float, density: float,
-                   max_duration_s: float, flat: bool, max_grade_pct: float | None = None) -> str:
+                   max_duration_s: float, flat: bool, max_grade_pct: float | None = None, surface=None) -> str:
+    from pipeline.scenario.surface import DRY_PLAN, toml_lines
+
     base = TrafficParams()
     traffic = {f.name: getattr(base, f.name) for f in dataclasses.fields(TrafficParams)}
     for cls in ("urban", "suburban", "highway"):
@@ -176,6 +178,9 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
         "[ego]",
         *ego_style_lines(style),
         "",
+        "[surface]",
+        *toml_lines(surface or DRY_PLAN),
+        "",
         "[run]",
         "step_length_s = 0.1",
         f"max_duration_s = {max_duration_s!r}",
@@ -187,7 +192,7 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
 def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | os.PathLike, *,
                heightmap: str | os.PathLike | None = None, flat: bool = False, density: float = 1.0,
                path: str = "fastest", snap_max_m: float = 200.0, seed: int = 0, name: str | None = None,
-               overwrite: bool = False, max_grade_pct: float | None = None,
+               overwrite: bool = False, max_grade_pct: float | None = None, surface=None,
                progress: Callable[[str], None] | None = None) -> dict:
     """Import an OSM extract as a scenario folder with a closed ego lap through `waypoints`.
 
@@ -211,6 +216,8 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
     name : scenario name (default: the folder name).
     max_grade_pct : grade limit of every road class (default: `pipeline.scenario.grades`), for a
         network of steeper real roads; written to scenario.toml.
+    surface : the scenario's [surface] (`pipeline.scenario.surface.surface_option`: a name, a peak
+        friction, a surface file or a SurfacePlan; default dry); its stretches are checked on the lap.
     progress : called with a short text as each stage starts.
 
     Returns
@@ -255,7 +262,11 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
             raise InputError(f"{heightmap}: not a TIFF file; expected a GeoTIFF in WGS84 lat/lon")
     max_grade_pct = check_override(max_grade_pct, "max_grade_pct")
     seed = check_seed(seed)
-    inputs = [osm_path] + ([heightmap] if heightmap is not None else [])
+    from pipeline.scenario.surface import DRY_PLAN, surface_option
+
+    surface = DRY_PLAN if surface is None else surface_option(surface)
+    inputs = [osm_path] + ([heightmap] if heightmap is not None else []) \
+        + ([Path(surface.source)] if Path(surface.source).is_file() else [])
     check_output_dir(out_dir, "import", overwrite=overwrite, inputs=inputs)
 
     say("reading the OSM file")
@@ -340,7 +351,7 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
                        f"{plan.length_m / 1000:.1f} km")
         max_duration = float(max(9000.0, round(plan.length_m / 3.0, -2)))  # lap at 3 m/s on average
         (stage / "scenario.toml").write_text(_scenario_toml(name, description, provenance, depart, density,
-                                                            max_duration, flat, max_grade_pct))
+                                                            max_duration, flat, max_grade_pct, surface))
         say("checking the scenario (build)")
         try:
             scenario = load_scenario(stage)
