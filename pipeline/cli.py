@@ -79,8 +79,11 @@ def cmd_scenario(args) -> int:
             plan = plan_manoeuvres(doc, car, seed=params.seed)
             params = profile_params(args.profile, **{**scenario_adjustments(doc, params, car), **fields})
         description = PROFILE_DESCRIPTIONS[args.profile].format(seed=params.seed)
+        surface = _surface_plan(args.surface)
+        inputs = [p for p in (args.fill_gaps, surface.source if args.surface and Path(surface.source).is_file()
+                              else None) if p]
         out = write_loop_scenario(Path(args.target), params, gap_plan=plan, description=description,
-                                  overwrite=args.overwrite, inputs=[args.fill_gaps] if args.fill_gaps else [])
+                                  overwrite=args.overwrite, inputs=inputs, surface=surface)
         built = sc.build_scenario(sc.load_scenario(out))
         info = built.route_info()
         print(f"wrote scenario {out} (seed {params.seed}): lap {info['length_m'] / 1000:.1f} km, "
@@ -92,6 +95,7 @@ def cmd_scenario(args) -> int:
         result = import_osm(args.osm, args.via, args.target, heightmap=args.heightmap, flat=args.flat,
                             density=args.density, path=args.path, snap_max_m=args.snap_max_m,
                             seed=args.seed, overwrite=args.overwrite, max_grade_pct=args.max_grade_pct,
+                            surface=_surface_plan(args.surface),
                             progress=lambda text: print(f"[import] {text}", flush=True))
         print(f"wrote scenario {args.target}: lap {result['route_length_m'] / 1000:.1f} km through "
               f"{len(result['waypoints'])} waypoints, {result['signals_on_route']} signals on the route, "
@@ -104,6 +108,12 @@ def cmd_scenario(args) -> int:
     raise InputError(f"scenario: unknown action {args.action!r}")
 
 
+def _surface_plan(text):
+    from pipeline.scenario.surface import DRY_PLAN, surface_option
+
+    return DRY_PLAN if text is None else surface_option(text)
+
+
 def cmd_generate(args) -> int:
     from pipeline.jobs.generate import check_generate_args, generate
 
@@ -111,7 +121,7 @@ def cmd_generate(args) -> int:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
                            regen=args.regen, plots=args.plots, fill_gaps=args.fill_gaps, rounds=args.rounds,
                            target_pct=args.target_pct, say=lambda text: print(f"[fill-gaps] {text}", flush=True),
-                           accept_infeasible=args.accept_infeasible, overwrite=args.overwrite)
+                           accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, surface=args.surface)
         print(f"wrote {Path(args.out) / 'summary.json'}")
         for e in summary["rounds"]:
             done = "" if e["round"] == 0 else (f"; manoeuvres {e['events_done']} done, {e['events_failed']} failed, "
@@ -120,15 +130,19 @@ def cmd_generate(args) -> int:
                   f"S_D-omega {e['coverage_2d_pct']:.1f} %{done}")
         return 0
     check_generate_args(args.scenario, args.seed, args.out, duration_s=args.duration_s, fill_gaps=args.fill_gaps,
-                        vehicle=args.vehicle, overwrite=args.overwrite)  # before the scenario is built
+                        vehicle=args.vehicle, overwrite=args.overwrite, surface=args.surface)  # before the build
     bar, update = _lap_progress(args.scenario, args.duration_s)
     try:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
                            regen=args.regen, progress=update, plots=args.plots, fill_gaps=args.fill_gaps,
-                           accept_infeasible=args.accept_infeasible, overwrite=args.overwrite)
+                           accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, surface=args.surface)
     finally:
         bar.close()
     _print_physics(summary["physics"])
+    road = summary["surface"]
+    print(f"  surface: {road['lap']} ({road['source']}), traction control {road['tcs_active_s']:.0f} s "
+          f"({road['tcs_active_share_pct']:.2f} % of the lap, {road['tcs_episodes']} episodes), "
+          f"wheel slip |max| {road['wheel_slip_abs_max_pct']:.2f} %")
     _print_summary(Path(args.out), summary, ("samples", "duration_s", "distance_m", "elevation_min_m",
                                              "elevation_max_m", "pedal_max_pct", "torque_max_nm",
                                              "omega_max_radps", "tracking_rmse_mps",
@@ -171,8 +185,9 @@ def cmd_coverage(args) -> int:
 def cmd_train(args) -> int:
     from pipeline.jobs.identify import train
 
+    options = {"inputs": args.inputs} if args.inputs else {}
     metrics = train(args.data, args.val or [], args.out, test_paths=args.test or [], seed=args.seed,
-                    progress=_train_progress, overwrite=args.overwrite)
+                    progress=_train_progress, overwrite=args.overwrite, **options)
     _print_metrics(Path(args.out), metrics)
     return 0
 
@@ -404,6 +419,7 @@ def build_parser() -> argparse.ArgumentParser:
                            help=f"default {fld.default}")
     a.add_argument("--fill-gaps", metavar="COVERAGE.json", help="add manoeuvres (and steeper motorway "
                    "climbs) that close the gaps of a coverage analysis")
+    _surface_option(a, "the scenario's [surface]")
     _overwrite_option(a)
     a.set_defaults(func=cmd_scenario)
     a = acts.add_parser("import", help="a closed lap on an OpenStreetMap extract with elevation")
@@ -423,6 +439,7 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--seed", type=int, default=0, help="seed of the signal offsets (default 0)")
     a.add_argument("--max-grade-pct", type=float, default=None, help="grade limit of every road class, %% "
                    "(default: the limits by class of pipeline.scenario.grades); for a network of steeper real roads")
+    _surface_option(a, "the scenario's [surface]")
     _overwrite_option(a)
     a.add_argument("target", metavar="DIR", help="the new scenario folder")
     a.set_defaults(func=cmd_scenario)
@@ -442,6 +459,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "at most this many (outputs in round_<k>/)")
     p.add_argument("--target-pct", type=float, help="stop the rounds once this share of the drivable bins "
                    "is visited, %%")
+    _surface_option(p, "the whole lap's surface instead of the scenario's [surface]")
     _vehicle_options(p)
     _physics_option(p)
     _overwrite_option(p)
@@ -486,6 +504,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "used to choose weights, as --data")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--seed", type=int, default=0, help="seed of the weight initialisation (default 0)")
+    p.add_argument("--inputs", nargs="+", metavar="COLUMN", default=None,
+                   help="the model's input columns (default pedal_pct omega_radps vx_mps; add road_friction for "
+                   "a model of slippery roads)")
     _overwrite_option(p)
     p.set_defaults(func=cmd_train)
 
@@ -530,6 +551,12 @@ def build_parser() -> argparse.ArgumentParser:
 def _overwrite_option(p) -> None:
     p.add_argument("--overwrite", action="store_true", help="replace an output folder that holds other "
                    "files than an earlier output of this command (that one is replaced without it)")
+
+
+def _surface_option(p, what: str) -> None:
+    p.add_argument("--surface", metavar="dry|wet|snow|ice|MU|FILE.toml", default=None,
+                   help=f"{what}: a surface name (peak friction dry 1.0, wet 0.7, snow 0.25, ice 0.1), a peak "
+                   "friction in (0, 1.5] or a surface file (lap, stretches, peak_friction; see README)")
 
 
 def _physics_option(p) -> None:

@@ -260,7 +260,7 @@ def _generate(task: dict, dest: Path) -> dict:
     fill = task["inputs"].get("fill_gaps", [None])[0]
     # overlap=False: one core a job, the pool's other workers have the other cores
     return generate(a["scenario"], a["seed"], dest, vehicle=a["vehicle"], duration_s=a["duration_s"],
-                    regen=a["regen"], plots=a["plots"], fill_gaps=fill, overlap=False,
+                    regen=a["regen"], plots=a["plots"], fill_gaps=fill, overlap=False, surface=a.get("surface"),
                     progress=lambda sim_time_s, distance_m: _tell("running", name, sim_time_s, distance_m,
                                                                   length_m))
 

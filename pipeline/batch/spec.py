@@ -16,6 +16,8 @@ A batch file has an optional ``[batch]`` table and one ``[[job]]`` table per ent
     regen = false                # optional: regenerative braking
     plots = false                # optional: the dataset figures
     fill_gaps = "cov"            # optional: a coverage job (or a coverage.json file)
+    surface = "snow"             # optional: the whole lap's road surface (dry, wet, snow, ice, a peak
+                                 # friction or a surface file relative to this file), as --surface
 
     [[job]]
     kind = "cycle"               # cycles x seeds x vehicles (seeds, vehicles, regen, plots)
@@ -37,6 +39,7 @@ A batch file has an optional ``[batch]`` table and one ``[[job]]`` table per ent
     val = ["artemis"]                    # optional: validation (choose among restarts, stop early)
     test = ["artemis-motorway150"]       # optional: held out, only reported
     options = {units = 10}               # optional: keywords of pipeline.jobs.identify.train
+                                         # (inputs = [..., "road_friction"]: a model of slippery roads)
 
     [[job]]
     kind = "evaluate"
@@ -78,7 +81,7 @@ DATASET_KINDS = ("generate", "cycle")
 _ENTRY_NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
 _COMMON = {"kind", "name"}
 _KEYS = {
-    "generate": _COMMON | {"scenarios", "seeds", "vehicles", "duration_s", "regen", "plots", "fill_gaps"},
+    "generate": _COMMON | {"scenarios", "seeds", "vehicles", "duration_s", "regen", "plots", "fill_gaps", "surface"},
     "cycle": _COMMON | {"cycles", "seeds", "vehicles", "regen", "plots", "csv"},
     "coverage": _COMMON | {"data", "vehicle", "options"},
     "train": _COMMON | {"data", "val", "test", "options"},
@@ -337,6 +340,9 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
         if kind == "generate":
             items = _str_list(entry, "scenarios", ctx)
             common["duration_s"] = check_duration(entry.get("duration_s"), f"{ctx}: duration_s")
+            surface_arg = None
+            if "surface" in entry:
+                common["surface"], surface_arg = _surface(entry["surface"], ctx, base)
             if "fill_gaps" in entry:
                 refs["fill_gaps"] = _str_list(entry, "fill_gaps", ctx)
                 if len(refs["fill_gaps"]) != 1:
@@ -362,6 +368,8 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
                     key = "cycle" if kind == "cycle" else "scenario"
                     params = {key: item, "seed": seed, "vehicle": vehicle, **common}
                     args = {**params, key: source, "vehicle": _vehicle_arg(base, vehicle)}
+                    if "surface" in params:
+                        args["surface"] = surface_arg
                     yield Job(job_name, kind, name, index, params, args), refs
         return
     if kind == "coverage":
@@ -391,6 +399,25 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
         params = {"figures": _flag(entry, "figures", ctx, True)}
         refs = {"model": model, "datasets": _str_list(entry, "data", ctx)}
         yield Job(name, kind, name, index, params, dict(params)), refs
+
+
+def _surface(value, ctx: str, base: Path):
+    """A generate job's surface: (as written, the argument of generate): a name or a number, or a
+    surface file relative to the batch file (read and checked here)."""
+    from pipeline.scenario.surface import surface_option
+
+    if isinstance(value, str) and (value.endswith(".toml") or "/" in value):
+        path = _local_path(base, value)
+        try:
+            surface_option(path)
+        except InputError as exc:
+            raise InputError(f"{ctx}: surface: {exc}") from None
+        return value, path
+    try:
+        surface_option(value)
+    except InputError as exc:
+        raise InputError(f"{ctx}: {str(exc).replace('--surface: ', '')}") from None
+    return value, value
 
 
 def _match(pattern: str, jobs: dict[str, Job]) -> list[str]:

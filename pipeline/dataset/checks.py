@@ -21,7 +21,12 @@ a good dataset) and on the stalled real-city lap of issue 15 (mean speed 1.8 m/s
   coefficient is about 1.0-1.1; SUMO's ego brakes at most at its emergencyDecel, 9 m/s²): normal
   -4.7..5.9 m/s² (target, 0.1 s steps), -3.4..4.3 m/s² (BEV);
 - the grade at the BEV within its road class's limit (`pipeline.scenario.grades`): normal at most
-  7.8 % (suburban, limit 20 %).
+  7.8 % (suburban, limit 20 %);
+- on a slippery road the tyres give at most mu g: the acceleration they carry, a + g sin(theta)
+  (the BEV's own, with the downhill force), within 1.1 mu g plus 0.5 m/s² (air drag and rolling
+  resistance decelerate without them: about 0.5 m/s² at 150 km/h); traction control and the
+  anti-lock brakes hold it at 0.95 mu g, so the check catches a model that lost them. rwd_loop
+  seed 0 dry uses at most 0.44 of mu g this way, on snow ... (see README).
 """
 
 from __future__ import annotations
@@ -49,6 +54,8 @@ class PhysicsLimits:
     distance_tolerance: float = 0.02
     distance_slack_m: float = 20.0
     accel_max_mps2: float = 1.1 * GRAVITY_MPS2
+    tyre_use_max: float = 1.1  # of mu g, for a + g sin(theta)
+    tyre_slack_mps2: float = 0.5
 
 
 def _longest_run(mask: np.ndarray) -> tuple[int, int]:
@@ -84,6 +91,10 @@ def physics_check(df: pd.DataFrame, *, target_distance_m: float, place: Callable
     accel = np.gradient(v, dt) if len(v) > 1 else np.zeros(1)
     accel_target = np.diff(vt) / dt if len(vt) > 1 else np.zeros(1)
     grade = df["grade_pct"].to_numpy(dtype=float)
+    mu = df["road_friction"].to_numpy(dtype=float) if "road_friction" in df else np.ones(len(df))
+    tyre_accel = accel + GRAVITY_MPS2 * np.sin(np.arctan(grade / 100.0))
+    tyre_limit = limits.tyre_use_max * mu * GRAVITY_MPS2 + limits.tyre_slack_mps2
+    k_tyre = int(np.argmax(np.abs(tyre_accel) - tyre_limit)) if len(tyre_accel) else 0
     classes = df["road_class"].astype(str).to_numpy()
     limit = np.array([grade_limit_pct(c, grade_override_pct) for c in classes])
     grade_ratio = np.abs(grade) / limit
@@ -117,6 +128,10 @@ def physics_check(df: pd.DataFrame, *, target_distance_m: float, place: Callable
         if abs(a[k]) > limits.accel_max_mps2:
             failures.append(f"{name} acceleration {a[k]:+.1f} m/s² at {at(min(k, len(t) - 1))} is beyond "
                             f"{limits.accel_max_mps2:.1f} m/s² (1.1 g, what tyres give on dry asphalt)")
+    if len(tyre_accel) and abs(tyre_accel[k_tyre]) > tyre_limit[k_tyre]:
+        failures.append(f"the tyres carried {tyre_accel[k_tyre]:+.2f} m/s² (the BEV's acceleration with the "
+                        f"downhill force) at {at(k_tyre)} on a road of friction {mu[k_tyre]:g}; at most "
+                        f"{limits.tyre_use_max:g} mu g + {limits.tyre_slack_mps2:g} = {tyre_limit[k_tyre]:.2f} m/s²")
     if grade_ratio[k_grade] > 1.0:
         failures.append(f"grade {grade[k_grade]:.1f} % at {at(k_grade)} is steeper than the "
                         f"{classes[k_grade]} limit ({limit[k_grade]:g} %, pipeline.scenario.grades)")
@@ -136,6 +151,8 @@ def physics_check(df: pd.DataFrame, *, target_distance_m: float, place: Callable
         "target_accel_min_mps2": round(float(accel_target.min()), 3),
         "target_accel_max_mps2": round(float(accel_target.max()), 3),
         "max_abs_grade_pct_by_class": by_class,
+        "tyre_use_max": round(float(np.max(np.abs(tyre_accel) / (mu * GRAVITY_MPS2)))
+                              if len(tyre_accel) else 0.0, 3),
         "limits": {**asdict(limits), "grade_pct": {c: grade_limit_pct(c, grade_override_pct) for c in by_class}},
         "failures": failures,
         "accepted_infeasible": False,

@@ -20,14 +20,16 @@ def drive_to_frame(columns: dict[str, np.ndarray], *, speed_limit_mps, road_clas
     data["speed_limit_mps"] = np.asarray(speed_limit_mps, dtype=float)
     # a plain string column (see pipeline.dataset.io.write_dataset): one of ROAD_CLASS_CATEGORIES
     data["road_class"] = pd.array(np.asarray(road_class, dtype=object), dtype="str")
+    data["tcs_active"] = np.asarray(data["tcs_active"], dtype=bool)
     return pd.DataFrame({name: data[name] for name in DATASET_COLUMNS})
 
 
 class TraceDrive:
     """The BEV driven after the SUMO ego while the trace arrives, chunk by chunk.
 
-    Target = SUMO speed; the route profile (grade and elevation over distance) is the trace's
-    own where the ego moved; the BEV looks both up at its own position. Call it with each chunk
+    Target = SUMO speed; the route profile (grade, elevation and road friction over distance) is
+    the trace's own where the ego moved; the BEV looks them up at its own position (the friction
+    under each of its axles). Call it with each chunk
     of trace columns (`pipeline.sumo.run.run_trace`'s ``on_rows``), then `finish` with the
     whole trace. ready() says whether to drive now (False while the kernel still loads in
     another thread: the chunks wait and the caller's pipe reader never stalls).
@@ -55,8 +57,10 @@ class TraceDrive:
                 keep = np.concatenate([[True], keep])
             if dist.size:
                 self._last_m = float(dist[-1])
+            friction = columns.get("road_friction")
             self._stream.extend(columns["speed_mps"], dist[keep], np.asarray(columns["grade_pct"])[keep],
-                                np.asarray(columns["z_m"])[keep])
+                                np.asarray(columns["z_m"])[keep],
+                                None if friction is None else np.asarray(friction, dtype=np.float64)[keep])
         self._pending.clear()
 
     def finish(self, trace: pd.DataFrame) -> pd.DataFrame:
@@ -72,7 +76,8 @@ def dataset_from_trace(trace: pd.DataFrame, vehicle, *, regen: bool = False) -> 
     """Drive the BEV after a whole SUMO ego trace (`TraceDrive` in one chunk)."""
     t = trace["t_s"].to_numpy()
     drive = TraceDrive(vehicle, sample_time_s=float(t[1] - t[0]) if len(t) > 1 else 0.1, regen=regen)
-    drive({name: trace[name].to_numpy() for name in ("speed_mps", "distance_m", "grade_pct", "z_m")})
+    names = ("speed_mps", "distance_m", "grade_pct", "z_m") + (("road_friction",) if "road_friction" in trace else ())
+    drive({name: trace[name].to_numpy() for name in names})
     return drive.finish(trace)
 
 

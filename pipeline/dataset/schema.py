@@ -16,5 +16,8 @@ DATASET_COLUMNS = {  # name: unit, meaning (SPEC.md "Dataset contract")
     "road_class": "urban / suburban / highway / cycle",
     "soc_pct": "%, battery state of charge",
     "battery_power_w": "W, battery power (positive: discharge)",
+    "road_friction": "1, peak tyre-road friction under the driven axle (the tyre's on dry asphalt: 1.0)",
+    "wheel_slip_pct": "%, longitudinal slip of the driven axle's tyres",
+    "tcs_active": "bool, traction control limiting the motor moment",
 }
 ROAD_CLASS_CATEGORIES = ["urban", "suburban", "highway", "cycle"]

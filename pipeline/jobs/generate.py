@@ -85,11 +85,16 @@ def _warm_vehicle(params) -> None:
 
 
 def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=None, vehicle=None,
-                        overwrite: bool = False) -> tuple[int, float | None, list[Path]]:
-    """The cheap checks of `generate` (seed, duration, output folder), before anything is built:
-    (seed, duration_s, the input paths the output folder may not hold)."""
-    inputs = _input_paths(fill_gaps, scenario, vehicle)
+                        overwrite: bool = False, surface=None) -> tuple[int, float | None, list[Path]]:
+    """The cheap checks of `generate` (seed, duration, the surface option, output folder), before
+    anything is built: (seed, duration_s, the input paths the output folder may not hold)."""
+    from pipeline.scenario.surface import surface_option
+
+    surface_file = surface if isinstance(surface, (str, Path)) and Path(surface).is_file() else None
+    inputs = _input_paths(fill_gaps, scenario, vehicle, surface_file)
     seed, duration_s = check_seed(seed), check_duration(duration_s)
+    if surface is not None:
+        surface_option(surface)
     check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
     return seed, duration_s, inputs
 
@@ -98,8 +103,12 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
              duration_s: float | None = None, regen: bool = False, progress=None,
              plots: bool = False, fill_gaps: str | Path | None = None, rounds: int | None = None,
              target_pct: float | None = None, overlap: bool = True, say=None,
-             accept_infeasible: bool = False, overwrite: bool = False) -> dict:
+             accept_infeasible: bool = False, overwrite: bool = False, surface=None) -> dict:
     """Run the scenario with `seed`, drive the BEV after the ego, write the outputs.
+
+    surface: the whole lap's road surface instead of the scenario's own [surface]: dry, wet, snow,
+    ice, a peak friction or a surface file (`pipeline.scenario.surface.surface_option`); drivers
+    adapt to it, the BEV's tyres feel it. A climb the car cannot make on it is refused (InputError).
 
     The SUMO ego's maximum speed is the car's top speed, so SUMO never asks for more than the car
     can do flat out. Same scenario sources, seed and parameters give the same bytes.
@@ -120,10 +129,11 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         return generate_rounds(scenario, seed, out_dir, fill_gaps, rounds=1 if rounds is None else rounds,
                                target_pct=target_pct, vehicle=vehicle, duration_s=duration_s, regen=regen,
                                say=say, plots=plots, overlap=overlap, accept_infeasible=accept_infeasible,
-                               overwrite=overwrite)
+                               overwrite=overwrite, surface=surface)
     wall0 = time.perf_counter()
     seed, duration_s, inputs = check_generate_args(scenario, seed, out_dir, duration_s=duration_s,
-                                                   fill_gaps=fill_gaps, vehicle=vehicle, overwrite=overwrite)
+                                                   fill_gaps=fill_gaps, vehicle=vehicle, overwrite=overwrite,
+                                                   surface=surface)
     params = _vehicle(vehicle)
     plan = None
     if fill_gaps is not None:
@@ -134,7 +144,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
                      progress=progress, overlap=overlap, out_dir=out_dir,
                      plan_source=relative_path(fill_gaps, out_dir) if fill_gaps else None,
-                     accept_infeasible=accept_infeasible)
+                     accept_infeasible=accept_infeasible, surface=surface)
     with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary = _write_lap(stage, lap, plots=plots)
         summary["wall_s"] = round(time.perf_counter() - wall0, 3)
@@ -143,13 +153,15 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
 
 
 def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source, out_dir,
-               accept_infeasible: bool = False) -> dict:
+               accept_infeasible: bool = False, surface=None) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
     from pipeline.scenario.manoeuvres import scenario_plan
+    from pipeline.scenario.surface import lap_surface, surface_option
     from vehicle import top_speed_mps
 
     if plan is None:  # baked in by scenario new --fill-gaps (reported like a given plan)
         plan = scenario_plan(built.scenario)
+    road = lap_surface(built, params, None if surface is None else surface_option(surface))
     # the BEV kernel loads in a thread while SUMO starts, then drives each chunk of the trace as
     # it arrives (SUMO runs on in its own process): the lap's BEV run is done when SUMO is
     warm = threading.Thread(target=_warm_vehicle, args=(params,), daemon=True)
@@ -157,7 +169,7 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen,
                        ready=lambda: overlap and not warm.is_alive())
     trace, stats, built = run_scenario_trace(built, seed, duration_s=duration_s, progress=progress,
-                                             on_rows=drive, gap_plan=plan, record_replay=True,
+                                             on_rows=drive, gap_plan=plan, record_replay=True, surface=road,
                                              ego_max_speed_mps=round(float(top_speed_mps(params)), 3))
     warm.join()
     sc = built.scenario
@@ -170,6 +182,8 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     summary["road_class_share"] = tsum["road_class_share"]
     if plan is not None:
         summary["gap_filling"] = _manoeuvre_report(plan, stats, summary["duration_s"], plan_source)
+    summary["surface"] = surface_summary(df, road, built.scenario.surface if surface is None else
+                                         surface_option(surface))
     summary.update(scenario=sc.name, seed=int(seed), **_vehicle_keys(vehicle, params, out_dir),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
     sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
@@ -180,7 +194,8 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     common = {"source": sc.name, "seed": str(int(seed)), "sample_time_s": str(sc.step_length_s),
               "gap_plan": json.dumps(plan.as_dict() if plan else None, sort_keys=True),
               "scenario": json.dumps(sc.config, sort_keys=True, default=str),
-              "scenario_sources_hash": built.sources_hash}
+              "scenario_sources_hash": built.sources_hash,
+              "surface": json.dumps(road.summary() if road is not None else None, sort_keys=True)}
     return {"trace": trace, "df": df, "summary": summary, "common": common, "params": params,
             "regen": regen, "title": f"{sc.name}, seed {seed}", "built": built, "seed": seed, "stats": stats}
 
@@ -191,7 +206,8 @@ def _write_lap(stage: Path, lap: dict, *, plots: bool) -> dict:
         **common, "kind": "sumo-ego-trace", "columns": TRACE_COLUMNS})
     summary["dataset_hash"] = write_dataset(lap["df"], stage / "dataset.parquet",
                                             {**common, "regen": str(bool(lap["regen"]))}, lap["params"])
-    summary["sumo_files"] = write_lap_files(stage / LAP_FOLDER, lap["built"], lap["seed"], lap["trace"], lap["stats"])
+    summary["sumo_files"] = write_lap_files(stage / LAP_FOLDER, lap["built"], lap["seed"], lap["trace"], lap["stats"],
+                                            surface=lap["stats"].get("surface"))
     if plots:
         from pipeline.report.figures import dataset_figures
 
@@ -218,6 +234,40 @@ def _manoeuvre_report(plan, stats: dict, lap_s: float, plan_source: str | None) 
             "from": plan_source or "scenario [gap_filling]",
             "log": [{"kind": kind, "at_m": at, "t_start_s": t0, "t_end_s": t1, "status": status}
                     for kind, at, t0, t1, status in log]}
+
+
+def surface_summary(df, road, plan) -> dict:
+    """summary.json's ``surface``: the plan, the time on each friction, wheel slip and the time
+    traction control limited the moment."""
+    dt = float(df["t_s"].iloc[1] - df["t_s"].iloc[0]) if len(df) > 1 else 0.1
+    mu = df["road_friction"].to_numpy(dtype=float)
+    slip = np.abs(df["wheel_slip_pct"].to_numpy(dtype=float))
+    tcs = df["tcs_active"].to_numpy(dtype=bool)
+    values, counts = np.unique(mu, return_counts=True)
+    out = {"lap": plan.lap, "lap_friction": plan.lap_friction, "source": plan.source,
+           "stretches": len(plan.stretches), "friction_time_share": {f"{v:g}": round(float(c) / len(mu), 4)
+                                                                    for v, c in zip(values, counts)},
+           "wheel_slip_abs_max_pct": round(float(slip.max()), 3),
+           "wheel_slip_abs_p95_pct": round(float(np.percentile(slip, 95)), 3),
+           "tcs_active_s": round(float(tcs.sum()) * dt, 1),
+           "tcs_active_share_pct": round(100.0 * float(tcs.mean()), 3),
+           **_tcs_episodes(df, tcs)}
+    if road is None:
+        out["note"] = "dry lap: no adaptation, the scenario's network as built"
+    return out
+
+
+LAUNCH_SPEED_MPS = 5.0  # a traction-control episode that begins below this speed is a launch ...
+CLIMB_GRADE_PCT = 3.0  # ... one on at least this grade a climb
+
+
+def _tcs_episodes(df, tcs) -> dict:
+    """Traction-control episodes (runs of tcs_active): how many, how many at launches and on climbs."""
+    starts = np.flatnonzero(np.diff(np.concatenate([[0], tcs.astype(np.int8)])) == 1)
+    v = df["vx_mps"].to_numpy(dtype=float)[starts]
+    grade = df["grade_pct"].to_numpy(dtype=float)[starts]
+    return {"tcs_episodes": int(len(starts)), "tcs_episodes_launch": int((v < LAUNCH_SPEED_MPS).sum()),
+            "tcs_episodes_climb": int((grade >= CLIMB_GRADE_PCT).sum())}
 
 
 SEGMENT_BEFORE_S = 10.0   # a manoeuvre's stretch starts this long before it (the approach) ...
@@ -255,7 +305,8 @@ MAX_ROUNDS = 10
 def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_gaps: str | Path, *,
                     rounds: int, target_pct: float | None = None, vehicle: str | Path | None = None,
                     duration_s: float | None = None, regen: bool = False, say=None, plots: bool = False,
-                    overlap: bool = True, accept_infeasible: bool = False, overwrite: bool = False) -> dict:
+                    overlap: bool = True, accept_infeasible: bool = False, overwrite: bool = False,
+                    surface=None) -> dict:
     """Gap filling in rounds: coverage -> plan -> lap -> coverage, until ``target_pct`` or ``rounds``.
 
     The coverage.json (of `evtorque coverage`) names the datasets it is of; every round plans
@@ -280,6 +331,10 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
         if not 0.0 < target_pct <= 100.0:
             raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %")
     seed, duration_s = check_seed(seed), check_duration(duration_s)
+    if surface is not None:
+        from pipeline.scenario.surface import surface_option
+
+        surface_option(surface)
     inputs = _input_paths(fill_gaps, scenario, vehicle)
     check_output_dir(out_dir, "rounds", overwrite=overwrite, inputs=inputs)
     params = _vehicle(vehicle)
@@ -303,7 +358,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                              progress=None, overlap=overlap, out_dir=Path(out_dir) / f"round_{r}",
                              plan_source=relative_path(fill_gaps, Path(out_dir) / f"round_{r}") if r == 1
                              else f"round {r - 1}",
-                             accept_infeasible=accept_infeasible)
+                             accept_infeasible=accept_infeasible, surface=surface)
             rdir = stage / f"round_{r}"
             rdir.mkdir()
             lap_summary = _write_lap(rdir, lap, plots=plots)

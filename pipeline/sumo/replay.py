@@ -16,6 +16,8 @@ the run sets through TraCI.
   (depart time, lane, position and speed, the type drawn from the distribution, its speed
   factor: the replay draws none of them); the vehicles the bubble removed behind the ego end
   their trips where it removed them (``arrivalEdge``, ``arrivalPos``);
+- ``surface.add.xml`` on a lap with a road surface: the background's vehicle types adapted to
+  it and the lane speeds of its slippery stretches (the network then carries the lanes' friction);
 - ``ego.fcd.xml.gz``: the ego's trajectory (x, y, speed, lane every step), which SUMO's
   fcd-replay device plays back. The ego's driver is steered through TraCI every second (speed
   factor per road, an acceleration cap per episode, gap-filling manoeuvres): no SUMO input file
@@ -101,24 +103,33 @@ def write_scenario_files(build_dir: Path, scenario, route_info: dict) -> dict[st
     return {"sumocfg": f"{name}.sumocfg", "routes": f"{name}.rou.xml"}
 
 
-def write_lap_files(folder: Path, built, seed: int, trace, stats: dict) -> dict:
+def write_lap_files(folder: Path, built, seed: int, trace, stats: dict, surface=None) -> dict:
     """A generated lap's SUMO files in `folder` (created); returns what they hold.
 
     built: the `BuiltScenario` the lap ran on; trace: its trace table (x_m, y_m, speed_mps);
-    stats: the run's stats with ``replay`` (the worker's replay record) and ``first_row_time_s``.
+    stats: the run's stats with ``replay`` (the worker's replay record) and ``first_row_time_s``;
+    surface: the lap's `pipeline.scenario.surface.LapSurface` (None: dry), whose network and
+    additional file the lap ran on.
     """
     rec = stats["replay"]
     sc = built.scenario
     dt = sc.step_length_s
     folder.mkdir(parents=True, exist_ok=True)
-    _write_gz(folder / _NET, built.net_path.read_bytes())
+    _write_gz(folder / _NET, built.net_path.read_bytes() if surface is None else surface.net_text.encode())
     (folder / _VTYPES).write_bytes(sc.sources["vtypes"].read_bytes())
+    additional = _VTYPES
+    if surface is not None:
+        from pipeline.scenario.surface import ADDITIONAL_FILE
+
+        (folder / ADDITIONAL_FILE).write_text(surface.additional_text)
+        additional = f"{_VTYPES},{ADDITIONAL_FILE}"
     background = background_routes_xml(rec)
     (folder / _BACKGROUND).write_text(background)
     t0 = float(stats["first_row_time_s"]) - dt  # SUMO's time of the trace's first row (the ego's departure step)
-    _write_gz(folder / _EGO_FCD, _ego_fcd(trace, rec, t0, dt, sc.ego_vtype).encode())
+    ego_vtype = sc.ego_vtype if surface is None else surface.worker["ego_vtype"]
+    _write_gz(folder / _EGO_FCD, _ego_fcd(trace, rec, t0, dt, ego_vtype).encode())
     end_s = t0 + len(trace) * dt
-    sections = {"input": {"net-file": _NET, "route-files": _BACKGROUND, "additional-files": _VTYPES}}
+    sections = {"input": {"net-file": _NET, "route-files": _BACKGROUND, "additional-files": additional}}
     options = sumo_options(seed, dt)
     options["time"]["end"] = f"{end_s:.3f}"
     options["processing"]["route-steps"] = str(_ROUTE_STEPS_S)

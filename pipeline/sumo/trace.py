@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import tempfile
 import time
 from pathlib import Path
 
@@ -27,6 +28,7 @@ TRACE_COLUMNS = {  # name: unit / meaning (trace.parquet)
     "red_light_stop": "stopped (< 0.1 m/s) within 60 m of a red or yellow signal",
     "leader_gap_m": "m, gap to the leader within 250 m (NaN: none)",
     "leader_speed_mps": "m/s, the leader's speed (NaN: none)",
+    "road_friction": "1, the road's peak friction at the ego (1 = dry asphalt; pipeline.scenario.surface)",
 }
 
 
@@ -45,10 +47,12 @@ def make_request(built: BuiltScenario, seed: int, *, duration_s: float | None = 
 
 def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, duration_s: float | None = None,
                        progress=None, on_rows=None, gap_plan: ManoeuvrePlan | None = None,
-                       record_replay: bool = False, **ego) -> tuple[pd.DataFrame, dict, BuiltScenario]:
+                       record_replay: bool = False, surface=None, **ego) -> tuple[pd.DataFrame, dict, BuiltScenario]:
     """Build (if needed) and run a scenario; returns (trace table, run stats, build).
 
     record_replay: stats["replay"] holds what `pipeline.sumo.replay.write_lap_files` needs.
+    surface: the lap's `pipeline.scenario.surface.LapSurface` (None: dry); SUMO runs on its network
+    and additional file (written to a temporary folder for the run), stats["surface"] is it.
     gap_plan: manoeuvres (`pipeline.coverage.gapfill.plan_manoeuvres`) for this run; a scenario's own
     [gap_filling] table (written by `scenario new --fill-gaps`) is used when none is given.
     on_rows: called with each chunk of trace columns while SUMO runs (see `run_trace`).
@@ -62,7 +66,18 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
     req = make_request(built, seed, duration_s=duration_s, events=events, record_replay=record_replay, **ego)
     if plan and plan.sporty_share is not None:
         req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan.sporty_share})
-    result = run_trace(req, progress=progress, on_rows=on_rows)
+    if surface is None:
+        result = run_trace(req, progress=progress, on_rows=on_rows)
+    else:
+        from pipeline.scenario.surface import ADDITIONAL_FILE
+
+        with tempfile.TemporaryDirectory(prefix="evtorque-surface-") as tmp:
+            net, extra = Path(tmp) / "net.net.xml", Path(tmp) / ADDITIONAL_FILE
+            net.write_text(surface.net_text)
+            extra.write_text(surface.additional_text)
+            req = dataclasses.replace(req, net_path=str(net), additional_paths=(str(extra),), surface=surface.worker,
+                                      ego_vtype=surface.worker["ego_vtype"])
+            result = run_trace(req, progress=progress, on_rows=on_rows)
     info = req.route_info
     cols = result["columns"]
     names = np.array([e["id"] for e in info["edges"]], dtype=object)
@@ -82,8 +97,10 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
         "road_class": pd.Categorical(classes[k], categories=["urban", "suburban", "highway"]),
         "red_light_stop": cols["red_light_stop"],
         "leader_gap_m": cols["leader_gap_m"], "leader_speed_mps": cols["leader_speed_mps"],
+        "road_friction": cols["road_friction"],
     })
     stats = dict(result["stats"])
+    stats["surface"] = surface
     stats["wall_s"] = time.perf_counter() - wall0
     stats["route_length_m"] = info["length_m"]
     stats["gap_events_planned"] = len(events)

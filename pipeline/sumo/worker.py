@@ -20,6 +20,13 @@ leaves by a side road, and those more than `window_behind_m` behind the ego are 
 cost grows with the vehicles it moves, so traffic far from the ego would be pure cost. With
 `record_replay` the worker also records what plain SUMO needs to replay the lap (`_ReplayLog`;
 `pipeline.sumo.replay` writes the files).
+
+On a lap with a road surface (`RunRequest.surface`, `pipeline.scenario.surface`) the worker also
+reads the ego's lane position every step (the friction at its place along the route, trace column
+``road_friction``), adapts the ego's acceleration cap and comfortable deceleration to the road it
+is on, and inserts background vehicles of the types adapted to the surface where they enter; the
+lane speeds of the slippery stretches come with the additional file SUMO loads. A dry lap does
+none of it (the same run as before surfaces existed).
 """
 
 from __future__ import annotations
@@ -73,6 +80,8 @@ class RunRequest:
     ego_style: dict | None = None  # the fields of pipeline.scenario.model.EgoStyle
     events: tuple = ()  # gap-filling manoeuvres (pipeline.coverage.gapfill.place_events), by at_m
     record_replay: bool = False  # what plain SUMO needs to replay the lap (stats["replay"])
+    surface: dict | None = None  # the lap's road surface (pipeline.scenario.surface.worker_surface); None: dry
+    additional_paths: tuple = ()  # more SUMO additional files (the surface's vehicle types and lane speeds)
     progress_every_s: float = 50.0
     chunk_every_s: float = 30.0  # trace rows are sent this often (simulated time)
 
@@ -80,7 +89,7 @@ class RunRequest:
 def sumo_command_args(req: RunRequest) -> list[str]:
     """SUMO options of a run (shared by libsumo and the bare `sumo` benchmark floor)."""
     return [
-        "-n", req.net_path, "-a", req.vtypes_path,
+        "-n", req.net_path, "-a", ",".join([req.vtypes_path, *req.additional_paths]),
         "--step-length", repr(req.step_length_s),
         "--seed", str(int(req.seed)),
         "--time-to-teleport", "-1",
@@ -176,6 +185,7 @@ class _Bubble:
         self.inserted = 0
         self.removed_behind = 0
         self.log: _ReplayLog | None = None
+        self.surface: _Surface | None = None
 
     def index_at(self, pos_m: float) -> int:
         return min(max(bisect.bisect_right(self.start_list, pos_m) - 1, 0), self.last)
@@ -225,7 +235,9 @@ class _Bubble:
             rid = self._route_for(k, None)
             lane_pos = pos_m - self.start_list[k]
             depart_pos = f"{min(max(lane_pos, 1.0), self.edges[k]['length_m'] - 1.0):.1f}"
-        self.sim.vehicle.add(vid, rid, typeID="background", depart="now", departLane="random",
+        vtype = "background" if self.surface is None else self.surface.background_type(
+            self.start_list[k] if entry else pos_m)
+        self.sim.vehicle.add(vid, rid, typeID=vtype, depart="now", departLane="random",
                              departPos=depart_pos, departSpeed="max")
         self.active[vid] = k - 1 if entry else k  # ego-route index of the vehicle's route index 0
         self.pending[vid] = now_s
@@ -339,6 +351,31 @@ R_SPEED, R_ACCEL, R_XYZ, R_DISTANCE, R_SLOPE, R_ROUTE_INDEX, R_LANE_INDEX, R_LEA
 LEADER_RANGE_M = 250.0  # the leader is looked for this far ahead (trace column leader_gap_m)
 
 
+class _Surface:
+    """The lap's road surface as the worker uses it (`RunRequest.surface`): the friction along the
+    route (a step profile), the drivers' adaptation at each friction, the car's grip."""
+
+    def __init__(self, spec: dict):
+        self.distance_m, self.friction = spec["distance_m"], spec["friction"]
+        self.adapt = {float(k): tuple(v) for k, v in spec["adapt"].items()}
+        self.types = {float(k): v for k, v in spec["distributions"].items()}
+        self.grip = spec["grip"]
+
+    def at(self, pos_m: float) -> float:
+        return self.friction[max(bisect.bisect_right(self.distance_m, pos_m) - 1, 0)]
+
+    def background_type(self, pos_m: float) -> str:
+        return self.types.get(self.at(pos_m), "background")
+
+    def traction_accel_mps2(self, friction: float, slope_deg: float) -> float:
+        """What the driven tyres give on this road (`pipeline.scenario.surface.traction_accel_mps2`)."""
+        g, grip = 9.80665, self.grip
+        sin_t, cos_t = math.sin(math.radians(slope_deg)), math.cos(math.radians(slope_deg))
+        mu, u, t = grip["tyre"] * friction, grip["use"], grip["transfer"]
+        num = u * mu * (grip["share"] * cos_t + t * sin_t) - sin_t - grip["crr"] * cos_t
+        return g * num / (grip["inertia"] - u * mu * t)
+
+
 class _HumanEgo:
     """How a person drives the ego (the fields of `EgoStyle`, drawn from the worker's seeded rng).
 
@@ -353,9 +390,12 @@ class _HumanEgo:
     vType, with their persistence times).
     """
 
-    def __init__(self, *, veh, style: dict, rng: random.Random, max_speed_mps: float | None):
+    def __init__(self, *, veh, style: dict, rng: random.Random, max_speed_mps: float | None,
+                 surface: _Surface | None = None):
         self.veh, self.style, self.rng = veh, style, rng
         self.max_speed_mps = max_speed_mps or 1e9
+        self.surface, self.friction = surface, None
+        self.decel_mps2 = veh.getDecel("ego") if surface is not None else None
         self.driver_factor = rng.gauss(style["speed_factor_mean"], style["speed_factor_driver_sd"])
         self.accel_mps2, self.power_m2ps3, self.cap = 0.0, math.inf, -1.0
         self.episode(kick_down=False)
@@ -387,8 +427,15 @@ class _HumanEgo:
             rural = limit_mps <= KICK_DOWN_LIMIT_MAX_MPS
             self.episode(kick_down=merging, may_kick_down=rural)
 
-    def keep_accel(self, speed_mps: float) -> None:
+    def keep_accel(self, speed_mps: float, friction: float = 1.0, slope_deg: float = 0.0) -> None:
         cap = min(self.accel_mps2, self.power_m2ps3 / max(speed_mps, 4.0))
+        if self.surface is not None:  # a slippery road: gentler starts, never far beyond the grip
+            _, _, accel_factor, decel_factor = self.surface.adapt[friction]
+            grip = self.surface.grip["over"] * self.surface.traction_accel_mps2(friction, slope_deg)
+            cap = max(min(self.accel_mps2 * accel_factor, self.power_m2ps3 / max(speed_mps, 4.0), grip), 0.1)
+            if friction != self.friction:
+                self.veh.setDecel("ego", self.decel_mps2 * decel_factor)
+                self.friction = friction
         if abs(cap - self.cap) > 0.02:
             self.veh.setAccel("ego", cap)
             self.cap = cap
@@ -455,7 +502,7 @@ def _simulate(sim, req: RunRequest, channel) -> tuple[dict, dict]:
 
 
 def _chunk(rows: list[tuple], leader_speed: list[float], red: list[bool],
-           speed_by_index: list[float]) -> dict[str, array.array]:
+           speed_by_index: list[float], friction: list[float]) -> dict[str, array.array]:
     """Trace columns from the ego's rows (the typecodes become the numpy dtypes)."""
     tan, radians, nan = math.tan, math.radians, math.nan
     xyz = [r[R_XYZ] for r in rows]
@@ -474,6 +521,7 @@ def _chunk(rows: list[tuple], leader_speed: list[float], red: list[bool],
         "route_index": route_index,
         "lane_index": array.array("b", [r[R_LANE_INDEX] for r in rows]),
         "red_light_stop": array.array("b", red),
+        "road_friction": array.array("d", friction),
     }
 
 
@@ -496,8 +544,9 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     style_rng = random.Random(req.seed * 7919 + 1)
     style = req.ego_style if req.ego_accel_mps2 is None else None
     ramps = [bool(e.get("on_ramp", "ramp_on" in e["id"])) for e in edges]
-    human = _HumanEgo(veh=sim.vehicle, style=style, rng=style_rng, max_speed_mps=req.ego_max_speed_mps) \
-        if style else None
+    surface = _Surface(req.surface) if req.surface else None
+    human = _HumanEgo(veh=sim.vehicle, style=style, rng=style_rng, max_speed_mps=req.ego_max_speed_mps,
+                      surface=surface) if style else None
 
     stopped_steps = 0
     last_ramp = False
@@ -508,6 +557,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     events_done = events_skipped = events_failed = 0
     manoeuvre_log: list[tuple] = []
     bubble = _Bubble(sim, info, req.traffic, rng)
+    bubble.surface = surface
     log = bubble.log = _ReplayLog(sim) if req.record_replay else None
     # initial fill: the window ahead of the ego's start, as dense as the road class says
     n0 = int(round(bubble.target_count(req.depart_pos_m + 30.0, req.depart_pos_m + req.traffic["window_ahead_m"])))
@@ -520,7 +570,10 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     rows: list[tuple] = []
     leader_speed: list[float] = []
     red: list[bool] = []
+    friction: list[float] = []
+    mu = 1.0
     veh, simulation = sim.vehicle, sim.simulation
+    road_id, lane_pos = veh.getRoadID, veh.getLanePosition
     teleports = collisions = red_events = 0
     last_red_tls, last_red_line_m = None, 0.0
     stop_tls = None  # (signal, link index, stop line along the route) of the current stop
@@ -535,7 +588,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     tls_state = sim.trafficlight.getRedYellowGreenState
     teleport_count, collision_count = simulation.getStartingTeleportNumber, simulation.getCollidingVehiclesNumber
     nan = math.nan
-    add_row, add_leader_speed, add_red = rows.append, leader_speed.append, red.append
+    add_row, add_leader_speed, add_red, add_friction = rows.append, leader_speed.append, red.append, friction.append
     departed = False
     ego_depart_s = None
     for step in range(n_max * 4):
@@ -576,6 +629,11 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
         k = ev[R_ROUTE_INDEX]
         leader = ev[R_LEADER]
         add_leader_speed(get_speed(leader[0]) if leader else nan)
+        if surface is not None:  # the road under the ego, at its place along the route
+            at_m = bubble.start_list[min(k + 1, len(edges) - 1)] if road_id("ego").startswith(":") \
+                else bubble.start_list[k] + lane_pos("ego")
+            mu = surface.at(at_m)
+        add_friction(mu)
         if human is not None:
             stopped_steps = stopped_steps + 1 if speed < 0.1 else 0
             on_ramp = ramps[k]
@@ -590,7 +648,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
                 last_k = k
             last_ramp = on_ramp
             if programme is None and step % human_every == 0:
-                human.keep_accel(speed)
+                human.keep_accel(speed, mu, ev[R_SLOPE])
         at_red = False
         if speed < 0.1:
             if stop_tls is None:  # a stop begins: which signal is ahead (one route walk a stop)
@@ -641,10 +699,11 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
         if step % report_every == 0:
             channel.put(("progress", (simulation.getTime(), ev[R_DISTANCE])))
         if len(rows) >= chunk_rows:
-            channel.put(("rows", _chunk(rows, leader_speed, red, speed_by_index)))
+            channel.put(("rows", _chunk(rows, leader_speed, red, speed_by_index, friction)))
             rows.clear()
             leader_speed.clear()
             red.clear()
+            friction.clear()
         if n >= n_max:
             break
     if req.duration_s is None and not arrived:
@@ -672,7 +731,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
         # the worker stays lean: none of these may be loaded (tests check it)
         "worker_heavy_modules": sorted({"numpy", "pandas", "pyarrow", "traci", "sumolib"} & set(sys.modules)),
     }
-    return _chunk(rows, leader_speed, red, speed_by_index), stats
+    return _chunk(rows, leader_speed, red, speed_by_index, friction), stats
 
 
 if __name__ == "__main__":
