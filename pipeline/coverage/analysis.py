@@ -12,6 +12,11 @@ the union of several datasets is the union of their visited bins; coverage count
 bins inside the reachable region (coverage_pct = visited reachable / reachable, in %). A 2-D
 projection bin is reachable when any bin of its column is, and visited when its column holds at
 least `min_dwell_samples` samples of the dataset.
+
+Per road surface (``by_surface``, from the datasets' ``road_friction``; files written before it
+existed count as dry): the samples on each peak friction, the bins they visit, their coverage of
+the (dry-asphalt) reachable region and the time traction control limited the moment: on snow and
+ice the tyres, not the motor, bound the moment, so their share of the space is smaller.
 """
 
 from __future__ import annotations
@@ -49,6 +54,8 @@ class CoverageData:
     grade_pct: np.ndarray
     speed_limit_mps: np.ndarray | None = None
     samples_dropped: int = 0
+    road_friction: np.ndarray | None = None  # None: a dataset from before road friction (dry)
+    tcs_active: np.ndarray | None = None
 
 
 @dataclass
@@ -149,16 +156,18 @@ def _vehicle_params(vehicle):
 
 def load_coverage_data(path) -> CoverageData:
     """Read the coverage columns of one dataset; rows with a non-finite value are dropped."""
-    ds = read_dataset(path, columns=_COLUMNS, numeric=_COLUMNS)
+    ds = read_dataset(path, columns=_COLUMNS, numeric=_COLUMNS, optional=["road_friction", "tcs_active"])
     cols = {c: ds.frame[c].to_numpy(dtype=np.float64) for c in _COLUMNS}
     values = np.column_stack([cols["pedal_pct"], cols["omega_radps"], cols["torque_nm"]])
     ok = np.isfinite(values).all(axis=1)
     if not ok.any():
         raise InputError(f"{path}: no row with finite pedal_pct, omega_radps and torque_nm; expected numbers")
     vx = np.where(np.isfinite(cols["vx_mps"]), cols["vx_mps"], np.nan)[ok]
+    mu = ds.frame["road_friction"].to_numpy(dtype=np.float64)[ok] if "road_friction" in ds.frame else None
+    tcs = ds.frame["tcs_active"].to_numpy(dtype=bool)[ok] if "tcs_active" in ds.frame else None
     return CoverageData(name=ds.name, path=str(path), values=values[ok], vx_mps=vx,
                         grade_pct=cols["grade_pct"][ok], speed_limit_mps=cols["speed_limit_mps"][ok],
-                        samples_dropped=int((~ok).sum()))
+                        samples_dropped=int((~ok).sum()), road_friction=mu, tcs_active=tcs)
 
 
 OUTLIER_FACTOR = 1.5  # beyond 1.5 x the vehicle's own maxima a sample is no drive of it
@@ -255,11 +264,35 @@ def analyse_coverage(data: list[CoverageData], vehicle, widths: tuple[float, flo
         "unvisited_drivable": _unvisited_drivable(driver, union, grid),
         "datasets": per_ds,
     }
+    summary["by_surface"] = coverage_by_surface(data, grid, reach, min_dwell_samples)
     if len(data) > 1:
         summary["union"] = {"names": [d.name for d in data], **head}
         summary["comparison"] = compare_visited(data, visited, reach)
     result.summary = summary
     return result
+
+
+def coverage_by_surface(data: list[CoverageData], grid: CoverageGrid, reach: np.ndarray, min_dwell: int) -> list[dict]:
+    """Per peak friction of the data (all datasets together): samples, visited reachable bins,
+    coverage %, the torque reached and the share of the samples with traction control acting."""
+    from pipeline.scenario.surface import PEAK_FRICTION
+
+    names = {v: k for k, v in PEAK_FRICTION.items()}
+    mus = [d.road_friction if d.road_friction is not None else np.ones(len(d.values)) for d in data]
+    total = sum(len(d.values) for d in data)
+    out = []
+    for mu in sorted(set(np.unique(np.concatenate(mus)).tolist()), reverse=True):
+        parts = [d.values[m == mu] for d, m in zip(data, mus)]
+        values = np.concatenate(parts)
+        tcs = np.concatenate([d.tcs_active[m == mu] if d.tcs_active is not None else np.zeros(int((m == mu).sum()), bool)
+                              for d, m in zip(data, mus)])
+        visited = np.logical_or.reduce([bin_counts(p, grid) >= min_dwell for p in parts if len(p)]) & reach
+        out.append({"surface": names.get(mu, f"{mu:g}"), "road_friction": mu, "samples": int(len(values)),
+                    "sample_share": round(len(values) / total, 4) if total else 0.0,
+                    "visited_bins": int(visited.sum()), "coverage_pct": _pct(visited.sum(), reach.sum()),
+                    "torque_max_nm": round(float(values[:, 2].max()), 3),
+                    "tcs_active_share_pct": round(100.0 * float(tcs.mean()), 3) if len(tcs) else 0.0})
+    return out
 
 
 def _project_visited(counts: np.ndarray, min_dwell: int) -> dict:

@@ -162,6 +162,13 @@ def coverage_markdown(summary: dict, *, max_gaps: int = 8) -> str:
         lines += ["", "| A | B | only A | only B | both |", "| --- | --- | ---: | ---: | ---: |"]
         for c in summary["comparison"]:
             lines.append(f"| {c['a']} | {c['b']} | {c['only_a_bins']} | {c['only_b_bins']} | {c['both_bins']} |")
+    surfaces = summary.get("by_surface") or []
+    if len(surfaces) > 1 or any(s["road_friction"] != 1.0 for s in surfaces):
+        lines += ["", "## By road surface", "", "| surface | peak friction | samples | 3-D coverage | M_e max (Nm) | "
+                  "traction control |", "| --- | ---: | ---: | ---: | ---: | ---: |"]
+        for s in surfaces:
+            lines.append(f"| {s['surface']} | {s['road_friction']:g} | {s['samples']} | {s['coverage_pct']:.1f} % | "
+                         f"{s['torque_max_nm']:.1f} | {s['tcs_active_share_pct']:.2f} % |")
     dr = summary.get("driver_reach")
     if dr:
         lines += ["", "## Reachable by a driver", "",

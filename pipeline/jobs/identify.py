@@ -245,7 +245,8 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
         (a case outside the training data's coverage belongs here, not among the validation
         sets: choosing weights by how they extrapolate picks the wrong ones).
     **options
-        ``inputs`` (column names, default pedal_pct, omega_radps, vx_mps), ``output``
+        ``inputs`` (column names, default pedal_pct, omega_radps, vx_mps; columns after these,
+        such as road_friction, get one lag each by default), ``output``
         (default torque_nm), ``figures`` (bool, default True), and the
         :class:`ident.NarxModel` hyperparameters (defaults in ``DEFAULT_OPTIONS``, else the
         class defaults); the linear model uses the same orders; ``progress``
@@ -275,7 +276,10 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
         raise InputError(f"option {unknown[0]!r}: unknown; expected one of "
                          f"{sorted(_NARX_OPTIONS | {'inputs', 'output', 'figures'})}")
     defaults = dict(DEFAULT_OPTIONS)
-    if inputs != tuple(DEFAULT_INPUTS):
+    if inputs[:len(DEFAULT_INPUTS)] == tuple(DEFAULT_INPUTS) and len(inputs) > len(DEFAULT_INPUTS):
+        # extra inputs after the default ones (road_friction: a step signal, its present value)
+        defaults["nb"] = tuple(defaults["nb"]) + (1,) * (len(inputs) - len(DEFAULT_INPUTS))
+    elif inputs != tuple(DEFAULT_INPUTS):
         defaults["nb"] = 2
     if "horizons" in opts and "free_run_iters" not in opts:
         del defaults["free_run_iters"]  # one per default horizon: the class default instead
