@@ -7,6 +7,7 @@ cycle: a drive cycle (built-in Artemis-style or CSV) -> dataset.parquet, summary
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import threading
 import time
@@ -156,7 +157,8 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
                accept_infeasible: bool = False, surface=None) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
     from pipeline.scenario.manoeuvres import scenario_plan
-    from pipeline.scenario.surface import lap_surface, surface_option
+    from pipeline.scenario.surface import surface_option
+    from pipeline.sumo.surface import lap_surface
     from vehicle import top_speed_mps
 
     if plan is None:  # baked in by scenario new --fill-gaps (reported like a given plan)
@@ -253,7 +255,7 @@ def surface_summary(df, road, plan) -> dict:
            "tcs_active_share_pct": round(100.0 * float(tcs.mean()), 3),
            **_tcs_episodes(df, tcs)}
     if road is None:
-        out["note"] = "dry lap: no adaptation, the scenario's network as built"
+        out["note"] = "dry: no adaptation" + (", the scenario's network as built" if plan.source != "cycle" else "")
     return out
 
 
@@ -454,6 +456,9 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
         place=lambda k: f"{bev_m[min(k, len(bev_m) - 1)] / 1000:.2f} km into the cycle"),
         accept_infeasible=accept_infeasible, what=f"cycle {trace.name}")
     summary["realism"] = _realism(df)
+    from pipeline.scenario.surface import DRY_PLAN
+
+    summary["surface"] = surface_summary(df, None, dataclasses.replace(DRY_PLAN, source="cycle"))
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
                    **_vehicle_keys(vehicle, params, out_dir), regen=bool(regen),
                    cycle_metadata=trace.metadata)

@@ -186,6 +186,32 @@ def _physics_section(lap: dict | None, cycles: dict) -> str:
             f"(pipeline.dataset.checks)? {html.escape(note)}</p><table>" + head + "".join(rows) + "</table></section>")
 
 
+def _surface_section(lap: dict | None, cycles: dict) -> str:
+    """Road surface of the lap and the cycles (their summaries' ``surface``): wheel slip and the
+    time traction control limited the moment."""
+    rows = []
+    for name, summary in [("lap", lap)] + sorted(cycles.items()):
+        road = (summary or {}).get("surface")
+        if not road:
+            continue
+        share = ", ".join(f"{mu} {100 * v:.0f} %" for mu, v in road["friction_time_share"].items())
+        rows.append(f"<tr><td>{html.escape(name)}</td><td>{html.escape(str(road['lap']))}"
+                    f"{' + ' + str(road['stretches']) + ' stretches' if road.get('stretches') else ''}</td>"
+                    f"<td>{html.escape(share)}</td><td>{_fmt(road['tcs_active_s'], 1, ' s')} "
+                    f"({_fmt(road['tcs_active_share_pct'], 2, ' %')})</td><td>{road['tcs_episodes']} "
+                    f"({road.get('tcs_episodes_launch', '–')} / {road.get('tcs_episodes_climb', '–')})</td>"
+                    f"<td>{_fmt(road['wheel_slip_abs_p95_pct'], 2, ' %')} / {_fmt(road['wheel_slip_abs_max_pct'], 2, ' %')}"
+                    "</td></tr>")
+    if not rows:
+        return "<section><h2>Road surface</h2><p class='note'>No surface figures in this run.</p></section>"
+    head = ("<tr><th>data</th><th>surface</th><th>time on each peak friction</th><th>traction control active</th>"
+            "<th>episodes (launches / climbs)</th><th>driven-axle slip |p95| / |max|</th></tr>")
+    return ("<section><h2>Road surface</h2><p>The road's peak friction under the driven axle (1 = dry asphalt), "
+            "the driven tyres' slip and the time traction control held the moment at the tyres' share of mu Fz "
+            "(pipeline.scenario.surface; an episode begins below 5 m/s at a launch, on 3 % or more on a climb)."
+            "</p><table>" + head + "".join(rows) + "</table></section>")
+
+
 def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
     if not metrics:
         return "<p class='note'>No identification in this run.</p>"
@@ -328,6 +354,7 @@ def build_report(run_dir: str | Path) -> Path:
                  + "</div></section>")
     parts.append(_realism_section(lap, cycles))
     parts.append(_physics_section(lap, cycles))
+    parts.append(_surface_section(lap, cycles))
     # coverage
     if cov:
         gaps = "".join(f"<tr><td>{g['rank']}</td><td>{g['size_bins']}</td><td>{html.escape(g['suggestion'])}</td></tr>"

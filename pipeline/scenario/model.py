@@ -424,7 +424,8 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
 def _build_surface(scenario: Scenario, info: dict, net_path: Path) -> dict:
     """The scenario's surface along its route (stretches checked against the route), and the lanes'
     friction in the built network (a dry lap leaves the network as netconvert wrote it)."""
-    from pipeline.scenario.surface import edge_friction, patch_net_friction, surface_profile
+    from pipeline.scenario.surface import edge_friction, surface_profile
+    from pipeline.sumo.surface import patch_net_friction
 
     where = str(scenario.directory / "scenario.toml")
     if scenario.sources.get("surface"):

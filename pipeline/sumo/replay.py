@@ -119,7 +119,7 @@ def write_lap_files(folder: Path, built, seed: int, trace, stats: dict, surface=
     (folder / _VTYPES).write_bytes(sc.sources["vtypes"].read_bytes())
     additional = _VTYPES
     if surface is not None:
-        from pipeline.scenario.surface import ADDITIONAL_FILE
+        from pipeline.sumo.surface import ADDITIONAL_FILE
 
         (folder / ADDITIONAL_FILE).write_text(surface.additional_text)
         additional = f"{_VTYPES},{ADDITIONAL_FILE}"

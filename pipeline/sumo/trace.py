@@ -69,7 +69,7 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
     if surface is None:
         result = run_trace(req, progress=progress, on_rows=on_rows)
     else:
-        from pipeline.scenario.surface import ADDITIONAL_FILE
+        from pipeline.sumo.surface import ADDITIONAL_FILE
 
         with tempfile.TemporaryDirectory(prefix="evtorque-surface-") as tmp:
             net, extra = Path(tmp) / "net.net.xml", Path(tmp) / ADDITIONAL_FILE

@@ -66,3 +66,24 @@ def test_report_carries_the_physics_check_and_marks_an_accepted_infeasible_run(r
     cycle(csv, run / "cycles" / "fast", accept_infeasible=True)
     section = re.search(r"<h2>Physics checks</h2>(.*?)</section>", build_report(run).read_text()).group(1)
     assert "accepted infeasible" in section and "behind the target" in section
+
+
+def test_report_shows_slip_and_traction_control_time(run_dir, tmp_path):
+    """The Road surface section: each run's surface, its traction-control time and episodes, its slip."""
+    import json
+
+    run = tmp_path / "run"
+    shutil.copytree(run_dir, run)
+    section = re.search(r"<h2>Road surface</h2>(.*?)</section>", build_report(run).read_text()).group(1)
+    assert re.search(r"<tr><td>artemis-urban</td><td>dry</td><td>1 100 %</td><td>0\.0 s \(0\.00 %\)</td>", section)
+    # a lap on snow (its summary's surface block, as generate writes it)
+    (run / "lap").mkdir()
+    lap = {"distance_m": 1000.0, "duration_s": 100.0, "samples": 1000, "elevation_min_m": 0.0,
+           "elevation_max_m": 1.0, "tracking_rmse_mps": 0.1,
+           "surface": {"lap": "snow", "stretches": 0, "friction_time_share": {"0.25": 1.0},
+                       "tcs_active_s": 23.0, "tcs_active_share_pct": 0.3, "tcs_episodes": 13, "tcs_episodes_launch": 9,
+                       "tcs_episodes_climb": 1, "wheel_slip_abs_p95_pct": 0.95, "wheel_slip_abs_max_pct": 1.96}}
+    (run / "lap" / "summary.json").write_text(json.dumps(lap))
+    section = re.search(r"<h2>Road surface</h2>(.*?)</section>", build_report(run).read_text()).group(1)
+    assert "<tr><td>lap</td><td>snow</td><td>0.25 100 %</td><td>23.0 s (0.30 %)</td><td>13 (9 / 1)</td>" \
+           "<td>0.95 % / 1.96 %</td></tr>" in section

@@ -21,13 +21,15 @@ def _node_z(directory: Path) -> np.ndarray:
     return np.array([float(n.get("z")) for n in root.iter("node")])
 
 
-@pytest.mark.parametrize("name", ["rwd_loop", "rde_loop"])
+@pytest.mark.parametrize("name", ["rwd_loop", "rde_loop", "winter_loop"])
 def test_builtin_loop_is_what_the_generator_writes_for_its_recorded_parameters(name, tmp_path):
+    from pipeline.scenario.surface import plan_from_table
+
     source = SCENARIO_ROOT / name
     config = tomllib.loads((source / "scenario.toml").read_text())
     params = LoopParams(**config["generator"])
-    again = write_loop_scenario(tmp_path / "again", params, name=name,
-                                description=config["description"])
+    again = write_loop_scenario(tmp_path / "again", params, name=name, description=config["description"],
+                                surface=plan_from_table(config["surface"], name))
     for file in ("nodes.nod.xml", "edges.edg.xml", "vtypes.add.xml", "scenario.toml"):
         assert (again / file).read_bytes() == (source / file).read_bytes(), file
 

@@ -3,6 +3,7 @@ the drivers' adaptation in SUMO, the BEV on it, coverage per surface, a model wi
 input; same inputs and seed, same bytes."""
 
 import json
+from pathlib import Path
 import re
 import shutil
 import subprocess
@@ -212,3 +213,41 @@ def test_coverage_per_surface_and_a_model_with_friction_as_input(snow_runs, tmp_
     with pytest.raises(InputError, match=r"road_friction: constant \(1\) over the training data"):
         train([dry], [], tmp_path / "model_dry", inputs=["pedal_pct", "omega_radps", "vx_mps", "road_friction"],
               **tiny)
+
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "batch_surfaces.toml"
+TINY_OPTIONS = "units = 3, na = 1, nb = 1, nk = 0, one_step_iters = 20, horizons = [20], free_run_iters = [5], " \
+               "restarts = 1, init_draws = 2, n_threads = 1, figures = false"
+
+
+def test_the_surfaces_batch_example_is_valid():
+    from pipeline.batch.spec import load_batch
+
+    batch = load_batch(EXAMPLE)
+    jobs = batch.jobs
+    assert {j.params.get("surface") for j in jobs.values() if j.kind == "generate"} == {None, "wet", "snow", "ice"}
+    friction = jobs["friction_model"]
+    assert friction.params["options"]["inputs"][-1] == "road_friction"
+    assert {r.job for r in friction.refs if r.role == "train"} == {"dry/rwd_loop/seed=0", "snow/rwd_loop/seed=0"}
+    assert {r.job for r in jobs["dry_model"].refs if r.role == "test"} == {
+        "wet/rwd_loop/seed=1", "snow/rwd_loop/seed=0", "ice/winter_loop/seed=0"}
+
+
+def test_a_small_form_of_the_surfaces_batch_runs(tmp_path):
+    """The example with 90 s laps and tiny models: every job runs, the models are told apart."""
+    from pipeline.batch.run import run_batch
+
+    text = EXAMPLE.read_text()
+    text = re.sub(r"^(seeds = \d+)", r"\1\nduration_s = 90", text, flags=re.M)
+    text = text.replace('name = "dry_model"', f'name = "dry_model"\noptions = {{{TINY_OPTIONS}}}')
+    text = text.replace('options = {inputs = ["pedal_pct", "omega_radps", "vx_mps", "road_friction"]}',
+                        f'options = {{inputs = ["pedal_pct", "omega_radps", "vx_mps", "road_friction"], {TINY_OPTIONS}}}')
+    path = tmp_path / "surfaces.toml"
+    path.write_text(text)
+    manifest = run_batch(path, workers=2, out_dir=tmp_path / "out")
+    assert manifest["status"] == "done", manifest.get("failed_jobs")
+    ev = json.loads((tmp_path / "out" / "jobs" / "friction_model_on_surfaces" / "metrics.json").read_text())
+    assert set(ev["narx"]) == {"rwd_loop/seed=1", "winter_loop/seed=0"}
+    assert ev["structure"]["narx"]["inputs"][-1] == "road_friction"
+    ice = pd.read_parquet(next((tmp_path / "out" / "datasets" / "source=winter_loop").rglob("*.parquet")))
+    assert (ice["road_friction"] == 0.1).all() and ice["torque_nm"].max() < 40.0
