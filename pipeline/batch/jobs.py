@@ -262,13 +262,13 @@ def _generate(task: dict, dest: Path) -> dict:
     if a.get("rounds"):  # gap filling in rounds: the job's dataset is every round's manoeuvre stretches
         doc = generate(a["scenario"], a["seed"], dest, vehicle=a["vehicle"], duration_s=a["duration_s"],
                        regen=a["regen"], plots=a["plots"], fill_gaps=fill, rounds=a["rounds"],
-                       target_pct=a.get("target_pct"), overlap=False)
+                       target_pct=a.get("target_pct"), overlap=False, surface=a.get("surface"))
         if doc["segments"] is None:
             raise SimulationError(f"{name}: no manoeuvre of {doc['rounds_done']} rounds was carried out, so there "
                                   "are no manoeuvre stretches to publish as the job's dataset")
         return doc
     return generate(a["scenario"], a["seed"], dest, vehicle=a["vehicle"], duration_s=a["duration_s"],
-                    regen=a["regen"], plots=a["plots"], fill_gaps=fill, overlap=False,
+                    regen=a["regen"], plots=a["plots"], fill_gaps=fill, overlap=False, surface=a.get("surface"),
                     progress=lambda sim_time_s, distance_m: _tell("running", name, sim_time_s, distance_m,
                                                                   length_m))
 
