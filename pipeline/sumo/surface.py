@@ -83,22 +83,22 @@ def surface_additional_xml(vtypes_path: Path, profile: dict, by_edge: dict[str, 
     variable speed sign per speed: the posted limit times the speed factor, at most the cap, from
     t = 0).
 
-    The ego's type (`ego_type_id`) is its own with the acceleration, deceleration and EIDM's
-    driving error ``sigmaerror`` (an acceleration noise, m/s²) scaled to the lap's slipperiest
-    surface: a driver who accelerates gently errs in proportion, and EIDM with the dry error of
-    0.2 m/s² on an acceleration of 0.4 m/s² (ice) creeps at walking pace for minutes (measured on
-    rwd_loop). The run adapts its acceleration and deceleration to each stretch besides."""
+    The ego's type (`ego_type_id`) is its own with EIDM's driving error ``sigmaerror`` (an
+    acceleration noise, m/s²) scaled like the accelerations of the lap's slipperiest surface: a
+    driver who accelerates gently errs in proportion, and EIDM with the dry error of 0.2 m/s² on
+    an acceleration of 0.4 m/s² (ice) creeps at walking pace for minutes (measured on rwd_loop).
+    Its acceleration and deceleration stay the dry type's: the run sets them for each road it
+    is on (`pipeline.sumo.worker._HumanEgo.keep_accel`, from the dry values)."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              "<!-- the lap's road surface: background vehicle types adapted to it, lane speeds of its "
              "slippery stretches (pipeline.scenario.surface); written by evtorque -->", "<additional>"]
     root = ET.parse(vtypes_path).getroot()
     ego = next(t for t in root.iter("vType") if t.get("id") == ego_vtype)
-    _, _, fa, fd = adaptation(min(profile["friction"]))
+    fa = adaptation(min(profile["friction"]))[2]
     attrs = dict(ego.attrib)
     attrs["id"] = ego_type_id(ego_vtype, profile)
-    for name, factor in (("accel", fa), ("decel", fd), ("sigmaerror", fa)):
-        if name in attrs or name in _SUMO_DEFAULT:
-            attrs[name] = f"{float(attrs.get(name, _SUMO_DEFAULT.get(name, 0.0))) * factor:.4g}"
+    if "sigmaerror" in attrs:
+        attrs["sigmaerror"] = f"{float(attrs['sigmaerror']) * fa:.4g}"
     lines.append("    <vType " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>")
     members = _background_types(vtypes_path)
     for mu in sorted({m for m in profile["friction"] if m != DRY}):

@@ -153,7 +153,9 @@ def test_a_snow_lap_is_slower_gentler_and_feels_the_road(snow_runs):
     assert "vtypes.add.xml,surface.add.xml" in config
     extra = (out / "sumo" / "surface.add.xml").read_text()
     assert 'vTypeDistribution id="background@snow"' in extra and "variableSpeedSign" in extra
-    assert re.search(r'<vType id="ego@snow"[^>]* sigmaerror="0\.12"', extra)
+    # the ego's type: EIDM's driving error scaled like the starts (0.6), its own dry deceleration
+    # (the run sets 3.5 x 0.55 m/s² for each snowy road)
+    assert re.search(r'<vType id="ego@snow"[^>]* decel="3\.5"[^>]* sigmaerror="0\.12"', extra)
     types = set(re.findall(r'type="([^"]+)"', (out / "sumo" / "background.rou.xml").read_text()))
     assert types and all(t.endswith("@snow") for t in types)
     meta = json.loads(pq.read_schema(out / "dataset.parquet").metadata[b"surface"])
