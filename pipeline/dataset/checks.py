@@ -26,7 +26,7 @@ a good dataset) and on the stalled real-city lap of issue 15 (mean speed 1.8 m/s
   (the BEV's own, with the downhill force), within 1.1 mu g plus 0.5 m/s² (air drag and rolling
   resistance decelerate without them: about 0.5 m/s² at 150 km/h); traction control and the
   anti-lock brakes hold it at 0.95 mu g, so the check catches a model that lost them. rwd_loop
-  seed 0 uses at most 0.44 of mu g this way dry and 0.82 on snow, winter_loop on ice 1.02 (the
+  seed 0 uses at most 0.44 of mu g this way dry and 0.94 on snow, winter_loop on ice 1.08 (the
   air drag and rolling resistance decelerating besides the tyres), the Artemis cycles 0.24-0.29.
 """
 
