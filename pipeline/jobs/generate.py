@@ -185,7 +185,7 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     if plan is not None:
         summary["gap_filling"] = _manoeuvre_report(plan, stats, summary["duration_s"], plan_source)
     summary["surface"] = surface_summary(df, road, built.scenario.surface if surface is None else
-                                         surface_option(surface))
+                                         surface_option(surface), ego_decel_mps2=stats.get("ego_decel_mps2"))
     summary.update(scenario=sc.name, seed=int(seed), **_vehicle_keys(vehicle, params, out_dir),
                    regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
     sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
@@ -238,9 +238,10 @@ def _manoeuvre_report(plan, stats: dict, lap_s: float, plan_source: str | None) 
                     for kind, at, t0, t1, status in log]}
 
 
-def surface_summary(df, road, plan) -> dict:
+def surface_summary(df, road, plan, *, ego_decel_mps2: dict | None = None) -> dict:
     """summary.json's ``surface``: the plan, the time on each friction, wheel slip and the time
-    traction control limited the moment."""
+    traction control limited the moment; on a slippery lap also the comfortable deceleration SUMO's
+    ego had on each friction (the dry type's, scaled once by the run for the road it was on)."""
     dt = float(df["t_s"].iloc[1] - df["t_s"].iloc[0]) if len(df) > 1 else 0.1
     mu = df["road_friction"].to_numpy(dtype=float)
     slip = np.abs(df["wheel_slip_pct"].to_numpy(dtype=float))
@@ -254,6 +255,8 @@ def surface_summary(df, road, plan) -> dict:
            "tcs_active_s": round(float(tcs.sum()) * dt, 1),
            "tcs_active_share_pct": round(100.0 * float(tcs.mean()), 3),
            **_tcs_episodes(df, tcs)}
+    if ego_decel_mps2:
+        out["ego_decel_mps2"] = {k: round(float(v), 4) for k, v in ego_decel_mps2.items()}
     if road is None:
         out["note"] = "dry: no adaptation" + (", the scenario's network as built" if plan.source != "cycle" else "")
     return out

@@ -396,6 +396,7 @@ class _HumanEgo:
         self.max_speed_mps = max_speed_mps or 1e9
         self.surface, self.friction = surface, None
         self.decel_mps2 = veh.getDecel("ego") if surface is not None else None
+        self.decel_by_friction: dict[float, float] = {}  # what SUMO's ego was given, read back
         self.driver_factor = rng.gauss(style["speed_factor_mean"], style["speed_factor_driver_sd"])
         self.accel_mps2, self.power_m2ps3, self.cap = 0.0, math.inf, -1.0
         self.episode(kick_down=False)
@@ -435,6 +436,7 @@ class _HumanEgo:
             cap = max(min(self.accel_mps2 * accel_factor, self.power_m2ps3 / max(speed_mps, 4.0), grip), 0.1)
             if friction != self.friction:
                 self.veh.setDecel("ego", self.decel_mps2 * decel_factor)
+                self.decel_by_friction.setdefault(friction, self.veh.getDecel("ego"))
                 self.friction = friction
         if abs(cap - self.cap) > 0.02:
             self.veh.setAccel("ego", cap)
@@ -728,6 +730,8 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
         "sumo_wall_s": time.perf_counter() - wall0,
         "first_row_time_s": ego_depart_s,  # simulation time of the trace's first row
         "replay": log.as_dict() if log is not None else None,
+        # the ego's comfortable deceleration on each friction it met (m/s², SUMO's own value)
+        "ego_decel_mps2": {f"{k:g}": v for k, v in sorted(human.decel_by_friction.items())} if human else {},
         # the worker stays lean: none of these may be loaded (tests check it)
         "worker_heavy_modules": sorted({"numpy", "pandas", "pyarrow", "traci", "sumolib"} & set(sys.modules)),
     }

@@ -156,6 +156,9 @@ def test_a_snow_lap_is_slower_gentler_and_feels_the_road(snow_runs):
     # the ego's type: EIDM's driving error scaled like the starts (0.6), its own dry deceleration
     # (the run sets 3.5 x 0.55 m/s² for each snowy road)
     assert re.search(r'<vType id="ego@snow"[^>]* decel="3\.5"[^>]* sigmaerror="0\.12"', extra)
+    # ... and SUMO's ego had it once scaled on the snow (3.5 x 0.55 = 1.925 m/s², not x 0.55²)
+    assert snow["surface"]["ego_decel_mps2"] == {"0.25": pytest.approx(3.5 * 0.55, abs=1e-3)}
+    assert "ego_decel_mps2" not in dry["surface"]
     types = set(re.findall(r'type="([^"]+)"', (out / "sumo" / "background.rou.xml").read_text()))
     assert types and all(t.endswith("@snow") for t in types)
     meta = json.loads(pq.read_schema(out / "dataset.parquet").metadata[b"surface"])
