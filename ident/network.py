@@ -1,4 +1,4 @@
-"""The model map and its plain-numpy inference (no torch needed).
+"""The model map and its inference in numpy and a small compiled loop (no torch needed).
 
 In normalised units, with regressors ``x = [y_past (na), u_past (sum nb)]``, the one-step map is
 (the structure of MATLAB's ``idnlarx`` with an ``idSigmoidNetwork``: offset, linear function and
@@ -13,9 +13,11 @@ overflow. A linear ARX model is the same map with zero hidden units.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 
 @dataclass(frozen=True)
@@ -101,92 +103,49 @@ def free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray) -> np.ndarray:
     Returns
     -------
     array of shape (n_steps,)
+        A diverging model gives inf or NaN from where it diverged.
     """
-    with np.errstate(over="ignore", invalid="ignore"):  # a diverging model gives inf/NaN
-        return _free_run(p, xu, y_init)
-
-
-def _free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray) -> np.ndarray:
-    na = y_init.shape[0]
-    lin_y, lin_u = p.linear[:na], p.linear[na:]
-    # Everything that depends on the inputs only is computed for all samples at once; the loop
-    # carries only the output feedback.
-    ext = (p.offset + xu @ lin_u).tolist()
-    out = np.empty(len(ext))
-    hist = np.array(y_init, dtype=np.float64)
+    na = len(y_init)
+    xu = np.asarray(xu, dtype=np.float64)
+    # everything that depends on the inputs only is computed for all samples at once; the loop
+    # (compiled) carries only the output feedback
+    ext = p.offset + xu @ p.linear[na:]
     if p.units:
-        half_w = 0.5 * p.hidden_weight[:na]
         half_pre = 0.5 * (xu @ p.hidden_weight[na:] + p.hidden_bias)
         half_a = 0.5 * p.output_weight
-        const = float(half_a.sum())
-        ext = [e + const for e in ext]
-        tanh, dot = np.tanh, np.dot
-        for t, e in enumerate(ext):
-            s = tanh(half_pre[t] + dot(hist, half_w))
-            y = e + float(dot(hist, lin_y)) + float(dot(s, half_a))
-            hist[1:] = hist[:-1]
-            hist[0] = y
-            out[t] = y
+        ext = ext + float(half_a.sum())
+        half_w = 0.5 * p.hidden_weight[:na]
     else:
-        coef = lin_y.tolist()
-        h = hist.tolist()
-        for t, e in enumerate(ext):
-            y = e + sum(c * v for c, v in zip(coef, h))
-            h = [y] + h[:-1]
-            out[t] = y
+        half_pre, half_a, half_w = np.zeros((len(ext), 0)), np.zeros(0), np.zeros((na, 0))
+    out = np.empty(len(ext))
+    _feedback_loop(np.ascontiguousarray(ext), np.ascontiguousarray(half_pre), np.array(y_init, dtype=np.float64),
+                   np.ascontiguousarray(p.linear[:na]), np.ascontiguousarray(half_w), half_a, out)
     return out
 
 
-# sequences up to this long are simulated side by side (one numpy step for all of them)
-LOCKSTEP_MAX_SAMPLES = 2_000
+@njit(cache=True, fastmath=False)
+def _feedback_loop(ext, half_pre, hist, lin_y, half_w, half_a, out):
+    """y(t) = ext(t) + hist . lin_y + tanh(half_pre(t) + hist . half_w) . half_a; hist shifts in y."""
+    na, units = hist.shape[0], half_a.shape[0]
+    for t in range(ext.shape[0]):
+        y = ext[t]
+        for i in range(na):
+            y += hist[i] * lin_y[i]
+        for j in range(units):
+            z = half_pre[t, j]
+            for i in range(na):
+                z += hist[i] * half_w[i, j]
+            y += math.tanh(z) * half_a[j]
+        for i in range(na - 1, 0, -1):
+            hist[i] = hist[i - 1]
+        if na:
+            hist[0] = y
+        out[t] = y
 
 
 def free_run_many(p: NetParams, xus, y_inits) -> list[np.ndarray]:
-    """`free_run` of several sequences: the same outputs, faster for many short ones.
-
-    Without output feedback (weights on the past outputs all zero) every sequence is one
-    vectorised evaluation. Otherwise the sequences of at most ``LOCKSTEP_MAX_SAMPLES`` samples
-    run side by side, one numpy step for all of them (many stretches cut from laps cost as much
-    as the longest), and longer ones one by one.
-    """
-    na = len(y_inits[0]) if len(y_inits) else 0
-    if not (np.any(p.linear[:na]) or (p.units and np.any(p.hidden_weight[:na]))):
-        x0 = np.zeros(na)
-        return [one_step(p, np.concatenate([np.broadcast_to(x0, (xu.shape[0], na)), xu], axis=1))
-                for xu in xus]
-    out: list = [None] * len(xus)
-    short = [i for i, xu in enumerate(xus) if xu.shape[0] <= LOCKSTEP_MAX_SAMPLES]
-    for i in set(range(len(xus))) - set(short):
-        out[i] = free_run(p, xus[i], y_inits[i])
-    if short:
-        with np.errstate(over="ignore", invalid="ignore"):
-            for i, sim in zip(short, _lockstep(p, [xus[i] for i in short], [y_inits[i] for i in short])):
-                out[i] = sim
-    return out
-
-
-def _lockstep(p: NetParams, xus, y_inits) -> list[np.ndarray]:
-    na = len(y_inits[0])
-    lens = [xu.shape[0] for xu in xus]
-    n_steps, n_seq = max(lens), len(xus)
-    ext = np.zeros((n_steps, n_seq))
-    half_pre = np.zeros((n_steps, n_seq, p.units))
-    for b, xu in enumerate(xus):  # past a sequence's end: zeros, simulated and dropped
-        ext[: lens[b], b] = p.offset + xu @ p.linear[na:]
-        if p.units:
-            half_pre[: lens[b], b] = 0.5 * (xu @ p.hidden_weight[na:] + p.hidden_bias)
-    lin_y, half_w, half_a = p.linear[:na], 0.5 * p.hidden_weight[:na], 0.5 * p.output_weight
-    ext += float(half_a.sum())
-    hist = np.array(y_inits, dtype=np.float64)  # (n_seq, na), most recent first
-    out = np.empty((n_steps, n_seq))
-    for t in range(n_steps):
-        y = ext[t] + hist @ lin_y
-        if p.units:
-            y += np.tanh(half_pre[t] + hist @ half_w) @ half_a
-        hist[:, 1:] = hist[:, :-1]
-        hist[:, 0] = y
-        out[t] = y
-    return [out[: lens[b], b].copy() for b in range(n_seq)]
+    """`free_run` of several sequences (stretches cut from laps, validation cycles)."""
+    return [free_run(p, xu, y0) for xu, y0 in zip(xus, y_inits)]
 
 
 def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int) -> np.ndarray:

@@ -90,24 +90,29 @@ def _fill_direct(out: torch.Tensor, lay: _Layout, x: torch.Tensor, s: torch.Tens
     out[:, st[3] : st[4]] = s
 
 
-def _one_step(theta, lay: _Layout, x: torch.Tensor, jac: bool):
+def _one_step(theta, lay: _Layout, x: torch.Tensor, jac: bool, buffer: torch.Tensor | None = None):
+    """Outputs at fixed regressors x and optionally the Jacobian (rows, P), written into
+    ``buffer`` if given (the same one every iteration: a fresh array of 10^7 values each time
+    costs its page faults again, about as much as filling it)."""
     c, l, w, b, a = lay.unpack(theta)
     s = torch.sigmoid(x @ w + b)
     y = c + x @ l + s @ a
     if not jac:
         return y, None
-    j = torch.empty(x.shape[0], lay.n, dtype=_DTYPE)
+    j = buffer if buffer is not None else torch.empty(x.shape[0], lay.n, dtype=_DTYPE)
     _fill_direct(j, lay, x, s, a * s * (1.0 - s))
     return y, j
 
 
 # ------------------------------------------------------------------ free run over windows
-def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, jac: bool):
-    """Simulate windows xu (B, H, sum nb) from y0 (B, na); optionally the Jacobian (B, H, P).
+def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, jac: bool,
+              buffer: torch.Tensor | None = None):
+    """Simulate windows xu (B, H, sum nb) from y0 (B, na): outputs (H, B) and optionally the
+    Jacobian (H, B, P), time-major (the layout the recursion fills; LM needs rows, not an order).
 
     The Jacobian is the forward sensitivity S(t) = d y(t) / d theta, propagated through the
     feedback: S(t) = (d f / d theta)(t) + sum_i (d f / d y(t-i)) S(t-i), with S = 0 before the
-    window (the initial conditions are measured).
+    window (the initial conditions are measured). ``buffer``: where to write it, as for `_one_step`.
     """
     c, l, w, b, a = lay.unpack(theta)
     l_y, l_u, w_y, w_u = l[:na], l[na:], w[:na], w[na:]
@@ -116,13 +121,13 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
     bsz, horizon = xu.shape[0], xu.shape[1]
     x = torch.empty(bsz, lay.d, dtype=_DTYPE)  # regressors of the current step
     x[:, :na] = y0
-    ys = torch.empty(bsz, horizon, dtype=_DTYPE)
-    jac_out = torch.empty(horizon, bsz, lay.n, dtype=_DTYPE) if jac else None
+    ys = torch.empty(horizon, bsz, dtype=_DTYPE)
+    jac_out = (buffer if buffer is not None else torch.empty(horizon, bsz, lay.n, dtype=_DTYPE)) if jac else None
     for t in range(horizon):
         hist = x[:, :na]
         s = torch.sigmoid(pre[:, t] + hist @ w_y)
         y = ext[:, t] + hist @ l_y + s @ a
-        ys[:, t] = y
+        ys[t] = y
         if jac:
             g = a * s * (1.0 - s)
             x[:, na:] = xu[:, t]
@@ -134,8 +139,6 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
         if na > 1:
             x[:, 1:na] = x[:, : na - 1].clone()
         x[:, 0] = y
-    if jac:
-        jac_out = jac_out.transpose(0, 1)
     return ys, jac_out
 
 
@@ -354,10 +357,11 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
         k_rows = max(k_rows, math.ceil(x_all.shape[0] / int(config["batch_rows"])))
     row_batches = [(x_all[k::k_rows].contiguous(), t_all[k::k_rows].contiguous())
                    for k in range(k_rows)]
+    jac_buffers = [torch.empty(xk.shape[0], lay.n, dtype=_DTYPE) for xk, _ in row_batches]
 
     def one_step_residuals(th, k, jac):
         xk, tk = row_batches[k]
-        y, j = _one_step(th, lay, xk, jac)
+        y, j = _one_step(th, lay, xk, jac, jac_buffers[k] if jac else None)
         return y - tk, j
 
     free = None if feedback else lay.feedback_free(na)
@@ -414,13 +418,20 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
         # One batch: all windows in every iteration. With the output feedback in the model,
         # steps built on half of the windows stalled on the other half in the measurements.
         wins = _windows(train_seqs, orders, int(horizon), config.get("window_samples"))
+        jac_buffers = None  # the one-step stage's, freed
+        window_buffer = torch.empty(int(horizon), wins[0].shape[0], lay.n, dtype=_DTYPE)
 
-        def free_run_residuals(th, k, jac, wins=wins):
-            xu_w, y0_w, tgt_w, mask_w = wins
-            y, j = _free_run(th, lay, na, xu_w, y0_w, jac)
-            r = ((y - tgt_w) * mask_w).reshape(-1)
+        # time-major targets and mask, as _free_run gives its outputs; the padded samples of
+        # the windows at the sequences' ends (few) get zero residuals and Jacobian rows
+        tgt_t, mask_t = wins[2].T.contiguous(), wins[3].T.contiguous()
+        padded = torch.nonzero(mask_t.reshape(-1) == 0.0).reshape(-1)
+
+        def free_run_residuals(th, k, jac, wins=wins, tgt_t=tgt_t, mask_t=mask_t, padded=padded, buf=window_buffer):
+            y, j = _free_run(th, lay, na, wins[0], wins[1], jac, buf)
+            r = ((y - tgt_t) * mask_t).reshape(-1)
             if j is not None:
-                j = j.reshape(-1, lay.n) * mask_w.reshape(-1)[:, None]
+                j = j.view(-1, lay.n)
+                j[padded] = 0.0
             return r, j
 
         lm = _LM(free_run_residuals, [float(wins[3].sum())], decay, reg)

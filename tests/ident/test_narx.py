@@ -178,21 +178,30 @@ def test_stretches_of_one_dataset_count_once_in_the_selection_fit(narx_data):
     assert model.history_["best"]["val_fit_pct"] == pytest.approx(expected, abs=1e-6)
 
 
-def test_free_run_of_many_stretches_is_the_free_run_of_each():
+def test_the_compiled_free_run_is_the_recursion_of_the_map():
+    """network.free_run (a compiled loop over the feedback) against the map's definition,
+    y(t) = c + x(t) . l + sigmoid(x(t) W + b) . a with x(t) = [y(t-1) .. y(t-na), u(t)], one
+    sample at a time: NARX and ARX (no units), one to three past outputs, several sequences."""
     from ident import network
     from ident.network import NetParams
 
     rng = np.random.default_rng(3)
-    na, nu, units = 2, 4, 5
-    p = NetParams(0.1, rng.normal(0, 0.3, na + nu), rng.normal(0, 0.5, (na + nu, units)), rng.normal(0, 1, units),
-                  rng.normal(0, 0.5, units))
-    xus = [rng.normal(size=(n, nu)) for n in (5, 300, network.LOCKSTEP_MAX_SAMPLES + 10, 40)]
-    inits = [rng.normal(size=na) for _ in xus]
-    many = network.free_run_many(p, xus, inits)
-    for xu, y0, sim in zip(xus, inits, many):
-        np.testing.assert_allclose(sim, network.free_run(p, xu, y0), rtol=0, atol=1e-12)
-    # without output feedback the free run is the one-step map of the inputs
-    p.linear[:na] = 0.0
-    p.hidden_weight[:na] = 0.0
-    for xu, y0, sim in zip(xus, inits, network.free_run_many(p, xus, inits)):
-        np.testing.assert_allclose(sim, network.free_run(p, xu, y0), rtol=0, atol=1e-12)
+    for na, units in ((2, 5), (1, 3), (3, 0)):
+        nu = 4
+        p = NetParams(0.1, rng.normal(0, 0.3, na + nu), rng.normal(0, 0.5, (na + nu, units)),
+                      rng.normal(0, 1, units), rng.normal(0, 0.5, units))
+        xus = [rng.normal(size=(n, nu)) for n in (5, 300, 40)]
+        inits = [rng.normal(size=na) for _ in xus]
+        for xu, y0, sim in zip(xus, inits, network.free_run_many(p, xus, inits)):
+            hist, ref = list(y0), []
+            for u in xu:
+                x = np.concatenate([hist, u])
+                s = 1.0 / (1.0 + np.exp(-(x @ p.hidden_weight + p.hidden_bias)))
+                y = p.offset + x @ p.linear + s @ p.output_weight
+                ref.append(y)
+                hist = [y] + hist[:-1]
+            np.testing.assert_allclose(sim, ref, rtol=0, atol=1e-12)
+    # a diverging model gives inf/NaN from where it diverges, no exception
+    p = NetParams(0.0, np.array([3.0, 0.0, 0.0, 0.0, 1.0]), np.zeros((5, 0)), np.zeros(0), np.zeros(0))
+    sim = network.free_run(p, np.ones((2000, 2)), np.array([1.0, 0.0, 0.0]))
+    assert np.isfinite(sim[:10]).all() and not np.isfinite(sim[-1])
