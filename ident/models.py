@@ -8,6 +8,7 @@ Inference is plain numpy; torch is imported only by ``NarxModel.fit``.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from typing import Sequence
 
@@ -15,6 +16,7 @@ import numpy as np
 
 from ident import network
 from ident.data import IdentData, as_dataset_list
+from ident.derived import SOURCES, derived_spec
 from ident.errors import IdentError, NotFittedError
 from ident.network import NetParams
 from ident.regressors import (
@@ -69,15 +71,39 @@ class RegressorModel:
         check_length(data, self.orders_)
         return data
 
+    @property
+    def feature_names_(self) -> tuple[str, ...]:
+        """The model's input channels: the measured ones, then the derived ones (`ident.derived`)."""
+        return tuple(self.input_names_) + tuple(derived_spec(self.derived))
+
+    def _features(self, data: IdentData) -> IdentData:
+        """The data with the derived inputs appended as channels (the data itself without any)."""
+        spec = derived_spec(self.derived)
+        if not spec:
+            return data
+        names = tuple(data.input_names)
+        missing = [c for c in SOURCES if c not in names]
+        if missing:
+            raise IdentError(f"dataset '{data.name}': the derived inputs {sorted(spec)} need the channels "
+                             f"{list(SOURCES)}; got {list(names)}")
+        omega, vx = (data.u[:, names.index(c)] for c in SOURCES)
+        extra = [d.values(omega, vx)[:, None] for d in spec.values()]
+        return dataclasses.replace(data, u=np.concatenate([data.u, *extra], axis=1), input_names=names + tuple(spec))
+
+    def _derived_params(self) -> dict | None:
+        spec = derived_spec(self.derived)
+        return {k: v.as_dict() for k, v in spec.items()} or None
+
     def _normalised(self, data: IdentData):
         """(input regressors, normalised output) of one checked dataset."""
-        u_n = self.scaler_.u(data.u)
+        u_n = self.scaler_.u(self._features(data).u)
         y_n = self.scaler_.y(data.y)
         return input_regressors(u_n, self.orders_), y_n
 
     def _setup(self, datasets, argname: str) -> list[IdentData]:
         items = as_dataset_list(datasets, argname)
-        self.orders_ = Orders.from_spec(self.na, self.nb, self.nk, items[0].n_inputs)
+        features = [self._features(d) for d in items]
+        self.orders_ = Orders.from_spec(self.na, self.nb, self.nk, features[0].n_inputs)
         for d in items:
             check_length(d, self.orders_)
         rows = sum(d.n_samples - self.orders_.window for d in items)
@@ -91,7 +117,7 @@ class RegressorModel:
         self.input_names_ = items[0].input_names
         self.output_name_ = items[0].output_name
         self.sample_time_s_ = items[0].sample_time_s
-        self.scaler_ = Scaler.from_datasets(items)
+        self.scaler_ = Scaler.from_datasets(features)
         return items
 
     @property
@@ -162,6 +188,7 @@ class RegressorModel:
         return {
             "kind": self.kind,
             "inputs": list(self.input_names_),
+            "derived_inputs": self._derived_params(),
             "output": self.output_name_,
             "sample_time_s": self.sample_time_s_,
             **self.orders_.as_dict(),
@@ -204,6 +231,9 @@ class ArxModel(RegressorModel):
         Lagged samples per input (one value for all inputs or one per input), >= 1.
     nk : int or sequence of int
         Input delay in samples per input, >= 0.
+    derived : dict or None
+        Derived inputs the model computes from its measured ones (`ident.derived`):
+        ``{"full_pedal_nm": constants}``; they follow the measured inputs in ``nb`` and ``nk``.
 
     Attributes
     ----------
@@ -218,14 +248,15 @@ class ArxModel(RegressorModel):
 
     kind = "arx"
 
-    def __init__(self, *, na=2, nb=2, nk=0):
+    def __init__(self, *, na=2, nb=2, nk=0, derived=None):
         self.na = na
         self.nb = nb
         self.nk = nk
+        self.derived = derived
 
     def get_params(self) -> dict:
-        """Hyperparameters as given to the constructor."""
-        return {"na": self.na, "nb": self.nb, "nk": self.nk}
+        """Hyperparameters as given to the constructor (derived inputs as plain dicts)."""
+        return {"na": self.na, "nb": self.nb, "nk": self.nk, "derived": self._derived_params()}
 
     def fit(self, datasets: IdentData | Sequence[IdentData]) -> "ArxModel":
         """Least-squares fit of the one-step prediction error on all training datasets.
@@ -323,6 +354,8 @@ class NarxModel(RegressorModel):
     window_samples : int or None
         Most samples the windows of one free-run stage hold: larger data give evenly spaced
         windows over all of it (None: every window).
+    derived : dict or None
+        Derived inputs, as for :class:`ArxModel`.
     select_with_train : bool
         Choose among restarts and checkpoints by the mean free-run fit over the validation
         *and* the training experiments (each counts once; the stretches cut from one dataset,
@@ -370,6 +403,7 @@ class NarxModel(RegressorModel):
         batch_rows=None,
         screen_iters=0,
         window_samples=None,
+        derived=None,
     ):
         self.na = na
         self.nb = nb
@@ -391,6 +425,7 @@ class NarxModel(RegressorModel):
         self.batch_rows = batch_rows
         self.screen_iters = screen_iters
         self.window_samples = window_samples
+        self.derived = derived
 
     def _planned_params(self, orders: Orders) -> int:
         """Offset + linear part + hidden layer (weights and biases) + output weights."""
@@ -421,6 +456,7 @@ class NarxModel(RegressorModel):
             "batch_rows": self.batch_rows,
             "screen_iters": self.screen_iters,
             "window_samples": self.window_samples,
+            "derived": self._derived_params(),
         }
 
     def _check_hyperparameters(self) -> None:

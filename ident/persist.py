@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 from safetensors.numpy import load_file, save_file
 
+from ident.derived import derived_spec
 from ident.errors import ModelFormatError, NotFittedError
 from ident.files import make_temp_dir, ordinary_mode
 from ident.models import ArxModel, NarxModel, RegressorModel
@@ -211,7 +212,8 @@ def load_model(directory) -> ArxModel | NarxModel:
         tensors = load_file(str(weights))
         model = _KINDS[kind](**doc["hyperparameters"])
         o = doc["orders"]
-        model.orders_ = Orders.from_spec(o["na"], o["nb"], o["nk"], len(doc["inputs"]))
+        model.orders_ = Orders.from_spec(o["na"], o["nb"], o["nk"],
+                                         len(doc["inputs"]) + len(derived_spec(model.derived)))
         model.scaler_ = Scaler.from_dict(doc["normalisation"])
         model.input_names_ = tuple(doc["inputs"])
         model.output_name_ = doc["output"]
@@ -226,7 +228,7 @@ def load_model(directory) -> ArxModel | NarxModel:
             model._set_polynomials()
         model.provenance_ = doc.get("provenance", {})
         model.fit_wall_s_ = doc.get("fit_wall_s")
-    except (KeyError, TypeError, ValueError) as exc:
+    except (KeyError, TypeError, ValueError) as exc:  # IdentError is a ValueError
         raise ModelFormatError(
             f"{path}: incomplete or inconsistent model ({exc!r}); expected a model saved by "
             "save_model"
@@ -243,7 +245,7 @@ def load_model(directory) -> ArxModel | NarxModel:
 def _check_numbers(path: Path, model) -> None:
     """The normalisation and sample time of a loaded model are usable numbers."""
     s = model.scaler_
-    n_in = len(model.input_names_)
+    n_in = len(model.feature_names_)
     checks = (
         ("normalisation.u_mean", s.u_mean, np.isfinite(s.u_mean).all() and s.u_mean.shape == (n_in,),
          f"{n_in} finite numbers"),

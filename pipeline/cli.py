@@ -506,8 +506,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--seed", type=int, default=0, help="seed of the weight initialisation (default 0)")
     p.add_argument("--inputs", nargs="+", metavar="COLUMN", default=None,
-                   help="the model's input columns (default pedal_pct omega_radps vx_mps; add road_friction for "
-                   "a model of slippery roads)")
+                   help="the model's inputs (default pedal_pct omega_radps vx_mps full_pedal_nm: the measured "
+                   "columns, then the full-pedal moment the model derives from the speeds and the training "
+                   "data's car; pedal_pct omega_radps vx_mps: the paper's model; add road_friction before "
+                   "full_pedal_nm for a model of slippery roads)")
     _overwrite_option(p)
     p.set_defaults(func=cmd_train)
 

@@ -19,6 +19,7 @@ import numpy as np
 
 import ident.plots as plots
 from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
+from ident.derived import FULL_PEDAL, SOURCES, FullPedalMoment
 from ident.errors import IdentError
 from ident.export import export_c, export_json
 from ident.fmu import export_fmu
@@ -60,9 +61,17 @@ METRICS_CSV = "metrics.csv"  # beside metrics.json: one row per model and datase
 # 99.51 / 99.36 / 99.22 %, at most 2.1 Nm, for about 40 s more.
 # Two torch threads (the machine's two cores; same results) keep training near 2-3 minutes.
 # Every key can be overridden through train(**options).
+# The default inputs of train: the paper's three measured ones and the derived full-pedal moment
+# (ident.derived: min(envelope(omega), limiter cap(v)) from the car's data sheet), which the model
+# computes itself. Measured on rwd_loop seed 0, lap + 3 filled rounds (bench/run.py), the same
+# options otherwise: without it lap 98.94 %, stretches 98.81 % / 15.7 Nm, motorway150 97.72 % /
+# 6.1 Nm, the filled lap of seed 1 98.93 % / 10.1 Nm (the largest errors at the limiter's cut and
+# the corner of peak moment and power); with it 99.55 %, 99.16 % / 13.8 Nm, 98.53 % / 4.2 Nm,
+# 99.61 % / 3.4 Nm, validation cycles 99.4-99.6 % (<= 1.6 Nm) against 98.7-99.0 % (<= 3.7 Nm).
+DEFAULT_TRAIN_INPUTS = (*DEFAULT_INPUTS, FULL_PEDAL)
 DEFAULT_OPTIONS = {
     "na": 2,
-    "nb": (8, 3, 3),  # for the default inputs; other inputs default to nb=2
+    "nb": (8, 3, 3, 3),  # for the default inputs; see _default_nb for others
     "nk": 0,
     "units": 15,
     "seed": 0,
@@ -271,23 +280,27 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
     """
     opts = dict(options)
     progress = opts.pop("progress", None)
-    inputs = opts.pop("inputs", DEFAULT_INPUTS)
+    inputs_given = "inputs" in opts
+    inputs = opts.pop("inputs", DEFAULT_TRAIN_INPUTS)
     if isinstance(inputs, str):
         raise InputError(f"option inputs: got the string {inputs!r}; expected a list of column "
                          "names")
     inputs = tuple(inputs)
+    measured = tuple(n for n in inputs if n != FULL_PEDAL)
+    if FULL_PEDAL in inputs:
+        if inputs.index(FULL_PEDAL) != len(inputs) - 1 or inputs.count(FULL_PEDAL) > 1:
+            raise InputError(f"option inputs: {list(inputs)}; expected the derived input {FULL_PEDAL} once, "
+                             "after the measured columns")
+        if not set(SOURCES) <= set(measured):
+            raise InputError(f"option inputs: {list(inputs)}; the derived input {FULL_PEDAL} is computed "
+                             f"from {' and '.join(SOURCES)}: expected them among the inputs")
     output = str(opts.pop("output", DEFAULT_OUTPUT))
     make_figures = bool(opts.pop("figures", True))
-    unknown = sorted(set(opts) - _NARX_OPTIONS)
+    unknown = sorted(set(opts) - (_NARX_OPTIONS - {"derived"}))
     if unknown:
         raise InputError(f"option {unknown[0]!r}: unknown; expected one of "
                          f"{sorted(_NARX_OPTIONS | {'inputs', 'output', 'figures'})}")
-    defaults = dict(DEFAULT_OPTIONS)
-    if inputs[:len(DEFAULT_INPUTS)] == tuple(DEFAULT_INPUTS) and len(inputs) > len(DEFAULT_INPUTS):
-        # extra inputs after the default ones (road_friction: a step signal, its present value)
-        defaults["nb"] = tuple(defaults["nb"]) + (1,) * (len(inputs) - len(DEFAULT_INPUTS))
-    elif inputs != tuple(DEFAULT_INPUTS):
-        defaults["nb"] = 2
+    defaults = dict(DEFAULT_OPTIONS, nb=_default_nb(inputs))
     if "horizons" in opts and "free_run_iters" not in opts:
         del defaults["free_run_iters"]  # one per default horizon: the class default instead
     narx_opts = {**defaults, **opts}
@@ -298,9 +311,20 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
     out_dir = Path(out_dir)
     all_paths = train_paths + val_paths + test_paths
     check_output_dir(out_dir, "train", overwrite=overwrite, inputs=all_paths)
-    train_sets = [read_ident_dataset(p, inputs, output) for p in train_paths]
-    val_sets = [read_ident_dataset(p, inputs, output) for p in val_paths]
-    test_sets = [read_ident_dataset(p, inputs, output) for p in test_paths]
+    train_sets = [read_ident_dataset(p, measured, output) for p in train_paths]
+    val_sets = [read_ident_dataset(p, measured, output) for p in val_paths]
+    test_sets = [read_ident_dataset(p, measured, output) for p in test_paths]
+    derived, inputs_note = None, None
+    if FULL_PEDAL in inputs:
+        try:
+            derived = {FULL_PEDAL: _full_pedal_moment(train_sets, measured).as_dict()}
+        except InputError as exc:
+            if inputs_given:
+                raise
+            # the default inputs on data of no known car (logger files): the paper's three, said so
+            inputs, inputs_note = tuple(DEFAULT_INPUTS), f"{FULL_PEDAL} left out: {exc}"
+            if "nb" not in opts:
+                narx_opts["nb"] = _default_nb(inputs)
     _label(train_sets, reserved=("train",))  # reported as train:<label>
     _label(val_sets + test_sets, reserved=("train",))
 
@@ -308,9 +332,9 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
     with blas_threads(int(narx_opts["n_threads"])):
         t0 = time.perf_counter()
         try:
-            arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"])
+            arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"], derived=derived)
             arx.fit([p for d in train_sets for p in d.parts])
-            narx = NarxModel(**narx_opts)
+            narx = NarxModel(**narx_opts, derived=derived)
             narx.fit([p for d in train_sets for p in d.parts], [p for d in val_sets for p in d.parts] or None,
                      progress=progress)
         except IdentError as exc:
@@ -330,7 +354,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
             "datasets": [d.provenance("train", out_dir) for d in train_sets]
             + [d.provenance("validation", out_dir) for d in val_sets]
             + [d.provenance("test", out_dir) for d in test_sets],
-            "options": {"inputs": list(inputs), "output": output, **narx_opts},
+            "options": {"inputs": list(inputs), "output": output, **narx_opts, "derived": derived},
         }
         with staged_output(out_dir, "train", overwrite=overwrite, inputs=all_paths) as tmp:
             fig_dir = tmp / "figures" if make_figures else None
@@ -344,11 +368,49 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
                 "structure": {key: m.structure() for key, m in models.items()},
                 "datasets": provenance["datasets"],
                 "best_check": narx.history_.get("best"),
+            "inputs_note": inputs_note,
                 "figures": figures,
             }
             write_json(tmp / "metrics.json", _clean(doc))
             (tmp / METRICS_CSV).write_text(metrics_table(metrics, groups, roles, out_dir))
     return _clean(doc)
+
+
+def _default_nb(inputs: tuple) -> tuple | int:
+    """Input orders for these inputs: (8, 3, 3) for pedal, motor speed and vehicle speed (the
+    VCU's gradient limits stretch a pedal step over up to 0.8 s), 3 for the derived full-pedal
+    moment (it moves with the speeds), 1 for other columns after them (road_friction: a step
+    signal, its present value); 2 for every input of other input lists."""
+    if inputs[:len(DEFAULT_INPUTS)] != tuple(DEFAULT_INPUTS):
+        return 2
+    return (8, 3, 3) + tuple(3 if n == FULL_PEDAL else 1 for n in inputs[len(DEFAULT_INPUTS):])
+
+
+def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMoment:
+    """The constants of the derived full-pedal moment: the training datasets' car (its data-sheet
+    values in the dataset metadata), one car for all of them; refused if it never varies over
+    the training data (a short slow lap: it could not be identified, only extrapolated)."""
+    found: dict = {}
+    for d in train_sets:
+        try:
+            found.setdefault(FullPedalMoment.from_vehicle(json.loads(d.meta["vehicle"])), []).append(d.path)
+        except (KeyError, TypeError, ValueError) as exc:
+            detail = "missing" if isinstance(exc, KeyError) else f"unusable ({exc})"
+            raise InputError(f"{d.path}: metadata vehicle: {detail}; expected the vehicle parameters evtorque "
+                             f"writes (the derived input {FULL_PEDAL} needs the motor's peak moment and power "
+                             f"and the top-speed limiter), or inputs without it: {' '.join(DEFAULT_INPUTS)}") from None
+    if len(found) > 1:
+        (a, pa), (b, pb) = list(found.items())[:2]
+        raise InputError(f"{pb[0]}: its car's full-pedal moment {b.as_dict()} differs from {pa[0]}'s "
+                         f"{a.as_dict()}; expected one car in the training data for the derived input "
+                         f"{FULL_PEDAL}, or inputs without it")
+    spec = next(iter(found))
+    i_w, i_v = (inputs.index(c) for c in SOURCES)
+    values = np.concatenate([spec.values(p.u[:, i_w], p.u[:, i_v]) for d in train_sets for p in d.parts])
+    if np.ptp(values) <= 1e-9 * max(1.0, abs(values[0])):
+        raise InputError(f"{FULL_PEDAL}: constant ({values[0]:g} Nm) over the training data (they never reach "
+                         "the motor's power limit or the top-speed limiter); expected a channel that varies")
+    return spec
 
 
 _CSV_METRICS = ("fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples")

@@ -50,10 +50,11 @@ def _edit_model_json(model_dir, change, rehash: bool):
 
 @pytest.mark.parametrize("rehash, pattern", [
     (False, r"narx/model\.json: model_sha256 does not match the file's content"),
-    (True, r"narx/model\.json: normalisation\.u_std = \[0\.0, 0\.0, 0\.0\]; expected 3 numbers > 0"),
+    # four input channels: pedal, motor speed, vehicle speed and the derived full-pedal moment
+    (True, r"narx/model\.json: normalisation\.u_std = \[0\.0, 0\.0, 0\.0, 0\.0\]; expected 4 numbers > 0"),
 ])
 def test_model_json_edited_by_hand(cli, model_copy, urban_dataset, tmp_path, rehash, pattern):
-    _edit_model_json(model_copy, lambda d: d["normalisation"].update(u_std=[0, 0, 0]), rehash)
+    _edit_model_json(model_copy, lambda d: d["normalisation"].update(u_std=[0, 0, 0, 0]), rehash)
     cli.refused(pattern, "evaluate", "--model", model_copy, "--data", urban_dataset, "--out", tmp_path / "eval",
                 watch=[tmp_path])
     cli.refused(pattern, "export", "--model", model_copy, "--format", "json", "--out", tmp_path / "w.json",
@@ -63,7 +64,9 @@ def test_model_json_edited_by_hand(cli, model_copy, urban_dataset, tmp_path, reh
 @pytest.mark.parametrize("change, pattern", [
     (lambda d: d.update(sample_time_s=-0.1), r"sample_time_s = -0\.1; expected a number > 0"),
     (lambda d: d["normalisation"].update(y_std=float("nan")), r"normalisation\.y_std = nan; expected a number > 0"),
-    (lambda d: d["normalisation"].update(u_mean=[1.0]), r"normalisation\.u_mean = \[1\.0\]; expected 3 finite"),
+    (lambda d: d["normalisation"].update(u_mean=[1.0]), r"normalisation\.u_mean = \[1\.0\]; expected 4 finite"),
+    (lambda d: d["hyperparameters"]["derived"]["full_pedal_nm"].update(power_max_w=-1),
+     r"incomplete or inconsistent model .*full_pedal_nm: power_max_w=-1; expected a number > 0"),
     (lambda d: d.pop("orders"), r"incomplete or inconsistent model \(KeyError\('orders'\)\)"),
 ])
 def test_model_json_rehashed_but_inconsistent(cli, model_copy, urban_dataset, tmp_path, change, pattern):

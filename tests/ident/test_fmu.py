@@ -27,7 +27,9 @@ from pipeline.cli import main
 from pipeline.errors import InputError
 from pipeline.jobs.identify import export, read_ident_dataset, train
 
-SMALL = dict(na=2, nb=(3, 2, 2), nk=0, units=4, one_step_iters=40, horizons=(20,), free_run_iters=5,
+# the default inputs: pedal, motor speed, vehicle speed and the derived full-pedal moment (computed
+# inside the FMU from the two speeds)
+SMALL = dict(na=2, nb=(3, 2, 2, 2), nk=0, units=4, one_step_iters=40, horizons=(20,), free_run_iters=5,
              restarts=1, figures=False)
 
 

@@ -18,7 +18,7 @@ QUICK = dict(na=1, nb=1, nk=0, units=3, one_step_iters=30, horizons=(20,), free_
 KEYS = {"fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples"}
 
 
-def write_dataset(path, data, source, content_hash="h-" + "0" * 8, **overrides):
+def write_dataset(path, data, source, content_hash="h-" + "0" * 8, metadata=None, **overrides):
     frame = pd.DataFrame({
         "t_s": data.t_s,
         "pedal_pct": data.u[:, 0],
@@ -31,7 +31,7 @@ def write_dataset(path, data, source, content_hash="h-" + "0" * 8, **overrides):
         frame[k] = v
     table = pa.Table.from_pandas(frame, preserve_index=False)
     meta = {b"source": source.encode(), b"content_hash": content_hash.encode(),
-            b"sample_time_s": b"0.1"}
+            b"sample_time_s": b"0.1", **{k.encode(): v.encode() for k, v in (metadata or {}).items()}}
     pq.write_table(table.replace_schema_metadata({**(table.schema.metadata or {}), **meta}), path)
     return path
 
