@@ -33,7 +33,7 @@ from ident.regressors import (
 # fitted parameter. Fewer make a fit that reproduces its data and nothing else (10 rows for 287
 # parameters fitted "100 %"). Ten per parameter is the classic rule of thumb for networks (Baum &
 # Haussler 1989, "What size net gives valid generalization?", Neural Computation 1(1): about W/eps
-# examples for W weights and error rate eps; eps = 0.1 gives 10 W); the default model (287
+# examples for W weights and error rate eps; eps = 0.1 gives 10 W); the default model of the paper's inputs (287
 # parameters) has 59,000 rows on the default lap, about 200 per parameter.
 MIN_ROWS_PER_PARAM = 10
 

@@ -188,6 +188,8 @@ def cmd_train(args) -> int:
     options = {"inputs": args.inputs} if args.inputs else {}
     metrics = train(args.data, args.val or [], args.out, test_paths=args.test or [], seed=args.seed,
                     progress=_train_progress, overwrite=args.overwrite, **options)
+    if metrics.get("inputs_note"):
+        print(f"note: {metrics['inputs_note']}")
     _print_metrics(Path(args.out), metrics)
     return 0
 

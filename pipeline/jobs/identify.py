@@ -76,17 +76,23 @@ DEFAULT_OPTIONS = {
     "units": 15,
     "seed": 0,
     "restarts": 5,
-    "screen_iters": 50,  # every start gets 50 one-step iterations, the best one all 200
+    "screen_iters": 25,  # every start gets 25 one-step iterations, the best one all 200
     "one_step_iters": 200,
     "batches": 2,
     "horizons": (20, 100),
     "free_run_iters": (60, 120),
     "n_threads": 2,
     # cost caps for larger data (a lap and its gap-filled stretches, several laps): the one-step
-    # iterations use batches of at most 30,000 rows and the free-run stages windows of at most
-    # 60,000 samples, evenly spread over all, so the training costs about what one lap's does
-    "batch_rows": 30_000,
-    "window_samples": 60_000,
+    # iterations use batches of at most 20,000 rows and the free-run stages windows of at most
+    # 40,000 samples, evenly spread over all, so the training costs less than one lap's did.
+    # Measured on the main job's data (lap + 3 filled rounds, 113k rows), screening 25 instead
+    # of 50 and these caps instead of 30,000 / 60,000 rows: 58 % of the Jacobian rows, the same
+    # start chosen, the same selection fit (99.47 %); training 99.34 % (11.2 Nm) instead of
+    # 99.26 % (13.8 Nm), validation 99.40-99.58 % (1.9 Nm) instead of 99.41-99.63 % (1.6 Nm),
+    # motorway150 98.68 % / 3.2 Nm instead of 98.53 % / 4.2 Nm, the filled lap of seed 1
+    # 99.59 % / 3.2 Nm instead of 99.61 % / 3.4 Nm.
+    "batch_rows": 20_000,
+    "window_samples": 40_000,
 }
 # the keyword options of NarxModel, read from its signature (one list, not retyped here)
 _NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters)
