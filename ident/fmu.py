@@ -115,7 +115,9 @@ def describe_model(model, metrics: dict | None = None) -> str:
     """
     s = model.structure()
     text = (f"{s['kind'].upper()} model of {model.output_name_} from "
-            f"{', '.join(model.input_names_)} (evtorque): orders na={s['na']}, nb={s['nb']}, "
+            f"{', '.join(model.input_names_)} (evtorque)"
+            + (f", computing {', '.join(s['derived_inputs'])} from them" if s.get("derived_inputs") else "")
+            + f": orders na={s['na']}, nb={s['nb']}, "
             f"nk={s['nk']}, " + (f"{s['units']} sigmoid units, " if s["units"] else "")
             + f"{s['n_params']} parameters; sample time "
             f"{model.sample_time_s_:g} s, the communication step a multiple of it; starts at rest "

@@ -121,11 +121,13 @@ def dataset_name(path: Path, meta: dict) -> str:
 
 
 def distinct_names(files: Sequence[DatasetFile], reserved: Sequence[str] = ()) -> list[str]:
-    """Names that tell `files` apart: `DatasetFile.name`, then for files that share one their
-    vehicle (``/vehicle=<name>``) and regen (``/regen=true``), then ``#2``, ``#3``; a name in
-    `reserved` counts as taken."""
+    """Names that tell `files` apart: `DatasetFile.name`, then for files that share one
+    ``/manoeuvres`` for a file of manoeuvre stretches (a lap's gap filling, ``segments`` in its
+    metadata), the lap's road surface (``/surface=snow``; none for a dry lap), their vehicle
+    (``/vehicle=<name>``) and regen (``/regen=true``), then ``#2``, ``#3``; a name in `reserved`
+    counts as taken."""
     names = [f.name for f in files]
-    for extra in (_vehicle_part, _regen_part):
+    for extra in (_segments_part, _surface_part, _vehicle_part, _regen_part):
         counts = Counter(list(names) + list(reserved))
         names = [n + extra(f) if counts[n] > 1 else n for n, f in zip(names, files)]
     taken, out = set(reserved), []
@@ -136,6 +138,18 @@ def distinct_names(files: Sequence[DatasetFile], reserved: Sequence[str] = ()) -
         taken.add(unique)
         out.append(unique)
     return out
+
+
+def _segments_part(f: DatasetFile) -> str:
+    return "/manoeuvres" if f.meta.get("segments") else ""
+
+
+def _surface_part(f: DatasetFile) -> str:
+    try:
+        plan = json.loads(f.meta["surface"])["plan"]
+    except (KeyError, TypeError, ValueError):
+        return ""  # a dry lap (null), a cycle, a file of another tool
+    return f"/surface={plan.get('lap')}" + ("+stretches" if plan.get("stretches") else "")
 
 
 def _vehicle_part(f: DatasetFile) -> str:

@@ -132,6 +132,9 @@ def test_fmu_passes_fmpy_validation_and_describes_the_model(fmu, trained, lap):
     metrics = json.loads((trained[0] / "metrics.json").read_text())["narx"]["train"]
     assert f"Trained on: {train_set['name']} (content hash {train_set['content_hash'][:12]}" in md.description
     assert f"Free-run fit: train {metrics['fit_sim_pct']:.2f} %" in md.description
+    # three inputs on the interface; the derived one is computed inside, and the description says so
+    assert [v.name for v in md.modelVariables if v.causality == "input"] == ["pedal_pct", "omega_radps", "vx_mps"]
+    assert "from pedal_pct, omega_radps, vx_mps (evtorque), computing full_pedal_nm from them" in md.description
     info = read_fmu_info(path)
     assert info["platforms"] == ["linux64"] and result["platforms"] == ["linux64"]
     assert {"narx_model.c", "narx_model.h", "evtorque_fmu.c", "fmi2_api.h"} <= set(info["sources"])

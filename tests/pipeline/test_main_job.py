@@ -60,6 +60,9 @@ def test_the_main_job_fills_the_gaps_and_trains_on_the_manoeuvre_stretches(short
         per_round.append(pd.read_parquet(out / "gapfill" / f"round_{r}" / "manoeuvres.parquet"))
     assert trained[1]["segments"] == sum(df["segment"].nunique() for df in per_round)
     assert trained[1]["samples"] == sum(len(df) for df in per_round)
+    # the metrics tell the lap and its stretches apart by what they are, not by a number
+    parts = [k for k in json.loads((out / "model" / "metrics.json").read_text())["narx"] if k.startswith("train:")]
+    assert len(parts) == 2 and parts[1] == parts[0] + "/manoeuvres" and "#" not in "".join(parts)
     page = (out / "report.html").read_text()
     section = page.split("<h2>Gap filling</h2>", 1)[1].split("</section>", 1)[0]
     assert section.count("<tr>") == 5 and "before: the lap" in section and "after: the lap and its" in section

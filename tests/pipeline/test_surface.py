@@ -214,6 +214,9 @@ def test_coverage_per_surface_and_a_model_with_friction_as_input(snow_runs, tmp_
                     **tiny)
     assert metrics["structure"]["narx"]["inputs"][-1] == "road_friction"
     assert metrics["structure"]["narx"]["nb"][-1] == 1 and np.isfinite(metrics["narx"]["train"]["fit_sim_pct"])
+    # the two laps of one scenario and seed are told apart by their surface
+    assert {k for k in metrics["narx"] if k.startswith("train:")} == {"train:small_loop/seed=1",
+                                                                      "train:small_loop/seed=1/surface=snow"}
     # friction alone of a dry lap does not vary: one line, not a model
     with pytest.raises(InputError, match=r"road_friction: constant \(1\) over the training data"):
         train([dry], [], tmp_path / "model_dry", inputs=["pedal_pct", "omega_radps", "vx_mps", "road_friction"],
