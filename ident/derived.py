@@ -107,3 +107,59 @@ def derived_spec(derived) -> dict[str, FullPedalMoment]:
                              f"{sorted(FullPedalMoment.__dataclass_fields__)}")
         out[name] = FullPedalMoment(**consts)
     return out
+
+
+# ---- the tyres' limit: an output limit ---------------------------------------------------------
+TYRE_LIMIT = "tyre_limit_nm"
+FRICTION = "road_friction"  # the measured input it is computed from
+
+
+@dataclass(frozen=True)
+class TyreLimit:
+    """The motor moment at which traction control holds the driven tyres, per unit of road
+    friction: ``u c m g s r / ((1 - k_j) i eta)`` with the VCU's friction use u, the tyre's peak
+    friction c, the static load m g s on the driven axle, the driven parts' inertia share k_j,
+    wheel radius r, gear ratio i and efficiency eta (`vehicle` parameters; load transfer left
+    out: at the launches and climbs of the laps it changes the load by 1-2 %). The model's output
+    is held within +- this times road_friction inside its recursion: the traction control's cut,
+    which training data on one slippery surface show at a few launches only and no sigmoid layer
+    extrapolates to another friction. About 338 Nm per unit on leaf_2011: 84 Nm on snow, 34 Nm on
+    ice (the laps' traction control holds 81 and 33 Nm)."""
+
+    nm_per_friction: float
+
+    def __post_init__(self) -> None:
+        v = self.nm_per_friction
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (np.isfinite(v) and v > 0):
+            raise IdentError(f"output limit {TYRE_LIMIT}: nm_per_friction={v!r}; expected a number > 0")
+
+    @classmethod
+    def from_vehicle(cls, params) -> "TyreLimit":
+        """From a `vehicle.VehicleParams` (or the dict of its fields, as dataset metadata hold it)."""
+        from vehicle import vehicle_params_from_dict
+
+        p = vehicle_params_from_dict(dict(params), "dataset metadata vehicle") if isinstance(params, dict) else params
+        k_j = p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2 / p.mass_equivalent_kg
+        share = p.front_axle_share if p.driven_axle == "front" else 1.0 - p.front_axle_share
+        force = p.vcu_tcs_friction_use * p.tyre_friction_coef * p.mass_kg * 9.80665 * share / (1.0 - k_j)
+        return cls(float(force * p.wheel_radius_m / (p.gear_ratio * p.gear_efficiency)))
+
+    def values(self, friction: np.ndarray) -> np.ndarray:
+        return self.nm_per_friction * np.asarray(friction, dtype=np.float64)
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def limit_spec(limit) -> TyreLimit | None:
+    """Check a model's ``output_limit`` hyperparameter ({TYRE_LIMIT: constants} or None)."""
+    if limit is None:
+        return None
+    if not isinstance(limit, dict) or set(limit) != {TYRE_LIMIT}:
+        raise IdentError(f"output_limit: got {limit!r}; expected None or {{{TYRE_LIMIT!r}: constants}}")
+    consts = limit[TYRE_LIMIT]
+    if isinstance(consts, TyreLimit):
+        return consts
+    if not isinstance(consts, dict) or set(consts) != {"nm_per_friction"}:
+        raise IdentError(f"output limit {TYRE_LIMIT}: got {consts!r}; expected the key nm_per_friction")
+    return TyreLimit(**consts)

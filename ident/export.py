@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ident.derived import C_FUNCTION, SOURCES, derived_spec
+from ident.derived import C_FUNCTION, FRICTION, SOURCES, derived_spec, limit_spec
 from ident.errors import IdentError, NotFittedError
 from ident.files import ordinary_mode
 from ident.models import RegressorModel
@@ -139,13 +139,22 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
     n_feat, na, units, d = o.n_inputs, o.na, p.units, o.n_regressors
     n_in = len(model.input_names_)  # measured inputs (the API); derived ones follow them (ident.derived)
     derived = derived_spec(model.derived)
+    limit = limit_spec(getattr(model, "output_limit", None))
+    if limit is not None:  # the tyres' limit: the output held within +- k u[friction]
+        i_mu = model.input_names_.index(FRICTION)
+        limit_c = (f"    {{\n        double lim = {limit.nm_per_friction!r} * u[{i_mu}];  /* tyre limit, N.m */\n"
+                   "        double lo = (-lim - y_mean) / y_std, hi = (lim - y_mean) / y_std;\n"
+                   "        if (y_n < lo) y_n = lo; else if (y_n > hi) y_n = hi;\n    }\n")
+        limit_note = f"\n * Output held within +- {limit.nm_per_friction:.6g} N.m x {FRICTION} (the tyres' limit)."
+    else:
+        limit_c, limit_note = "", ""
     hist = max(k + b for k, b in zip(o.nk, o.nb))
     up = prefix.upper()
     guard = re.sub(r"[^A-Z0-9]", "_", header.name.upper())
     channels = ", ".join(f"[{j}] {n}" for j, n in enumerate(model.input_names_))
     derived_note = ("\n * Derived inputs, computed from them inside: " + ", ".join(derived)) if derived else ""
     h = f"""/* {header.name}: {model.kind.upper()} model of {model.output_name_} (evtorque export).
- * Inputs u[{n_in}]: {channels}; sample time {model.sample_time_s_:g} s.{derived_note}
+ * Inputs u[{n_in}]: {channels}; sample time {model.sample_time_s_:g} s.{derived_note}{limit_note}
  * Orders {o.describe()}; {units} sigmoid units; {p.n_params} parameters.
  * Usage: {prefix}_init(&s); optionally {prefix}_warm(&s, u, y) for the first
  * {up}_WINDOW samples with measured outputs (the initial conditions); then
@@ -258,7 +267,7 @@ double {prefix}_step({prefix}_state *s, const double u[{up}_N_INPUTS])
         for (i = 0; i < D; ++i) z += hidden_weight[i * UNITS + k] * x[i];
         y_n += output_weight[k] * (0.5 + 0.5 * tanh(0.5 * z));
     }}
-    push_output(s, y_n);
+{limit_c}    push_output(s, y_n);
     return y_n * y_std + y_mean;
 }}
 """

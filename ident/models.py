@@ -16,7 +16,7 @@ import numpy as np
 
 from ident import network
 from ident.data import IdentData, as_dataset_list
-from ident.derived import SOURCES, derived_spec
+from ident.derived import FRICTION, SOURCES, derived_spec, limit_spec
 from ident.errors import IdentError, NotFittedError
 from ident.network import NetParams
 from ident.regressors import (
@@ -90,6 +90,19 @@ class RegressorModel:
         extra = [d.values(omega, vx)[:, None] for d in spec.values()]
         return dataclasses.replace(data, u=np.concatenate([data.u, *extra], axis=1), input_names=names + tuple(spec))
 
+    def _bounds(self, data: IdentData):
+        """The normalised output limits (lo, hi) over the simulated samples, or None."""
+        spec = limit_spec(getattr(self, "output_limit", None))
+        if spec is None:
+            return None
+        names = tuple(data.input_names)
+        if FRICTION not in names:
+            raise IdentError(f"dataset '{data.name}': the output limit needs the channel {FRICTION}; "
+                             f"got {list(names)}")
+        limit = spec.values(data.u[self.orders_.window:, names.index(FRICTION)])
+        s = self.scaler_
+        return (-limit - s.y_mean) / s.y_std, (limit - s.y_mean) / s.y_std
+
     def _derived_params(self) -> dict | None:
         spec = derived_spec(self.derived)
         return {k: v.as_dict() for k, v in spec.items()} or None
@@ -152,7 +165,7 @@ class RegressorModel:
         w = self.orders_.window
         out = np.empty(data.n_samples)
         out[:w] = data.y[:w]
-        sim = network.free_run(self.params_, xu, initial_history(y_n, self.orders_))
+        sim = network.free_run(self.params_, xu, initial_history(y_n, self.orders_), self._bounds(data))
         out[w:] = self.scaler_.y_inverse(sim)
         return out
 
@@ -179,7 +192,7 @@ class RegressorModel:
         w = self.orders_.window
         out = np.empty(data.n_samples)
         out[:w] = data.y[:w]
-        out[w:] = self.scaler_.y_inverse(network.k_step(self.params_, xu, y_n, int(k)))
+        out[w:] = self.scaler_.y_inverse(network.k_step(self.params_, xu, y_n, int(k), self._bounds(data)))
         return out
 
     def structure(self) -> dict:
@@ -189,6 +202,7 @@ class RegressorModel:
             "kind": self.kind,
             "inputs": list(self.input_names_),
             "derived_inputs": self._derived_params(),
+            "output_limit": _limit_params(getattr(self, "output_limit", None)),
             "output": self.output_name_,
             "sample_time_s": self.sample_time_s_,
             **self.orders_.as_dict(),
@@ -356,6 +370,10 @@ class NarxModel(RegressorModel):
         windows over all of it (None: every window).
     derived : dict or None
         Derived inputs, as for :class:`ArxModel`.
+    output_limit : dict or None
+        ``{"tyre_limit_nm": {"nm_per_friction": x}}``: the output is held within +- x times the
+        ``road_friction`` input inside the recursion, in training and simulation alike
+        (`ident.derived.TyreLimit`); None: no limit.
     select_with_train : bool
         Choose among restarts and checkpoints by the mean free-run fit over the validation
         *and* the training experiments (each counts once; the stretches cut from one dataset,
@@ -404,6 +422,7 @@ class NarxModel(RegressorModel):
         screen_iters=0,
         window_samples=None,
         derived=None,
+        output_limit=None,
     ):
         self.na = na
         self.nb = nb
@@ -426,6 +445,7 @@ class NarxModel(RegressorModel):
         self.screen_iters = screen_iters
         self.window_samples = window_samples
         self.derived = derived
+        self.output_limit = output_limit
 
     def _planned_params(self, orders: Orders) -> int:
         """Offset + linear part + hidden layer (weights and biases) + output weights."""
@@ -457,6 +477,7 @@ class NarxModel(RegressorModel):
             "screen_iters": self.screen_iters,
             "window_samples": self.window_samples,
             "derived": self._derived_params(),
+            "output_limit": _limit_params(self.output_limit),
         }
 
     def _check_hyperparameters(self) -> None:
@@ -535,15 +556,18 @@ class NarxModel(RegressorModel):
         offset, linear = _solve_arx_least_squares(x, target)
         d = self.orders_.n_regressors
         self.arx_params_ = NetParams(offset, linear, np.zeros((d, 0)), np.zeros(0), np.zeros(0))
-        train_seqs = [self._normalised(it) for it in items]
-        val_seqs = [self._normalised(it) for it in val_items]
+        train_seqs = [(*self._normalised(it), self._bounds(it)) for it in items]
+        val_seqs = [(*self._normalised(it), self._bounds(it)) for it in val_items]
         val_groups = _groups(val_items)
         if self.select_with_train and validation is not None:
             val_seqs = val_seqs + train_seqs
             val_groups = _groups(val_items + items)
+        bounds = None  # the output limits of the stacked rows
+        if train_seqs[0][2] is not None:
+            bounds = tuple(np.concatenate([sq[2][k] for sq in train_seqs]) for k in (0, 1))
         self.params_, self.history_ = training.train_narx(
             self.arx_params_,
-            rows=(x, target),
+            rows=(x, target, bounds),
             train_seqs=train_seqs,
             val_seqs=val_seqs,
             val_groups=val_groups,
@@ -553,6 +577,11 @@ class NarxModel(RegressorModel):
         )
         self.fit_wall_s_ = time.perf_counter() - t0
         return self
+
+
+def _limit_params(limit) -> dict | None:
+    spec = limit_spec(limit)
+    return None if spec is None else {next(iter(limit)): spec.as_dict()}
 
 
 def _groups(items) -> list[int]:

@@ -90,7 +90,7 @@ def one_step(p: NetParams, x: np.ndarray) -> np.ndarray:
     return y
 
 
-def free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray) -> np.ndarray:
+def free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray, bounds=None) -> np.ndarray:
     """Simulate with the model's own past outputs fed back.
 
     Parameters
@@ -99,6 +99,9 @@ def free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray) -> np.ndarray:
         Input regressors of the simulated samples (measured, they are exogenous).
     y_init : array of shape (na,)
         Outputs before the first simulated sample, most recent first.
+    bounds : (lo, hi) arrays of shape (n_steps,), optional
+        Each output is held within them before it is fed back (an output limit of the model,
+        such as the tyres' limit; normalised units).
 
     Returns
     -------
@@ -118,14 +121,19 @@ def free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray) -> np.ndarray:
     else:
         half_pre, half_a, half_w = np.zeros((len(ext), 0)), np.zeros(0), np.zeros((na, 0))
     out = np.empty(len(ext))
+    if bounds is None:
+        lo, hi = np.full(len(ext), -np.inf), np.full(len(ext), np.inf)
+    else:
+        lo, hi = (np.ascontiguousarray(b, dtype=np.float64) for b in bounds)
     _feedback_loop(np.ascontiguousarray(ext), np.ascontiguousarray(half_pre), np.array(y_init, dtype=np.float64),
-                   np.ascontiguousarray(p.linear[:na]), np.ascontiguousarray(half_w), half_a, out)
+                   np.ascontiguousarray(p.linear[:na]), np.ascontiguousarray(half_w), half_a, lo, hi, out)
     return out
 
 
 @njit(cache=True, fastmath=False)
-def _feedback_loop(ext, half_pre, hist, lin_y, half_w, half_a, out):
-    """y(t) = ext(t) + hist . lin_y + tanh(half_pre(t) + hist . half_w) . half_a; hist shifts in y."""
+def _feedback_loop(ext, half_pre, hist, lin_y, half_w, half_a, lo, hi, out):
+    """y(t) = ext(t) + hist . lin_y + tanh(half_pre(t) + hist . half_w) . half_a, held within
+    [lo(t), hi(t)]; hist shifts in y."""
     na, units = hist.shape[0], half_a.shape[0]
     for t in range(ext.shape[0]):
         y = ext[t]
@@ -136,6 +144,10 @@ def _feedback_loop(ext, half_pre, hist, lin_y, half_w, half_a, out):
             for i in range(na):
                 z += hist[i] * half_w[i, j]
             y += math.tanh(z) * half_a[j]
+        if y < lo[t]:
+            y = lo[t]
+        elif y > hi[t]:
+            y = hi[t]
         for i in range(na - 1, 0, -1):
             hist[i] = hist[i - 1]
         if na:
@@ -143,12 +155,13 @@ def _feedback_loop(ext, half_pre, hist, lin_y, half_w, half_a, out):
         out[t] = y
 
 
-def free_run_many(p: NetParams, xus, y_inits) -> list[np.ndarray]:
+def free_run_many(p: NetParams, xus, y_inits, bounds=None) -> list[np.ndarray]:
     """`free_run` of several sequences (stretches cut from laps, validation cycles)."""
-    return [free_run(p, xu, y0) for xu, y0 in zip(xus, y_inits)]
+    bounds = [None] * len(xus) if bounds is None else bounds
+    return [free_run(p, xu, y0, b) for xu, y0, b in zip(xus, y_inits, bounds)]
 
 
-def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int) -> np.ndarray:
+def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int, bounds=None) -> np.ndarray:
     """k-step-ahead prediction: y(t) from measured outputs up to t-k and inputs up to t.
 
     Parameters
@@ -159,6 +172,8 @@ def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int) -> np.ndarray:
         The whole measured (normalised) output.
     k : int
         Prediction horizon, >= 1 (1: one-step prediction).
+    bounds : (lo, hi) arrays of shape (n_samples - window,), optional
+        Output limits, as for `free_run`.
 
     Returns
     -------
@@ -176,5 +191,7 @@ def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int) -> np.ndarray:
         cols = [seq[max(j - i, 0)][w - i : n_total - i] for i in range(1, na + 1)]
         pred = y_n.copy()
         pred[w:] = one_step(p, np.concatenate([np.stack(cols, axis=1), xu], axis=1))
+        if bounds is not None:
+            pred[w:] = np.clip(pred[w:], bounds[0], bounds[1])
         seq.append(pred)
     return seq[k][w:]

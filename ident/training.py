@@ -90,29 +90,39 @@ def _fill_direct(out: torch.Tensor, lay: _Layout, x: torch.Tensor, s: torch.Tens
     out[:, st[3] : st[4]] = s
 
 
-def _one_step(theta, lay: _Layout, x: torch.Tensor, jac: bool, buffer: torch.Tensor | None = None):
+def _one_step(theta, lay: _Layout, x: torch.Tensor, jac: bool, buffer: torch.Tensor | None = None,
+              bounds=None):
     """Outputs at fixed regressors x and optionally the Jacobian (rows, P), written into
     ``buffer`` if given (the same one every iteration: a fresh array of 10^7 values each time
-    costs its page faults again, about as much as filling it)."""
+    costs its page faults again, about as much as filling it). ``bounds`` (lo, hi): the output
+    limits of the rows; where an output is held at one its Jacobian row is zero."""
     c, l, w, b, a = lay.unpack(theta)
     s = torch.sigmoid(x @ w + b)
     y = c + x @ l + s @ a
+    held = None
+    if bounds is not None:
+        held = (y < bounds[0]) | (y > bounds[1])
+        y = torch.minimum(torch.maximum(y, bounds[0]), bounds[1])
     if not jac:
         return y, None
     j = buffer if buffer is not None else torch.empty(x.shape[0], lay.n, dtype=_DTYPE)
     _fill_direct(j, lay, x, s, a * s * (1.0 - s))
+    if held is not None:
+        j[held] = 0.0
     return y, j
 
 
 # ------------------------------------------------------------------ free run over windows
 def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, jac: bool,
-              buffer: torch.Tensor | None = None):
+              buffer: torch.Tensor | None = None, bounds=None):
     """Simulate windows xu (B, H, sum nb) from y0 (B, na): outputs (H, B) and optionally the
     Jacobian (H, B, P), time-major (the layout the recursion fills; LM needs rows, not an order).
 
     The Jacobian is the forward sensitivity S(t) = d y(t) / d theta, propagated through the
     feedback: S(t) = (d f / d theta)(t) + sum_i (d f / d y(t-i)) S(t-i), with S = 0 before the
     window (the initial conditions are measured). ``buffer``: where to write it, as for `_one_step`.
+    ``bounds`` (lo, hi), each (H, B): the output limits; an output held at one has zero
+    sensitivity (it no longer depends on the weights).
     """
     c, l, w, b, a = lay.unpack(theta)
     l_y, l_u, w_y, w_u = l[:na], l[na:], w[:na], w[na:]
@@ -127,6 +137,10 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
         hist = x[:, :na]
         s = torch.sigmoid(pre[:, t] + hist @ w_y)
         y = ext[:, t] + hist @ l_y + s @ a
+        held = None
+        if bounds is not None:
+            held = (y < bounds[0][t]) | (y > bounds[1][t])
+            y = torch.minimum(torch.maximum(y, bounds[0][t]), bounds[1][t])
         ys[t] = y
         if jac:
             g = a * s * (1.0 - s)
@@ -136,6 +150,8 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
             gain = l_y + g @ w_y.T  # d y(t) / d y(t-i), (B, na)
             for i in range(1, min(na, t) + 1):
                 sens.addcmul_(gain[:, i - 1 : i], jac_out[t - i])
+            if held is not None:
+                sens[held] = 0.0
         if na > 1:
             x[:, 1:na] = x[:, : na - 1].clone()
         x[:, 0] = y
@@ -146,11 +162,12 @@ def _windows(seqs, orders: Orders, horizon: int, max_samples: int | None = None)
     """Cut every training sequence into windows of ``horizon`` samples (the last one padded);
     at most ``max_samples // horizon`` of them, evenly spaced over all (None: all).
 
-    Returns xu (B, H, sum nb), y0 (B, na), target (B, H), mask (B, H) tensors.
+    Returns xu (B, H, sum nb), y0 (B, na), target (B, H), mask (B, H) tensors and the output
+    limits (lo, hi), each (B, H), or None.
     """
     w, na = orders.window, orders.na
-    xs, inits, targets, masks = [], [], [], []
-    for xu, y_n in seqs:
+    xs, inits, targets, masks, los, his = [], [], [], [], [], []
+    for xu, y_n, bounds in seqs:
         m = xu.shape[0]
         for start in range(0, m, horizon):
             stop = min(start + horizon, m)
@@ -166,12 +183,18 @@ def _windows(seqs, orders: Orders, horizon: int, max_samples: int | None = None)
             xs.append(x)
             targets.append(tgt)
             masks.append(mask)
+            lo, hi = np.full(horizon, -np.inf), np.full(horizon, np.inf)
+            if bounds is not None:
+                lo[:k], hi[:k] = bounds[0][start:stop], bounds[1][start:stop]
+            los.append(lo)
+            his.append(hi)
+    limited = any(sq[2] is not None for sq in seqs)
     max_windows = max(1, int(max_samples) // horizon) if max_samples else len(xs)
     if len(xs) > max_windows:
         keep = np.unique(np.linspace(0, len(xs) - 1, max_windows).round().astype(int))
-        xs, inits, targets, masks = ([a[i] for i in keep] for a in (xs, inits, targets, masks))
+        xs, inits, targets, masks, los, his = ([a[i] for i in keep] for a in (xs, inits, targets, masks, los, his))
     t = lambda a: torch.tensor(np.asarray(a), dtype=_DTYPE)  # noqa: E731
-    return t(xs), t(inits), t(targets), t(masks)
+    return t(xs), t(inits), t(targets), t(masks), ((t(los), t(his)) if limited else None)
 
 
 # ------------------------------------------------------------------ Levenberg-Marquardt
@@ -242,10 +265,11 @@ def _val_fit(p: NetParams, val_seqs, orders: Orders, groups=None) -> float:
     all of its sequences together (stretches cut from one lap count once, as the lap would).
     """
     w = orders.window
-    sims = network.free_run_many(p, [xu for xu, _ in val_seqs], [initial_history(y_n, orders) for _, y_n in val_seqs])
+    sims = network.free_run_many(p, [sq[0] for sq in val_seqs], [initial_history(sq[1], orders) for sq in val_seqs],
+                                 [sq[2] for sq in val_seqs])
     groups = list(range(len(val_seqs))) if groups is None else list(groups)
     ys, errs = {}, {}
-    for (_, y_n), sim, g in zip(val_seqs, sims, groups):
+    for (_, y_n, _), sim, g in zip(val_seqs, sims, groups):
         if not np.isfinite(sim).all():
             return -math.inf
         ys.setdefault(g, []).append(y_n[w:])
@@ -315,10 +339,12 @@ def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, confi
     ----------
     arx : NetParams
         ARX least-squares map (no hidden units); the initial linear part if ``init_draws`` is 0.
-    rows : (array of shape (n_rows, n_regressors), array of shape (n_rows,))
-        One-step regressor rows and targets of all training datasets (normalised).
-    train_seqs, val_seqs : list of (input regressors, normalised output)
-        Per-dataset sequences for the free-run stages and the validation checks.
+    rows : (array of shape (n_rows, n_regressors), array of shape (n_rows,), bounds)
+        One-step regressor rows and targets of all training datasets (normalised), and their
+        output limits (lo, hi) or None.
+    train_seqs, val_seqs : list of (input regressors, normalised output, bounds)
+        Per-dataset sequences for the free-run stages and the validation checks, with their
+        output limits (lo, hi) over the simulated samples, or None.
     val_groups : list of int, optional
         The group of every validation sequence (`_val_fit`); default: each its own.
     orders : Orders
@@ -355,13 +381,15 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
     k_rows = n_batches if x_all.shape[0] >= 2 * n_batches * lay.n else 1
     if config.get("batch_rows"):  # larger data: more batches, each no larger than batch_rows
         k_rows = max(k_rows, math.ceil(x_all.shape[0] / int(config["batch_rows"])))
-    row_batches = [(x_all[k::k_rows].contiguous(), t_all[k::k_rows].contiguous())
+    b_all = None if rows[2] is None else tuple(torch.tensor(b, dtype=_DTYPE) for b in rows[2])
+    row_batches = [(x_all[k::k_rows].contiguous(), t_all[k::k_rows].contiguous(),
+                    None if b_all is None else tuple(b[k::k_rows].contiguous() for b in b_all))
                    for k in range(k_rows)]
-    jac_buffers = [torch.empty(xk.shape[0], lay.n, dtype=_DTYPE) for xk, _ in row_batches]
+    jac_buffers = [torch.empty(b[0].shape[0], lay.n, dtype=_DTYPE) for b in row_batches]
 
     def one_step_residuals(th, k, jac):
-        xk, tk = row_batches[k]
-        y, j = _one_step(th, lay, xk, jac, jac_buffers[k] if jac else None)
+        xk, tk, bk = row_batches[k]
+        y, j = _one_step(th, lay, xk, jac, jac_buffers[k] if jac else None, bk)
         return y - tk, j
 
     free = None if feedback else lay.feedback_free(na)
@@ -425,9 +453,11 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
         # the windows at the sequences' ends (few) get zero residuals and Jacobian rows
         tgt_t, mask_t = wins[2].T.contiguous(), wins[3].T.contiguous()
         padded = torch.nonzero(mask_t.reshape(-1) == 0.0).reshape(-1)
+        bounds_t = None if wins[4] is None else tuple(b.T.contiguous() for b in wins[4])
 
-        def free_run_residuals(th, k, jac, wins=wins, tgt_t=tgt_t, mask_t=mask_t, padded=padded, buf=window_buffer):
-            y, j = _free_run(th, lay, na, wins[0], wins[1], jac, buf)
+        def free_run_residuals(th, k, jac, wins=wins, tgt_t=tgt_t, mask_t=mask_t, padded=padded, buf=window_buffer,
+                               bounds_t=bounds_t):
+            y, j = _free_run(th, lay, na, wins[0], wins[1], jac, buf, bounds_t)
             r = ((y - tgt_t) * mask_t).reshape(-1)
             if j is not None:
                 j = j.view(-1, lay.n)

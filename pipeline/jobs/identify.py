@@ -19,7 +19,7 @@ import numpy as np
 
 import ident.plots as plots
 from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
-from ident.derived import FULL_PEDAL, SOURCES, FullPedalMoment
+from ident.derived import FRICTION, FULL_PEDAL, SOURCES, TYRE_LIMIT, FullPedalMoment, TyreLimit
 from ident.errors import IdentError
 from ident.export import export_c, export_json
 from ident.fmu import export_fmu
@@ -302,10 +302,13 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
                              f"from {' and '.join(SOURCES)}: expected them among the inputs")
     output = str(opts.pop("output", DEFAULT_OUTPUT))
     make_figures = bool(opts.pop("figures", True))
-    unknown = sorted(set(opts) - (_NARX_OPTIONS - {"derived"}))
+    tyre_limit = opts.pop("tyre_limit", True)
+    if not isinstance(tyre_limit, bool):
+        raise InputError(f"option tyre_limit: got {tyre_limit!r}; expected true or false")
+    unknown = sorted(set(opts) - (_NARX_OPTIONS - {"derived", "output_limit"}))
     if unknown:
         raise InputError(f"option {unknown[0]!r}: unknown; expected one of "
-                         f"{sorted(_NARX_OPTIONS | {'inputs', 'output', 'figures'})}")
+                         f"{sorted((_NARX_OPTIONS - {'derived', 'output_limit'}) | {'inputs', 'output', 'figures', 'tyre_limit'})}")
     defaults = dict(DEFAULT_OPTIONS, nb=_default_nb(inputs))
     if "horizons" in opts and "free_run_iters" not in opts:
         del defaults["free_run_iters"]  # one per default horizon: the class default instead
@@ -331,6 +334,13 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
             inputs, inputs_note = tuple(DEFAULT_INPUTS), f"{FULL_PEDAL} left out: {exc}"
             if "nb" not in opts:
                 narx_opts["nb"] = _default_nb(inputs)
+    output_limit = None
+    if tyre_limit and FRICTION in measured:
+        # a model of slippery roads: its output held at the tyres' limit (ident.derived.TyreLimit)
+        try:
+            output_limit = {TYRE_LIMIT: _tyre_limit(train_sets).as_dict()}
+        except InputError as exc:
+            inputs_note = "; ".join(n for n in (inputs_note, f"{TYRE_LIMIT} left out: {exc}") if n)
     _label(train_sets, reserved=("train",))  # reported as train:<label>
     _label(val_sets + test_sets, reserved=("train",))
 
@@ -340,7 +350,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
         try:
             arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"], derived=derived)
             arx.fit([p for d in train_sets for p in d.parts])
-            narx = NarxModel(**narx_opts, derived=derived)
+            narx = NarxModel(**narx_opts, derived=derived, output_limit=output_limit)
             narx.fit([p for d in train_sets for p in d.parts], [p for d in val_sets for p in d.parts] or None,
                      progress=progress)
         except IdentError as exc:
@@ -360,7 +370,8 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
             "datasets": [d.provenance("train", out_dir) for d in train_sets]
             + [d.provenance("validation", out_dir) for d in val_sets]
             + [d.provenance("test", out_dir) for d in test_sets],
-            "options": {"inputs": list(inputs), "output": output, **narx_opts, "derived": derived},
+            "options": {"inputs": list(inputs), "output": output, **narx_opts, "derived": derived,
+                        "output_limit": output_limit},
         }
         with staged_output(out_dir, "train", overwrite=overwrite, inputs=all_paths) as tmp:
             fig_dir = tmp / "figures" if make_figures else None
@@ -417,6 +428,24 @@ def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMo
         raise InputError(f"{FULL_PEDAL}: constant ({values[0]:g} Nm) over the training data (they never reach "
                          "the motor's power limit or the top-speed limiter); expected a channel that varies")
     return spec
+
+
+def _tyre_limit(train_sets: list[_Dataset]) -> TyreLimit:
+    """The tyres' limit per unit friction of the training datasets' car (one car for all)."""
+    found: dict = {}
+    for d in train_sets:
+        try:
+            found.setdefault(TyreLimit.from_vehicle(json.loads(d.meta["vehicle"])), []).append(d.path)
+        except (KeyError, TypeError, ValueError) as exc:
+            detail = "missing" if isinstance(exc, KeyError) else f"unusable ({exc})"
+            raise InputError(f"{d.path}: metadata vehicle: {detail}; expected the vehicle parameters evtorque "
+                             f"writes (the output limit {TYRE_LIMIT} needs the car's mass, axle loads, "
+                             "wheel and gear)") from None
+    if len(found) > 1:
+        (a, pa), (b, pb) = list(found.items())[:2]
+        raise InputError(f"{pb[0]}: its car's tyre limit {b.nm_per_friction:.6g} N.m per unit friction differs "
+                         f"from {pa[0]}'s {a.nm_per_friction:.6g}; expected one car in the training data")
+    return next(iter(found))
 
 
 _CSV_METRICS = ("fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples")

@@ -100,6 +100,8 @@ def test_train_takes_the_car_from_the_data_or_says_why_not(tmp_path):
     # asked for by name: refused, naming the file and the field; nothing written
     with pytest.raises(InputError, match=r"logger.parquet: metadata vehicle: missing"):
         train([car, logger], [], tmp_path / "m3", inputs=["pedal_pct", "omega_radps", "vx_mps", FULL_PEDAL], **QUICK)
+    with pytest.raises(InputError, match="option tyre_limit: got 'yes'; expected true or false"):
+        train([car], [], tmp_path / "m3", tyre_limit="yes", **QUICK)
     with pytest.raises(InputError, match="after the measured columns"):
         train([car], [], tmp_path / "m3", inputs=[FULL_PEDAL, "pedal_pct", "omega_radps", "vx_mps"], **QUICK)
     with pytest.raises(InputError, match="computed from omega_radps and vx_mps"):
@@ -112,3 +114,58 @@ def test_train_takes_the_car_from_the_data_or_says_why_not(tmp_path):
     assert doc["inputs_note"] == (f"{FULL_PEDAL} left out: {FULL_PEDAL}: constant (280 Nm) over the training data "
                                   "(they never reach the motor's power limit or the top-speed limiter); expected a "
                                   "channel that varies")
+
+
+# ---- the tyres' limit -------------------------------------------------------------------------
+def _slippery_data(seed, n=4000, mu_levels=(1.0, 0.25)):
+    """The default torque data with a friction channel stepping between levels, the torque cut
+    at +- k mu (k = 120 Nm: the cut binds at mu = 0.25 wherever the request passes 30 Nm)."""
+    base = _torque_data(seed, n)
+    mu = np.repeat(np.array(mu_levels * (n // (500 * len(mu_levels)) + 1)), 500)[:n]
+    y = np.clip(base.y, -120.0 * mu, 120.0 * mu)
+    return IdentData(np.column_stack([base.u, mu]), y, f"s{seed}", input_names=(*base.input_names, "road_friction"),
+                     sample_time_s=0.1)
+
+
+def test_the_tyre_limit_by_hand_and_in_the_recursion(tmp_path):
+    from ident import network
+    from ident.derived import TYRE_LIMIT, TyreLimit
+    from ident.network import NetParams
+    from tests.ident.test_export import _run_c
+
+    # leaf_2011: 0.95 x 1.0 x 1521 kg x g x 0.58 / (1 - k_j) x 0.3 m / (8.19 x 0.97) ~ 338 N.m per unit
+    p = load_vehicle_params("leaf_2011")
+    k_j = p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2 / p.mass_equivalent_kg
+    by_hand = (p.vcu_tcs_friction_use * p.tyre_friction_coef * p.mass_kg * 9.80665 * p.front_axle_share
+               / (1 - k_j) * p.wheel_radius_m / (p.gear_ratio * p.gear_efficiency))
+    assert TyreLimit.from_vehicle(p).nm_per_friction == pytest.approx(by_hand, rel=1e-12)
+    assert 330.0 < by_hand < 345.0
+    # the compiled free run holds every output within its bounds before feeding it back
+    rng = np.random.default_rng(5)
+    net = NetParams(0.0, np.array([0.9, 0.0, 0.0, 1.0]), np.zeros((4, 0)), np.zeros(0), np.zeros(0))
+    xu = rng.normal(size=(200, 2))
+    lo, hi = np.full(200, -1.0), np.full(200, 1.5)
+    sim = network.free_run(net, xu, np.array([0.0, 0.0]), (lo, hi))
+    hist, ref = [0.0, 0.0], []
+    for u in xu:
+        y = min(max(0.9 * hist[0] + u[1], -1.0), 1.5)
+        ref.append(y)
+        hist = [y, hist[0]]
+    np.testing.assert_allclose(sim, ref, rtol=0, atol=1e-12)
+    # a NARX with the limit, trained on dry + slippery stretches: held at +- k mu, the C the same
+    limit = {TYRE_LIMIT: {"nm_per_friction": 120.0}}
+    model = NarxModel(na=1, nb=[2, 2, 2, 1], nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5,
+                      output_limit=limit).fit(_slippery_data(0), _slippery_data(1))
+    test = _slippery_data(2, mu_levels=(1.0, 0.1))  # a friction it never saw
+    sim = model.simulate(test)
+    w = model.window_
+    assert np.all(np.abs(sim[w:]) <= 120.0 * test.u[w:, 3] + 1e-9)
+    assert model.structure()["output_limit"] == limit and model.get_params()["output_limit"] == limit
+    save_model(model, tmp_path / "m", {})
+    np.testing.assert_array_equal(load_model(tmp_path / "m").simulate(test), sim)
+    c_out = _run_c(model, test, tmp_path, "evt_tyre")
+    assert np.max(np.abs(c_out - sim)) < 1e-9
+    with pytest.raises(IdentError, match="output limit needs the channel road_friction"):
+        NarxModel(na=1, nb=1, nk=0, units=2, one_step_iters=2, horizons=(), output_limit=limit).fit(_torque_data(0))
+    with pytest.raises(IdentError, match="nm_per_friction=-1; expected a number > 0"):
+        NarxModel(na=1, nb=1, nk=0, units=2, output_limit={TYRE_LIMIT: {"nm_per_friction": -1}}).get_params()
