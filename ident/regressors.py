@@ -52,7 +52,8 @@ class Orders:
     na : int
         Number of past outputs, >= 1.
     nb : tuple of int
-        Number of lagged samples per input, each >= 1.
+        Number of lagged samples per input, each >= 0 (0: the channel is no regressor; an output
+        limit may read it), at least one >= 1.
     nk : tuple of int
         Input delay per input in samples, each >= 0 (0: u(t) acts on y(t)).
     """
@@ -77,8 +78,9 @@ class Orders:
             raise IdentError(f"na: got {na_}; expected an integer >= 1")
         nb_ = _per_input(nb, n_inputs, "nb")
         nk_ = _per_input(nk, n_inputs, "nk")
-        if min(nb_) < 1:
-            raise IdentError(f"nb: got {list(nb_)}; expected integers >= 1")
+        if min(nb_) < 0 or max(nb_) < 1:
+            raise IdentError(f"nb: got {list(nb_)}; expected integers >= 1 (0 for a channel no regressor "
+                             "reads, such as the road friction an output limit alone uses)")
         if min(nk_) < 0:
             raise IdentError(f"nk: got {list(nk_)}; expected integers >= 0")
         return cls(na_, nb_, nk_)

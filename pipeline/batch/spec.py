@@ -407,9 +407,7 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
         args = {**params, "vehicle": _vehicle_arg(base, vehicle)}
         yield Job(name, kind, name, index, params, args), {"datasets": _str_list(entry, "data", ctx)}
     elif kind == "train":
-        from ident.models import NarxModel
-
-        allowed = _keywords(NarxModel.__init__) | {"inputs", "output", "figures"}
+        from pipeline.jobs.identify import TRAIN_OPTIONS as allowed
         params = {"options": _table(entry, "options", ctx, allowed)}
         refs = {"train": _str_list(entry, "data", ctx)}
         for key in ("val", "test"):

@@ -94,8 +94,10 @@ DEFAULT_OPTIONS = {
     "batch_rows": 20_000,
     "window_samples": 40_000,
 }
-# the keyword options of NarxModel, read from its signature (one list, not retyped here)
-_NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters)
+# the keyword options of NarxModel, read from its signature (one list, not retyped here); the
+# derived inputs and the output limit come from the inputs and the data's car, not from options
+_NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters) - {"derived", "output_limit"}
+TRAIN_OPTIONS = _NARX_OPTIONS | {"inputs", "output", "figures", "tyre_limit"}  # train's keywords (batch files too)
 
 
 # ----------------------------------------------------------------------------- datasets
@@ -305,10 +307,9 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
     tyre_limit = opts.pop("tyre_limit", True)
     if not isinstance(tyre_limit, bool):
         raise InputError(f"option tyre_limit: got {tyre_limit!r}; expected true or false")
-    unknown = sorted(set(opts) - (_NARX_OPTIONS - {"derived", "output_limit"}))
+    unknown = sorted(set(opts) - _NARX_OPTIONS)
     if unknown:
-        raise InputError(f"option {unknown[0]!r}: unknown; expected one of "
-                         f"{sorted((_NARX_OPTIONS - {'derived', 'output_limit'}) | {'inputs', 'output', 'figures', 'tyre_limit'})}")
+        raise InputError(f"option {unknown[0]!r}: unknown; expected one of {sorted(TRAIN_OPTIONS)}")
     defaults = dict(DEFAULT_OPTIONS, nb=_default_nb(inputs))
     if "horizons" in opts and "free_run_iters" not in opts:
         del defaults["free_run_iters"]  # one per default horizon: the class default instead
@@ -339,6 +340,8 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
         # a model of slippery roads: its output held at the tyres' limit (ident.derived.TyreLimit)
         try:
             output_limit = {TYRE_LIMIT: _tyre_limit(train_sets).as_dict()}
+            if "nb" not in opts:  # the friction feeds the limit, not the network (see _default_nb)
+                narx_opts["nb"] = tuple(0 if n == FRICTION else b for n, b in zip(inputs, narx_opts["nb"]))
         except InputError as exc:
             inputs_note = "; ".join(n for n in (inputs_note, f"{TYRE_LIMIT} left out: {exc}") if n)
     _label(train_sets, reserved=("train",))  # reported as train:<label>
@@ -397,7 +400,10 @@ def _default_nb(inputs: tuple) -> tuple | int:
     """Input orders for these inputs: (8, 3, 3) for pedal, motor speed and vehicle speed (the
     VCU's gradient limits stretch a pedal step over up to 0.8 s), 3 for the derived full-pedal
     moment (it moves with the speeds), 1 for other columns after them (road_friction: a step
-    signal, its present value); 2 for every input of other input lists."""
+    signal, its present value; 0 when the tyres' limit reads it: measured on rwd_loop dry + snow,
+    tested on a wet and an icy lap, the network given the friction as well used it as a switch
+    between the two laps' regimes, 85.6 / 82.5 % against 95.8 / 97.5 % without); 2 for every
+    input of other input lists."""
     if inputs[:len(DEFAULT_INPUTS)] != tuple(DEFAULT_INPUTS):
         return 2
     return (8, 3, 3) + tuple(3 if n == FULL_PEDAL else 1 for n in inputs[len(DEFAULT_INPUTS):])

@@ -54,7 +54,7 @@ def test_data_is_read_only_copy():
     [
         ({"na": 0, "nb": 1, "nk": 0}, r"na: got 0; expected an integer >= 1"),
         ({"na": 1, "nb": 0, "nk": 0}, r"nb: got \[0, 0\]; expected integers >= 1"),
-        ({"na": 1, "nb": [1, 0], "nk": 0}, r"nb: got \[1, 0\]"),
+        ({"na": 1, "nb": [1, -1], "nk": 0}, r"nb: got \[1, -1\]"),
         ({"na": 1, "nb": 1, "nk": -1}, r"nk: got \[-1, -1\]; expected integers >= 0"),
         ({"na": 1, "nb": [1, 1, 1], "nk": 0}, r"nb: got 3 orders.*one per input \(2\)"),
         ({"na": 1.5, "nb": 1, "nk": 0}, r"na: got 1.5; expected integers"),

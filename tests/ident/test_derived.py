@@ -154,7 +154,7 @@ def test_the_tyre_limit_by_hand_and_in_the_recursion(tmp_path):
     np.testing.assert_allclose(sim, ref, rtol=0, atol=1e-12)
     # a NARX with the limit, trained on dry + slippery stretches: held at +- k mu, the C the same
     limit = {TYRE_LIMIT: {"nm_per_friction": 120.0}}
-    model = NarxModel(na=1, nb=[2, 2, 2, 1], nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5,
+    model = NarxModel(na=1, nb=[2, 2, 2, 0], nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5,
                       output_limit=limit).fit(_slippery_data(0), _slippery_data(1))
     test = _slippery_data(2, mu_levels=(1.0, 0.1))  # a friction it never saw
     sim = model.simulate(test)

@@ -213,7 +213,8 @@ def test_coverage_per_surface_and_a_model_with_friction_as_input(snow_runs, tmp_
     metrics = train([dry, snow], [], tmp_path / "model", inputs=["pedal_pct", "omega_radps", "vx_mps", "road_friction"],
                     **tiny)
     assert metrics["structure"]["narx"]["inputs"][-1] == "road_friction"
-    assert metrics["structure"]["narx"]["nb"][-1] == 1 and np.isfinite(metrics["narx"]["train"]["fit_sim_pct"])
+    # the friction feeds the tyres' limit only, no regressor of the network
+    assert metrics["structure"]["narx"]["nb"][-1] == 0 and np.isfinite(metrics["narx"]["train"]["fit_sim_pct"])
     # with the road's friction the model holds its output at the tyres' limit (the car of the data)
     assert metrics["structure"]["narx"]["output_limit"]["tyre_limit_nm"]["nm_per_friction"] == pytest.approx(337.6, abs=0.1)
     assert metrics["structure"]["linear"]["output_limit"] is None
