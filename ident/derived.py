@@ -45,16 +45,19 @@ class FullPedalMoment:
     @classmethod
     def from_vehicle(cls, params) -> "FullPedalMoment":
         """From a `vehicle.VehicleParams` (or the dict of its fields, as dataset metadata hold it)."""
+        from vehicle.constants import RADPS_PER_RPM
+
         get = params.get if isinstance(params, dict) else (lambda k: getattr(params, k, None))
         fields = {"torque_peak_nm": "motor_torque_peak_nm", "power_max_w": "motor_power_max_w",
-                  "limiter_speed_mps": "vcu_speed_limiter_mps", "limiter_gain_nm_per_mps": "vcu_limiter_gain_nm_per_mps"}
+                  "omega_max_radps": "motor_speed_max_rpm", "limiter_speed_mps": "vcu_speed_limiter_mps",
+                  "limiter_gain_nm_per_mps": "vcu_limiter_gain_nm_per_mps"}
         values = {}
-        for ours, theirs in {**fields, "omega_max_radps": "motor_speed_max_rpm"}.items():
+        for ours, theirs in fields.items():
             value = get(theirs)
             if value is None:
                 raise IdentError(f"derived input {FULL_PEDAL}: the vehicle parameters have no {theirs}")
             values[ours] = float(value)
-        values["omega_max_radps"] *= np.pi / 30.0  # rpm -> rad/s
+        values["omega_max_radps"] *= RADPS_PER_RPM
         return cls(**values)
 
     def values(self, omega_radps: np.ndarray, vx_mps: np.ndarray) -> np.ndarray:
@@ -137,11 +140,12 @@ class TyreLimit:
     def from_vehicle(cls, params) -> "TyreLimit":
         """From a `vehicle.VehicleParams` (or the dict of its fields, as dataset metadata hold it)."""
         from vehicle import vehicle_params_from_dict
+        from vehicle.constants import GRAVITY_MPS2
 
         p = vehicle_params_from_dict(dict(params), "dataset metadata vehicle") if isinstance(params, dict) else params
         k_j = p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2 / p.mass_equivalent_kg
         share = p.front_axle_share if p.driven_axle == "front" else 1.0 - p.front_axle_share
-        force = p.vcu_tcs_friction_use * p.tyre_friction_coef * p.mass_kg * 9.80665 * share / (1.0 - k_j)
+        force = p.vcu_tcs_friction_use * p.tyre_friction_coef * p.mass_kg * GRAVITY_MPS2 * share / (1.0 - k_j)
         return cls(float(force * p.wheel_radius_m / (p.gear_ratio * p.gear_efficiency)))
 
     def values(self, friction: np.ndarray) -> np.ndarray:

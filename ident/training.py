@@ -167,6 +167,7 @@ def _windows(seqs, orders: Orders, horizon: int, max_samples: int | None = None)
     """
     w, na = orders.window, orders.na
     xs, inits, targets, masks, los, his = [], [], [], [], [], []
+    limited = any(sq[2] is not None for sq in seqs)
     for xu, y_n, bounds in seqs:
         m = xu.shape[0]
         for start in range(0, m, horizon):
@@ -183,16 +184,18 @@ def _windows(seqs, orders: Orders, horizon: int, max_samples: int | None = None)
             xs.append(x)
             targets.append(tgt)
             masks.append(mask)
-            lo, hi = np.full(horizon, -np.inf), np.full(horizon, np.inf)
-            if bounds is not None:
-                lo[:k], hi[:k] = bounds[0][start:stop], bounds[1][start:stop]
-            los.append(lo)
-            his.append(hi)
-    limited = any(sq[2] is not None for sq in seqs)
+            if limited:  # padded samples unbounded (their residuals are masked anyway)
+                lo, hi = np.full(horizon, -np.inf), np.full(horizon, np.inf)
+                if bounds is not None:
+                    lo[:k], hi[:k] = bounds[0][start:stop], bounds[1][start:stop]
+                los.append(lo)
+                his.append(hi)
     max_windows = max(1, int(max_samples) // horizon) if max_samples else len(xs)
     if len(xs) > max_windows:
         keep = np.unique(np.linspace(0, len(xs) - 1, max_windows).round().astype(int))
-        xs, inits, targets, masks, los, his = ([a[i] for i in keep] for a in (xs, inits, targets, masks, los, his))
+        xs, inits, targets, masks = ([a[i] for i in keep] for a in (xs, inits, targets, masks))
+        if limited:
+            los, his = [los[i] for i in keep], [his[i] for i in keep]
     t = lambda a: torch.tensor(np.asarray(a), dtype=_DTYPE)  # noqa: E731
     return t(xs), t(inits), t(targets), t(masks), ((t(los), t(his)) if limited else None)
 

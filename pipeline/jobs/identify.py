@@ -409,25 +409,32 @@ def _default_nb(inputs: tuple) -> tuple | int:
     return (8, 3, 3) + tuple(3 if n == FULL_PEDAL else 1 for n in inputs[len(DEFAULT_INPUTS):])
 
 
-def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMoment:
-    """The constants of the derived full-pedal moment: the training datasets' car (its data-sheet
-    values in the dataset metadata), one car for all of them; refused if it never varies over
-    the training data (a short slow lap: it could not be identified, only extrapolated)."""
+def _one_car(train_sets: list[_Dataset], build, needs: str, describe):
+    """``build(vehicle parameters)`` of the training datasets' car (the dataset metadata's
+    ``vehicle``), one car for all of them; ``needs`` says what for, ``describe`` shows a value."""
     found: dict = {}
     for d in train_sets:
         try:
-            found.setdefault(FullPedalMoment.from_vehicle(json.loads(d.meta["vehicle"])), []).append(d.path)
+            found.setdefault(build(json.loads(d.meta["vehicle"])), []).append(d.path)
         except (KeyError, TypeError, ValueError) as exc:
             detail = "missing" if isinstance(exc, KeyError) else f"unusable ({exc})"
             raise InputError(f"{d.path}: metadata vehicle: {detail}; expected the vehicle parameters evtorque "
-                             f"writes (the derived input {FULL_PEDAL} needs the motor's peak moment and power "
-                             f"and the top-speed limiter), or inputs without it: {' '.join(DEFAULT_INPUTS)}") from None
+                             f"writes {needs}") from None
     if len(found) > 1:
         (a, pa), (b, pb) = list(found.items())[:2]
-        raise InputError(f"{pb[0]}: its car's full-pedal moment {b.as_dict()} differs from {pa[0]}'s "
-                         f"{a.as_dict()}; expected one car in the training data for the derived input "
-                         f"{FULL_PEDAL}, or inputs without it")
-    spec = next(iter(found))
+        raise InputError(f"{pb[0]}: its car's {describe(b)} differs from {pa[0]}'s {describe(a)}; expected one "
+                         "car in the training data")
+    return next(iter(found))
+
+
+def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMoment:
+    """The constants of the derived full-pedal moment from the training datasets' car; refused if
+    it never varies over the training data (a short slow lap: it could not be identified, only
+    extrapolated)."""
+    spec = _one_car(train_sets, FullPedalMoment.from_vehicle,
+                    f"(the derived input {FULL_PEDAL} needs the motor's peak moment and power and the top-speed "
+                    f"limiter), or inputs without it: {' '.join(DEFAULT_INPUTS)}",
+                    lambda m: f"full-pedal moment {m.as_dict()}")
     i_w, i_v = (inputs.index(c) for c in SOURCES)
     values = np.concatenate([spec.values(p.u[:, i_w], p.u[:, i_v]) for d in train_sets for p in d.parts])
     if np.ptp(values) <= 1e-9 * max(1.0, abs(values[0])):
@@ -437,21 +444,10 @@ def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMo
 
 
 def _tyre_limit(train_sets: list[_Dataset]) -> TyreLimit:
-    """The tyres' limit per unit friction of the training datasets' car (one car for all)."""
-    found: dict = {}
-    for d in train_sets:
-        try:
-            found.setdefault(TyreLimit.from_vehicle(json.loads(d.meta["vehicle"])), []).append(d.path)
-        except (KeyError, TypeError, ValueError) as exc:
-            detail = "missing" if isinstance(exc, KeyError) else f"unusable ({exc})"
-            raise InputError(f"{d.path}: metadata vehicle: {detail}; expected the vehicle parameters evtorque "
-                             f"writes (the output limit {TYRE_LIMIT} needs the car's mass, axle loads, "
-                             "wheel and gear)") from None
-    if len(found) > 1:
-        (a, pa), (b, pb) = list(found.items())[:2]
-        raise InputError(f"{pb[0]}: its car's tyre limit {b.nm_per_friction:.6g} N.m per unit friction differs "
-                         f"from {pa[0]}'s {a.nm_per_friction:.6g}; expected one car in the training data")
-    return next(iter(found))
+    """The tyres' limit per unit friction of the training datasets' car."""
+    return _one_car(train_sets, TyreLimit.from_vehicle,
+                    f"(the output limit {TYRE_LIMIT} needs the car's mass, axle loads, wheel and gear)",
+                    lambda t: f"tyre limit {t.nm_per_friction:.6g} N.m per unit friction")
 
 
 _CSV_METRICS = ("fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples")
