@@ -114,27 +114,61 @@ def derived_spec(derived) -> dict[str, FullPedalMoment]:
 
 # ---- the tyres' limit: an output limit ---------------------------------------------------------
 TYRE_LIMIT = "tyre_limit_nm"
-FRICTION = "road_friction"  # the measured input it is computed from
+FRICTION = "road_friction"  # the measured inputs it is computed from: this, and vx_mps
+SPEED = "vx_mps"
 
 
 @dataclass(frozen=True)
 class TyreLimit:
-    """The motor moment at which traction control holds the driven tyres, per unit of road
-    friction: ``u c m g s r / ((1 - k_j) i eta)`` with the VCU's friction use u, the tyre's peak
-    friction c, the static load m g s on the driven axle, the driven parts' inertia share k_j,
-    wheel radius r, gear ratio i and efficiency eta (`vehicle` parameters; load transfer left
-    out: at the launches and climbs of the laps it changes the load by 1-2 %). The model's output
-    is held within +- this times road_friction inside its recursion: the traction control's cut,
-    which training data on one slippery surface show at a few launches only and no sigmoid layer
-    extrapolates to another friction. About 338 Nm per unit on leaf_2011: 84 Nm on snow, 34 Nm on
-    ice (the laps' traction control holds 81 and 33 Nm)."""
+    """The motor moment at which traction control holds the driven tyres, from the road's friction
+    mu, the vehicle speed v and the acceleration a (the backward difference of v over one sample).
 
-    nm_per_friction: float
+    At the limit the driven tyres carry u mu F_z (u the traction control's share of the tyre's
+    peak friction c, ``friction_use`` = u c) and the motor force F also spins up the driven parts,
+    F = +- u mu F_z + J a / r^2. The driven axle's load is the static one less the load transfer,
+    the inertial and grade forces m (a + g sin theta) at the centre of gravity times h / L; the
+    grade is not measured, but the car's own balance gives it: m (a + g sin theta) = F - (m_eq - m) a
+    - F_roll - F_air. Together (sign + for a front-driven car, whose driven axle loses load as it
+    accelerates, - for a rear-driven one; -+ driving / regenerating)::
+
+        F_z = (m g s - (+-h/L) ((J/r^2 - (m_eq - m)) a - F_roll - F_air(v))) / (1 + (+-h/L) (+-u mu))
+
+    and the moment F r / (i eta) (driving) or F r eta / i (regenerating). Exact for the car model
+    (`vehicle/_kernel.py` traction_control) up to cos(theta) and the friction brakes: their share of
+    a deceleration adds load on the front axle, so a front-driven car's real regenerating limit is at
+    least this one. The grade enters through the acceleration: on ice a 3 % climb lowers the
+    limit by 0.5 Nm of 33, on a wet road's hard launch the load transfer by 28 Nm of 236 (the static
+    limit). leaf_2011 holds 209 Nm on a wet road, 81 on snow, 33 on ice (issue 18).
+
+    The model's output is held within these bounds inside its recursion (its uncut output fed
+    back): the traction control's cut, which training data on one slippery surface show at a few
+    launches only and no sigmoid layer extrapolates to another friction.
+    """
+
+    friction_use: float             # u c
+    static_load_n: float            # m g s: the driven axle's static load
+    transfer_ratio: float           # h / L, + front-driven, - rear-driven
+    driven_inertia_kg: float        # J / r^2 of the driven parts (wheels, half-shafts)
+    rotating_mass_kg: float         # m_eq - m: every rotating part's equivalent mass
+    rolling_force_n: float          # c_rr m g
+    aero_n_per_mps2: float          # F_air = this x v^2
+    wheel_radius_m: float
+    gear_ratio: float
+    gear_efficiency: float
+
+    _POSITIVE = ("friction_use", "static_load_n", "wheel_radius_m", "gear_ratio", "gear_efficiency")
 
     def __post_init__(self) -> None:
-        v = self.nm_per_friction
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (np.isfinite(v) and v > 0):
-            raise IdentError(f"output limit {TYRE_LIMIT}: nm_per_friction={v!r}; expected a number > 0")
+        for name, value in asdict(self).items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+                raise IdentError(f"output limit {TYRE_LIMIT}: {name}={value!r}; expected a finite number")
+            if name in self._POSITIVE and not value > 0:
+                raise IdentError(f"output limit {TYRE_LIMIT}: {name}={value!r}; expected a number > 0")
+            if name not in self._POSITIVE and name != "transfer_ratio" and value < 0:
+                raise IdentError(f"output limit {TYRE_LIMIT}: {name}={value!r}; expected a number >= 0")
+        if not abs(self.transfer_ratio) < 0.5 or self.gear_efficiency > 1:
+            raise IdentError(f"output limit {TYRE_LIMIT}: transfer_ratio={self.transfer_ratio!r}, gear_efficiency="
+                             f"{self.gear_efficiency!r}; expected |h/L| < 0.5 and an efficiency <= 1")
 
     @classmethod
     def from_vehicle(cls, params) -> "TyreLimit":
@@ -143,13 +177,48 @@ class TyreLimit:
         from vehicle.constants import GRAVITY_MPS2
 
         p = vehicle_params_from_dict(dict(params), "dataset metadata vehicle") if isinstance(params, dict) else params
-        k_j = p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2 / p.mass_equivalent_kg
-        share = p.front_axle_share if p.driven_axle == "front" else 1.0 - p.front_axle_share
-        force = p.vcu_tcs_friction_use * p.tyre_friction_coef * p.mass_kg * GRAVITY_MPS2 * share / (1.0 - k_j)
-        return cls(float(force * p.wheel_radius_m / (p.gear_ratio * p.gear_efficiency)))
+        front = p.driven_axle == "front"
+        share = p.front_axle_share if front else 1.0 - p.front_axle_share
+        ratio = p.cg_height_m / p.wheelbase_m
+        return cls(friction_use=float(p.vcu_tcs_friction_use * p.tyre_friction_coef),
+                   static_load_n=float(p.mass_kg * GRAVITY_MPS2 * share),
+                   transfer_ratio=float(ratio if front else -ratio),
+                   driven_inertia_kg=float(p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2),
+                   rotating_mass_kg=float(p.mass_equivalent_kg - p.mass_kg),
+                   rolling_force_n=float(p.mass_kg * GRAVITY_MPS2 * p.rolling_resist_coef),
+                   aero_n_per_mps2=float(0.5 * p.air_density_kg_per_m3 * p.drag_coef * p.frontal_area_m2),
+                   wheel_radius_m=float(p.wheel_radius_m), gear_ratio=float(p.gear_ratio),
+                   gear_efficiency=float(p.gear_efficiency))
 
-    def values(self, friction: np.ndarray) -> np.ndarray:
-        return self.nm_per_friction * np.asarray(friction, dtype=np.float64)
+    def bounds(self, friction, vx_mps, accel_mps2) -> tuple[np.ndarray, np.ndarray]:
+        """(lowest, highest) motor moment in Nm at these frictions, speeds and accelerations."""
+        mu = np.asarray(friction, dtype=np.float64)
+        v = np.asarray(vx_mps, dtype=np.float64)
+        a = np.asarray(accel_mps2, dtype=np.float64)
+        t = self.transfer_ratio
+        grip = self.friction_use * mu
+        load = self.static_load_n - t * ((self.driven_inertia_kg - self.rotating_mass_kg) * a
+                                         - self.rolling_force_n - self.aero_n_per_mps2 * v * v)
+        spin = self.driven_inertia_kg * a
+        drive_n = grip * load / (1.0 + t * grip) + spin
+        regen_n = -grip * load / (1.0 - t * grip) + spin
+        r, i, eta = self.wheel_radius_m, self.gear_ratio, self.gear_efficiency
+        return regen_n * r * eta / i, drive_n * r / (i * eta)
+
+    def bounds_of(self, friction, vx_mps, sample_time_s: float) -> tuple[np.ndarray, np.ndarray]:
+        """`bounds` of samples 1.. of a record (the acceleration: the backward difference of vx)."""
+        v = np.asarray(vx_mps, dtype=np.float64)
+        return self.bounds(np.asarray(friction)[1:], v[1:], (v[1:] - v[:-1]) / sample_time_s)
+
+    def c_code(self, mu: str, vx: str, accel: str) -> str:
+        """C99 statements that set ``lo`` and ``hi`` (N.m) from C expressions of mu, v and a."""
+        t, r, i, eta = self.transfer_ratio, self.wheel_radius_m, self.gear_ratio, self.gear_efficiency
+        return (f"double grip = {self.friction_use!r} * ({mu}), a_ = ({accel}), v_ = ({vx});\n"
+                f"double load = {self.static_load_n!r} - {t!r} * (({self.driven_inertia_kg!r} - {self.rotating_mass_kg!r}) * a_\n"
+                f"    - {self.rolling_force_n!r} - {self.aero_n_per_mps2!r} * v_ * v_);\n"
+                f"double spin = {self.driven_inertia_kg!r} * a_;\n"
+                f"double hi = (grip * load / (1.0 + {t!r} * grip) + spin) * {r!r} / ({i!r} * {eta!r});\n"
+                f"double lo = (-grip * load / (1.0 - {t!r} * grip) + spin) * {r!r} * {eta!r} / {i!r};\n")
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -164,6 +233,9 @@ def limit_spec(limit) -> TyreLimit | None:
     consts = limit[TYRE_LIMIT]
     if isinstance(consts, TyreLimit):
         return consts
-    if not isinstance(consts, dict) or set(consts) != {"nm_per_friction"}:
-        raise IdentError(f"output limit {TYRE_LIMIT}: got {consts!r}; expected the key nm_per_friction")
+    keys = set(TyreLimit.__dataclass_fields__)
+    if not isinstance(consts, dict) or set(consts) != keys:
+        hint = (" (a model file of before the limit read the acceleration: train it again)"
+                if isinstance(consts, dict) and "nm_per_friction" in consts else "")
+        raise IdentError(f"output limit {TYRE_LIMIT}: got {consts!r}; expected the keys {sorted(keys)}{hint}")
     return TyreLimit(**consts)

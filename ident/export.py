@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ident.derived import C_FUNCTION, FRICTION, SOURCES, derived_spec, limit_spec
+from ident.derived import C_FUNCTION, FRICTION, SOURCES, SPEED, derived_spec, limit_spec
 from ident.errors import IdentError, NotFittedError
 from ident.files import ordinary_mode
 from ident.models import RegressorModel
@@ -140,14 +140,19 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
     n_in = len(model.input_names_)  # measured inputs (the API); derived ones follow them (ident.derived)
     derived = derived_spec(model.derived)
     limit = limit_spec(getattr(model, "output_limit", None))
-    if limit is not None:  # the tyres' limit: the output held within +- k u[friction]
-        i_mu = model.input_names_.index(FRICTION)
-        limit_c = (f"    {{\n        double lim = {limit.nm_per_friction!r} * u[{i_mu}];  /* tyre limit, N.m */\n"
-                   "        double lo = (-lim - y_mean) / y_std, hi = (lim - y_mean) / y_std;\n"
-                   "        if (y_n < lo) y_n = lo; else if (y_n > hi) y_n = hi;\n    }\n")
-        limit_note = f"\n * Output held within +- {limit.nm_per_friction:.6g} N.m x {FRICTION} (the tyres' limit)."
-    else:
-        limit_c, limit_note = "", ""
+    limit_state = limit_init = limit_push = limit_c = limit_note = ""
+    if limit is not None:  # the tyres' limit at the friction, speed and acceleration (ident.derived.TyreLimit)
+        i_mu, i_v = (model.input_names_.index(c) for c in (FRICTION, SPEED))
+        code = limit.c_code(f"u[{i_mu}]", f"u[{i_v}]", f"(u[{i_v}] - s->vx_prev) / {model.sample_time_s_!r}")
+        body = "".join(f"        {line}\n" for line in code.splitlines())
+        limit_c = ("    {  /* the tyres' limit, N.m; the uncut y_n is fed back */\n" + body
+                   + "        lo = (lo - y_mean) / y_std;\n        hi = (hi - y_mean) / y_std;\n"
+                   "        y_out = y_n < lo ? lo : (y_n > hi ? hi : y_n);\n    }\n")
+        limit_state = "    double vx_prev;                          /* the last sample's vx (the tyres' limit reads the acceleration) */\n"
+        limit_init = "    s->vx_prev = 0.0;\n"
+        limit_push = f"    s->vx_prev = u[{i_v}];\n"
+        limit_note = (f"\n * Output held at the tyres' limit at {FRICTION}, {SPEED} and the acceleration (backward difference"
+                      "\n * of vx); the uncut output is fed back.")
     hist = max(k + b for k, b in zip(o.nk, o.nb))
     up = prefix.upper()
     guard = re.sub(r"[^A-Z0-9]", "_", header.name.upper())
@@ -173,7 +178,7 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
 typedef struct {{
     double y_hist[{up}_NA];                  /* normalised past outputs, most recent first */
     double u_hist[{up}_N_FEATURES][{up}_HIST]; /* normalised inputs, then derived ones; u_hist[j][0] = u_j(t) */
-}} {prefix}_state;
+{limit_state}}} {prefix}_state;
 
 /* Zero history: outputs and inputs 0 in physical units (vehicle at rest). */
 void {prefix}_init({prefix}_state *s);
@@ -226,7 +231,7 @@ void {prefix}_init({prefix}_state *s)
     for (i = 0; i < {up}_NA; ++i) s->y_hist[i] = (0.0 - y_mean) / y_std;
     for (j = 0; j < {up}_N_FEATURES; ++j)
         for (i = 0; i < {up}_HIST; ++i) s->u_hist[j][i] = (f[j] - u_mean[j]) / u_std[j];
-}}
+{limit_init}}}
 
 static void push_inputs({prefix}_state *s, const double u[{up}_N_INPUTS])
 {{
@@ -250,12 +255,12 @@ void {prefix}_warm({prefix}_state *s, const double u[{up}_N_INPUTS], double y_me
 {{
     push_inputs(s, u);
     push_output(s, (y_measured - y_mean) / y_std);
-}}
+{limit_push}}}
 
 double {prefix}_step({prefix}_state *s, const double u[{up}_N_INPUTS])
 {{
     double x[D];
-    double y_n = offset;
+    double y_n = offset, y_out;
     int i, j, k, pos = 0;
     push_inputs(s, u);
     for (i = 0; i < {up}_NA; ++i) x[pos++] = s->y_hist[i];
@@ -267,8 +272,9 @@ double {prefix}_step({prefix}_state *s, const double u[{up}_N_INPUTS])
         for (i = 0; i < D; ++i) z += hidden_weight[i * UNITS + k] * x[i];
         y_n += output_weight[k] * (0.5 + 0.5 * tanh(0.5 * z));
     }}
+    y_out = y_n;
 {limit_c}    push_output(s, y_n);
-    return y_n * y_std + y_mean;
+{limit_push}    return y_out * y_std + y_mean;
 }}
 """
     return h, c

@@ -16,7 +16,7 @@ import numpy as np
 
 from ident import network
 from ident.data import IdentData, as_dataset_list
-from ident.derived import FRICTION, SOURCES, derived_spec, limit_spec
+from ident.derived import FRICTION, SOURCES, SPEED, derived_spec, limit_spec
 from ident.errors import IdentError, NotFittedError
 from ident.network import NetParams
 from ident.regressors import (
@@ -96,12 +96,13 @@ class RegressorModel:
         if spec is None:
             return None
         names = tuple(data.input_names)
-        if FRICTION not in names:
-            raise IdentError(f"dataset '{data.name}': the output limit needs the channel {FRICTION}; "
+        if FRICTION not in names or SPEED not in names:
+            raise IdentError(f"dataset '{data.name}': the output limit needs the channels {FRICTION} and {SPEED}; "
                              f"got {list(names)}")
-        limit = spec.values(data.u[self.orders_.window:, names.index(FRICTION)])
+        rows = data.u[self.orders_.window - 1:]  # the sample before the first simulated one: its acceleration
+        lo, hi = spec.bounds_of(rows[:, names.index(FRICTION)], rows[:, names.index(SPEED)], self.sample_time_s_)
         s = self.scaler_
-        return (-limit - s.y_mean) / s.y_std, (limit - s.y_mean) / s.y_std
+        return (lo - s.y_mean) / s.y_std, (hi - s.y_mean) / s.y_std
 
     def _derived_params(self) -> dict | None:
         spec = derived_spec(self.derived)
@@ -366,14 +367,16 @@ class NarxModel(RegressorModel):
         With ``restarts > 1``: one-step iterations every start gets; only the best start (by the
         selection fit) goes on to ``one_step_iters`` (0: every start gets them all).
     window_samples : int or None
-        Most samples the windows of one free-run stage hold: larger data give evenly spaced
-        windows over all of it (None: every window).
+        Most samples the windows of one free-run stage hold: on larger data half of them are
+        the windows where the model's free run is worst, the other half evenly spaced over the
+        rest, chosen anew at every check (None: every window).
     derived : dict or None
         Derived inputs, as for :class:`ArxModel`.
     output_limit : dict or None
-        ``{"tyre_limit_nm": {"nm_per_friction": x}}``: the output is held within +- x times the
-        ``road_friction`` input inside the recursion, in training and simulation alike
-        (`ident.derived.TyreLimit`); None: no limit.
+        ``{"tyre_limit_nm": {constants of the car}}``: the output is held at the tyres' limit
+        at the ``road_friction`` and ``vx_mps`` inputs and the acceleration (the backward
+        difference of vx) inside the recursion, in training and simulation alike, the uncut
+        output fed back (`ident.derived.TyreLimit`); None: no limit.
     select_with_train : bool
         Choose among restarts and checkpoints by the mean free-run fit over the validation
         *and* the training experiments (each counts once; the stretches cut from one dataset,

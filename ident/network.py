@@ -100,8 +100,10 @@ def free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray, bounds=None) -> n
     y_init : array of shape (na,)
         Outputs before the first simulated sample, most recent first.
     bounds : (lo, hi) arrays of shape (n_steps,), optional
-        Each output is held within them before it is fed back (an output limit of the model,
-        such as the tyres' limit; normalised units).
+        Each output is held within them (an output limit of the model, such as the tyres'
+        limit; normalised units). The network's own uncut output is what it feeds back: the
+        cut acts after the network as traction control acts after the VCU, whose state (the
+        driver's pedal through its filters) the cut does not change.
 
     Returns
     -------
@@ -132,8 +134,8 @@ def free_run(p: NetParams, xu: np.ndarray, y_init: np.ndarray, bounds=None) -> n
 
 @njit(cache=True, fastmath=False)
 def _feedback_loop(ext, half_pre, hist, lin_y, half_w, half_a, lo, hi, out):
-    """y(t) = ext(t) + hist . lin_y + tanh(half_pre(t) + hist . half_w) . half_a, held within
-    [lo(t), hi(t)]; hist shifts in y."""
+    """y(t) = ext(t) + hist . lin_y + tanh(half_pre(t) + hist . half_w) . half_a; hist shifts in
+    y, out(t) is y held within [lo(t), hi(t)]."""
     na, units = hist.shape[0], half_a.shape[0]
     for t in range(ext.shape[0]):
         y = ext[t]
@@ -144,15 +146,11 @@ def _feedback_loop(ext, half_pre, hist, lin_y, half_w, half_a, lo, hi, out):
             for i in range(na):
                 z += hist[i] * half_w[i, j]
             y += math.tanh(z) * half_a[j]
-        if y < lo[t]:
-            y = lo[t]
-        elif y > hi[t]:
-            y = hi[t]
         for i in range(na - 1, 0, -1):
             hist[i] = hist[i - 1]
         if na:
             hist[0] = y
-        out[t] = y
+        out[t] = min(max(y, lo[t]), hi[t])
 
 
 def free_run_many(p: NetParams, xus, y_inits, bounds=None) -> list[np.ndarray]:
@@ -173,7 +171,7 @@ def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int, bounds=None) -
     k : int
         Prediction horizon, >= 1 (1: one-step prediction).
     bounds : (lo, hi) arrays of shape (n_samples - window,), optional
-        Output limits, as for `free_run`.
+        Output limits, as for `free_run` (the predictions fed to the next step are uncut).
 
     Returns
     -------
@@ -191,7 +189,5 @@ def k_step(p: NetParams, xu: np.ndarray, y_n: np.ndarray, k: int, bounds=None) -
         cols = [seq[max(j - i, 0)][w - i : n_total - i] for i in range(1, na + 1)]
         pred = y_n.copy()
         pred[w:] = one_step(p, np.concatenate([np.stack(cols, axis=1), xu], axis=1))
-        if bounds is not None:
-            pred[w:] = np.clip(pred[w:], bounds[0], bounds[1])
         seq.append(pred)
-    return seq[k][w:]
+    return seq[k][w:] if bounds is None else np.clip(seq[k][w:], bounds[0], bounds[1])

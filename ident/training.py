@@ -121,8 +121,9 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
     The Jacobian is the forward sensitivity S(t) = d y(t) / d theta, propagated through the
     feedback: S(t) = (d f / d theta)(t) + sum_i (d f / d y(t-i)) S(t-i), with S = 0 before the
     window (the initial conditions are measured). ``buffer``: where to write it, as for `_one_step`.
-    ``bounds`` (lo, hi), each (H, B): the output limits; an output held at one has zero
-    sensitivity (it no longer depends on the weights).
+    ``bounds`` (lo, hi), each (H, B): the output limits; an output held at one has a zero
+    Jacobian row (it no longer depends on the weights), while the uncut output and its
+    sensitivity go on through the feedback (`ident.network.free_run`).
     """
     c, l, w, b, a = lay.unpack(theta)
     l_y, l_u, w_y, w_u = l[:na], l[na:], w[:na], w[na:]
@@ -137,10 +138,6 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
         hist = x[:, :na]
         s = torch.sigmoid(pre[:, t] + hist @ w_y)
         y = ext[:, t] + hist @ l_y + s @ a
-        held = None
-        if bounds is not None:
-            held = (y < bounds[0][t]) | (y > bounds[1][t])
-            y = torch.minimum(torch.maximum(y, bounds[0][t]), bounds[1][t])
         ys[t] = y
         if jac:
             g = a * s * (1.0 - s)
@@ -150,17 +147,19 @@ def _free_run(theta, lay: _Layout, na: int, xu: torch.Tensor, y0: torch.Tensor, 
             gain = l_y + g @ w_y.T  # d y(t) / d y(t-i), (B, na)
             for i in range(1, min(na, t) + 1):
                 sens.addcmul_(gain[:, i - 1 : i], jac_out[t - i])
-            if held is not None:
-                sens[held] = 0.0
         if na > 1:
             x[:, 1:na] = x[:, : na - 1].clone()
         x[:, 0] = y
+    if bounds is not None:  # the cut outputs, after the recursion has used the uncut ones
+        held = (ys < bounds[0]) | (ys > bounds[1])
+        ys = torch.minimum(torch.maximum(ys, bounds[0]), bounds[1])
+        if jac:
+            jac_out[held] = 0.0
     return ys, jac_out
 
 
-def _windows(seqs, orders: Orders, horizon: int, max_samples: int | None = None):
-    """Cut every training sequence into windows of ``horizon`` samples (the last one padded);
-    at most ``max_samples // horizon`` of them, evenly spaced over all (None: all).
+def _windows(seqs, orders: Orders, horizon: int):
+    """Cut every training sequence into windows of ``horizon`` samples (the last one padded).
 
     Returns xu (B, H, sum nb), y0 (B, na), target (B, H), mask (B, H) tensors and the output
     limits (lo, hi), each (B, H), or None.
@@ -190,14 +189,34 @@ def _windows(seqs, orders: Orders, horizon: int, max_samples: int | None = None)
                     lo[:k], hi[:k] = bounds[0][start:stop], bounds[1][start:stop]
                 los.append(lo)
                 his.append(hi)
-    max_windows = max(1, int(max_samples) // horizon) if max_samples else len(xs)
-    if len(xs) > max_windows:
-        keep = np.unique(np.linspace(0, len(xs) - 1, max_windows).round().astype(int))
-        xs, inits, targets, masks = ([a[i] for i in keep] for a in (xs, inits, targets, masks))
-        if limited:
-            los, his = [los[i] for i in keep], [his[i] for i in keep]
     t = lambda a: torch.tensor(np.asarray(a), dtype=_DTYPE)  # noqa: E731
     return t(xs), t(inits), t(targets), t(masks), ((t(los), t(his)) if limited else None)
+
+
+def _pick_windows(theta, lay: "_Layout", na: int, wins, max_samples: int | None):
+    """The windows a free-run stage trains on while the model is at ``theta``: all of them, or
+    at most ``max_samples // horizon``: half of them those where its free run is worst now, the
+    other half evenly spaced over the rest (the same every time for the same theta).
+
+    Evenly spaced alone, a 40,000-sample budget over two laps (135,000 samples) left a full-pedal
+    kick-down at 130 km/h out, where the free run of one start oscillated: dry lap 97.6 %, 22 Nm
+    (rwd_loop dry + snow, seed 2; with every window 99.3 %, 3.2 Nm; issue 18)."""
+    n, horizon = wins[0].shape[0], wins[0].shape[1]
+    max_windows = max(1, int(max_samples) // horizon) if max_samples else n
+    if n <= max_windows:
+        return wins
+    with torch.no_grad():
+        bounds = None if wins[4] is None else tuple(b.T.contiguous() for b in wins[4])
+        y, _ = _free_run(theta, lay, na, wins[0], wins[1], False, None, bounds)
+        err = (((y.T - wins[2]) * wins[3]) ** 2).sum(dim=1).numpy()
+    finite = np.flatnonzero(np.isfinite(err))  # a window the model diverges in gives LM no step
+    worst = finite[np.argsort(-err[finite], kind="stable")[: max_windows // 2]]
+    rest = np.setdiff1d(finite, worst)
+    if len(rest):
+        rest = rest[np.unique(np.linspace(0, len(rest) - 1, max_windows - len(worst)).round().astype(int))]
+    keep = torch.from_numpy(np.sort(np.concatenate([worst, rest])))
+    limits = None if wins[4] is None else tuple(b[keep].contiguous() for b in wins[4])
+    return (*(a[keep].contiguous() for a in wins[:4]), limits)
 
 
 # ------------------------------------------------------------------ Levenberg-Marquardt
@@ -448,26 +467,37 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
         n_iter = int(n_iter)
         # One batch: all windows in every iteration. With the output feedback in the model,
         # steps built on half of the windows stalled on the other half in the measurements.
-        wins = _windows(train_seqs, orders, int(horizon), config.get("window_samples"))
+        # Larger data: a budget of windows, chosen anew at every check (_pick_windows).
+        all_wins = _windows(train_seqs, orders, int(horizon))
         jac_buffers = None  # the one-step stage's, freed
-        window_buffer = torch.empty(int(horizon), wins[0].shape[0], lay.n, dtype=_DTYPE)
+        window_buffer = None
+        lm = _LM(None, [0.0], decay, reg)
 
-        # time-major targets and mask, as _free_run gives its outputs; the padded samples of
-        # the windows at the sequences' ends (few) get zero residuals and Jacobian rows
-        tgt_t, mask_t = wins[2].T.contiguous(), wins[3].T.contiguous()
-        padded = torch.nonzero(mask_t.reshape(-1) == 0.0).reshape(-1)
-        bounds_t = None if wins[4] is None else tuple(b.T.contiguous() for b in wins[4])
+        def use_windows(th):
+            """Point the LM at the windows chosen at theta (its damping kept)."""
+            nonlocal window_buffer
+            wins = _pick_windows(th, lay, na, all_wins, config.get("window_samples"))
+            if window_buffer is None or window_buffer.shape[1] != wins[0].shape[0]:
+                window_buffer = torch.empty(int(horizon), wins[0].shape[0], lay.n, dtype=_DTYPE)
+            # time-major targets and mask, as _free_run gives its outputs; the padded samples of
+            # the windows at the sequences' ends (few) get zero residuals and Jacobian rows
+            tgt_t, mask_t = wins[2].T.contiguous(), wins[3].T.contiguous()
+            padded = torch.nonzero(mask_t.reshape(-1) == 0.0).reshape(-1)
+            bounds_t = None if wins[4] is None else tuple(b.T.contiguous() for b in wins[4])
+            buf = window_buffer
 
-        def free_run_residuals(th, k, jac, wins=wins, tgt_t=tgt_t, mask_t=mask_t, padded=padded, buf=window_buffer,
-                               bounds_t=bounds_t):
-            y, j = _free_run(th, lay, na, wins[0], wins[1], jac, buf, bounds_t)
-            r = ((y - tgt_t) * mask_t).reshape(-1)
-            if j is not None:
-                j = j.view(-1, lay.n)
-                j[padded] = 0.0
-            return r, j
+            def free_run_residuals(th, k, jac):
+                y, j = _free_run(th, lay, na, wins[0], wins[1], jac, buf, bounds_t)
+                r = ((y - tgt_t) * mask_t).reshape(-1)
+                if j is not None:
+                    j = j.view(-1, lay.n)
+                    j[padded] = 0.0
+                return r, j
 
-        lm = _LM(free_run_residuals, [float(wins[3].sum())], decay, reg)
+            lm.residuals, lm.counts, lm.current = free_run_residuals, [float(wins[3].sum())], None
+            return wins
+
+        wins = use_windows(theta)
         stage = {"horizon": int(horizon), "windows": int(wins[0].shape[0]), "loss": [], "mu": []}
         history["stages"].append(stage)
         for it in range(1, n_iter + 1):
@@ -491,5 +521,7 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
                     break
             if converged:
                 break
+            if it != n_iter and wins[0].shape[0] < all_wins[0].shape[0]:
+                wins = use_windows(theta)
     history["wall_s"] = time.perf_counter() - t_start
     return best, history

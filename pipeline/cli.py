@@ -511,8 +511,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the model's inputs (default pedal_pct omega_radps vx_mps full_pedal_nm: the measured "
                    "columns, then the full-pedal moment the model derives from the speeds and the training "
                    "data's car; pedal_pct omega_radps vx_mps: the paper's model; add road_friction before "
-                   "full_pedal_nm for a model of slippery roads: its output is held at the tyres' limit, friction x the car's "
-                   "limit per unit)")
+                   "full_pedal_nm for a model of slippery roads: its output is held at the car's tyres' limit at "
+                   "the friction, speed and acceleration)")
     _overwrite_option(p)
     p.set_defaults(func=cmd_train)
 

@@ -19,7 +19,7 @@ import numpy as np
 
 import ident.plots as plots
 from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
-from ident.derived import FRICTION, FULL_PEDAL, SOURCES, TYRE_LIMIT, FullPedalMoment, TyreLimit
+from ident.derived import FRICTION, FULL_PEDAL, SOURCES, SPEED, TYRE_LIMIT, FullPedalMoment, TyreLimit
 from ident.errors import IdentError
 from ident.export import export_c, export_json
 from ident.fmu import export_fmu
@@ -84,13 +84,16 @@ DEFAULT_OPTIONS = {
     "n_threads": 2,
     # cost caps for larger data (a lap and its gap-filled stretches, several laps): the one-step
     # iterations use batches of at most 20,000 rows and the free-run stages windows of at most
-    # 40,000 samples, evenly spread over all, so the training costs less than one lap's did.
+    # 40,000 samples (half where the free run is worst at the last check, half evenly spread over
+    # the rest; ident.training._pick_windows), so the training costs less than one lap's did.
     # Measured on the main job's data (lap + 3 filled rounds, 113k rows), screening 25 instead
     # of 50 and these caps instead of 30,000 / 60,000 rows: 58 % of the Jacobian rows, the same
     # start chosen, the same selection fit (99.47 %); training 99.34 % (11.2 Nm) instead of
     # 99.26 % (13.8 Nm), validation 99.40-99.58 % (1.9 Nm) instead of 99.41-99.63 % (1.6 Nm),
     # motorway150 98.68 % / 3.2 Nm instead of 98.53 % / 4.2 Nm, the filled lap of seed 1
-    # 99.59 % / 3.2 Nm instead of 99.61 % / 3.4 Nm.
+    # 99.59 % / 3.2 Nm instead of 99.61 % / 3.4 Nm. The windows where the model is worst (issue
+    # 18) then took the training to 99.62 % (2.3 Nm; the limiter run of 11.2 Nm had been left
+    # out of the even spread), validation 99.31-99.59 % (1.6 Nm), motorway150 99.31 % / 1.1 Nm.
     "batch_rows": 20_000,
     "window_samples": 40_000,
 }
@@ -336,7 +339,9 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
             if "nb" not in opts:
                 narx_opts["nb"] = _default_nb(inputs)
     output_limit = None
-    if tyre_limit and FRICTION in measured:
+    if tyre_limit and FRICTION in measured and SPEED not in measured:
+        inputs_note = "; ".join(n for n in (inputs_note, f"{TYRE_LIMIT} left out: it needs the input {SPEED}") if n)
+    elif tyre_limit and FRICTION in measured:
         # a model of slippery roads: its output held at the tyres' limit (ident.derived.TyreLimit)
         try:
             output_limit = {TYRE_LIMIT: _tyre_limit(train_sets).as_dict()}
@@ -444,10 +449,10 @@ def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMo
 
 
 def _tyre_limit(train_sets: list[_Dataset]) -> TyreLimit:
-    """The tyres' limit per unit friction of the training datasets' car."""
+    """The constants of the tyres' limit from the training datasets' car."""
     return _one_car(train_sets, TyreLimit.from_vehicle,
                     f"(the output limit {TYRE_LIMIT} needs the car's mass, axle loads, wheel and gear)",
-                    lambda t: f"tyre limit {t.nm_per_friction:.6g} N.m per unit friction")
+                    lambda t: f"tyre limit {t.as_dict()}")
 
 
 _CSV_METRICS = ("fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples")

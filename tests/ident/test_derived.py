@@ -1,6 +1,8 @@
 """The derived full-pedal moment (ident.derived): hand calculations, a model that computes it,
 its file, and train's choice of inputs."""
 
+import copy
+import dataclasses
 import json
 
 import numpy as np
@@ -117,14 +119,32 @@ def test_train_takes_the_car_from_the_data_or_says_why_not(tmp_path):
 
 
 # ---- the tyres' limit -------------------------------------------------------------------------
+def _synthetic_tyres():
+    """Tyres whose limit reads 120 mu / (1 + 0.3 mu) + 20 a driving, -120 mu / (1 - 0.3 mu) + 20 a
+    regenerating (unit wheel and gear, no resistances, the spin-up mass the rotating mass)."""
+    from ident.derived import TyreLimit
+
+    return TyreLimit(friction_use=1.0, static_load_n=120.0, transfer_ratio=0.3, driven_inertia_kg=20.0,
+                     rotating_mass_kg=20.0, rolling_force_n=0.0, aero_n_per_mps2=0.0, wheel_radius_m=1.0,
+                     gear_ratio=1.0, gear_efficiency=1.0)
+
+
+def _slippery_bounds(data):
+    mu, vx = data.u[:, 3], data.u[:, 2]
+    return (120.0 * np.array([-1, 1])[:, None] * mu / (1 - np.array([1, -1])[:, None] * 0.3 * mu)
+            + 20.0 * np.r_[0.0, np.diff(vx) / 0.1])
+
+
 def _slippery_data(seed, n=4000, mu_levels=(1.0, 0.25)):
     """The default torque data with a friction channel stepping between levels, the torque cut
-    at +- k mu (k = 120 Nm: the cut binds at mu = 0.25 wherever the request passes 30 Nm)."""
+    at the synthetic tyres' limit (at mu = 0.25 it binds wherever the request passes about 28 Nm
+    driving, 32 Nm regenerating)."""
     base = _torque_data(seed, n)
     mu = np.repeat(np.array(mu_levels * (n // (500 * len(mu_levels)) + 1)), 500)[:n]
-    y = np.clip(base.y, -120.0 * mu, 120.0 * mu)
-    return IdentData(np.column_stack([base.u, mu]), y, f"s{seed}", input_names=(*base.input_names, "road_friction"),
+    data = IdentData(np.column_stack([base.u, mu]), base.y, f"s{seed}", input_names=(*base.input_names, "road_friction"),
                      sample_time_s=0.1)
+    lo, hi = _slippery_bounds(data)
+    return dataclasses.replace(data, y=np.clip(base.y, lo, hi))
 
 
 def test_the_tyre_limit_by_hand_and_in_the_recursion(tmp_path):
@@ -133,14 +153,35 @@ def test_the_tyre_limit_by_hand_and_in_the_recursion(tmp_path):
     from ident.network import NetParams
     from tests.ident.test_export import _run_c
 
-    # leaf_2011: 0.95 x 1.0 x 1521 kg x g x 0.58 / (1 - k_j) x 0.3 m / (8.19 x 0.97) ~ 338 N.m per unit
+    # leaf_2011 on a wet road (mu 0.7), launching at 3.236 m/s² through 9.2 m/s (the wet lap's
+    # traction control held 209.0-209.2 Nm there): the driven front axle's load with the transfer
     p = load_vehicle_params("leaf_2011")
-    k_j = p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2 / p.mass_equivalent_kg
-    by_hand = (p.vcu_tcs_friction_use * p.tyre_friction_coef * p.mass_kg * 9.80665 * p.front_axle_share
-               / (1 - k_j) * p.wheel_radius_m / (p.gear_ratio * p.gear_efficiency))
-    assert TyreLimit.from_vehicle(p).nm_per_friction == pytest.approx(by_hand, rel=1e-12)
-    assert 330.0 < by_hand < 345.0
-    # the compiled free run holds every output within its bounds before feeding it back
+    tyres = TyreLimit.from_vehicle(p)
+    g, mu, a, v = 9.80665, 0.7, 3.236, 9.2
+    u = p.vcu_tcs_friction_use * p.tyre_friction_coef
+    j = p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2           # 42.2 kg
+    rot = p.mass_equivalent_kg - p.mass_kg                          # 61.2 kg
+    resist = p.mass_kg * g * p.rolling_resist_coef + 0.5 * p.air_density_kg_per_m3 * p.drag_coef * p.frontal_area_m2 * v ** 2
+    h_l = p.cg_height_m / p.wheelbase_m
+    fz = (p.mass_kg * g * p.front_axle_share - h_l * ((j - rot) * a - resist)) / (1 + h_l * u * mu)  # 7,656 N
+    by_hand = (u * mu * fz + j * a) * p.wheel_radius_m / (p.gear_ratio * p.gear_efficiency)
+    lo, hi = tyres.bounds(np.array([mu]), np.array([v]), np.array([a]))
+    assert hi[0] == pytest.approx(by_hand, rel=1e-12) and 208.9 < by_hand < 209.4
+    static = u * mu * p.mass_kg * g * p.front_axle_share * p.wheel_radius_m / (p.gear_ratio * p.gear_efficiency)
+    assert by_hand < 0.92 * static  # the launch's load transfer takes more than its spin-up adds (230 Nm static)
+    # regenerating at -1 m/s² the load moves onto the front axle, the losses the other way
+    lo, _ = tyres.bounds(np.array([mu]), np.array([v]), np.array([-1.0]))
+    fz_regen = (p.mass_kg * g * p.front_axle_share - h_l * ((j - rot) * -1.0 - resist)) / (1 - h_l * u * mu)
+    assert lo[0] == pytest.approx((-u * mu * fz_regen - j) * p.wheel_radius_m * p.gear_efficiency / p.gear_ratio, rel=1e-12)
+    # a rear-driven car gains load on its driven axle as it launches: the limit rises with a
+    rear = TyreLimit.from_vehicle(load_vehicle_params("compact_150kw"))
+    assert rear.transfer_ratio < 0 < tyres.transfer_ratio
+    assert np.diff(rear.bounds(np.full(2, 0.5), np.zeros(2), np.array([0.0, 2.0]))[1])[0] > 3.0
+    # the acceleration is the backward difference of the speed
+    lo2, hi2 = tyres.bounds_of(np.array([0.7, 0.7]), np.array([v - a * 0.1, v]), 0.1)
+    assert hi2[0] == pytest.approx(by_hand, rel=1e-9)
+    # the compiled free run holds every output within its bounds and feeds back the uncut one
+    # (the cut acts after the network, as traction control after the VCU)
     rng = np.random.default_rng(5)
     net = NetParams(0.0, np.array([0.9, 0.0, 0.0, 1.0]), np.zeros((4, 0)), np.zeros(0), np.zeros(0))
     xu = rng.normal(size=(200, 2))
@@ -148,24 +189,106 @@ def test_the_tyre_limit_by_hand_and_in_the_recursion(tmp_path):
     sim = network.free_run(net, xu, np.array([0.0, 0.0]), (lo, hi))
     hist, ref = [0.0, 0.0], []
     for u in xu:
-        y = min(max(0.9 * hist[0] + u[1], -1.0), 1.5)
-        ref.append(y)
+        y = 0.9 * hist[0] + u[1]
+        ref.append(min(max(y, -1.0), 1.5))
         hist = [y, hist[0]]
     np.testing.assert_allclose(sim, ref, rtol=0, atol=1e-12)
-    # a NARX with the limit, trained on dry + slippery stretches: held at +- k mu, the C the same
-    limit = {TYRE_LIMIT: {"nm_per_friction": 120.0}}
+    assert np.mean((sim == 1.5) | (sim == -1.0)) > 0.2
+    # k-step prediction the same way: its last step cut, the steps before it fed on uncut
+    y_meas = rng.normal(size=202)
+    pred = network.k_step(net, xu, y_meas, 3, (lo, hi))
+    # y(t) = 0.9 y(t-1) + xu[t-2, 1] (window 2), three times from the measured y(t-3)
+    uncut = [0.9 * (0.9 * (0.9 * y_meas[t - 3] + xu[t - 4, 1]) + xu[t - 3, 1]) + xu[t - 2, 1] for t in range(4, 202)]
+    np.testing.assert_allclose(pred[2:], np.clip(uncut, -1.0, 1.5), rtol=0, atol=1e-12)
+    assert np.any(np.abs(np.array(uncut)) > 1.6)
+    # a NARX with the limit, trained on dry + slippery stretches: held at the limit, the C the same
+    limit = {TYRE_LIMIT: _synthetic_tyres().as_dict()}
     model = NarxModel(na=1, nb=[2, 2, 2, 0], nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5,
                       output_limit=limit).fit(_slippery_data(0), _slippery_data(1))
     test = _slippery_data(2, mu_levels=(1.0, 0.1))  # a friction it never saw
     sim = model.simulate(test)
     w = model.window_
-    assert np.all(np.abs(sim[w:]) <= 120.0 * test.u[w:, 3] + 1e-9)
+    lo, hi = (b[w:] for b in _slippery_bounds(test))
+    assert np.all(sim[w:] <= hi + 1e-9) and np.all(sim[w:] >= lo - 1e-9)
+    ice = test.u[w:, 3] == 0.1  # held at its driving bound much of the time there, which moves with a
+    assert np.mean(np.isclose(sim[w:], hi)[ice]) > 0.3 and np.ptp(hi[ice]) > 2.0
     assert model.structure()["output_limit"] == limit and model.get_params()["output_limit"] == limit
     save_model(model, tmp_path / "m", {})
     np.testing.assert_array_equal(load_model(tmp_path / "m").simulate(test), sim)
     c_out = _run_c(model, test, tmp_path, "evt_tyre")
     assert np.max(np.abs(c_out - sim)) < 1e-9
-    with pytest.raises(IdentError, match="output limit needs the channel road_friction"):
+    # the C feeds back the uncut output too: the same model with a strong output feedback
+    strong = copy.deepcopy(model)
+    strong.params_ = dataclasses.replace(model.params_, linear=np.r_[0.8, model.params_.linear[1:]])
+    sim_strong = strong.simulate(test)
+    assert np.max(np.abs(sim_strong - sim)) > 1.0
+    assert np.max(np.abs(_run_c(strong, test, tmp_path / "strong", "evt_tyre") - sim_strong)) < 1e-9
+    # a model file of before the limit read the acceleration (one constant) is refused: train it again
+    with pytest.raises(IdentError, match="expected the keys .*train it again"):
+        NarxModel(na=1, nb=1, nk=0, units=2, output_limit={TYRE_LIMIT: {"nm_per_friction": 120.0}}).get_params()
+    with pytest.raises(IdentError, match="output limit needs the channels road_friction and vx_mps"):
         NarxModel(na=1, nb=1, nk=0, units=2, one_step_iters=2, horizons=(), output_limit=limit).fit(_torque_data(0))
-    with pytest.raises(IdentError, match="nm_per_friction=-1; expected a number > 0"):
-        NarxModel(na=1, nb=1, nk=0, units=2, output_limit={TYRE_LIMIT: {"nm_per_friction": -1}}).get_params()
+    bad = dict(_synthetic_tyres().as_dict(), static_load_n=-1)
+    with pytest.raises(IdentError, match="static_load_n=-1; expected a number > 0"):
+        NarxModel(na=1, nb=1, nk=0, units=2, output_limit={TYRE_LIMIT: bad}).get_params()
+    with pytest.raises(IdentError, match="transfer_ratio=0.9"):
+        NarxModel(na=1, nb=1, nk=0, units=2,
+                  output_limit={TYRE_LIMIT: dict(_synthetic_tyres().as_dict(), transfer_ratio=0.9)}).get_params()
+    with pytest.raises(IdentError, match="expected the keys"):
+        NarxModel(na=1, nb=1, nk=0, units=2, output_limit={TYRE_LIMIT: dict(bad, b=0.1)}).get_params()
+
+
+@pytest.mark.parametrize("vehicle", ["leaf_2011", "compact_150kw"])
+def test_the_tyre_limit_is_the_moment_traction_control_holds(vehicle):
+    """Full pedal from standstill on level roads of each friction and up a 3 % climb on ice: the
+    car's traction control holds the motor moment at the tyres' limit read from the friction,
+    the speed and the acceleration of the sample before (within 0.3 %: the acceleration changes a
+    little over a sample). The climb lowers it, through the acceleration alone."""
+    from ident.derived import TyreLimit
+    from vehicle import RouteProfile, simulate_pedal
+
+    car = load_vehicle_params(vehicle)
+    tyres = TyreLimit.from_vehicle(car)
+    t = np.arange(0.0, 4.0, 0.1)
+    held_mean = {}
+    for mu, grade in ((0.1, 0.0), (0.25, 0.0), (0.5, 0.0), (0.7, 0.0), (0.1, 3.0)):
+        route = RouteProfile(np.array([0.0, 1e5]), np.full(2, grade), np.array([0.0, grade * 1e3]), np.full(2, mu))
+        out = simulate_pedal(t, np.full(t.size, 100.0), vehicle=car, route=route)
+        _, hi = tyres.bounds_of(out["road_friction"], out["vx_mps"], 0.1)
+        tcs = out["tcs_active"][1:] & out["tcs_active"][:-1]  # held over the sample before too
+        assert tcs.sum() > 10, (vehicle, mu, grade)
+        np.testing.assert_allclose(out["torque_nm"][1:][tcs], hi[tcs], rtol=0.003, err_msg=f"{vehicle} mu {mu} grade {grade}")
+        held_mean[mu, grade] = out["torque_nm"][1:][tcs].mean()
+    assert held_mean[0.1, 3.0] < held_mean[0.1, 0.0] - 0.2
+
+
+def test_the_free_run_jacobian_with_an_output_limit_is_the_derivative():
+    """Training's free-run Jacobian with the output held within bounds: zero rows where held, the
+    uncut sensitivity carried on through the feedback (central differences of the recursion)."""
+    import torch
+
+    from ident.training import _free_run, _Layout
+
+    na, n_u, units, horizon, batch = 2, 3, 4, 30, 5
+    lay = _Layout(na + n_u, units)
+    gen = torch.Generator().manual_seed(3)
+    theta = 0.6 * torch.randn(lay.n, generator=gen, dtype=torch.float64)
+    theta[1] = 0.7  # a strong feedback of y(t-1)
+    xu = torch.randn(batch, horizon, n_u, generator=gen, dtype=torch.float64)
+    y0 = torch.randn(batch, na, generator=gen, dtype=torch.float64)
+    ys_free, _ = _free_run(theta, lay, na, xu, y0, False)
+    q_lo, q_hi = (float(torch.quantile(ys_free, q)) for q in (0.2, 0.7))  # held 50 % of the time
+    lo, hi = (torch.full((horizon, batch), q, dtype=torch.float64) for q in (q_lo, q_hi))
+    ys, jac = _free_run(theta, lay, na, xu, y0, True, bounds=(lo, hi))
+    held = (ys_free < lo) | (ys_free > hi)
+    assert 0.2 < held.double().mean() < 0.8
+    torch.testing.assert_close(ys, ys_free.clamp(q_lo, q_hi), rtol=0, atol=1e-12)  # the uncut fed back
+    assert torch.all(jac[held] == 0.0)
+    eps = 1e-6
+    fd = torch.empty_like(jac)
+    for k in range(lay.n):
+        step = torch.zeros(lay.n, dtype=torch.float64)
+        step[k] = eps
+        fd[..., k] = (_free_run(theta + step, lay, na, xu, y0, False, bounds=(lo, hi))[0]
+                      - _free_run(theta - step, lay, na, xu, y0, False, bounds=(lo, hi))[0]) / (2 * eps)
+    torch.testing.assert_close(jac, fd, rtol=1e-5, atol=1e-7)

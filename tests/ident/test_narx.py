@@ -138,8 +138,8 @@ def test_metrics_block_keys(small_narx, narx_data):
 
 
 def test_cost_caps_on_larger_data(narx_data):
-    """batch_rows splits the one-step rows into more batches, window_samples keeps an even spread
-    of the free-run windows, screen_iters gives the starts a short stage and the best one the
+    """batch_rows splits the one-step rows into more batches, window_samples a budget of
+    free-run windows (chosen anew at every check), screen_iters gives the starts a short stage and the best one the
     rest: the same weights for the same seed, and the history says what ran."""
     train, val = narx_data
     kw = dict(na=2, nb=2, nk=1, units=3, one_step_iters=30, horizons=(20, 50), free_run_iters=4,
@@ -158,6 +158,35 @@ def test_cost_caps_on_larger_data(narx_data):
     np.testing.assert_array_equal(capped.params_.hidden_weight, again.params_.hidden_weight)
     w = capped.window_
     assert fit_pct(val.y[w:], capped.simulate(val)[w:]) > 95.0
+
+
+def test_the_free_run_stage_trains_where_the_model_is_worst():
+    """With a budget of windows, half are those where the free run is worst at the current
+    weights, the other half evenly spread over the rest; a window it diverges in is left out."""
+    import torch
+
+    from ident.training import _Layout, _pick_windows
+
+    n_win, horizon, na = 40, 10, 1
+    lay = _Layout(na + 1, 0)
+    theta = torch.tensor([0.0, 0.5, 1.0], dtype=torch.float64)  # y(t) = 0.5 y(t-1) + u(t)
+    gen = torch.Generator().manual_seed(0)
+    xu = torch.randn(n_win, horizon, 1, generator=gen, dtype=torch.float64)
+    y0 = torch.zeros(n_win, na, dtype=torch.float64)
+    target = torch.zeros(n_win, horizon, dtype=torch.float64)
+    target[7] += 30.0
+    target[23] -= 20.0
+    xu[31, 4, 0] = float("nan")  # the free run of window 31 is not finite
+    wins = (xu, y0, target, torch.ones(n_win, horizon, dtype=torch.float64), None)
+    picked = _pick_windows(theta, lay, na, wins, 100)  # 10 windows
+    chosen = [int(torch.nonzero((xu[:, :, 0] == row[:, 0]).all(dim=1))[0]) for row in picked[0]]
+    assert len(chosen) == 10 and len(set(chosen)) == 10 and chosen == sorted(chosen)
+    assert {7, 23} <= set(chosen) and 31 not in chosen
+    torch.testing.assert_close(picked[2][chosen.index(7)], target[7])
+    assert _pick_windows(theta, lay, na, wins, None) is wins  # no budget: every window
+    assert _pick_windows(theta, lay, na, wins, 400) is wins
+    again = _pick_windows(theta, lay, na, wins, 100)
+    assert all(torch.equal(a, b) for a, b in zip(picked[:4], again[:4]))
 
 
 def test_stretches_of_one_dataset_count_once_in_the_selection_fit(narx_data):

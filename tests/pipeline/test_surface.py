@@ -216,7 +216,11 @@ def test_coverage_per_surface_and_a_model_with_friction_as_input(snow_runs, tmp_
     # the friction feeds the tyres' limit only, no regressor of the network
     assert metrics["structure"]["narx"]["nb"][-1] == 0 and np.isfinite(metrics["narx"]["train"]["fit_sim_pct"])
     # with the road's friction the model holds its output at the tyres' limit (the car of the data)
-    assert metrics["structure"]["narx"]["output_limit"]["tyre_limit_nm"]["nm_per_friction"] == pytest.approx(337.6, abs=0.1)
+    from ident.derived import TyreLimit
+
+    tyres = TyreLimit(**metrics["structure"]["narx"]["output_limit"]["tyre_limit_nm"])
+    assert tyres.transfer_ratio == pytest.approx(0.55 / 2.70) and tyres.friction_use == 0.95  # the front-driven Leaf
+    assert tyres.bounds([0.25], [0.0], [1.2])[1][0] == pytest.approx(81.0, abs=0.5)  # a launch on snow
     assert metrics["structure"]["linear"]["output_limit"] is None
     # the two laps of one scenario and seed are told apart by their surface
     assert {k for k in metrics["narx"] if k.startswith("train:")} == {"train:small_loop/seed=1",
