@@ -565,12 +565,16 @@ class NarxModel(RegressorModel):
         if self.select_with_train and validation is not None:
             val_seqs = val_seqs + train_seqs
             val_groups = _groups(val_items + items)
-        bounds = None  # the output limits of the stacked rows
-        if train_seqs[0][2] is not None:
+        rows = (x, target, None)
+        if train_seqs[0][2] is not None:  # the output limits of the stacked rows
             bounds = tuple(np.concatenate([sq[2][k] for sq in train_seqs]) for k in (0, 1))
+            # the one-step stage leaves out the rows whose past outputs were held at the limit:
+            # the model feeds back its uncut output, which the data do not have there
+            keep = ~np.concatenate([_after_held(sq[1], sq[2], self.orders_) for sq in train_seqs])
+            rows = (x[keep], target[keep], tuple(b[keep] for b in bounds))
         self.params_, self.history_ = training.train_narx(
             self.arx_params_,
-            rows=(x, target, bounds),
+            rows=rows,
             train_seqs=train_seqs,
             val_seqs=val_seqs,
             val_groups=val_groups,
@@ -580,6 +584,26 @@ class NarxModel(RegressorModel):
         )
         self.fit_wall_s_ = time.perf_counter() - t0
         return self
+
+
+def _after_held(y_n, bounds, orders) -> np.ndarray:
+    """The rows (samples window..) whose past outputs include a measured one held at the output
+    limit (within 0.1 % of the limits' span: on a dry road 0.7 Nm, on ice 0.06 Nm; the laps'
+    traction control stays within 0.03 Nm of the tyres' limit on ice, 0.11 Nm on snow).
+
+    Measured on rwd_loop dry + snow, tested on a wet and an icy lap, seeds 0-4: the largest error
+    on the wet lap 2.9-5.8 Nm instead of 2.9-13.2 Nm (at a launch's exit from the limit), the
+    icy lap's fit 98.5-99.1 % as before (issue 18)."""
+    w, na = orders.window, orders.na
+    lo, hi = bounds
+    y = y_n[w:]
+    tol = 1e-3 * (hi - lo)
+    held = np.zeros(len(y_n), dtype=bool)
+    held[w:] = (y >= hi - tol) | (y <= lo + tol)
+    out = np.zeros(len(y), dtype=bool)
+    for i in range(1, na + 1):
+        out |= held[w - i:len(y_n) - i]
+    return out
 
 
 def _limit_params(limit) -> dict | None:

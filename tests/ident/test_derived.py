@@ -292,3 +292,17 @@ def test_the_free_run_jacobian_with_an_output_limit_is_the_derivative():
         fd[..., k] = (_free_run(theta + step, lay, na, xu, y0, False, bounds=(lo, hi))[0]
                       - _free_run(theta - step, lay, na, xu, y0, False, bounds=(lo, hi))[0]) / (2 * eps)
     torch.testing.assert_close(jac, fd, rtol=1e-5, atol=1e-7)
+
+
+def test_the_one_step_stage_leaves_out_rows_after_a_held_output():
+    """Rows whose past outputs (na of them) include one held at the limit are left out of the
+    one-step stage: the model feeds back its uncut output, which measured data do not have there."""
+    from ident.models import _after_held
+    from ident.regressors import Orders
+
+    orders = Orders.from_spec(2, 1, 0, 1)  # na 2: window 2
+    y = np.array([0.0, 0.5, 0.2, 1.0, 1.0, 0.3, 0.1, 0.2, 0.0, -0.99999, 0.4, 0.4])
+    lo, hi = np.full(10, -1.0), np.full(10, 1.0)  # the bounds of samples 2..11
+    rows = _after_held(y, (lo, hi), orders)  # rows of samples 2..11
+    # held: samples 3, 4 (at hi) and 9 (within 0.1 % of the span of lo); rows 4, 5, 6 and 10, 11 follow
+    np.testing.assert_array_equal(np.flatnonzero(rows) + 2, [4, 5, 6, 10, 11])
