@@ -172,23 +172,24 @@ class TyreLimit:
 
     @classmethod
     def from_vehicle(cls, params) -> "TyreLimit":
-        """From a `vehicle.VehicleParams` (or the dict of its fields, as dataset metadata hold it)."""
+        """From a `vehicle.VehicleParams` (or the dict of its fields, as dataset metadata hold it),
+        through the car model's own constants (`vehicle.physics.kernel_vehicle`)."""
         from vehicle import vehicle_params_from_dict
-        from vehicle.constants import GRAVITY_MPS2
+        from vehicle.physics import kernel_vehicle
 
         p = vehicle_params_from_dict(dict(params), "dataset metadata vehicle") if isinstance(params, dict) else params
-        front = p.driven_axle == "front"
-        share = p.front_axle_share if front else 1.0 - p.front_axle_share
-        ratio = p.cg_height_m / p.wheelbase_m
-        return cls(friction_use=float(p.vcu_tcs_friction_use * p.tyre_friction_coef),
-                   static_load_n=float(p.mass_kg * GRAVITY_MPS2 * share),
-                   transfer_ratio=float(ratio if front else -ratio),
-                   driven_inertia_kg=float(p.driven_inertia_kg_m2 / p.wheel_radius_m ** 2),
-                   rotating_mass_kg=float(p.mass_equivalent_kg - p.mass_kg),
-                   rolling_force_n=float(p.mass_kg * GRAVITY_MPS2 * p.rolling_resist_coef),
-                   aero_n_per_mps2=float(0.5 * p.air_density_kg_per_m3 * p.drag_coef * p.frontal_area_m2),
-                   wheel_radius_m=float(p.wheel_radius_m), gear_ratio=float(p.gear_ratio),
-                   gear_efficiency=float(p.gear_efficiency))
+        kv = kernel_vehicle(p)
+        weight_n = kv.mass_kg * kv.gravity_mps2
+        return cls(friction_use=float(kv.tcs_friction_use * kv.tyre_friction_coef),
+                   static_load_n=float(weight_n * kv.driven_static_share),
+                   # the kernel's transfer_sign is + where accelerating loads the driven axle (rear-driven)
+                   transfer_ratio=float(-kv.transfer_sign * kv.cg_height_m / kv.wheelbase_m),
+                   driven_inertia_kg=float(kv.driven_inertia_kg_m2 / kv.wheel_radius_m ** 2),
+                   rotating_mass_kg=float(kv.mass_equivalent_kg - kv.mass_kg),
+                   rolling_force_n=float(weight_n * kv.rolling_resist_coef),
+                   aero_n_per_mps2=float(kv.aero_n_per_mps2),
+                   wheel_radius_m=float(kv.wheel_radius_m), gear_ratio=float(kv.gear_ratio),
+                   gear_efficiency=float(kv.gear_efficiency))
 
     def bounds(self, friction, vx_mps, accel_mps2) -> tuple[np.ndarray, np.ndarray]:
         """(lowest, highest) motor moment in Nm at these frictions, speeds and accelerations."""

@@ -205,10 +205,9 @@ def _pick_windows(theta, lay: "_Layout", na: int, wins, max_samples: int | None)
     max_windows = max(1, int(max_samples) // horizon) if max_samples else n
     if n <= max_windows:
         return wins
-    with torch.no_grad():
-        bounds = None if wins[4] is None else tuple(b.T.contiguous() for b in wins[4])
-        y, _ = _free_run(theta, lay, na, wins[0], wins[1], False, None, bounds)
-        err = (((y.T - wins[2]) * wins[3]) ** 2).sum(dim=1).numpy()
+    bounds = None if wins[4] is None else tuple(b.T.contiguous() for b in wins[4])
+    y, _ = _free_run(theta, lay, na, wins[0], wins[1], False, None, bounds)
+    err = (((y.T - wins[2]) * wins[3]) ** 2).sum(dim=1).numpy()
     finite = np.flatnonzero(np.isfinite(err))  # a window the model diverges in gives LM no step
     worst = finite[np.argsort(-err[finite], kind="stable")[: max_windows // 2]]
     rest = np.setdiff1d(finite, worst)

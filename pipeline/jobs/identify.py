@@ -393,7 +393,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
                 "structure": {key: m.structure() for key, m in models.items()},
                 "datasets": provenance["datasets"],
                 "best_check": narx.history_.get("best"),
-            "inputs_note": inputs_note,
+                "inputs_note": inputs_note,
                 "figures": figures,
             }
             write_json(tmp / "metrics.json", _clean(doc))
