@@ -345,14 +345,21 @@ def cmd_batch(args) -> int:
 def cmd_realism(args) -> int:
     from pipeline.realism.files import realism_job
 
-    result = realism_job(args.files, args.out, overwrite=args.overwrite)
+    result = realism_job(args.files, args.out, against=args.against, overwrite=args.overwrite)
     if args.out:
         print(f"wrote {Path(args.out) / 'realism.json'} and {', '.join(result['figures'])}")
+    against = result.get("against")
     for name, block in result["realism"].items():
         dyn = block["dynamics"]
         bins = ", ".join(f"{b} {'valid' if dyn[b]['valid'] else 'invalid'}" for b in ("urban", "rural", "motorway"))
         print(f"  {name}: RDE trip {'valid' if block['trip']['valid'] else 'invalid'}; dynamics {bins}; "
               f"steady {block['human']['steady_share_pct']} % of the moving time")
+        if against:
+            s, d = against["summary"][name], against["safd_distance"][name]
+            outside = ", ".join(s["outside_range"]) or "none"
+            print(f"    against {len(against['logs'])} logs: {s['within_range']} of {s['judged']} figures within their "
+                  f"range (outside: {outside}), {s['within_iqr']} of {s['median_targets']} medians within the IQR; "
+                  f"SAFD distance {d['all']} (logs' halves {against['noise_floor']['halves']['all']})")
     return 0
 
 
@@ -634,7 +641,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("realism", help="EU RDE trip and dynamics figures and human-likeness of traces")
     p.add_argument("files", nargs="+", metavar="FILE", help="dataset.parquet, trace.parquet or drive-cycle CSV")
-    p.add_argument("--out", default=None, help="folder for realism.json and safd.png (default: print only)")
+    p.add_argument("--against", nargs="+", metavar="LOGS", default=None,
+                   help="measured logs to judge the files against (datasets of evtorque log import: files, "
+                        "folders or quoted globs): each figure beside the logs' spread, SAFD distances and the "
+                        "logs' noise floor")
+    p.add_argument("--out", default=None, help="folder for realism.json, safd.png and against.png (default: print only)")
     _overwrite_option(p)
     p.set_defaults(func=cmd_realism)
 

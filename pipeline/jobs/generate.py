@@ -73,7 +73,9 @@ def _realism(df) -> dict | None:
         return None
     return realism_figures(t, df["vx_mps"].to_numpy(dtype=float),
                            elevation_m=df["elevation_m"].to_numpy(dtype=float),
-                           speed_limit_mps=df["speed_limit_mps"].to_numpy(dtype=float))
+                           speed_limit_mps=df["speed_limit_mps"].to_numpy(dtype=float),
+                           pedal_pct=df["pedal_pct"].to_numpy(dtype=float),
+                           torque_nm=df["torque_nm"].to_numpy(dtype=float))
 
 
 def _warm_vehicle(params) -> None:

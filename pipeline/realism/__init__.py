@@ -6,7 +6,9 @@ data, central-difference acceleration, speed bins urban <= 60 < rural <= 90 < mo
 
 Modules: ``grid`` (1 Hz grid, acceleration, bins), ``rde`` (trip and dynamics figures),
 ``human`` (human-likeness figures), ``files`` (reading files, the ``realism`` job),
-``plots`` (speed-acceleration frequency distribution).
+``pedal`` (how the foot moves: pedal and torque figures on the data's own step), ``against``
+(figures beside measured logs' spread, SAFD distances and the logs' noise floor), ``plots``
+(speed-acceleration frequency distribution and the comparison with logs).
 """
 
 from __future__ import annotations
@@ -20,12 +22,14 @@ from pipeline.realism.grid import (
     speed_bin_masks,
 )
 from pipeline.realism.human import human_figures
+from pipeline.realism.pedal import pedal_figures
 from pipeline.realism.rde import dynamics_figures, trip_figures
 
 __all__ = ["realism_figures"]
 
 
-def realism_figures(t_s, speed_mps, *, elevation_m=None, speed_limit_mps=None, segment=None) -> dict:
+def realism_figures(t_s, speed_mps, *, elevation_m=None, speed_limit_mps=None, segment=None,
+                    pedal_pct=None, torque_nm=None) -> dict:
     """RDE trip and dynamics figures and human-likeness figures of a speed trace.
 
     The trace is first resampled to 1 Hz (linear interpolation onto t0, t0 + 1 s, ...), then
@@ -46,11 +50,15 @@ def realism_figures(t_s, speed_mps, *, elevation_m=None, speed_limit_mps=None, s
         Stretches of a log with cuts between them (``segment`` column): each is resampled and
         differentiated on its own, then the seconds of all are taken together; nothing is
         interpolated across a cut.
+    pedal_pct, torque_nm : arrays of shape (n_samples,), % and Nm, optional
+        Accelerator pedal and motor torque: the ``pedal`` block, on the trace's own time step
+        (:func:`pipeline.realism.pedal.pedal_figures`); without a pedal it is None.
 
     Returns
     -------
     dict
-        ``{"trip": ..., "dynamics": {"urban", "rural", "motorway"}, "human": ...}``, JSON-ready:
+        ``{"trip": ..., "dynamics": {"urban", "rural", "motorway"}, "human": ..., "pedal": ...}``,
+        JSON-ready:
         floats rounded, None where undefined, never NaN. See
         :func:`pipeline.realism.rde.trip_figures`, :func:`pipeline.realism.rde.bin_dynamics`
         and :func:`pipeline.realism.human.human_figures`.
@@ -67,9 +75,13 @@ def realism_figures(t_s, speed_mps, *, elevation_m=None, speed_limit_mps=None, s
     limit = _joined(t_s, speed_limit_mps, "speed_limit_mps", pieces)
     a = np.concatenate([acceleration_mps2(resample_1hz(t_s[p], speed_mps[p])[1]) for p in pieces])
     masks = speed_bin_masks(v)
+    pedal = None
+    if pedal_pct is not None:
+        pedal = pedal_figures(t_s, speed_mps, pedal_pct, torque_nm=torque_nm, segment=segment)
     return {"trip": trip_figures(v, masks, z),
             "dynamics": dynamics_figures(v, a, masks),
-            "human": human_figures(v, a, limit)}
+            "human": human_figures(v, a, limit),
+            "pedal": pedal}
 
 
 def _pieces(segment, shape) -> list[slice]:

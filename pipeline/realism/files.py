@@ -19,7 +19,8 @@ from pipeline.realism import realism_figures
 MIN_DURATION_S = 60.0
 # speed, elevation and limit columns of the two Parquet kinds (time is t_s in both)
 _PARQUET_KINDS = {
-    "dataset": {"speed": "vx_mps", "elevation": "elevation_m", "limit": "speed_limit_mps"},
+    "dataset": {"speed": "vx_mps", "elevation": "elevation_m", "limit": "speed_limit_mps",
+                "pedal": "pedal_pct", "torque": "torque_nm"},
     "trace": {"speed": "speed_mps", "elevation": "z_m", "limit": "speed_limit_mps"},
 }
 _EXPECTED = "expected a dataset.parquet, a trace.parquet or a drive-cycle CSV"
@@ -39,6 +40,8 @@ class SpeedTrace:
     elevation_m, speed_limit_mps : ndarray of shape (n_samples,) or None, m and m/s
     segment : ndarray of shape (n_samples,) or None
         The stretches of a measured log (time holes between them are never interpolated).
+    pedal_pct, torque_nm : ndarray of shape (n_samples,) or None, % and Nm
+        Accelerator pedal and motor torque of a dataset (None for traces and cycles).
     """
 
     name: str
@@ -48,6 +51,14 @@ class SpeedTrace:
     elevation_m: np.ndarray | None = None
     speed_limit_mps: np.ndarray | None = None
     segment: np.ndarray | None = None
+    pedal_pct: np.ndarray | None = None
+    torque_nm: np.ndarray | None = None
+
+    def figures(self) -> dict:
+        """Its realism figures (:func:`pipeline.realism.realism_figures`)."""
+        return realism_figures(self.t_s, self.speed_mps, elevation_m=self.elevation_m,
+                               speed_limit_mps=self.speed_limit_mps, segment=self.segment,
+                               pedal_pct=self.pedal_pct, torque_nm=self.torque_nm)
 
 
 def read_speed_trace(path) -> SpeedTrace:
@@ -74,13 +85,11 @@ def read_speed_trace(path) -> SpeedTrace:
 
 def realism_of_file(path) -> dict:
     """The ``realism`` block (trip, dynamics, human) of one file; see :func:`realism_figures`."""
-    trace = read_speed_trace(path)
-    return realism_figures(trace.t_s, trace.speed_mps, elevation_m=trace.elevation_m,
-                           speed_limit_mps=trace.speed_limit_mps, segment=trace.segment)
+    return read_speed_trace(path).figures()
 
 
-def realism_job(paths, out_dir=None, *, overwrite: bool = False) -> dict:
-    """Realism figures of every file; with ``out_dir``, write realism.json and safd.png.
+def realism_job(paths, out_dir=None, *, against=None, overwrite: bool = False) -> dict:
+    """Realism figures of every file; with ``out_dir``, write realism.json and the figures.
 
     Parameters
     ----------
@@ -89,46 +98,87 @@ def realism_job(paths, out_dir=None, *, overwrite: bool = False) -> dict:
     out_dir : str or Path, optional
         Output folder; created if needed, written through a staging folder. New, empty or an
         earlier realism output (replaced as a whole); any other folder only with `overwrite`.
+    against : sequence of str or Path, optional
+        Measured logs (datasets of ``evtorque log import``: files, folders or globs) to judge
+        the files against (:mod:`pipeline.realism.against`): the ``against`` block, and
+        against.png with `out_dir`.
 
     Returns
     -------
     dict
         ``files`` (list of ``{"name", "path"}``; with `out_dir` the paths are relative to it),
-        ``realism`` (name -> trip / dynamics /
-        human), ``figures`` (file names written, empty without ``out_dir``). Names are unique
-        (a repeated name gets ``-2``, ``-3``, ...). The same dict is realism.json.
+        ``realism`` (name -> trip / dynamics / human / pedal), ``figures`` (file names written,
+        empty without ``out_dir``); with `against` also ``against``: ``logs`` (names and paths),
+        ``log_figures`` (each log's realism), ``spread`` (each judged figure over the logs),
+        ``judged`` (file -> figure -> value, within_range, within_iqr), ``summary`` (file ->
+        counts and the figures outside), ``safd_distance`` (file -> Hellinger distances to the
+        pooled logs) and ``noise_floor`` (the logs' distances among themselves). Names are
+        unique (a repeated name gets ``-2``, ``-3``, ...). The same dict is realism.json.
 
     Raises
     ------
     InputError
-        No files, or a bad file (see :func:`read_speed_trace`); nothing is written.
+        No files, or a bad file (see :func:`read_speed_trace`), a log that is also a file;
+        nothing is written.
     """
     paths = [Path(p) for p in paths]
     if not paths:
         raise InputError("paths: no files given; " + _EXPECTED)
+    log_paths = []
+    if against is not None:
+        from pipeline.dataset.io import dataset_paths
+
+        log_paths = dataset_paths(against, what="logs of --against (datasets of evtorque log import)")
+        both = sorted({p.resolve() for p in paths} & {p.resolve() for p in log_paths})
+        if both:
+            raise InputError(f"{both[0]}: given both as a FILE and as a log of --against; expected the logs "
+                             "apart from the files they judge")
     if out_dir is not None:
         from pipeline.outputs import check_output_dir
 
-        check_output_dir(out_dir, "realism", overwrite=overwrite, inputs=paths)
+        check_output_dir(out_dir, "realism", overwrite=overwrite, inputs=paths + log_paths)
     traces = _unique_names([read_speed_trace(p) for p in paths])
+    logs = _unique_names([read_speed_trace(p) for p in log_paths])
     result = {
         "files": [{"name": tr.name, "path": str(tr.path)} for tr in traces],
-        "realism": {tr.name: realism_figures(tr.t_s, tr.speed_mps, elevation_m=tr.elevation_m,
-                                             speed_limit_mps=tr.speed_limit_mps, segment=tr.segment)
-                    for tr in traces},
+        "realism": {tr.name: tr.figures() for tr in traces},
         "figures": [],
     }
+    if logs:
+        result["against"] = _against(traces, logs, result["realism"])
     if out_dir is not None:
         from pipeline.outputs import relative_path, staged_output, write_json
-        from pipeline.realism.plots import safd_figure
+        from pipeline.realism.plots import against_figure, safd_figure
 
-        for item in result["files"]:  # realism.json: where the files are, relative to its folder
-            item["path"] = relative_path(item["path"], out_dir)
-        with staged_output(out_dir, "realism", overwrite=overwrite, inputs=paths) as stage:
-            figure = safd_figure([(tr.name, tr.t_s, tr.speed_mps) for tr in traces], stage)
-            result["figures"] = [figure.name]
+        for item in result["files"] + result.get("against", {}).get("logs", []):
+            item["path"] = relative_path(item["path"], out_dir)  # where the files are, relative to realism.json
+        with staged_output(out_dir, "realism", overwrite=overwrite, inputs=paths + log_paths) as stage:
+            figures = [safd_figure([(tr.name, tr.t_s, tr.speed_mps) for tr in traces], stage)]
+            if logs:
+                figures.append(against_figure(traces, logs, result["against"], stage))
+            result["figures"] = [f.name for f in figures]
             write_json(stage / "realism.json", result)
     return result
+
+
+def _against(traces, logs, realism) -> dict:
+    from pipeline.realism.against import MovingSeconds, judge, log_spread, noise_floor, safd_distance, summarise_judgement
+
+    log_figures = {log.name: log.figures() for log in logs}
+    spread = log_spread(log_figures)
+    log_seconds = {log.name: MovingSeconds.of_trace(log.t_s, log.speed_mps, log.segment) for log in logs}
+    pooled = MovingSeconds.pooled(log_seconds.values())
+    judged = {tr.name: judge(realism[tr.name], spread) for tr in traces}
+    return {
+        "logs": [{"name": log.name, "path": str(log.path)} for log in logs],
+        "log_figures": log_figures,
+        "spread": spread,
+        "judged": judged,
+        "summary": {name: summarise_judgement(j) for name, j in judged.items()},
+        "safd_distance": {tr.name: safd_distance(MovingSeconds.of_trace(tr.t_s, tr.speed_mps, tr.segment), pooled)
+                          for tr in traces},
+        "noise_floor": noise_floor(log_seconds),
+    }
 
 
 # ---- readers --------------------------------------------------------------------------------
@@ -177,7 +227,7 @@ def _read_parquet(path: Path) -> SpeedTrace:
     check_table(path, table, meta, schema.names)  # its content hashes (pipeline.integrity)
 
     def column(name):
-        if name not in names:
+        if name is None or name not in names:
             return None
         field = table.schema.field(name)
         if not (pa.types.is_integer(field.type) or pa.types.is_floating(field.type)):
@@ -187,7 +237,8 @@ def _read_parquet(path: Path) -> SpeedTrace:
 
     return SpeedTrace(name=meta.get("source") or path.stem, path=path, t_s=column("t_s"),
                       speed_mps=column(cols["speed"]), elevation_m=column(cols["elevation"]),
-                      speed_limit_mps=column(cols["limit"]), segment=column("segment"))
+                      speed_limit_mps=column(cols["limit"]), segment=column("segment"),
+                      pedal_pct=column(cols.get("pedal")), torque_nm=column(cols.get("torque")))
 
 
 def _check(trace: SpeedTrace) -> None:
@@ -215,6 +266,11 @@ def _check(trace: SpeedTrace) -> None:
     if bad.any():
         raise InputError(f"{path}: speed: {int(bad.sum())} values are NaN (first at "
                          f"t_s={t[np.argmax(bad)]:g}); expected finite speeds in m/s")
+    for name, values in (("pedal_pct", trace.pedal_pct), ("torque_nm", trace.torque_nm)):
+        bad = None if values is None else ~np.isfinite(values)
+        if bad is not None and bad.any():
+            raise InputError(f"{path}: {name}: {int(bad.sum())} values are NaN (first at t_s={t[np.argmax(bad)]:g}); "
+                             "expected finite values (a log's bad stretches are cut by evtorque log import)")
     if t[-1] - t[0] < MIN_DURATION_S:
         raise InputError(f"{path}: {t[-1] - t[0]:g} s of data; expected at least "
                          f"{MIN_DURATION_S:g} s")

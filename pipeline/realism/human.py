@@ -18,23 +18,36 @@ IDLE_MAX_KMH = 1.0         # standstill, as the RDE stop (v < 1 km/h)
 OVER_LIMIT_FACTOR = 1.1    # "above the limit" = more than 10 % above it
 
 
-def count_stops(speed_mps: np.ndarray) -> int:
-    """Number of stops in a 1 Hz speed trace.
+def stop_durations_s(speed_mps: np.ndarray) -> np.ndarray:
+    """Durations of the stops of a 1 Hz speed trace, s (1 s per point).
 
     A stop is a run of seconds with v < 1 km/h (at least one, i.e. >= 1 s) that follows moving:
     since the previous stop (or the trip start) the speed has been above 2 m/s. A standstill
-    at the start, and a flicker around 1 km/h without moving in between, count no stop.
+    at the start, and a flicker around 1 km/h without moving in between, count no stop. A stop
+    lasts as long as its run of idle seconds; a stop still under way at the end counts as long as
+    it was seen.
     """
     idle = np.asarray(speed_mps) * KMH_PER_MPS < IDLE_MAX_KMH
     moving = np.asarray(speed_mps) > MOVING_MIN_MPS
-    stops, has_moved = 0, False
+    durations, has_moved, run = [], False, 0
     for i in range(idle.size):
         if moving[i]:
             has_moved = True
+        if idle[i] and run:
+            run += 1
         elif idle[i] and has_moved and (i == 0 or not idle[i - 1]):
-            stops += 1
-            has_moved = False
-    return stops
+            run, has_moved = 1, False
+        elif run:
+            durations.append(run)
+            run = 0
+    if run:
+        durations.append(run)
+    return np.asarray(durations, dtype=float)
+
+
+def count_stops(speed_mps: np.ndarray) -> int:
+    """Number of stops in a 1 Hz speed trace (see :func:`stop_durations_s`)."""
+    return int(stop_durations_s(speed_mps).size)
 
 
 def human_figures(speed_mps: np.ndarray, accel_mps2: np.ndarray,
@@ -52,7 +65,7 @@ def human_figures(speed_mps: np.ndarray, accel_mps2: np.ndarray,
     dict
         ``steady_share_pct`` (moving time, v > 2 m/s, with |a| < 0.05 m/s²),
         ``accel_std_mps2`` (over moving time), ``accel_min_mps2``, ``accel_max_mps2``,
-        ``stops_per_km``, ``idle_share_pct`` (time with v < 1 km/h),
+        ``stops_per_km``, ``stop_median_s`` (median duration of the stops), ``idle_share_pct`` (time with v < 1 km/h),
         ``above_limit_share_pct`` (moving time with a limit at which v > 1.1 * limit; None
         without a limit, as for drive cycles). None where a figure has no data.
     """
@@ -61,13 +74,15 @@ def human_figures(speed_mps: np.ndarray, accel_mps2: np.ndarray,
     moving = v > MOVING_MIN_MPS
     n_moving = int(moving.sum())
     distance_km = float(np.sum(v)) / 1000.0  # 1 s per point
+    stops = stop_durations_s(v)
     steady = 100.0 * float(np.mean(np.abs(a[moving]) < STEADY_MAX_MPS2)) if n_moving else None
     return {
         "steady_share_pct": json_number(steady, 2),
         "accel_std_mps2": json_number(np.std(a[moving]) if n_moving else None, 4),
         "accel_min_mps2": json_number(np.min(a), 3),
         "accel_max_mps2": json_number(np.max(a), 3),
-        "stops_per_km": json_number(count_stops(v) / distance_km if distance_km > 0 else None, 3),
+        "stops_per_km": json_number(stops.size / distance_km if distance_km > 0 else None, 3),
+        "stop_median_s": json_number(np.median(stops) if stops.size else None, 1),
         "idle_share_pct": json_number(100.0 * np.mean(v * KMH_PER_MPS < IDLE_MAX_KMH), 2),
         "above_limit_share_pct": json_number(_above_limit_pct(v, moving, speed_limit_mps), 2),
     }

@@ -116,3 +116,97 @@ def safd_figure(datasets, out_dir) -> Path:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def against_figure(traces, logs, against: dict, out_dir) -> Path:
+    """Write against.png: each judged figure of the files beside the logs' spread, the pedal-rate
+    distributions and the acceleration distributions (with their SAFD distances).
+
+    Parameters
+    ----------
+    traces, logs : sequences of :class:`pipeline.realism.files.SpeedTrace`
+    against : dict
+        The ``against`` block of :func:`pipeline.realism.files.realism_job`.
+    out_dir : str or Path
+
+    Returns
+    -------
+    Path
+        ``out_dir / "against.png"``.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from pipeline.realism.against import SAFD_ACCEL_EDGES_MPS2, MovingSeconds
+    from pipeline.realism.pedal import pedal_rates
+
+    spread, judged = against["spread"], against["judged"]
+    names = [n for n, s in spread.items() if s["min"] is not None]
+    colours = [f"C{i % 10}" for i in range(len(traces))]
+    fig = Figure(figsize=(13.0, max(6.0, 0.42 * len(names) + 1.5)))
+    FigureCanvasAgg(fig)
+    grid = fig.add_gridspec(2, 2, width_ratios=[1.25, 1.0])
+    ax = fig.add_subplot(grid[:, 0])
+    for row, name in enumerate(names):
+        s = spread[name]
+        width = (s["max"] - s["min"]) or 1.0
+
+        def x(value):
+            return float(np.clip((value - s["min"]) / width, -0.45, 1.45))
+
+        y = len(names) - 1 - row
+        ax.plot([0, 1], [y, y], color="0.8", lw=6, solid_capstyle="butt")
+        ax.plot([x(s["q25"]), x(s["q75"])], [y, y], color="0.5", lw=6, solid_capstyle="butt")
+        ax.plot([x(s["median"])], [y], "|", color="k", ms=14, mew=2)
+        for colour, tr in zip(colours, traces):
+            value = judged[tr.name][name]["value"]
+            if value is not None:
+                ax.plot([x(value)], [y], "o", color=colour, ms=7, mec="k")
+        ax.text(1.5, y, f"{s['min']:.3g} | {s['median']:.3g} | {s['max']:.3g}", va="center", fontsize=7.5)
+    ax.set_yticks(range(len(names)))
+    ax.set_yticklabels([f"{spread[n]['label']} ({spread[n]['unit']})" for n in reversed(names)], fontsize=8)
+    ax.set_xlim(-0.5, 2.0)
+    ax.set_xticks([0, 0.5, 1])
+    ax.set_xticklabels(["logs' min", "", "logs' max"], fontsize=8)
+    ax.set_title(f"figures beside {len(logs)} logs: range (light), IQR (dark), median (|); "
+                 "numbers: min | median | max", fontsize=9)
+    ax.grid(axis="x", alpha=0.3)
+
+    ax_rate = fig.add_subplot(grid[0, 1])
+    log_rates = np.concatenate([pedal_rates(lg.t_s, lg.speed_mps, lg.pedal_pct, lg.segment)
+                                for lg in logs if lg.pedal_pct is not None] or [np.zeros(0)])
+    for label, rates, colour in [("logs", log_rates, "k")] + [
+            (tr.name, pedal_rates(tr.t_s, tr.speed_mps, tr.pedal_pct, tr.segment), c)
+            for tr, c in zip(traces, colours) if tr.pedal_pct is not None]:
+        if rates.size:
+            r = np.sort(np.maximum(rates, 1e-2))
+            ax_rate.plot(r, np.arange(1, r.size + 1) / r.size, color=colour, label=label,
+                         lw=2.5 if label == "logs" else 1.5)
+    ax_rate.set_xscale("log")
+    ax_rate.set_xlabel("pedal rate |p(t + 0.5 s) - p(t)| / 0.5 s (%/s), moving (0.01 = held)")
+    ax_rate.set_ylabel("share of moving time")
+    ax_rate.grid(alpha=0.3)
+    ax_rate.legend(fontsize=7)
+
+    ax_acc = fig.add_subplot(grid[1, 1])
+    floor = against["noise_floor"]["halves"]["all"]
+    centres = 0.5 * (SAFD_ACCEL_EDGES_MPS2[1:] + SAFD_ACCEL_EDGES_MPS2[:-1])
+    pooled = MovingSeconds.pooled(MovingSeconds.of_trace(lg.t_s, lg.speed_mps, lg.segment) for lg in logs)
+    parts = [("logs", pooled, "k", None)] + [
+        (tr.name, MovingSeconds.of_trace(tr.t_s, tr.speed_mps, tr.segment), c,
+         against["safd_distance"][tr.name]["all"]) for tr, c in zip(traces, colours)]
+    for label, ms, colour, dist in parts:
+        counts = ms.histogram().sum(axis=0)
+        if counts.sum() > 0:
+            text = label if dist is None else f"{label} (SAFD distance {dist:.3f})"
+            ax_acc.step(centres, 100.0 * counts / counts.sum(), where="mid", color=colour, label=text,
+                        lw=2.5 if dist is None else 1.5)
+    ax_acc.set_xlabel("acceleration (m/s², 1 Hz, moving)")
+    ax_acc.set_ylabel("share of moving time (%)")
+    ax_acc.set_title(f"logs' noise floor: distance between two halves {floor}", fontsize=9)
+    ax_acc.grid(alpha=0.3)
+    ax_acc.legend(fontsize=7)
+    fig.tight_layout()
+    path = Path(out_dir) / "against.png"
+    fig.savefig(path, dpi=100)
+    return path

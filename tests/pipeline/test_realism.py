@@ -204,7 +204,8 @@ def test_realism_job_writes_json_and_safd(tmp_path):
     assert data == json.loads(json.dumps(result))
     assert set(data) == {"files", "realism", "figures"}
     assert data["files"] == [{"name": "demo_lap", "path": "../dataset.parquet"}]  # relative to out
-    assert set(data["realism"]["demo_lap"]) == {"trip", "dynamics", "human"}
+    assert set(data["realism"]["demo_lap"]) == {"trip", "dynamics", "human", "pedal"}
+    assert data["realism"]["demo_lap"]["pedal"] is None  # no pedal column
     assert set(data["realism"]["demo_lap"]["dynamics"]) == {"urban", "rural", "motorway"}
     assert (out / "safd.png").stat().st_size > 0 and data["figures"] == ["safd.png"]
     assert not list(out.glob(".staging-*"))
