@@ -178,6 +178,8 @@ class KDriver(NamedTuple):
     hold_brake_pct: float
     stop_speed_mps: float
     start_speed_mps: float
+    pedal_hold_band_pct: float
+    pedal_creep_time_s: float
 
 
 # ---- small physics ---------------------------------------------------------------------------
@@ -964,6 +966,14 @@ def move_feet(kd, h, drv, pedal_cmd, brake_cmd):
         pedal_cmd = 0.0
     if brake_cmd > 0.0 and pedal > 0.0:
         brake_cmd = 0.0
+    band = kd.pedal_hold_band_pct
+    if band > 0.0 and pedal > 0.0 and brake_cmd == 0.0 and pedal_cmd < 100.0:
+        # the foot on the pedal holds while its aim is near (coasting is an aim of 0 too); the
+        # brake and the full-pedal stop are no aim to hold at
+        near = clip(pedal, pedal_cmd - band, pedal_cmd + band)
+        if kd.pedal_creep_time_s > 0.0:
+            near += (pedal_cmd - near) * min(1.0, h / kd.pedal_creep_time_s)
+        pedal_cmd = 0.0 if pedal_cmd <= 0.0 and near <= 0.5 * band else near  # resting that lightly: off
     pedal += clip(pedal_cmd - pedal, -kd.pedal_rate_down_pct_per_s * h, kd.pedal_rate_up_pct_per_s * h)
     brake += clip(brake_cmd - brake, -kd.brake_rate_down_pct_per_s * h, kd.brake_rate_up_pct_per_s * h)
     return pedal, brake

@@ -13,7 +13,8 @@ runs in the numba kernel, ``vehicle/_kernel.py``):
   masses) turns the desired acceleration into a wheel force, and the inverse of the VCU pedal map
   into a pedal position (saturating at 100 % when the car cannot follow);
 - hysteresis between accelerator and brake (coasting band), one foot (never both pedals),
-  pedal rate limits, and a brake hold at standstill.
+  pedal rate limits, a foot that holds the accelerator while its aim stays within a band, and a
+  brake hold at standstill.
 """
 
 from __future__ import annotations
@@ -61,6 +62,19 @@ class DriverParams:
     """Below this speed (car and target) the driver holds the car on the brake, m/s."""
     start_speed_mps: float = 0.1
     """Target speed (with preview) at which the driver releases the hold, m/s."""
+    pedal_hold_band_pct: float = 1.2
+    """A foot that holds: while the pedal the driver aims at lies within this band of where the
+    accelerator is, the foot only creeps (below); beyond it, it moves at its rates until the aim
+    is within the band again (a play, as in a backlash). Coasting is an aim of zero like any
+    other (the foot comes off once it rests on less than half the band); going for the brake
+    and flooring the pedal are never held, %.
+    0: re-aimed every step (the driver before issue 26: 52 reversals a minute against the i3
+    drivers' 24-46). 1.2 with the creep below puts the reversals, the pedal-rate distribution
+    and the holds of rwd_loop seed 0 with the calibrated i3 inside the spread of the 32 i3
+    trips (``evtorque realism --against``; fitted to all 32, a setting, so not a test of them)."""
+    pedal_creep_time_s: float = 0.4
+    """Within the hold band a foot on the pedal is not quite still: it creeps towards its aim as
+    a first-order lag of this time constant, s (a foot off the pedal stays off). 0: held exactly."""
 
     def __post_init__(self) -> None:
         for field in dataclasses.fields(self):
@@ -68,10 +82,15 @@ class DriverParams:
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise DriverParamsError(f"DriverParams: field {field.name!r} = {value!r}; expected a finite number")
             allow_zero = field.name in ("gap_gain_per_s", "gap_max_m", "catch_up_speed_max_mps", "preview_s",
-                                        "reaction_delay_s", "accel_threshold_mps2")
+                                        "reaction_delay_s", "accel_threshold_mps2", "pedal_hold_band_pct",
+                                                "pedal_creep_time_s")
             if value < 0.0 or (value == 0.0 and not allow_zero):
                 expected = "a number >= 0" if allow_zero else "a number > 0"
                 raise DriverParamsError(f"DriverParams: field {field.name!r} = {value!r}; expected {expected}")
+        if self.pedal_hold_band_pct > 20.0:
+            raise DriverParamsError(
+                f"DriverParams: field 'pedal_hold_band_pct' = {self.pedal_hold_band_pct!r}; expected at most 20 %"
+            )
         if self.hold_brake_pct > 100.0:
             raise DriverParamsError(f"DriverParams: field 'hold_brake_pct' = {self.hold_brake_pct!r}; expected at most 100")
         if self.start_speed_mps < self.stop_speed_mps:

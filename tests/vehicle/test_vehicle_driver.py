@@ -130,3 +130,42 @@ def test_same_inputs_give_identical_arrays(leaf):
 def test_bad_driver_parameters(field, value, expected):
     with pytest.raises(DriverParamsError, match=f"DriverParams: field '{field}'.*{expected}"):
         DriverParams(**{field: value})
+
+
+def test_a_foot_that_holds_ignores_wobbles_within_its_band(leaf):
+    """A target speed of 54 km/h wobbling by 0.01 m/s once a second (the aimed pedal by about 2 %):
+    the pedal that re-aims every step (band 0) follows each wobble, two turning points a second;
+    the default foot (1.2 % band, 0.4 s creep) rides through them, a foot without creep is still,
+    and the car keeps the speed."""
+    from pipeline.realism.pedal import count_reversals
+
+    t = np.arange(0.0, 120.0, 0.1)
+    v_target = 15.0 + 0.01 * np.sin(2 * np.pi * t / 1.0)
+    late = t > 20.0
+    old = simulate_drive(t, v_target, vehicle=leaf, driver=DriverParams(pedal_hold_band_pct=0.0))
+    new = simulate_drive(t, v_target, vehicle=leaf)
+    still = simulate_drive(t, v_target, vehicle=leaf, driver=DriverParams(pedal_creep_time_s=0.0))
+    wobbles = 2 * 100 / 1.0  # two turning points a period over the last 100 s
+    assert np.ptp(old["pedal_pct"][late]) > 2 * DriverParams().pedal_hold_band_pct * 0.8
+    assert count_reversals(old["pedal_pct"][late]) >= 0.9 * wobbles
+    assert count_reversals(new["pedal_pct"][late]) <= 0.05 * wobbles
+    assert np.ptp(still["pedal_pct"][late]) < 0.05
+    assert _rmse(new, v_target) < 0.3
+
+
+def test_the_held_foot_still_floors_it_and_lifts_for_the_brake(leaf):
+    """The band holds only between the pedal's stops: full pedal is reached exactly, and before
+    the brake the accelerator is fully released (one foot)."""
+    t = np.arange(0.0, 60.0, 0.1)
+    v_target = np.clip(np.where(t < 30.0, 4.0 * t, 120.0 - 4.0 * (t - 30.0)), 0.0, 30.0)
+    out = simulate_drive(t, v_target, vehicle=leaf)
+    assert out["pedal_pct"].max() == 100.0
+    assert not np.any((out["pedal_pct"] > 0.0) & (out["brake_pct"] > 0.0))
+    assert out["brake_pct"].max() > 10.0
+
+
+@pytest.mark.parametrize("field, value", [("pedal_hold_band_pct", -0.1), ("pedal_hold_band_pct", 25.0),
+                                          ("pedal_creep_time_s", float("nan"))])
+def test_bad_foot_parameters_are_refused(field, value):
+    with pytest.raises(DriverParamsError, match=field):
+        DriverParams(**{field: value})
