@@ -262,7 +262,8 @@ def cmd_run(args) -> int:
         summary = run_main_job(out, progress=update, stage=lambda name: print(f"[evtorque run] {name}", flush=True),
                                train_progress=_train_progress,
                                **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
-                               overwrite=args.overwrite)
+                               vehicle=args.vehicle, regen=args.regen, logs=args.logs or (),
+                               holdout_logs=args.holdout, overwrite=args.overwrite)
     finally:
         bar.close()
     lap = summary["lap"]
@@ -277,6 +278,12 @@ def cmd_run(args) -> int:
         print(f"  training data (lap + {len(tc['rounds'])} gap-filled laps): {tc['coverage_drivable_pct']:.1f} % of the "
               f"drivable bins, {tc['coverage_2d_pct']:.1f} % of the (S_D, omega) cells (lap alone "
               f"{tc['lap_only']['coverage_drivable_pct']:.1f} / {tc['lap_only']['coverage_2d_pct']:.1f} %)")
+    logs = summary.get("logs")
+    if logs:
+        fit, r = logs["held_out_median_fit_pct"], logs["held_out_median_pearson_r"]
+        print(f"  logs: trained on {len(logs['trained_on'])}, {len(logs['held_out'])} held out: NARX free-run fit median "
+              f"{'n/a' if fit is None else f'{fit:.2f} %'}, r {'n/a' if r is None else f'{r:.4f}'}, "
+              f"{len(logs['held_out_envelope_exceeded'])} left the car's torque envelope")
     print(f"  model: {out / 'model'}")
     fmu = summary["fmu"]
     print(f"  FMU: {fmu['path']} (FMI {fmu['fmi_version']} co-simulation, GUID {fmu['guid']}, "
@@ -495,11 +502,19 @@ def build_parser() -> argparse.ArgumentParser:
                         help="print the version and exit")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    p = sub.add_parser("run", help="main job on the built-in defaults")
+    p = sub.add_parser("run", help="main job on the built-in defaults (or a car and its logs)")
     p.add_argument("--out", default="runs/default", help="output folder (default runs/default)")
     p.add_argument("--fill-rounds", type=int, metavar="N",
                    help="gap-filling rounds whose manoeuvre stretches join the training data (default 3, "
                    "pipeline.jobs.main.FILL_ROUNDS; 0: train on the lap alone)")
+    p.add_argument("--vehicle", default=None, help="the car: NAME in vehicle/params or a TOML file, e.g. an "
+                   "evtorque calibrate output (default leaf_2011)")
+    p.add_argument("--regen", action="store_true", help="regenerative braking on (a one-pedal car needs it)")
+    p.add_argument("--logs", nargs="+", metavar="LOGS", default=None,
+                   help="the car's measured logs (datasets of evtorque log import, or logger exports: imported "
+                   "with --vehicle); training on them plus simulated gap filling for what they missed")
+    p.add_argument("--holdout", nargs="+", metavar="LOGS", default=None,
+                   help="logs of --logs to hold out and report (default every fourth in name order)")
     _overwrite_option(p)
     p.set_defaults(func=cmd_run)
 

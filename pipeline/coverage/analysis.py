@@ -354,15 +354,30 @@ def _pct(num, den) -> float:
     return round(100.0 * float(num) / float(den), 3) if den else 0.0
 
 
+MAX_PAIRWISE = 4  # up to this many datasets every pair is compared; beyond, each with all the others
+
+
 def compare_visited(data: list[CoverageData], visited: list[np.ndarray], reach: np.ndarray) -> list[dict]:
-    """Pairwise counts of visited reachable bins: only in A, only in B, in both."""
-    out = []
-    for i in range(len(data)):
-        for j in range(i + 1, len(data)):
-            a, b = visited[i] & reach, visited[j] & reach
-            out.append({"a": data[i].name, "b": data[j].name, "only_a_bins": int((a & ~b).sum()),
-                        "only_b_bins": int((b & ~a).sum()), "both_bins": int((a & b).sum())})
-    return out
+    """Counts of visited reachable bins: only in A, only in B, in both.
+
+    Up to ``MAX_PAIRWISE`` datasets every pair (A, B); with more (the 32 trips of a car's logs
+    would make 496 pairs) each dataset A against all the others together (B is ``"the other N"``):
+    ``only_a_bins`` is then what that dataset alone reached.
+    """
+    reached = [v & reach for v in visited]
+    if len(data) <= MAX_PAIRWISE:
+        pairs = [(data[i].name, data[j].name, reached[i], reached[j])
+                 for i in range(len(data)) for j in range(i + 1, len(data))]
+    else:
+        pairs = []
+        for i in range(len(data)):
+            others = np.zeros_like(reached[i])
+            for j in range(len(data)):
+                if j != i:
+                    others |= reached[j]
+            pairs.append((data[i].name, f"the other {len(data) - 1}", reached[i], others))
+    return [{"a": name_a, "b": name_b, "only_a_bins": int((a & ~b).sum()), "only_b_bins": int((b & ~a).sum()),
+             "both_bins": int((a & b).sum())} for name_a, name_b, a, b in pairs]
 
 
 # ---- gaps and what would reach them ---------------------------------------------------------

@@ -27,14 +27,21 @@ HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
 FILL_ROUNDS = 3
 
 
+HOLDOUT_EVERY = 4  # without holdout_logs, every fourth log (in name order) is held out
+
+
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
                  cycles=CYCLE_NAMES, duration_s: float | None = None, train_options: dict | None = None,
-                 fill_rounds: int = FILL_ROUNDS, progress=None, stage=None, train_progress=None,
+                 fill_rounds: int = FILL_ROUNDS, vehicle: str | Path | None = None, regen: bool = False,
+                 logs=(), holdout_logs=None, progress=None, stage=None, train_progress=None,
                  overwrite: bool = False) -> dict:
     """Run every stage into `out_dir`; returns the run summary (also written to run.json).
 
     ``fill_rounds``: rounds of gap filling whose manoeuvre stretches join the training data (0:
-    train on the lap alone). `stage(name)` is called as each stage starts (for progress display).
+    train on the lap alone). ``vehicle``: NAME in vehicle/params or a TOML file (default the
+    paper's car); ``regen``: regenerative braking (a one-pedal car such as the calibrated i3
+    needs it). ``logs``: the car's measured logs, ``holdout_logs``: those to hold out (default
+    every fourth of ``logs`` in name order); see the module's description. `stage(name)` is called as each stage starts (for progress display).
     `out_dir` is new, empty or an earlier run (replaced as a whole; on failure it is put back);
     any other folder only with `overwrite` (`pipeline.outputs.replacing_output`).
     """
@@ -42,41 +49,104 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
 
     if isinstance(fill_rounds, bool) or not isinstance(fill_rounds, int) or not 0 <= fill_rounds <= MAX_ROUNDS:
         raise InputError(f"fill_rounds: got {fill_rounds!r}; expected a whole number of rounds, 0..{MAX_ROUNDS}")
+    if holdout_logs and not logs:
+        raise InputError("holdout_logs: given without logs; expected --holdout with --logs")
     with replacing_output(out_dir, "run", overwrite=overwrite) as out:
         return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
-                           train_options=train_options, fill_rounds=fill_rounds, progress=progress,
-                           stage=stage, train_progress=train_progress)
+                           train_options=train_options, fill_rounds=fill_rounds, vehicle=vehicle, regen=regen,
+                           logs=list(logs or ()), holdout_logs=holdout_logs, progress=progress, stage=stage,
+                           train_progress=train_progress)
 
 
-def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds, progress, stage,
-                train_progress) -> dict:
+def _split_logs(out: Path, vehicle, logs, holdout_logs) -> tuple[list[Path], list[Path]]:
+    """(training logs, held-out logs) as dataset files; logger exports are imported into logs/."""
+    from pipeline.dataset.io import dataset_paths
+    from pipeline.logs.importer import import_logs, is_log_name
+
+    exports = [item for item in logs if is_log_name(Path(item).name)]
+    datasets = [item for item in logs if item not in exports]
+    paths = dataset_paths(datasets, what="logs (datasets of evtorque log import)") if datasets else []
+    if exports:
+        if vehicle is None:
+            raise InputError(f"{exports[0]}: a logger export needs its car; expected --vehicle NAME|FILE with --logs")
+        summary = import_logs(exports, vehicle, out / "logs")
+        paths += [out / "logs" / r["name"] / "dataset.parquet" for r in summary["logs"]]
+    paths = sorted(dict.fromkeys(paths), key=lambda p: str(p))
+    if holdout_logs:
+        held = set(p.resolve() for p in dataset_paths(holdout_logs, what="held-out logs (--holdout)"))
+        unknown = held - {p.resolve() for p in paths}
+        if unknown:
+            raise InputError(f"{sorted(unknown)[0]}: a held-out log that is not among --logs; expected a part of them")
+    else:
+        held = {p.resolve() for i, p in enumerate(paths) if i % HOLDOUT_EVERY == HOLDOUT_EVERY - 1}
+    train = [p for p in paths if p.resolve() not in held]
+    test = [p for p in paths if p.resolve() in held]
+    if not train:
+        raise InputError("logs: every log is held out; expected some to train on")
+    return train, test
+
+
+def _logs_summary(metrics: dict, model_dir: Path, log_train, log_test) -> dict:
+    """Which logs trained, which were held out, and the NARX's free run on each held-out one."""
+    import statistics
+
+    held = {str(Path(p).resolve()) for p in log_test}
+    names = [d["name"] for d in metrics.get("datasets", [])
+             if d.get("role") == "test" and str((model_dir / d["path"]).resolve()) in held]
+    narx = metrics.get("narx") or {}
+    per_log = {n: {k: narx[n].get(k) for k in ("fit_sim_pct", "pearson_r", "max_abs_err_nm", "envelope_exceeded")}
+               for n in names if n in narx}
+    fits = [m["fit_sim_pct"] for m in per_log.values() if m["fit_sim_pct"] is not None]
+    rs = [m["pearson_r"] for m in per_log.values() if m["pearson_r"] is not None]
+    return {"trained_on": [str(p) for p in log_train], "held_out": [str(p) for p in log_test],
+            "held_out_narx": per_log,
+            "held_out_median_fit_pct": statistics.median(fits) if fits else None,
+            "held_out_median_pearson_r": statistics.median(rs) if rs else None,
+            "held_out_envelope_exceeded": sorted(n for n, m in per_log.items() if m["envelope_exceeded"])}
+
+
+def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds, vehicle, regen, logs,
+                holdout_logs, progress, stage, train_progress) -> dict:
     wall0 = time.perf_counter()
     say = stage or (lambda name: None)
+    car = {"vehicle": vehicle, "regen": regen}
+    log_train, log_test = _split_logs(out, vehicle, logs, holdout_logs) if logs else ([], [])
     say("SUMO lap -> driver + BEV dataset")
-    lap = generate(scenario, seed, out / "lap", duration_s=duration_s, progress=progress, plots=True)
+    lap = generate(scenario, seed, out / "lap", duration_s=duration_s, progress=progress, plots=True, **car)
     cycle_summaries = {}
     for name in cycles:
         say(f"cycle {name}")
-        cycle_summaries[name] = cycle(name, out / "cycles" / name, plots=name == "artemis-motorway130")
+        cycle_summaries[name] = cycle(name, out / "cycles" / name, plots=name == "artemis-motorway130", **car)
     say("coverage: lap against the motorway cycle")
     from pipeline.coverage.analysis import coverage
 
+    reference = {"vehicle": vehicle}
     compare = [out / "lap" / "dataset.parquet"] + [out / "cycles" / n / "dataset.parquet" for n in cycles
                                                    if n == "artemis-motorway130"]
-    cov = coverage(compare, out / "coverage")
-    train_paths = [out / "lap" / "dataset.parquet"]
+    cov = coverage(compare, out / "coverage", **reference)
+    # with logs the models learn from them and the lap only lends its filled stretches
+    train_paths = list(log_train) if log_train else [out / "lap" / "dataset.parquet"]
     fill = None
+    if log_train:
+        say(f"coverage of {len(log_train)} logs against the car ({len(log_test)} held out)")
+        coverage(log_train, out / "coverage_logs", **reference)
     if fill_rounds:
-        say(f"gap filling: coverage of the lap, then up to {fill_rounds} rounds of manoeuvres")
         from pipeline.jobs.generate import generate_rounds
 
-        coverage(train_paths, out / "coverage_lap")
-        fill = generate_rounds(scenario, seed, out / "gapfill", out / "coverage_lap" / "coverage.json",
-                               rounds=fill_rounds, duration_s=duration_s)
+        if log_train:
+            say(f"gap filling: up to {fill_rounds} rounds of manoeuvres for what the logs missed")
+            gaps = out / "coverage_logs" / "coverage.json"
+        else:
+            say(f"gap filling: coverage of the lap, then up to {fill_rounds} rounds of manoeuvres")
+            coverage(train_paths, out / "coverage_lap", **reference)
+            gaps = out / "coverage_lap" / "coverage.json"
+        fill = generate_rounds(scenario, seed, out / "gapfill", gaps, rounds=fill_rounds, duration_s=duration_s,
+                               **car)
         # the filled laps' stretches around their manoeuvres (the rest is the lap again)
         train_paths += [out / "gapfill" / fill["segments"]] if fill["segments"] else []
-        train_cov = coverage([out / "lap" / "dataset.parquet"]
-                             + [out / "gapfill" / e["dataset"] for e in fill["rounds"][1:]], out / "coverage_train")
+        train_cov = coverage(list(log_train or [out / "lap" / "dataset.parquet"])
+                             + [out / "gapfill" / e["dataset"] for e in fill["rounds"][1:]], out / "coverage_train",
+                             **reference)
     say("identification: linear ARX and NARX")
     from pipeline.jobs.identify import train
 
@@ -84,7 +154,9 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
     # extrapolation and is reported, but does not choose the weights (it picked worse ones)
     val = [out / "cycles" / name / "dataset.parquet" for name in cycles if name not in HELD_OUT_CYCLES]
     test = [out / "cycles" / name / "dataset.parquet" for name in cycles if name in HELD_OUT_CYCLES]
-    metrics = train(train_paths, val or test, out / "model", test_paths=test if val else (),
+    if not val:
+        val, test = test, []
+    metrics = train(train_paths, val, out / "model", test_paths=test + list(log_test),
                     progress=train_progress, **(train_options or {}))
     say("FMU: the NARX as an FMI 2.0 co-simulation unit")
     from ident.fmu import find_compiler
@@ -116,6 +188,8 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
                    for n, s in cycle_summaries.items()},
         "metrics": {model: metrics.get(model) for model in ("linear", "narx")},
         "train_wall_s": metrics.get("train_wall_s"),
+        "vehicle": lap.get("vehicle"),
+        "logs": None if not logs else _logs_summary(metrics, out / "model", log_train, log_test),
         "fmu": {k: fmu[k] for k in ("guid", "fmi_version", "platforms", "source_only")} | {"path": fmu["files"][0]},
         "wall_s": round(time.perf_counter() - wall0, 3),
     }

@@ -33,7 +33,8 @@ class SpeedTrace:
     Attributes
     ----------
     name : str
-        Parquet ``source`` metadata, else the file stem (the CSV cycle's name).
+        ``<source>/seed=<n>`` from the Parquet metadata (as coverage and train name datasets),
+        else the file stem (the CSV cycle's name).
     path : Path
     t_s : ndarray of shape (n_samples,), s, strictly increasing
     speed_mps : ndarray of shape (n_samples,), m/s, finite
@@ -235,7 +236,9 @@ def _read_parquet(path: Path) -> SpeedTrace:
                              "timestamps or booleans")
         return table.column(name).to_numpy(zero_copy_only=False).astype(float)
 
-    return SpeedTrace(name=meta.get("source") or path.stem, path=path, t_s=column("t_s"),
+    from pipeline.dataset.io import dataset_name
+
+    return SpeedTrace(name=dataset_name(path, meta) if meta.get("source") else path.stem, path=path, t_s=column("t_s"),
                       speed_mps=column(cols["speed"]), elevation_m=column(cols["elevation"]),
                       speed_limit_mps=column(cols["limit"]), segment=column("segment"),
                       pedal_pct=column(cols.get("pedal")), torque_nm=column(cols.get("torque")))

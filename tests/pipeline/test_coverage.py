@@ -175,6 +175,18 @@ def test_two_datasets_comparison_hand_count(tmp_path, grid, reach, leaf):
     assert [d["name"] for d in s["datasets"]] == ["route", "artemis"]
 
 
+def test_many_datasets_compare_each_with_the_others(tmp_path, grid, reach, leaf):
+    """Five trips (more than MAX_PAIRWISE): not the 10 pairs but each trip against the other four;
+    a trip's own bins are what it alone reached."""
+    bins = [tuple(int(x) for x in b) for b in list(zip(*np.nonzero(reach)))[::53][:7]]
+    shared, own = bins[:2], bins[2:]  # every trip visits the two shared bins and one of its own
+    paths = [write_dataset(tmp_path / f"trip{k}" / "dataset.parquet", centre_samples(grid, shared + [own[k]]))
+             for k in range(5)]
+    s = coverage(paths, tmp_path / "out", figures=False, vehicle=leaf)
+    assert s["comparison"] == [{"a": f"trip{k}", "b": "the other 4", "only_a_bins": 1, "only_b_bins": 4,
+                                "both_bins": 2} for k in range(5)]
+
+
 def test_negative_torque_bins_counted_only_where_visited(tmp_path, grid, reach, leaf):
     values = np.vstack([centre_samples(grid, [(0, 30, 0)]), np.repeat([[1.0, 760.0, -15.0]], 3, axis=0)])
     s = coverage(write_dataset(tmp_path / "regen" / "dataset.parquet", values), tmp_path / "out", figures=False, vehicle=leaf)

@@ -2,6 +2,7 @@
 
 import json
 import re
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -117,3 +118,42 @@ def test_report_rebuilds_from_the_folder(short_run):
 def test_report_of_a_folder_without_stages(tmp_path):
     with pytest.raises(InputError, match="no stage outputs"):
         build_report(tmp_path)
+
+
+def test_the_main_job_with_a_car_and_its_logs(tmp_path, small_scenario):
+    """`evtorque run --vehicle --logs`: the car's laps, every fourth log held out, the gaps of the
+    others filled by manoeuvres on the car's lap, the models trained on the logs plus those
+    stretches and the held-out log reported, never trained on."""
+    from tests.pipeline.measured_logs import drive_log, synthetic_car, write_tum
+
+    car = synthetic_car()
+    (tmp_path / "logs").mkdir()
+    logs = [write_tum(tmp_path / "logs" / f"Trip{k}.csv.gz", drive_log(car, seed=k, duration_s=300.0))
+            for k in range(4)]
+    out = tmp_path / "run"
+    summary = run_main_job(out, scenario=small_scenario, cycles=("artemis-urban",), vehicle="bmw_i3_60ah",
+                           regen=True, logs=logs, fill_rounds=1,
+                           train_options={"units": 3, "one_step_iters": 20, "horizons": (20,),
+                                          "free_run_iters": 4, "check_every": 2, "patience": 1, "restarts": 1})
+    block = summary["logs"]
+    assert [Path(p).parent.name for p in block["trained_on"]] == ["Trip0", "Trip1", "Trip2"]
+    assert [Path(p).parent.name for p in block["held_out"]] == ["Trip3"]
+    assert list(block["held_out_narx"]) == ["measured/Trip3"]
+    assert block["held_out_median_fit_pct"] == block["held_out_narx"]["measured/Trip3"]["fit_sim_pct"]
+    assert json.loads((out / "run.json").read_text())["logs"] == json.loads(json.dumps(block))
+    cov_logs = json.loads((out / "coverage_logs" / "coverage.json").read_text())
+    assert [d["name"] for d in cov_logs["datasets"]] == ["measured/Trip0", "measured/Trip1", "measured/Trip2"]
+    assert cov_logs["vehicle"] == "bmw_i3_60ah"
+    model = json.loads((out / "model" / "narx" / "model.json").read_text())
+    roles = {d["name"]: d["role"] for d in model["provenance"]["datasets"]}
+    assert [roles[f"measured/Trip{k}"] for k in range(4)] == ["train", "train", "train", "test"]
+    trained_paths = [d["path"] for d in model["provenance"]["datasets"] if d["role"] == "train"]
+    assert any(p.endswith("gapfill/manoeuvres.parquet") for p in trained_paths)
+    assert not any(p.endswith("lap/dataset.parquet") for p in trained_paths)  # the logs stand in for the lap
+    assert json.loads((out / "lap" / "summary.json").read_text())["vehicle"] == "bmw_i3_60ah"
+
+
+def test_the_main_job_refuses_held_out_logs_that_are_not_logs(tmp_path, small_scenario):
+    with pytest.raises(InputError, match="holdout_logs: given without logs"):
+        run_main_job(tmp_path / "run", scenario=small_scenario, holdout_logs=[tmp_path])
+    assert not (tmp_path / "run").exists()

@@ -1,0 +1,172 @@
+"""Benchmark: does a torque model trained on simulation hold on the real car? (issue 26, item 3)
+
+On the 32 measured BMW i3 trips of ../shared/measured/bmw_i3/ (TUM, Steinstraeter et al., IEEE
+DataPort 2020, doi:10.21227/6jr9-5235, CC BY 4.0):
+
+1. `evtorque log import` of all trips;
+2. `evtorque calibrate` of bmw_i3_60ah on the odd-numbered trips, the even ones held out: the
+   simulated car has never seen the test trips;
+3. `evtorque generate` laps of that calibrated car (regeneration on) on rwd_loop and rde_loop,
+   seeds as given, and the Artemis-style cycles (`evtorque cycle`); gap filling in rounds on
+   rwd_loop: planned from the coverage of the laps (for the simulation) and from the coverage of
+   the odd trips (what the test drives missed, for logs + simulation), their manoeuvre stretches;
+4. `evtorque train` of three NARX models (the default options and inputs):
+   - *simulation*: the laps and their filled stretches (validation: the simulated Artemis cycles);
+   - *logs*: the odd trips only;
+   - *logs + simulation*: the odd trips and the stretches filled for their gaps (validation: the
+     simulated Artemis cycles);
+5. `evtorque evaluate` of each on the even trips (held out from the calibration and from every
+   training) and on the simulated Artemis cycles.
+
+Prints the table (the README's) and writes bench/results/sim_to_real.json. Which trips did what:
+the odd trips calibrated the car and trained the *logs* models; the even trips were only looked
+at in issue 25 while the VCU's structure was chosen (so they are validation in that sense, not a
+clean test; the clean test is the held-back trips of other seasons, which this script takes as
+MEASURED_DIR).
+
+    .venv/bin/python bench/sim_to_real.py [--seeds 0,1,2,3] [--rounds 2] [--measured DIR] [--work DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+EVTORQUE = Path(sys.executable).parent / "evtorque"
+CYCLES = ("artemis-urban", "artemis-rural", "artemis-motorway130")
+
+
+def run(*args) -> float:
+    """Run one evtorque command; its wall time, s. A failing command stops the bench with its output."""
+    started = time.perf_counter()
+    done = subprocess.run([str(EVTORQUE), *map(str, args)], capture_output=True, text=True)
+    if done.returncode:
+        sys.exit(f"bench/sim_to_real.py: evtorque {' '.join(map(str, args))} failed:\n{done.stdout[-3000:]}\n"
+                 f"{done.stderr[-3000:]}")
+    return time.perf_counter() - started
+
+
+def rows_of(paths) -> int:
+    import pyarrow.parquet as pq
+
+    return sum(pq.read_metadata(p).num_rows for p in paths)
+
+
+def evaluation(model_dir: Path, data, out: Path) -> dict:
+    run("evaluate", "--model", model_dir / "narx", "--data", *data, "--out", out, "--overwrite")
+    doc = json.loads((out / "metrics.json").read_text())
+    return doc
+
+
+def per_dataset(doc: dict) -> dict:
+    """name -> free-run fit, r, max error, envelope exceeded, from an evaluate metrics.json."""
+    block = doc.get("narx", doc)
+    out = {}
+    for name, m in block["datasets"].items():
+        free = m.get("free_run", m)
+        out[name] = {"fit_pct": free.get("fit_pct"), "pearson_r": free.get("pearson_r"),
+                     "max_abs_err_nm": free.get("max_abs_err_nm"),
+                     "envelope_exceeded": free.get("envelope_exceeded")}
+    return out
+
+
+def summary(rows: dict) -> dict:
+    fits = [r["fit_pct"] for r in rows.values() if r["fit_pct"] is not None]
+    rs = [r["pearson_r"] for r in rows.values() if r["pearson_r"] is not None]
+    diverged = [n for n, r in rows.items() if r["fit_pct"] is None]
+    return {"n": len(rows), "median_fit_pct": statistics.median(fits) if fits else None,
+            "min_fit_pct": min(fits) if fits else None, "median_pearson_r": statistics.median(rs) if rs else None,
+            "min_pearson_r": min(rs) if rs else None, "diverged": diverged,
+            "envelope_exceeded": sorted(n for n, r in rows.items() if r["envelope_exceeded"])}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", default="0,1,2,3")
+    ap.add_argument("--rounds", type=int, default=2, help="gap-filling rounds (0: none)")
+    ap.add_argument("--measured", type=Path, default=ROOT.parent / "shared" / "measured" / "bmw_i3")
+    ap.add_argument("--work", type=Path, default=None, help="keep the outputs here (default: a temporary folder)")
+    args = ap.parse_args()
+    seeds = [int(s) for s in args.seeds.split(",")]
+    files = sorted(args.measured.glob("TripA*.csv.gz")) or sorted(args.measured.glob("*.csv*"))
+    if not files:
+        sys.exit(f"bench/sim_to_real.py: no logger exports in {args.measured}")
+    tmp = tempfile.TemporaryDirectory() if args.work is None else None
+    work = Path(tmp.name) if tmp else args.work
+    work.mkdir(parents=True, exist_ok=True)
+    times = {}
+    times["import_s"] = run("log", "import", *files, "--vehicle", "bmw_i3_60ah", "--out", work / "logs", "--overwrite")
+    names = sorted(p.name for p in (work / "logs").iterdir() if (p / "dataset.parquet").is_file())
+    fitted = [work / "logs" / n for n in names if int(n[-2:]) % 2 == 1]
+    held = [work / "logs" / n for n in names if int(n[-2:]) % 2 == 0]
+    times["calibrate_s"] = run("calibrate", *fitted, "--vehicle", "bmw_i3_60ah", "--holdout", *held,
+                               "--out", work / "cal", "--overwrite")
+    car = work / "cal" / "bmw_i3_60ah_calibrated.toml"
+    laps, started = [], time.perf_counter()
+    for loop in ("rwd_loop", "rde_loop"):
+        for seed in seeds:
+            out = work / "laps" / f"{loop}_s{seed}"
+            run("generate", "--scenario", loop, "--seed", seed, "--vehicle", car, "--regen", "--out", out,
+                "--overwrite")
+            laps.append(out / "dataset.parquet")
+    times["generate_s"] = time.perf_counter() - started
+    filled = {}
+    for label, data in (("laps", laps), ("logs", [p / "dataset.parquet" for p in fitted])):
+        if not args.rounds:
+            filled[label] = []
+            continue
+        run("coverage", *data, "--vehicle", car, "--out", work / f"coverage_{label}", "--overwrite")
+        out = work / f"fill_{label}"
+        run("generate", "--scenario", "rwd_loop", "--seed", 100, "--vehicle", car, "--regen", "--fill-gaps",
+            work / f"coverage_{label}" / "coverage.json", "--rounds", args.rounds, "--out", out, "--overwrite")
+        filled[label] = [out / "manoeuvres.parquet"] if (out / "manoeuvres.parquet").is_file() else []
+    times["fill_s"] = time.perf_counter() - started - times["generate_s"]
+    cycles = []
+    for cycle in CYCLES:
+        run("cycle", cycle, "--vehicle", car, "--regen", "--out", work / "cycles" / cycle, "--overwrite")
+        cycles.append(work / "cycles" / cycle / "dataset.parquet")
+    trainings = {
+        "simulation": {"data": laps + filled["laps"], "val": cycles},
+        "logs": {"data": [p / "dataset.parquet" for p in fitted], "val": []},
+        "logs + simulation": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"], "val": cycles},
+    }
+    table = {}
+    for label, spec in trainings.items():
+        out = work / "train" / label.replace(" + ", "_").replace(" ", "_")
+        val = ["--val", *spec["val"]] if spec["val"] else []
+        wall = run("train", "--data", *spec["data"], *val, "--out", out, "--overwrite")
+        trips = per_dataset(evaluation(out, [p / "dataset.parquet" for p in held], work / "eval" / f"{out.name}_trips"))
+        arts = per_dataset(evaluation(out, cycles, work / "eval" / f"{out.name}_cycles"))
+        table[label] = {"train_rows": rows_of(spec["data"]), "train_s": wall, "held_out_trips": summary(trips),
+                        "cycles": summary(arts), "per_trip": trips, "per_cycle": arts}
+    print(f"car: bmw_i3_60ah calibrated on {len(fitted)} odd trips; laps: rwd_loop and rde_loop seeds {seeds}, "
+          f"{args.rounds} gap-filling rounds (for the laps' gaps, for the odd trips' gaps); held out: the "
+          f"{len(held)} even trips")
+    print("| trained on | rows | training | held-out trips: median fit (min) | r median (min) | diverged | "
+          "left the envelope | Artemis cycles: median fit (min) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for label, t in table.items():
+        h, c = t["held_out_trips"], t["cycles"]
+        print(f"| {label} | {t['train_rows']:,} | {t['train_s']:.0f} s | {h['median_fit_pct']:.2f} % "
+              f"({h['min_fit_pct']:.2f}) | {h['median_pearson_r']:.4f} ({h['min_pearson_r']:.4f}) | "
+              f"{len(h['diverged'])} | {len(h['envelope_exceeded'])} | {c['median_fit_pct']:.2f} % "
+              f"({c['min_fit_pct']:.2f}) |")
+    print("times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()))
+    results = ROOT / "bench" / "results"
+    results.mkdir(exist_ok=True)
+    (results / "sim_to_real.json").write_text(json.dumps(
+        {"seeds": seeds, "rounds": args.rounds, "fitted_trips": [p.name for p in fitted],
+         "held_out_trips": [p.name for p in held], "times": times, "table": table}, indent=2) + "\n")
+    if tmp:
+        tmp.cleanup()
+
+
+if __name__ == "__main__":
+    main()
