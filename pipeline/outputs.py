@@ -461,14 +461,20 @@ def file_sha256(path: str | os.PathLike) -> str:
     return digest.hexdigest()
 
 
-def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object], *, dictionary=()) -> str:
+def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object], *, dictionary=(),
+                fields: dict[str, dict[str, str]] | None = None) -> str:
     """Write `df` to Parquet with key-value metadata; returns the content hash.
 
     Values of `metadata` that are not strings are stored as JSON. `dictionary`: more columns
-    (besides the categories) whose pages are dictionary-encoded.
+    (besides the categories) whose pages are dictionary-encoded. `fields`: Arrow field metadata
+    by column name (``unit``, ``description``: what pyarrow, and every reader of the Arrow
+    schema, shows with the column's type); it changes no hash.
     """
     digest = content_hash(df)
     table = pa.Table.from_pandas(df, preserve_index=False)
+    if fields:
+        table = table.cast(pa.schema([f.with_metadata(fields[f.name]) if f.name in fields else f
+                                      for f in table.schema], metadata=table.schema.metadata))
     meta = {k: v if isinstance(v, str) else json.dumps(v, sort_keys=True, default=_json_default)
             for k, v in metadata.items()}
     meta["evtorque_version"] = evtorque_version()

@@ -2,7 +2,7 @@
 
 `run_job(task)` runs in a worker (a local pool process or a Dask worker): it writes the job's
 outputs into a private staging folder under the run's ``.tmp/<run>/`` folder, then renames them
-into place (``datasets/source=<name>/seed=<n>/vehicle=<name>/regen=<bool>/job=<entry>/<job>.parquet``,
+into place (``datasets/source-<name>/seed-<n>/vehicle-<name>/regen-<bool>/job-<entry>/<job>.parquet``,
 ``jobs/<job>/``). It never raises
 for a failing job: it returns the error (one line) in its result, and its staging folder is
 removed either way. Outputs are published only while the run's folder exists, so a job that is
@@ -316,18 +316,29 @@ _RUNNERS = {"generate": _generate, "cycle": _cycle, "coverage": _coverage, "trai
 
 
 # ---- publishing ----------------------------------------------------------------------------
-PARTITIONS = ("source", "seed", "vehicle", "regen", "job")  # the hive levels of datasets/, in order
+# The folder levels of datasets/, in order: what made the dataset, as ``<name>-<value>``. Each is a
+# column inside every file too (pipeline.dataset.schema.PROVENANCE_COLUMNS), and the folders are
+# not hive partitions (``name=value``) on purpose: every reader infers a hive partition's type
+# its own way (pandas and dask a category of the strings 'false' / 'true', pyarrow a string or
+# int32, DuckDB BIGINT, polars Boolean), pyarrow without partitioning="hive" drops them, and
+# with hive partitions beside real columns of the same names pandas, pyarrow and dask refuse to
+# read the folder. Real columns read as the file's types everywhere, with their descriptions.
+PARTITIONS = ("source", "seed", "vehicle", "regen", "job")
 
 
 def dataset_relpath(source: str, seed: int, vehicle: str, regen: bool, entry: str, job_slug: str) -> str:
-    """Where a dataset goes in the batch folder: hive partitions by what made it (`PARTITIONS`)."""
+    """Where a dataset goes in the batch folder: a folder level per `PARTITIONS` entry; values
+    percent-quoted, so a name with ``=`` or ``/`` neither nests nor reads as a hive partition."""
     values = (source, int(seed), vehicle, "true" if regen else "false", entry)
-    levels = "/".join(f"{k}={urllib.parse.quote(str(v), safe='')}" for k, v in zip(PARTITIONS, values))
+    levels = "/".join(f"{k}-{urllib.parse.quote(str(v), safe='')}" for k, v in zip(PARTITIONS, values))
     return f"datasets/{levels}/{job_slug}.parquet"
 
 
 def _publish(task: dict, src: Path, doc: dict) -> dict:
     """Rename the staged outputs into the batch folder; returns role -> {path, hash}."""
+    from pipeline.dataset.io import write_with_provenance
+    from pipeline.outputs import write_json
+
     out, kind, job_slug = Path(task["out"]), task["kind"], task["slug"]
     if not (Path(task["run_dir"]) / "active").is_file():
         raise RuntimeError("the batch run that started this job has ended; outputs discarded")
@@ -339,8 +350,16 @@ def _publish(task: dict, src: Path, doc: dict) -> dict:
         target = out / ds_rel
         target.parent.mkdir(parents=True, exist_ok=True)
         rounds = "rounds" in doc  # gap filling in rounds: the manoeuvre stretches of every round
-        os.replace(src / (doc["segments"] if rounds else "dataset.parquet"), target)
-        outputs["dataset"] = {"path": ds_rel, "hash": doc["segments_hash" if rounds else "dataset_hash"]}
+        staged = src / (doc["segments"] if rounds else "dataset.parquet")
+        hash_key = "segments_hash" if rounds else "dataset_hash"
+        # what made it, as columns of its own (PARTITIONS); the summary records the published file
+        values = {"source": source, "seed": doc["seed"], "vehicle": doc["vehicle"], "regen": doc["regen"],
+                  "job": task["entry"]}
+        doc[hash_key] = write_with_provenance(staged, src / ".published.parquet", values)
+        staged.unlink()
+        write_json(src / "summary.json", doc)
+        os.replace(src / ".published.parquet", target)
+        outputs["dataset"] = {"path": ds_rel, "hash": doc[hash_key]}
         if kind == "generate" and not rounds:
             outputs["trace"] = {"path": f"{dir_rel}/trace.parquet", "hash": doc["trace_hash"]}
         outputs["summary"] = {"path": f"{dir_rel}/summary.json", "hash": stable_hash(doc)}

@@ -4,11 +4,16 @@
 jobs it depends on, as many at once as there are workers (`pipeline.batch.executors`), each in a
 worker process (`pipeline.batch.jobs`). The output folder holds
 
-- ``datasets/source=<name>/seed=<n>/vehicle=<name>/regen=<true|false>/job=<entry>/<job>.parquet``:
-  every generate and cycle dataset, one hive-partitioned Parquet dataset (pandas,
-  pyarrow.dataset, DuckDB, polars, dask.dataframe) whose partition columns say what made each
-  row: the scenario or cycle, the seed, the vehicle, regenerative braking, and the batch
-  file's [[job]] entry (its other options: duration, gap filling, CSV options);
+- ``datasets/source-<name>/seed-<n>/vehicle-<name>/regen-<true|false>/job-<entry>/<job>.parquet``:
+  every generate and cycle dataset, one Parquet dataset (pandas, pyarrow.dataset, DuckDB,
+  polars, dask.dataframe) whose columns ``source``, ``seed``, ``vehicle``, ``regen`` and
+  ``job`` say what made each row: the scenario or cycle, the seed, the vehicle, regenerative
+  braking, and the batch file's [[job]] entry (its other options: duration, gap filling, CSV
+  options). They are columns inside every file (string, int64, bool), which every reader reads
+  with the same types; the folders mirror them for people and globs but are no hive partitions
+  (`pipeline.batch.jobs.PARTITIONS` says why). Folders of key format 2 (``source=<name>/...``,
+  partitions only in the folder names) are still read by every evtorque command; a batch
+  resumed in one runs its dataset jobs again into the new layout;
 - ``jobs/<job>/``: the rest of each job's outputs (summary.json, trace.parquet, coverage.json,
   models, metrics.json, figures);
 - ``manifest.json``: every job with its status, parameters, inputs and their hashes, outputs
@@ -52,7 +57,7 @@ from pipeline.batch.spec import Batch, Job, load_batch
 from pipeline.errors import InputError
 from pipeline.outputs import check_output_dir, evtorque_version, file_sha256, relative_path
 
-KEY_FORMAT = 2  # 2: datasets partitioned by source, seed, vehicle, regen and job
+KEY_FORMAT = 3  # 2: hive partitions source, seed, vehicle, regen, job; 3: those as columns in the files
 _ROLE_OUTPUT = {"datasets": "dataset", "train": "dataset", "val": "dataset", "test": "dataset", "model": "model",
                 "fill_gaps": "coverage"}
 

@@ -22,9 +22,9 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from pipeline.dataset.schema import DATASET_COLUMNS
+from pipeline.dataset.schema import DATASET_COLUMNS, PROVENANCE_COLUMNS, field_metadata
 from pipeline.errors import InputError, check_input_file
-from pipeline.integrity import check_table
+from pipeline.integrity import COLUMN_HASHES_KEY, check_table
 from pipeline.outputs import decode_metadata, write_table
 
 
@@ -139,7 +139,41 @@ def write_dataset(df: pd.DataFrame, path: Path, metadata: dict[str, object], veh
     disagree with their results.
     """
     return write_table(df, path, {**metadata, "kind": "dataset", "vehicle": vehicle_metadata(vehicle),
-                                  "columns": DATASET_COLUMNS}, dictionary=("road_class",))
+                                  "columns": DATASET_COLUMNS}, dictionary=("road_class",),
+                       fields=field_metadata(df.columns))
+
+
+def write_with_provenance(src: Path, dest: Path, values: dict[str, object]) -> str:
+    """Write the dataset file `src` again as `dest` with what made it as constant columns
+    (`values`: every key of `PROVENANCE_COLUMNS`, in its order, appended after the rows' own
+    columns); returns the new content hash. Its key-value metadata stays, with the new hashes
+    and the new columns in ``columns``.
+    """
+    if list(values) != list(PROVENANCE_COLUMNS):
+        raise ValueError(f"values: keys {list(values)}; expected {list(PROVENANCE_COLUMNS)}")
+    table = pq.read_table(src)
+    meta = decode_metadata(table.schema.metadata)
+    for key in ("evtorque_version", "content_hash", COLUMN_HASHES_KEY):  # write_table makes them anew
+        meta.pop(key, None)
+    frame = table.to_pandas()
+    clash = [name for name in values if name in frame.columns]
+    if clash:
+        raise ValueError(f"{src}: already has a column {clash[0]!r}")
+    n_rows = len(frame)
+    for name, value in values.items():
+        kind = PROVENANCE_COLUMNS[name][0]
+        frame[name] = (np.full(n_rows, int(value), dtype=np.int64) if kind == "int64" else
+                       np.full(n_rows, bool(value), dtype=np.bool_) if kind == "bool" else
+                       pd.Series([str(value)] * n_rows, dtype=frame["road_class"].dtype
+                                 if "road_class" in frame else None))
+    try:
+        columns = json.loads(meta.get("columns", "{}"))
+    except (ValueError, RecursionError):
+        columns = {}
+    meta["columns"] = {**(columns if isinstance(columns, dict) else {}),
+                       **{name: f"{kind}, {meaning}" for name, (kind, meaning) in PROVENANCE_COLUMNS.items()}}
+    strings = [name for name, (kind, _) in PROVENANCE_COLUMNS.items() if kind == "string"]
+    return write_table(frame, dest, meta, dictionary=("road_class", *strings), fields=field_metadata(frame.columns))
 
 
 def dataset_name(path: Path, meta: dict) -> str:

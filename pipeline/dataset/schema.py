@@ -35,3 +35,30 @@ MOMENT_COLUMNS = {
     "soc_pct": "the battery's charge, whose change from one sample to the next is that power",
     "wheel_slip_pct": "the driven tyres' slip, which the moment's wheel force makes",
 }
+
+# What made each row of a batch's datasets/ (pipeline.batch.jobs.publish_dataset): written into
+# every file as real columns, so every reader (pandas, pyarrow with or without partitioning,
+# polars, DuckDB, dask) reads them with the file's own types; the folders only mirror them.
+PROVENANCE_COLUMNS = {  # name: Arrow type name, meaning
+    "source": ("string", "scenario or cycle that made the row"),
+    "seed": ("int64", "seed of the run"),
+    "vehicle": ("string", "vehicle parameter set (its name)"),
+    "regen": ("bool", "regenerative braking on"),
+    "job": ("string", "the batch file's [[job]] entry"),
+}
+
+
+def field_metadata(names) -> dict[str, dict[str, str]]:
+    """Arrow field metadata of the contract's columns among `names`: ``unit`` (SI, ``1`` for a
+    ratio; none for text and true/false columns) and ``description``, from `DATASET_COLUMNS` and
+    `PROVENANCE_COLUMNS`; other names get none."""
+    out = {}
+    for name in names:
+        if name in DATASET_COLUMNS:
+            unit, sep, meaning = DATASET_COLUMNS[name].partition(", ")
+            if not sep:  # "urban / suburban / highway / cycle": text, no unit
+                unit, meaning = "", DATASET_COLUMNS[name]
+            out[name] = ({"unit": unit} if unit and unit != "bool" else {}) | {"description": meaning}
+        elif name in PROVENANCE_COLUMNS:
+            out[name] = {"description": PROVENANCE_COLUMNS[name][1]}
+    return out

@@ -288,6 +288,7 @@ def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite:
         signal and reason, column mapping, derived columns, elevation status), totals.
     """
     from pipeline.dataset.io import vehicle_metadata
+    from pipeline.dataset.schema import field_metadata
     from pipeline.outputs import check_output_dir, file_sha256, relative_path, staged_output, write_json, write_table
     from vehicle import VehicleParams, load_vehicle_params
 
@@ -319,7 +320,8 @@ def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite:
                             "segments": report["segments"], "cuts": len(report["cuts"]),
                             "cut_seconds_by_signal": report["cut_seconds_by_signal"]},
                     "columns": {c: _UNITS.get(c, "") for c in frame.columns}}
-            report["content_hash"] = write_table(frame, folder / "dataset.parquet", meta)
+            report["content_hash"] = write_table(frame, folder / "dataset.parquet", meta,
+                                                 fields=field_metadata(frame.columns))
             report["dataset"] = f"{folder.name}/dataset.parquet"
             report["file"] = relative_path(path, out_dir)
             logs.append(report)

@@ -108,6 +108,15 @@ def local_run(small_scenario, tmp_path_factory):
     return manifest, tmp / "out", events
 
 
+def _assert_same_rows_with_provenance(published: Path, single: Path, rec: dict) -> None:
+    pub, one = read_metadata(published), read_metadata(single)
+    assert pub["content_hash"] == rec["outputs"]["dataset"]["hash"] != one["content_hash"]
+    pub_cols, one_cols = json.loads(pub["column_hashes"]), json.loads(one["column_hashes"])
+    assert {k: pub_cols[k] for k in one_cols} == one_cols
+    assert pads.dataset(published).schema.names == [*pads.dataset(single).schema.names, "source", "seed",
+                                                    "vehicle", "regen", "job"]
+
+
 def test_dataset_jobs_on_two_workers_match_single_runs(local_run, small_scenario, tmp_path):
     manifest, out, events = local_run
     assert manifest["status"] == "done", _errors(manifest)
@@ -115,14 +124,16 @@ def test_dataset_jobs_on_two_workers_match_single_runs(local_run, small_scenario
     for seed in (0, 1, 2):
         single = generate(small_scenario, seed, tmp_path / f"lap{seed}", duration_s=60)
         rec = manifest["jobs"][f"lap/small_loop/seed={seed}"]
-        assert rec["outputs"]["dataset"]["hash"] == single["dataset_hash"]
         assert rec["outputs"]["trace"]["hash"] == single["trace_hash"]
         path = out / rec["outputs"]["dataset"]["path"]
         assert path.relative_to(out / "datasets").parts[:-1] == (
-            "source=small_loop", f"seed={seed}", "vehicle=leaf_2011", "regen=false", "job=lap")
-        assert read_metadata(path)["content_hash"] == single["dataset_hash"]
+            "source-small_loop", f"seed-{seed}", "vehicle-leaf_2011", "regen-false", "job-lap")
+        # the single run's rows, column by column, and what made them as columns of their own
+        _assert_same_rows_with_provenance(path, tmp_path / f"lap{seed}" / "dataset.parquet", rec)
     single = cycle("artemis-urban", tmp_path / "cyc")
-    assert manifest["jobs"]["cyc/artemis-urban/seed=0"]["outputs"]["dataset"]["hash"] == single["dataset_hash"]
+    rec = manifest["jobs"]["cyc/artemis-urban/seed=0"]
+    _assert_same_rows_with_provenance(out / rec["outputs"]["dataset"]["path"], tmp_path / "cyc" / "dataset.parquet",
+                                      rec)
     # the DAG: training waited for its datasets, evaluation for the model; the inputs carry hashes
     train_inputs = manifest["jobs"]["model"]["inputs"]
     assert [i["name"] for i in train_inputs] == ["lap/small_loop/seed=0", "lap/small_loop/seed=1",
@@ -138,23 +149,23 @@ def test_dataset_jobs_on_two_workers_match_single_runs(local_run, small_scenario
     _assert_folder_matches_manifest(out, manifest)
 
 
-def test_batch_folder_reads_as_one_hive_partitioned_dataset(local_run):
+def test_batch_folder_reads_as_one_dataset(local_run):
     manifest, out, _ = local_run
     samples = {}  # (source, seed) -> rows, from the manifest
     for rec in manifest["jobs"].values():
         if "dataset" in rec["outputs"]:
             path = rec["outputs"]["dataset"]["path"]
-            source, seed = re.match(r"datasets/source=([^/]+)/seed=(\d+)/vehicle=leaf_2011/regen=false/job=",
+            source, seed = re.match(r"datasets/source-([^/]+)/seed-(\d+)/vehicle-leaf_2011/regen-false/job-",
                                     path).groups()
             samples[(source, int(seed))] = rec["summary"]["samples"]
     assert sorted(samples) == [("artemis-urban", 0), ("small_loop", 0), ("small_loop", 1), ("small_loop", 2)]
     frame = pd.read_parquet(out / "datasets")
     counts = frame.groupby(["source", "seed"], observed=True).size()
     assert {(str(s), int(n)): int(c) for (s, n), c in counts.items()} == samples
-    table = pads.dataset(out / "datasets", format="parquet", partitioning="hive").to_table()
+    table = pads.dataset(out / "datasets", format="parquet").to_table()
     assert table.num_rows == sum(samples.values()) and {"source", "seed", "torque_nm"} <= set(table.column_names)
-    # the partitions say what made each row: the vehicle, regen and the batch entry too
-    assert set(frame["vehicle"].astype(str)) == {"leaf_2011"} and set(frame["regen"].astype(str)) == {"false"}
+    # the columns say what made each row: the vehicle, regen and the batch entry too
+    assert set(frame["vehicle"]) == {"leaf_2011"} and not frame["regen"].any()
     assert dict(frame.groupby("job", observed=True).size()) == {"cyc": samples[("artemis-urban", 0)],
                                                                 "lap": sum(n for (s, _), n in samples.items()
                                                                            if s == "small_loop")}
@@ -171,7 +182,7 @@ def test_batch_folder_reads_as_one_hive_partitioned_dataset(local_run):
     by_class = lazy.groupby("road_class")["torque_nm"].count().compute().sort_index()
     assert by_class.to_dict() == frame.groupby("road_class")["torque_nm"].count().sort_index().to_dict()
     assert "cycle" in by_class.index and set(by_class.index) <= {"urban", "suburban", "highway", "cycle"}
-    # polars and DuckDB read the same layout (hive partitions); they are not installed here
+    # polars and DuckDB read the same layout: tests/pipeline/test_dataset_readers.py
 
 
 def test_coverage_train_and_evaluate_take_the_batch_folder_and_globs(local_run, tmp_path):
@@ -187,16 +198,16 @@ def test_coverage_train_and_evaluate_take_the_batch_folder_and_globs(local_run, 
     assert [d["name"] for d in whole["datasets"]] == [d["name"] for d in folder["datasets"]]
     assert sorted(d["name"] for d in folder["datasets"]) == ["artemis-urban/seed=0", "small_loop/seed=0",
                                                             "small_loop/seed=1", "small_loop/seed=2"]
-    laps = str(out / "datasets" / "source=small_loop" / "seed=[01]")
-    model = train([laps], [out / "datasets" / "source=artemis-urban"], tmp_path / "m", figures=False,
+    laps = str(out / "datasets" / "source-small_loop" / "seed-[01]")
+    model = train([laps], [out / "datasets" / "source-artemis-urban"], tmp_path / "m", figures=False,
                   **{"units": 2, "one_step_iters": 20, "horizons": [20], "free_run_iters": 3, "check_every": 5})
     assert set(model["narx"]) == {"train", "train:small_loop/seed=0", "train:small_loop/seed=1",
                                   "artemis-urban/seed=0"}
     doc = json.loads((tmp_path / "m" / "metrics.json").read_text())
     assert all(not Path(d["path"]).is_absolute() for d in doc["datasets"])
     assert (tmp_path / "m" / Path(doc["datasets"][0]["path"])).resolve() == next(
-        (out / "datasets" / "source=small_loop" / "seed=0").rglob("*.parquet")).resolve()
-    ev = evaluate(tmp_path / "m", [str(out / "datasets" / "**" / "seed=2" / "**" / "*.parquet")], tmp_path / "e",
+        (out / "datasets" / "source-small_loop" / "seed-0").rglob("*.parquet")).resolve()
+    ev = evaluate(tmp_path / "m", [str(out / "datasets" / "**" / "seed-2" / "**" / "*.parquet")], tmp_path / "e",
                   figures=False)
     assert set(ev["narx"]) == {"small_loop/seed=2"} and "train_wall_s" not in ev
     rows = (tmp_path / "e" / "metrics.csv").read_text().splitlines()

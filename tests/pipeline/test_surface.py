@@ -265,5 +265,5 @@ def test_a_small_form_of_the_surfaces_batch_runs(tmp_path):
     ev = json.loads((tmp_path / "out" / "jobs" / "friction_model_on_surfaces" / "metrics.json").read_text())
     assert set(ev["narx"]) == {"rwd_loop/seed=1", "winter_loop/seed=0"}
     assert ev["structure"]["narx"]["inputs"][-1] == "road_friction"
-    ice = pd.read_parquet(next((tmp_path / "out" / "datasets" / "source=winter_loop").rglob("*.parquet")))
+    ice = pd.read_parquet(next((tmp_path / "out" / "datasets" / "source-winter_loop").rglob("*.parquet")))
     assert (ice["road_friction"] == 0.1).all() and ice["torque_nm"].max() < 40.0
