@@ -216,6 +216,7 @@ def cmd_train(args) -> int:
     from pipeline.jobs.identify import train
 
     options = {"inputs": args.inputs} if args.inputs else {}
+    options.update(_given_hyperparameters(args))
     metrics = train(args.data, args.val or [], args.out, test_paths=args.test or [], seed=args.seed,
                     progress=_train_progress, overwrite=args.overwrite, **options)
     for key in ("inputs_note", "torque_envelope_note"):
@@ -223,6 +224,77 @@ def cmd_train(args) -> int:
             print(f"note: {metrics[key]}")
     _print_metrics(Path(args.out), metrics)
     return 0
+
+
+# train's options besides --inputs and --seed: the keys of a batch file's train job (TRAIN_OPTIONS,
+# pipeline.jobs.identify), spelled with - for _; name: (kind, help with the unit). kind "int+" takes
+# one value or one per input channel / free-run stage; "int?" an integer or "none" (no limit).
+TRAIN_HYPERPARAMETERS = {
+    "output": ("str", "the modelled column (default torque_nm)"),
+    "na": ("int", "past outputs in the regressors, samples (default 2)"),
+    "nb": ("int+", "past inputs per input channel, samples: one value for all or one per channel "
+                   "(default 8 3 3 3 for the default inputs)"),
+    "nk": ("int+", "input delay per channel, samples: one value for all or one per channel (default 0)"),
+    "units": ("int", "hidden sigmoid units of the network, count (default 15; the paper: 10)"),
+    "restarts": ("int", "initialisations that get the one-step stage, count (default 5)"),
+    "screen_iters": ("int", "one-step iterations every start gets before the best goes on, iterations "
+                            "(default 25; 0: every start gets them all)"),
+    "one_step_iters": ("int", "Levenberg-Marquardt iterations of the one-step stage, iterations (default 200)"),
+    "batches": ("int", "interleaved row subsets of the one-step iterations, count (default 2)"),
+    "batch_rows": ("int?", "most rows in one batch of the one-step stage, rows (default 20000; none: no limit)"),
+    "horizons": ("int+", "window lengths of the free-run stages, samples (default 20 100; at 0.1 s: 2 s and 10 s)"),
+    "free_run_iters": ("int+", "iterations of each free-run stage: one value for all or one per horizon, "
+                               "iterations (default 60 120)"),
+    "window_samples": ("int?", "most samples in the windows of one free-run stage, samples (default 40000; "
+                               "none: every window)"),
+    "check_every": ("int", "iterations between two checks of the validation free-run fit, iterations "
+                           "(default 20)"),
+    "patience": ("int", "checks without improvement before training stops, checks (default 5)"),
+    "weight_decay": ("float", "L2 penalty on the hidden and output weights, 1 (normalised units; default 0)"),
+    "init_draws": ("int", "random hidden layers tried for the initial weights, count (default 30)"),
+    "n_threads": ("int", "torch threads while fitting, threads (default 2)"),
+    "one_step_feedback": ("bool", "the one-step stage with past outputs as regressors (default off)"),
+    "select_with_train": ("bool", "choose among restarts and checks by the validation and the training "
+                                  "experiments' free-run fit (default on; off: validation alone)"),
+    "figures": ("bool", "write the fit figures (default on)"),
+    "tyre_limit": ("bool", "hold a road_friction model's output at the tyres' limit (default on)"),
+}
+
+
+def _int_or_none(text: str):
+    if text.strip().lower() == "none":
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: expected an integer or none") from None
+
+
+def _train_hyperparameter_options(p) -> None:
+    group = p.add_argument_group("hyperparameters (the keys of a batch file's train options; default: "
+                                 "DEFAULT_OPTIONS of pipeline.jobs.identify)")
+    for name, (kind, text) in TRAIN_HYPERPARAMETERS.items():
+        flag = "--" + name.replace("_", "-")
+        if kind == "bool":
+            group.add_argument(flag, dest=name, action=argparse.BooleanOptionalAction, default=None, help=text)
+        elif kind == "int+":
+            group.add_argument(flag, dest=name, type=int, nargs="+", metavar="N", default=None, help=text)
+        else:
+            group.add_argument(flag, dest=name, default=None, help=text, metavar="N" if kind != "str" else "COLUMN",
+                               type={"int": int, "int?": _int_or_none, "float": float, "str": str}[kind])
+
+
+def _given_hyperparameters(args) -> dict:
+    """The hyperparameters given on the command line, as train's keywords (a batch file's keys)."""
+    out = {}
+    for name, (kind, _) in TRAIN_HYPERPARAMETERS.items():
+        value = getattr(args, name)
+        if value is None:
+            continue
+        if kind == "int+" and name != "horizons" and len(value) == 1:
+            value = value[0]  # one value for all channels / stages
+        out[name] = value
+    return out
 
 
 def _train_progress(stage: str, val_fit_pct: float) -> None:
@@ -240,7 +312,8 @@ def cmd_evaluate(args) -> int:
 def cmd_export(args) -> int:
     from pipeline.jobs.identify import export
 
-    result = export(args.model, args.format, args.out, source_only=args.source_only, overwrite=args.overwrite)
+    result = export(args.model, args.format, args.out, source_only=args.source_only, overwrite=args.overwrite,
+                    **({} if args.prefix is None else {"prefix": args.prefix}))
     print(f"exported {args.format} -> {', '.join(result['files'])}")
     for key, value in result.items():
         if key != "files":
@@ -614,6 +687,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "data's car; pedal_pct omega_radps vx_mps: the paper's model; add road_friction before "
                    "full_pedal_nm for a model of slippery roads: its output is held at the car's tyres' limit at "
                    "the friction, speed and acceleration)")
+    _train_hyperparameter_options(p)
     _overwrite_option(p)
     p.set_defaults(func=cmd_train)
 
@@ -679,6 +753,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", required=True, metavar="c|json|fmu",
                    help="c: C99 source + header; json: weights; fmu: FMI 2.0 co-simulation unit")
     p.add_argument("--out", required=True, help="the .c, .json or .fmu file (fmu: its folder must exist)")
+    p.add_argument("--prefix", metavar="NAME", default=None, help="c: the C identifier that starts the names of "
+                   "the functions, the state type and the macros (NAME_init, NAME_step, NAME_state, NAME_N_INPUTS; "
+                   "default evt_narx), so several models link into one program")
     p.add_argument("--source-only", action="store_true", help="fmu: sources only, no binaries "
                    "(when there is no C compiler; $CC, else cc, gcc or clang builds them)")
     p.add_argument("--overwrite", action="store_true", help="replace a file at --out that an earlier export "

@@ -12,6 +12,7 @@ import dataclasses
 import inspect
 import os
 import json
+import re
 import time
 from pathlib import Path
 from typing import Sequence
@@ -707,7 +708,7 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True, overwrite:
 
 
 def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: bool = False,
-           compiler=None, overwrite: bool = False) -> dict:
+           compiler=None, overwrite: bool = False, prefix: str | None = None) -> dict:
     """Export a saved model as C99 source + header (``fmt='c'``), JSON weights (``'json'``) or an
     FMI 2.0 co-simulation FMU (``'fmu'``, see :func:`ident.fmu.export_fmu`).
 
@@ -726,6 +727,10 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
         fmu: sources only, no binaries (needs no C compiler).
     compiler : str, optional
         fmu: the C compiler command (default ``$CC``, else cc, gcc or clang).
+    prefix : str, optional
+        c: the C identifier that starts every exported name (``<prefix>_init``, ``<prefix>_step``,
+        ``<prefix>_state``, ``<PREFIX>_N_INPUTS``; default ``evt_narx``), so that two models
+        link into one program.
 
     Returns
     -------
@@ -742,6 +747,11 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
         raise InputError(f"format: got {fmt!r}; expected one of {', '.join(map(repr, FORMATS))}")
     if source_only and fmt != "fmu":
         raise InputError(f"source_only: applies to format 'fmu' only; got format {fmt!r}")
+    if prefix is not None and fmt != "c":
+        raise InputError(f"prefix: applies to format 'c' only; got format {fmt!r}")
+    if prefix is not None and not (isinstance(prefix, str) and re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", prefix)):
+        raise InputError(f"prefix: got {prefix!r}; expected a C identifier (letters, digits, _; not starting "
+                         "with a digit)")
     _check_export_target(out_path, fmt, overwrite)
     models = _load_models(model_dir)
     if model not in models:
@@ -753,7 +763,7 @@ def export(model_dir, fmt: str, out_path, *, model: str = "narx", source_only: b
     extra = {}
     try:
         if fmt == "c":
-            files = [str(p) for p in export_c(chosen, out_path)]
+            files = [str(p) for p in export_c(chosen, out_path, **({} if prefix is None else {"prefix": prefix}))]
         elif fmt == "json":
             files = [str(export_json(chosen, out_path))]
         else:
