@@ -437,21 +437,6 @@ def slug(name: str, empty: str = "data") -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or empty
 
 
-def toml_value(value) -> str:
-    """A TOML literal of a bool, number, string, list or flat table (the scenario writers' one)."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return repr(value)
-    if isinstance(value, str):
-        return json.dumps(value)
-    if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(toml_value(v) for v in value) + "]"
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{k} = {toml_value(v)}" for k, v in value.items()) + "}"
-    raise TypeError(f"no TOML literal for {type(value).__name__}")
-
-
 def file_sha256(path: str | os.PathLike) -> str:
     """SHA-256 of a file's bytes (read in 1 MiB blocks)."""
     digest = hashlib.sha256()

@@ -417,52 +417,26 @@ _TABLES = (("body", "mass_kg"), ("tyre", "tyre_width_mm"), ("driveline", "gear_r
            ("brakes", "brake_decel_max_mps2"), ("vcu", "vcu_pedal_deadband_pct"))
 
 
-def _toml_literal(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, int):
-        return str(value)
-    if isinstance(value, float):
-        return repr(value)
-    if isinstance(value, str):
-        out = []
-        for ch in value:
-            code = ord(ch)
-            if ch in ('"', "\\"):
-                out.append("\\" + ch)
-            elif code < 0x20 or code == 0x7F:
-                out.append(f"\\u{code:04X}")
-            else:
-                out.append(ch)
-        return '"' + "".join(out) + '"'
-    if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(_toml_literal(v) for v in value) + "]"
-    raise TypeError(f"no TOML literal for {type(value).__name__}")
-
-
 def vehicle_params_toml(params: VehicleParams, *, header: str = "", notes: dict[str, str] | None = None) -> str:
     """The text of a vehicle file for `params` that :func:`load_vehicle_params` reads back equal.
 
     `header` becomes comment lines at the top; `notes` (field -> text) a comment after a value
-    (where it came from). The pedal map's table is written one row per line.
+    (where it came from). tomli-w writes the values (`vehicle.tomlfile`).
     """
-    notes = notes or {}
-    lines = [f"# {line}".rstrip() for line in header.splitlines()]
+    from vehicle.tomlfile import toml_document
+
     data = vehicle_params_dict(params)
     starts = {first: table for table, first in _TABLES}
-    for name in ("name", "description"):
-        lines.append(f"{name} = {_toml_literal(data[name])}")
+    doc: dict[str, Any] = {"name": data["name"], "description": data["description"]}
+    table_name, where = "", {}
     for name in _FILE_ORDER:
         if name in ("name", "description"):
             continue
-        if name in starts:
-            lines += ["", f"[{starts[name]}]"]
+        table_name = starts.get(name, table_name)
         value = data[name]
-        note = notes.get(name)
         if name == _MAP_TABLE and value:
-            rows = ",\n".join("    " + _toml_literal([round(v, 3) for v in row]) for row in value)
-            lines.append(f"{name} = [" + (f"  # {note}" if note else "") + "\n" + rows + ",\n]")
-            continue
-        text = f"{name} = {_toml_literal(value)}"
-        lines.append(text + (f"  # {note}" if note else ""))
-    return "\n".join(lines) + "\n"
+            value = [[round(v, 3) for v in row] for row in value]
+        (doc.setdefault(table_name, {}) if table_name else doc)[name] = value
+        where[name] = table_name
+    return toml_document(doc, comments={"": header.splitlines()},
+                         notes={(where[name], name): note for name, note in (notes or {}).items() if name in where})

@@ -25,12 +25,10 @@ import numpy as np
 
 from pipeline.errors import InputError
 from vehicle.constants import MPS_PER_KMH
-from pipeline.outputs import toml_value
 from pipeline.scenario.manoeuvres import ManoeuvrePlan
 from pipeline.scenario.model import EgoStyle
-from pipeline.scenario.surface import DRY_PLAN, SurfacePlan, toml_lines
-
-
+from pipeline.scenario.surface import DRY_PLAN, SurfacePlan, surface_table
+from vehicle.tomlfile import toml_document
 
 
 @dataclass(frozen=True)
@@ -531,75 +529,51 @@ def write_sources(net: _Net, directory: Path) -> None:
     (directory / "edges.edg.xml").write_text("\n".join(lines) + "\n")
 
 
-def ego_style_lines(style: EgoStyle, vtype: str = "ego") -> list[str]:
-    """The [ego] table's lines (every field, so a scenario says how its ego drives)."""
-    return [f"vtype = {toml_value(vtype)}",
-            *(f"{k} = {toml_value(list(v) if isinstance(v, tuple) else v)}"
-              for k, v in dataclasses.asdict(style).items())]
+def ego_table(style: EgoStyle, vtype: str = "ego") -> dict:
+    """The [ego] table (every field, so a scenario says how its ego drives)."""
+    return {"vtype": vtype, **{k: list(v) if isinstance(v, tuple) else v for k, v in dataclasses.asdict(style).items()}}
 
 
 def scenario_toml_text(name: str, description: str, params: LoopParams, net: _Net,
                        gap_plan: ManoeuvrePlan | None = None, surface: SurfacePlan = DRY_PLAN) -> str:
     """The scenario.toml of a generated loop: what made it, traffic, ego and run settings."""
-    gen = dataclasses.asdict(params)
-    out = [
-        "# Written by `evtorque scenario new`: the XML sources beside it were generated from",
-        "# [generator] (the same values make them again). Edit [traffic], [ego] and [run] freely.",
-        f"name = {toml_value(name)}",
-        f"description = {toml_value(description)}",
-        "",
-        "[generator]",
-        *(f"{k} = {toml_value(v)}" for k, v in gen.items()),
-        "",
-        "[network]",
-        'nodes = "nodes.nod.xml"',
-        'edges = "edges.edg.xml"',
-        'vtypes = "vtypes.add.xml"',
-        "",
-        "[route]",
-        "# the ego's source edges in driving order; the closed route is stitched from shortest",
-        "# paths between them on the built network (ramps may be split by netconvert)",
-        f"via = {toml_value(net.ego_path)}",
-        "depart_pos_m = 20.0",
-        "",
-        "[signals]",
-        "# static programs (netconvert's defaults) on an 80 s cycle; these signals are shifted",
-        "cycle_time_s = 80",
-        f"quarter_offset = {toml_value(net.signal_offsets.get('quarter_offset', []))}",
-        f"half_offset = {toml_value(net.signal_offsets.get('half_offset', []))}",
-        "",
-        "[traffic]",
-        "# background traffic is kept around the ego: vehicles per km and lane by road class,",
-        "# inserted ahead of the ego within window_ahead_m and left to drive on (or removed once",
-        "# they are more than window_behind_m behind it)",
-        f"density_urban_veh_per_km_lane = {params.density_urban_veh_per_km_lane!r}",
-        f"density_suburban_veh_per_km_lane = {params.density_suburban_veh_per_km_lane!r}",
-        f"density_highway_veh_per_km_lane = {params.density_highway_veh_per_km_lane!r}",
-        "window_ahead_m = 1500.0",
-        "window_behind_m = 300.0",
-        "insert_min_ahead_m = 250.0",
-        "trip_length_m = 2500.0",
-        "",
-        "[ego]",
-        "# how the ego drives: desired speed around the limit (per driver and per road),",
-        "# acceleration episodes capped by a specific power v*a, rare kick-downs (and every",
-        "# on-ramp merge) at full pedal; see pipeline.scenario.model.EgoStyle for the sources",
-        *ego_style_lines(EgoStyle()),
-        "",
-        "[surface]",
-        *toml_lines(surface),
-        "",
-        "[run]",
-        "step_length_s = 0.1",
-        "max_duration_s = 9000.0",
-    ]
+    surface_doc, surface_comments, surface_notes = surface_table(surface)
+    doc = {
+        "name": name,
+        "description": description,
+        "generator": dataclasses.asdict(params),
+        "network": {"nodes": "nodes.nod.xml", "edges": "edges.edg.xml", "vtypes": "vtypes.add.xml"},
+        "route": {"via": list(net.ego_path), "depart_pos_m": 20.0},
+        "signals": {"cycle_time_s": 80, "quarter_offset": list(net.signal_offsets.get("quarter_offset", [])),
+                    "half_offset": list(net.signal_offsets.get("half_offset", []))},
+        "traffic": {"density_urban_veh_per_km_lane": params.density_urban_veh_per_km_lane,
+                    "density_suburban_veh_per_km_lane": params.density_suburban_veh_per_km_lane,
+                    "density_highway_veh_per_km_lane": params.density_highway_veh_per_km_lane,
+                    "window_ahead_m": 1500.0, "window_behind_m": 300.0, "insert_min_ahead_m": 250.0,
+                    "trip_length_m": 2500.0},
+        "ego": ego_table(EgoStyle()),
+        "surface": surface_doc,
+        "run": {"step_length_s": 0.1, "max_duration_s": 9000.0},
+    }
+    comments = {
+        "": ["Written by `evtorque scenario new`: the XML sources beside it were generated from",
+             "[generator] (the same values make them again). Edit [traffic], [ego] and [run] freely."],
+        "route": ["the ego's source edges in driving order; the closed route is stitched from shortest",
+                  "paths between them on the built network (ramps may be split by netconvert)"],
+        "signals": ["static programs (netconvert's defaults) on an 80 s cycle; these signals are shifted"],
+        "traffic": ["background traffic is kept around the ego: vehicles per km and lane by road class,",
+                    "inserted ahead of the ego within window_ahead_m and left to drive on (or removed once",
+                    "they are more than window_behind_m behind it)"],
+        "ego": ["how the ego drives: desired speed around the limit (per driver and per road),",
+                "acceleration episodes capped by a specific power v*a, rare kick-downs (and every",
+                "on-ramp merge) at full pedal; see pipeline.scenario.model.EgoStyle for the sources"],
+        **surface_comments,
+    }
     if gap_plan:
-        out += ["", "[gap_filling]",
-                "# manoeuvres that close coverage gaps (from `scenario new --fill-gaps coverage.json`)",
-                *([f"sporty_share = {gap_plan.sporty_share!r}"] if gap_plan.sporty_share is not None else []),
-                f"gaps_used = {gap_plan.gaps_used!r}",
-                "events = [", *(f"    {toml_value(e.as_dict())}," for e in gap_plan.events), "]"]
-    return "\n".join(out) + "\n"
+        doc["gap_filling"] = {**({"sporty_share": gap_plan.sporty_share} if gap_plan.sporty_share is not None else {}),
+                              "gaps_used": gap_plan.gaps_used, "events": [e.as_dict() for e in gap_plan.events]}
+        comments["gap_filling"] = ["manoeuvres that close coverage gaps (from `scenario new --fill-gaps coverage.json`)"]
+    return toml_document(doc, comments=comments, notes=surface_notes)
 
 
 VTYPES_XML = """<?xml version="1.0" encoding="UTF-8"?>
@@ -668,12 +642,13 @@ def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None
         write_sources(net, tmp)
         (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
         (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan, surface))
-        if surface.stretches:  # they name route edges and km of the lap: checked on the built lap first
-            from pipeline.scenario.model import build_scenario, load_scenario
+        from pipeline.scenario.model import build_scenario, load_scenario
 
-            try:
-                build_scenario(load_scenario(tmp))
-            except InputError as exc:  # name the folder the user asked for, not the staging folder
-                raise InputError(str(exc).replace(str(Path(tmp).resolve()), str(directory))
-                                 .replace(str(tmp), str(directory))) from None
+        try:
+            scenario = load_scenario(tmp)  # it reads back before it is the user's (nothing is left if not)
+            if surface.stretches:  # they name route edges and km of the lap: checked on the built lap first
+                build_scenario(scenario)
+        except InputError as exc:  # name the folder the user asked for, not the staging folder
+            raise InputError(str(exc).replace(str(Path(tmp).resolve()), str(directory))
+                             .replace(str(tmp), str(directory))) from None
     return directory

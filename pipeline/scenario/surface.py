@@ -250,10 +250,9 @@ def surface_option(text) -> SurfacePlan:
 
 
 # ---- writing (scenario new, scenario import) ----------------------------------------------------
-def toml_lines(plan: SurfacePlan) -> list[str]:
-    """The [surface] table of a written scenario.toml (every peak value with its source)."""
-    from pipeline.outputs import toml_value
-
+def surface_table(plan: SurfacePlan) -> tuple[dict, dict[str, list[str]], dict[tuple[str, str], str]]:
+    """The [surface] table of a written scenario.toml, its comment lines by table name and the
+    source of every peak value (`vehicle.tomlfile.toml_document`'s doc, comments and notes)."""
     peaks = dict(plan.peak_friction)
     lap = plan.lap if plan.lap in peaks else plan.lap_friction
     notes = {"dry": "Wong 2001 Table 1.1: 0.8-0.9; Bosch Automotive Handbook: 0.85-1.0",
@@ -264,18 +263,17 @@ def toml_lines(plan: SurfacePlan) -> list[str]:
     for s, orig in zip(stretches, plan.stretches):
         if orig.surface not in peaks:
             s["surface"] = orig.friction
-    return [
-        "# the road's peak tyre-road friction (1 = dry asphalt): `lap` for the whole lap (dry, wet, snow,",
-        "# ice or a number), `stretches` for parts of it, a later one over an earlier one:",
-        '#   {edges = ["rural3"], surface = "snow"} or {from_km = 20.0, to_km = 24.5, surface = 0.45};',
-        "# `generate --surface` overrides it for one lap; drivers adapt (pipeline.scenario.surface)",
-        f"lap = {toml_value(lap)}",
-        "stretches = [" + ", ".join(toml_value(s) for s in stretches) + "]",
-        "",
-        "[surface.peak_friction]",
-        "# peak friction of each name, for passenger-car tyres on asphalt (sources beside them)",
-        *(f"{name} = {toml_value(float(peaks[name]))}  # {notes[name]}" for name in SURFACE_NAMES),
-    ]
+    table = {"lap": lap, "stretches": stretches,
+             "peak_friction": {name: float(peaks[name]) for name in SURFACE_NAMES}}
+    comments = {
+        "surface": [
+            "the road's peak tyre-road friction (1 = dry asphalt): `lap` for the whole lap (dry, wet, snow,",
+            "ice or a number), `stretches` for parts of it, a later one over an earlier one:",
+            '  {edges = ["rural3"], surface = "snow"} or {from_km = 20.0, to_km = 24.5, surface = 0.45};',
+            "`generate --surface` overrides it for one lap; drivers adapt (pipeline.scenario.surface)"],
+        "surface.peak_friction": ["peak friction of each name, for passenger-car tyres on asphalt (sources beside them)"],
+    }
+    return table, comments, {("surface.peak_friction", name): notes[name] for name in SURFACE_NAMES}
 
 
 # ---- the surface along a route ----------------------------------------------------------------

@@ -38,7 +38,6 @@ from pathlib import Path
 from typing import Callable, Sequence
 
 from pipeline.errors import InputError, check_input_file
-from pipeline.outputs import toml_value
 from pipeline.scenario.grades import check_override, grade_limit_pct
 from pipeline.scenario.osm.elevation import clean_elevation
 from pipeline.scenario.osm.geo import NetProjection, load_heightmap_csv, load_heightmap_geotiff, network_z_range
@@ -50,7 +49,8 @@ from pipeline.scenario.osm.source import (SPEED_LIMIT_NONE_MPS, fill_elevation, 
 from pipeline.limits import check_seed
 from pipeline.outputs import check_output_dir, evtorque_version, file_sha256, staged_output, write_json
 from pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
-from pipeline.scenario.procedural import VTYPES_XML, ego_style_lines
+from pipeline.scenario.procedural import VTYPES_XML, ego_table
+from vehicle.tomlfile import toml_document
 from pipeline.sumo.env import sumo_binary, sumo_env
 
 OSM_NETCONVERT_OPTIONS = (
@@ -173,51 +173,32 @@ def _shift_signals(root: ET.Element, seed: int) -> int:
 
 def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: float, density: float,
                    max_duration_s: float, flat: bool, max_grade_pct: float | None = None, surface=None) -> str:
-    from pipeline.scenario.surface import DRY_PLAN, toml_lines
+    from pipeline.scenario.surface import DRY_PLAN, surface_table
 
     base = TrafficParams()
-    traffic = {f.name: getattr(base, f.name) for f in dataclasses.fields(TrafficParams)}
+    traffic = {f.name: float(getattr(base, f.name)) for f in dataclasses.fields(TrafficParams)}
     for cls in ("urban", "suburban", "highway"):
         traffic[f"density_{cls}_veh_per_km_lane"] = round(base.density(cls) * density, 4)
-    style = EgoStyle()
-    out = [
-        "# Written by `evtorque scenario import` from an OpenStreetMap extract: the network",
-        "# (net.net.xml) and the ego's lap (ego.rou.xml) are prebuilt; run the import again to change",
-        "# them. Edit [traffic], [ego] and [run] freely.",
-        f"name = {toml_value(name)}",
-        f"description = {toml_value(description)}",
-        "",
-        "[import]",
-        *(f"{k} = {toml_value(v)}" for k, v in provenance.items()),
-        "",
-        "[network]",
-        'net = "net.net.xml"',
-        'vtypes = "vtypes.add.xml"',
-        *(["# no elevation data: imported flat on request (--flat)", "flat = true"] if flat else []),
-        *(["# grade limit of every road class (--max-grade-pct), instead of pipeline.scenario.grades",
-           f"max_grade_pct = {max_grade_pct!r}"] if max_grade_pct is not None else []),
-        "",
-        "[route]",
-        "# closed lap through the waypoints, stitched on the finished network",
-        'file = "ego.rou.xml"',
-        f"depart_pos_m = {depart_pos_m!r}",
-        "",
-        "[traffic]",
-        "# background traffic kept around the ego, vehicles per km and lane by road class: the",
-        f"# defaults of pipeline.scenario.model.TrafficParams x density {density:g}",
-        *(f"{k} = {toml_value(float(v))}" for k, v in traffic.items()),
-        "",
-        "[ego]",
-        *ego_style_lines(style),
-        "",
-        "[surface]",
-        *toml_lines(surface or DRY_PLAN),
-        "",
-        "[run]",
-        "step_length_s = 0.1",
-        f"max_duration_s = {max_duration_s!r}",
-    ]
-    return "\n".join(out) + "\n"
+    surface_doc, surface_comments, surface_notes = surface_table(surface or DRY_PLAN)
+    network = {"net": "net.net.xml", "vtypes": "vtypes.add.xml", **({"flat": True} if flat else {}),
+               **({"max_grade_pct": max_grade_pct} if max_grade_pct is not None else {})}
+    doc = {"name": name, "description": description, "import": dict(provenance), "network": network,
+           "route": {"file": "ego.rou.xml", "depart_pos_m": depart_pos_m}, "traffic": traffic,
+           "ego": ego_table(EgoStyle()), "surface": surface_doc,
+           "run": {"step_length_s": 0.1, "max_duration_s": max_duration_s}}
+    comments = {
+        "": ["Written by `evtorque scenario import` from an OpenStreetMap extract: the network",
+             "(net.net.xml) and the ego's lap (ego.rou.xml) are prebuilt; run the import again to change",
+             "them. Edit [traffic], [ego] and [run] freely."],
+        "network": [*(["flat: no elevation data, imported flat on request (--flat)"] if flat else []),
+                    *(["max_grade_pct: the grade limit of every road class (--max-grade-pct), instead of "
+                       "pipeline.scenario.grades"] if max_grade_pct is not None else [])],
+        "route": ["closed lap through the waypoints, stitched on the finished network"],
+        "traffic": ["background traffic kept around the ego, vehicles per km and lane by road class: the",
+                    f"defaults of pipeline.scenario.model.TrafficParams x density {density:g}"],
+        **surface_comments,
+    }
+    return toml_document(doc, comments=comments, notes=surface_notes)
 
 
 # --------------------------------------------------------------------------------------------
