@@ -17,7 +17,6 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import tomllib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -26,23 +25,17 @@ from pathlib import Path
 from ident.files import make_temp_dir
 from pipeline.errors import InputError, check_input_file
 from pipeline.scenario.surface import DRY_PLAN, SurfacePlan
-from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
+from pipeline.sumo.env import sumo_version
+from pipeline.sumo.netconvert import DRY_NET_STEM, NETCONVERT_OPTIONS, build_net, patch_friction
 from pipeline.sumo.replay import write_scenario_files
 
 SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 DEFAULT_SCENARIO = "rwd_loop"
 # 3: grades checked against the road-class limits, vehicle types checked; 4: <name>.sumocfg and <name>.rou.xml;
 # 5: the road surface ([surface]): lane friction in net.net.xml, its profile in route.json; 6: road classes
-# and posted speeds checked (pipeline.limits.POSTED_SPEED_KMH)
-BUILD_FORMAT = 6
-NETCONVERT_OPTIONS = (
-    "--offset.disable-normalization", "true",
-    "--no-turnarounds", "true",
-    "--ramps.guess", "true",
-    "--tls.default-type", "static",
-    "--junctions.corner-detail", "5",
-    "--geometry.remove", "false",
-)
+# and posted speeds checked (pipeline.limits.POSTED_SPEED_KMH); 7: net.netccfg beside net.net.xml (relative
+# paths, `netconvert -c` rebuilds it), lane friction by netconvert's edge patch (pipeline.sumo.netconvert)
+BUILD_FORMAT = 7
 # upper bounds of the [traffic] fields, by unit: 200 vehicles per km and lane is a standing queue
 # (5 m a car), 100 km windows and trips are longer than any lap we run; the lengths are > 0 (a trip
 # of 0 m, a window of 0 m are no traffic but a typo), the densities >= 0 (0: no traffic there)
@@ -479,11 +472,13 @@ def _build(scenario: Scenario, digest: str) -> BuiltScenario:
         raise InputError(f"{scenario.directory}: cannot write build/ ({exc.strerror}); expected a writable "
                          "scenario folder (or copy it somewhere writable and build there)") from None
     try:
-        net_path = tmp / "net.net.xml"
-        if "net" in scenario.sources:
+        # with a road surface the network is built dry (dry.net.xml) and patched with its friction
+        stem = "net" if scenario.surface.is_dry else DRY_NET_STEM
+        net_path = tmp / f"{stem}.net.xml"
+        if "net" in scenario.sources:  # an import's network, as the import wrote it
             shutil.copyfile(scenario.sources["net"], net_path)
         else:
-            _netconvert(scenario, net_path)
+            build_net(scenario, tmp, stem)
         from pipeline.sumo.net import read_net, route_info_from_net, stitch_route  # sumolib: build only
 
         net = read_net(net_path)
@@ -511,38 +506,16 @@ def _build(scenario: Scenario, digest: str) -> BuiltScenario:
 
 def _build_surface(scenario: Scenario, info: dict, net_path: Path) -> dict:
     """The scenario's surface along its route (stretches checked against the route), and the lanes'
-    friction in the built network (a dry lap leaves the network as netconvert wrote it)."""
+    friction in the built network: netconvert's edge patch over the dry network `net_path`
+    (`pipeline.sumo.netconvert.patch_friction`: build/net.net.xml); a dry lap leaves the network
+    as netconvert wrote it."""
     from pipeline.scenario.surface import edge_friction, surface_profile
-    from pipeline.sumo.surface import patch_net_friction
 
     where = str(scenario.directory / "scenario.toml")
     if scenario.sources.get("surface"):
         where = str(scenario.sources["surface"])
     profile = surface_profile(scenario.surface, info, where)
     if not scenario.surface.is_dry:
-        net_path.write_text(patch_net_friction(net_path.read_text(), edge_friction(profile, info),
-                                               scenario.surface.lap_friction))
+        patch_friction(net_path, net_path.parent, edge_friction(profile, info), scenario.surface.lap_friction,
+                       where)
     return {"plan": scenario.surface.as_dict(), "profile": profile}
-
-
-def _netconvert(scenario: Scenario, net_path: Path) -> None:
-    src = scenario.sources
-    cmd = [str(sumo_binary("netconvert")), "-n", str(src["nodes"]), "-e", str(src["edges"])]
-    if "connections" in src:
-        cmd += ["-x", str(src["connections"])]
-    if "tllogics" in src:
-        cmd += ["-i", str(src["tllogics"])]
-    offsets = scenario.config.get("signals", {})
-    cmd += list(NETCONVERT_OPTIONS)
-    for key, option in (("half_offset", "--tls.half-offset"), ("quarter_offset", "--tls.quarter-offset")):
-        if offsets.get(key):
-            cmd += [option, ",".join(offsets[key])]
-    if "cycle_time_s" in offsets:
-        cmd += ["--tls.cycle.time", str(int(offsets["cycle_time_s"]))]
-    cmd += ["-o", str(net_path), "--no-warnings", "true"]
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=sumo_env())
-    if proc.returncode != 0 or not net_path.is_file():
-        errors = [line for line in proc.stderr.splitlines() if line.startswith("Error")]
-        first = errors[0] if errors else (proc.stderr.strip().splitlines() or ["no output"])[-1]
-        raise InputError(f"{scenario.directory / 'scenario.toml'}: netconvert failed on the "
-                         f"network sources: {first}")

@@ -26,12 +26,20 @@ the run sets through TraCI.
 
 ``sumo -c sumo/lap.sumocfg`` then runs the very lap. Measured (tests/pipeline/test_sumo_replay.py
 checks the first 600 s of the test loop): the ego's x and y within 1 mm and its speed within
-1e-4 m/s of trace.parquet at every step but the departure one (the fcd-replay device inserts the
-ego at the lane's speed limit for that one step); the background is the same, vehicle for
-vehicle, until the first vehicle the bubble removed on a junction (a route file can end a trip
-only at an edge: that vehicle lives a few steps longer), and diverges from there: after 790 s on
-the test loop (seed 0), after 552 s on the default lap (seed 0), whose ego then has the same
-leader at the same gap for 23 % of the lap (within 1 m for 54 %).
+1e-4 m/s of trace.parquet at every step (its departure at rest: ``default.departspeed`` 0, else
+the fcd-replay device inserts it at the lane's limit and its first step is an emergency braking
+of up to 139 m/s²); the background is the same, vehicle for vehicle, until the first vehicle
+the bubble removed on a junction (a route file can end a trip only at an edge: that vehicle
+lives a few steps longer), and diverges from there: after 790 s on the test loop (seed 0), after
+552 s on the default lap (seed 0), whose ego then has the same leader at the same gap for 23 %
+of the lap (within 1 m for 54 %). Where the background has diverged, the replayed ego, which
+the device moves along its recorded path whatever is in front of it (speed mode 0), runs into
+background vehicles that are no longer where they were in the lap: SUMO warns of collisions
+and of emergency braking around it that the lap never had (the default lap, seed 0: 17
+collisions, 15 of them with the ego, and 12 emergency brakings of background vehicles, the first
+at 1,456 s). The lap itself had none
+(its ``collisions``: 0); only recording every background vehicle's trajectory too would
+avoid them, at some 50 times the folder's size.
 """
 
 from __future__ import annotations
@@ -133,6 +141,10 @@ def write_lap_files(folder: Path, built, seed: int, trace, stats: dict, surface=
     options = sumo_options(seed, dt)
     options["time"]["end"] = f"{end_s:.3f}"
     options["processing"]["route-steps"] = str(_ROUTE_STEPS_S)
+    # the fcd-replay device inserts the ego with the default departure speed, which is the lane's
+    # limit (13.9 m/s on the small loop) where the trace starts at rest: its first replayed step
+    # was then an emergency braking of up to 139 m/s2 at t = 0.1 s; at 0 it departs as it drove
+    options["processing"]["default.departspeed"] = "0"
     devices = {"device.fcd-replay.files": _EGO_FCD, "device.fcd-replay.explicit": EGO_ID}
     (folder / LAP_CONFIG).write_text(_config_text({**sections, **options, "fcd_replay_device": devices}))
     return {"config": f"{folder.name}/{LAP_CONFIG}", "background_vehicles": len(rec["vehicles"]),

@@ -17,26 +17,6 @@ from xml.sax.saxutils import quoteattr
 from pipeline.scenario.surface import (DRY, SurfacePlan, adaptation, check_climbs, edge_friction, grip_coefficients,
                                        profile_is_dry, surface_key, surface_profile)
 
-_LANE = re.compile(r'<lane id="([^"]+)"([^>]*?)(/?)>')
-
-
-def patch_net_friction(text: str, by_edge: dict[str, float], default: float) -> str:
-    """The net.net.xml text with every lane's ``friction`` (an edge of `by_edge` its value, every
-    other lane, junction-internal ones too, `default`); a lane at 1 carries no attribute."""
-
-    def edge_of(lane_id: str) -> str:
-        return lane_id.rsplit("_", 1)[0]
-
-    def patch(m: re.Match) -> str:
-        lane_id, attrs, close = m.group(1), m.group(2), m.group(3)
-        attrs = re.sub(r'\s+friction="[^"]*"', "", attrs)
-        mu = by_edge.get(edge_of(lane_id), default)
-        extra = "" if mu == DRY else f' friction="{mu:g}"'
-        return f'<lane id="{lane_id}"{attrs}{extra}{close}>'
-
-    return _LANE.sub(patch, text)
-
-
 def net_lanes(net_text: str) -> list[tuple[str, str, float]]:
     """(lane id, edge id, speed m/s) of the network's normal lanes (not junction-internal)."""
     out = []
@@ -179,9 +159,22 @@ def lap_surface(built, vehicle, plan: SurfacePlan | None = None) -> LapSurface |
         return None
     check_climbs(profile, info, vehicle, f"{scenario.name} with surface {plan.lap!r} ({where})")
     by_edge = edge_friction(profile, info)
-    net_text = patch_net_friction(built.net_path.read_text(), by_edge, plan.lap_friction)
+    net_text = _friction_net_text(built, by_edge, plan.lap_friction)
     distributions = {mu: f"background@{surface_key(mu, profile)}" for mu in set(profile["friction"]) if mu != DRY}
     additional = surface_additional_xml(scenario.sources["vtypes"], profile, by_edge, plan.lap_friction,
                                         net_lanes(net_text), scenario.ego_vtype)
     worker = {**worker_surface(profile, vehicle, distributions), "ego_vtype": ego_type_id(scenario.ego_vtype, profile)}
     return LapSurface(plan, profile, net_text, additional, worker)
+
+
+def _friction_net_text(built, by_edge: dict[str, float], default: float) -> str:
+    """The built network with this lap's lane friction: netconvert's edge patch over the build's
+    dry network (`pipeline.sumo.netconvert.patch_friction`), in a temporary folder."""
+    import tempfile
+
+    from pipeline.sumo.netconvert import DRY_NET_STEM, patch_friction
+
+    dry = built.net_path.with_name(f"{DRY_NET_STEM}.net.xml")
+    base = dry if dry.is_file() else built.net_path
+    with tempfile.TemporaryDirectory(prefix="evtorque-friction-") as tmp:
+        return patch_friction(base, Path(tmp), by_edge, default, built.scenario.directory / "scenario.toml").read_text()

@@ -77,11 +77,10 @@ def test_plain_sumo_replays_the_lap_generate_drove(lap):
     trace = pd.read_parquet(out / "trace.parquet")
     replay = _sumo_fcd(folder / "lap.sumocfg", out)
     assert len(replay) == len(trace) and np.allclose(replay["t_s"], trace["t_s"])
-    # the ego where generate drove it, at every step but its departure (see pipeline.sumo.replay)
-    rest = slice(1, None)
+    # the ego where generate drove it, at every step, its departure at rest too (pipeline.sumo.replay)
     assert np.abs(replay["x_m"] - trace["x_m"]).max() <= XY_TOL_M
     assert np.abs(replay["y_m"] - trace["y_m"]).max() <= XY_TOL_M
-    assert np.abs(replay["speed_mps"][rest] - trace["speed_mps"][rest]).max() <= SPEED_TOL_MPS
+    assert np.abs(replay["speed_mps"] - trace["speed_mps"]).max() <= SPEED_TOL_MPS
     # SUMO simulated the very background traffic around it: the same leader at the same gap
     # (fcd's leaderGap counts the ego's minGap, getLeader's does not)
     gap = replay["leader_gap_m"] - _ego_min_gap_m(folder / "vtypes.add.xml")
@@ -100,3 +99,15 @@ def test_lap_files_are_the_same_bytes_for_the_same_seed(lap, small_scenario, tmp
         assert path.read_bytes() == (again / "sumo" / path.name).read_bytes(), path.name
     inputs = [node.get("value") for node in ET.parse(out / "sumo" / "lap.sumocfg").getroot().find("input")]
     assert inputs and all("/" not in value for value in inputs)  # files beside it: the folder moves as one
+
+
+def test_the_replay_warns_of_nothing_the_lap_did_not_have(lap):
+    """Plain sumo with its warnings on: no emergency braking (the ego departed at the lane's limit
+    and braked at 139 m/s2 in its first step before the replay set its departure speed), no
+    collision, no teleport, as in the lap (summary: 0 collisions, 0 teleports)."""
+    out, summary = lap
+    assert summary["collisions"] == 0 and summary["teleports"] == 0
+    proc = subprocess.run([str(sumo_binary("sumo")), "-c", str(out / "sumo" / "lap.sumocfg"), "--no-step-log", "true"],
+                          env=sumo_env(), capture_output=True, text=True, timeout=300, check=True)
+    warnings = [line for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("Warning")]
+    assert warnings == []

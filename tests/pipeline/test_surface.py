@@ -103,9 +103,14 @@ def test_build_puts_the_friction_on_the_lanes_and_the_profile_in_route_json(smal
     profile = built.route_info()["surface"]["profile"]
     assert sorted(set(profile["friction"])) == [0.1, 0.25, 1.0]
     net = built.net_path.read_text()
-    marked = dict(re.findall(r'<lane id="([^"]+)"[^>]*?friction="([^"]+)"', net))
-    assert marked[f"{edge}_0"] == "0.25" and all(not k.startswith(f"{edge}_0_") for k in marked)
-    assert set(marked.values()) == {"0.25", "0.1"}  # the rest of the network is dry: no attribute
+    marked = {k: float(v) for k, v in re.findall(r'<lane id="([^"]+)"[^>]*?friction="([^"]+)"', net)}
+    assert marked[f"{edge}_0"] == 0.25 and all(not k.startswith(f"{edge}_0_") for k in marked)
+    # netconvert's edge patch: the rest of the network is dry (no attribute), a junction's
+    # internal lanes get the mean of the lanes they join
+    assert {v for k, v in marked.items() if not k.startswith(":")} == {0.25, 0.1}
+    assert all(0.1 <= v < 1.0 for v in marked.values())
+    assert (built.net_path.parent / "friction.edg.xml").is_file()
+    assert 'friction.edg.xml' in (built.net_path.parent / "net.netccfg").read_text()
     # SUMO reads it: lane.getFriction in a libsumo process of its own
     code = textwrap.dedent(f"""
         from pipeline.sumo.worker import load_libsumo
