@@ -16,6 +16,7 @@ import tomli_w
 
 _HEADER = re.compile(r"\[\[?([A-Za-z0-9_.-]+)\]\]?")
 _KEY = re.compile(r"([A-Za-z0-9_-]+) = ")
+LINE_MAX = 100  # the longest line an array is joined into (tomli-w's own limit for inline tables)
 
 
 def toml_document(doc: Mapping, *, comments: Mapping[str, Sequence[str]] | None = None,
@@ -37,7 +38,7 @@ def toml_document(doc: Mapping, *, comments: Mapping[str, Sequence[str]] | None 
     comments, notes = comments or {}, notes or {}
     lines = [_comment(c) for c in comments.get("", ())]
     table = ""
-    for line in tomli_w.dumps(doc).splitlines():
+    for line in _compact_arrays(tomli_w.dumps(doc).splitlines()):
         header = _HEADER.fullmatch(line)
         key = _KEY.match(line)
         if key and (table, key.group(1)) in notes:
@@ -47,6 +48,33 @@ def toml_document(doc: Mapping, *, comments: Mapping[str, Sequence[str]] | None 
             table = header.group(1)
             lines += [_comment(c) for c in comments.get(table, ())]
     return "\n".join(lines) + "\n"
+
+
+def _compact_arrays(lines: list[str]) -> list[str]:
+    """tomli-w's arrays of plain values (numbers, strings, booleans: one per line) on one line where
+    it is at most `LINE_MAX` long: ``lanes = [1, 2]``, a pedal map one row per line. Each element
+    line is a whole literal and a comma (tomli-w escapes line breaks in strings), so joining them
+    changes no value."""
+    out: list[str] = []
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        if line.endswith("["):
+            indent = len(line) - len(line.lstrip())
+            j, items = i + 1, []
+            while j < len(lines) and lines[j].startswith(" " * (indent + 1)) and lines[j].strip()[:1] not in "[{]":
+                items.append(lines[j].strip().removesuffix(","))
+                j += 1
+            close = lines[j] if j < len(lines) else ""
+            if items and close.strip() in ("]", "],") and len(close) - len(close.lstrip()) == indent:
+                joined = f"{line}{', '.join(items)}{close.strip()}"
+                if len(joined) <= LINE_MAX:
+                    out.append(joined)
+                    i = j + 1
+                    continue
+        out.append(line)
+        i += 1
+    return out
 
 
 def _comment(text: str) -> str:

@@ -230,8 +230,9 @@ def dataset_paths(items, *, what: str = "datasets") -> list[Path]:
 
     Each item is a dataset file, a folder or a glob (``*``, ``?``, ``[``; ``**`` spans folders).
     A folder with a ``dataset.parquet`` (a generate or cycle output) gives that file; any other
-    folder gives every evtorque dataset below it (a batch folder, its hive-partitioned
-    ``datasets/``, one partition, a folder of files), in natural order (seed=2 before seed=10);
+    folder gives every evtorque dataset below it (a batch folder, its ``datasets/``, one folder
+    of it such as ``source-rwd_loop/seed-2``, a folder of files), in natural order (seed-2 before
+    seed-10);
     trace files and other Parquet files there are left out. Raises InputError for an item that
     matches nothing or is empty (it would be the current folder: say ``.`` for that).
     """

@@ -147,11 +147,16 @@ def test_missing_network_file(capsys, rwd_copy, tmp_path):
     assert not (tmp_path / "out").exists()
 
 
+def _edit_toml(path, edit) -> None:
+    import tomli_w
+
+    doc = tomllib.loads(path.read_text())
+    edit(doc)
+    path.write_text(tomli_w.dumps(doc))
+
+
 def test_missing_route(capsys, rwd_copy):
-    text = (rwd_copy / "scenario.toml").read_text()
-    start = text.index("via = ")
-    end = text.index("\n", start)
-    (rwd_copy / "scenario.toml").write_text(text[:start] + text[end + 1:])
+    _edit_toml(rwd_copy / "scenario.toml", lambda doc: doc["route"].pop("via"))
     line = _cli_error(capsys, ["scenario", "build", str(rwd_copy)])
     assert "route.via" in line
 
@@ -164,11 +169,7 @@ def test_missing_route_file(capsys, rwd_copy):
 
 
 def test_route_that_does_not_close(capsys, rwd_copy):
-    text = (rwd_copy / "scenario.toml").read_text()
-    start = text.index("via = ")
-    end = text.index("\n", start)
-    via = json.loads(text[start + 6:end])
-    (rwd_copy / "scenario.toml").write_text(text[:start] + f"via = {json.dumps(via[:-1])}" + text[end:])
+    _edit_toml(rwd_copy / "scenario.toml", lambda doc: doc["route"].update(via=doc["route"]["via"][:-1]))
     line = _cli_error(capsys, ["scenario", "build", str(rwd_copy)])
     assert "does not close" in line
 

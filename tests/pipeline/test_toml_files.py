@@ -18,13 +18,14 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def test_toml_document_reads_back_with_its_comments_and_notes():
     doc = {"name": "emoji_😀loop", "text": 'a "quote", a \\ and a tab\t', "n": 3, "x": 1e-9,
-           "run": {"lanes": [1, 2], "events": [{"kind": "launch", "at_km": 1.5}], "sub": {"on": True}}}
+           "run": {"lanes": [1, 2], "names": ["a, b", "c]", "[d"], "rows": [[0.5, 1.0], [2.0, 3.5]], "events": [{"kind": "launch", "at_km": 1.5}], "sub": {"on": True}}}
     text = toml_document(doc, comments={"": ["top 😀"], "run": ["the run"], "run.sub": ["a sub-table"]},
                          notes={("", "n"): "three", ("run.sub", "on"): "switched on"})
     assert tomllib.loads(text) == doc
     lines = text.splitlines()
     assert lines[0] == "# top 😀" and "# the run" in lines and "# a sub-table" in lines
     assert "n = 3  # three" in lines and "on = true  # switched on" in lines
+    assert "lanes = [1, 2]" in lines and "    [0.5, 1.0]," in lines  # short arrays on one line, a table by rows
 
 
 def test_scenario_new_with_a_name_outside_the_bmp(tmp_path, monkeypatch, capsys):
