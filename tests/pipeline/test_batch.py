@@ -558,7 +558,7 @@ options = {TINY_NARX}
     assert len(published) == sum(r["gap_filling"]["segments_samples"] for r in rounds)
     segs = published["segment"].to_numpy()
     assert segs[0] == 0 and (np.diff(segs) >= 0).all() and np.unique(segs).size == segs.max() + 1
-    assert "/job=fill/" in fill["outputs"]["dataset"]["path"]
+    assert "/job-fill/" in fill["outputs"]["dataset"]["path"]
     model = json.loads((out / manifest["jobs"]["model"]["outputs"]["dir"]["path"] / "narx" / "model.json").read_text())
     trained = [d for d in model["provenance"]["datasets"] if d["role"] == "train"]
     assert [d.get("segments", 1) for d in trained] == [1, np.unique(segs).size]
