@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
@@ -198,3 +199,25 @@ def test_a_log_that_is_also_a_file_is_refused_and_nothing_is_written(tmp_path):
     pq.write_table(pa.table({"t_s": t, "vx_mps": np.full(t.size, 5.0), "pedal_pct": p}), bad)
     assert main(["realism", str(log), "--against", str(bad), "--out", str(tmp_path / "out2")]) == 2
     assert not (tmp_path / "out2").exists()
+
+
+MEASURED = Path(__file__).resolve().parents[3] / "shared" / "measured" / "bmw_i3"
+
+
+@pytest.mark.skipif(not MEASURED.is_dir(), reason="the measured logs of ../shared are not here")
+def test_a_lap_of_the_calibrated_i3_drives_within_the_i3_drivers_spread(tmp_path, small_scenario):
+    """Seed 0 of the short test loop with the calibrated i3 (regeneration on) against the 32 summer
+    trips: the pedal's and the speed's figures lie within the trips' range. (The torque rate p95
+    does not yet: 37 Nm/s against the trips' 44-119; see the README.)"""
+    from pipeline.jobs.generate import generate
+    from pipeline.logs.importer import import_logs
+
+    import_logs(sorted(MEASURED.glob("TripA*.csv.gz")), "bmw_i3_60ah", tmp_path / "logs")
+    generate(small_scenario, 0, tmp_path / "lap", vehicle="bmw_i3_60ah_calibrated", regen=True)
+    result = realism_job([tmp_path / "lap" / "dataset.parquet"], against=[tmp_path / "logs"])
+    judged = result["against"]["judged"]["small_loop/seed=0"]
+    for name in ("pedal.reversals_per_min", "pedal.rate_median_pct_per_s", "pedal.rate_p90_pct_per_s",
+                 "pedal.held_share_pct", "pedal.zero_pedal_share_pct", "pedal.liftoffs_per_km", "pedal.torque_p01_nm",
+                 "dynamics.urban.rpa_mps2", "dynamics.urban.va_pos95_m2ps3", "human.steady_share_pct",
+                 "human.accel_std_mps2"):
+        assert judged[name]["within_range"], (name, judged[name], result["against"]["spread"][name])
