@@ -36,8 +36,13 @@ def _save(fig: Figure, path) -> Path:
     return path
 
 
-def plot_fit(t_s, y, y_sim, path, *, title: str = "", ylabel: str = "torque M_e (Nm)") -> Path:
+def plot_fit(t_s, y, y_sim, path, *, title: str = "", ylabel: str = "torque M_e (Nm)",
+             zoom_s: float = 120.0) -> Path:
     """Measured vs simulated output over time, fit in the title (Figures 9 and 10).
+
+    Three panels on one large figure: the whole record, the error (simulated minus measured)
+    over it, and a `zoom_s` window around the largest error, where a long lap's two curves can be
+    told apart.
 
     Parameters
     ----------
@@ -47,15 +52,38 @@ def plot_fit(t_s, y, y_sim, path, *, title: str = "", ylabel: str = "torque M_e 
     path : path-like
         PNG file to write.
     """
-    fig = Figure(figsize=(10, 4), layout="constrained")
-    ax = fig.add_subplot()
-    ax.plot(t_s, y, lw=0.8, color="0.2", label="measured")
-    ax.plot(t_s, y_sim, lw=0.8, color="tab:red", alpha=0.8, label="simulated (free run)")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel(ylabel)
-    ax.set_title(f"{title}  fit = {fit_pct(y, y_sim):.2f} %".strip())
-    ax.legend(loc="upper right")
-    ax.grid(alpha=0.3)
+    t_s, y, y_sim = (np.asarray(a, dtype=np.float64) for a in (t_s, y, y_sim))
+    unit = ylabel[ylabel.rfind("(") + 1:ylabel.rfind(")")] if ylabel.endswith(")") else ""
+    fig = Figure(figsize=(12, 8.5), layout="constrained")
+    whole, err_ax, zoom = fig.subplots(3, 1, gridspec_kw={"height_ratios": (3, 1.4, 2.6)})
+    for ax in (whole, zoom):
+        ax.plot(t_s, y, lw=0.9, color="0.15", label="measured")
+        ax.plot(t_s, y_sim, lw=0.9, color="tab:red", alpha=0.8, label="simulated (free run)")
+        ax.set_ylabel(ylabel, fontsize=11)
+    err = y_sim - y
+    err_ax.plot(t_s, err, lw=0.7, color="tab:purple")
+    err_ax.axhline(0.0, color="0.4", lw=0.6)
+    err_ax.set_ylabel(f"error ({unit})" if unit else "error", fontsize=11)
+    worst = int(np.nanargmax(np.abs(err))) if np.isfinite(err).any() else 0
+    lo = max(float(t_s[0]), float(t_s[worst]) - zoom_s / 2)
+    hi = min(float(t_s[-1]), lo + zoom_s)
+    zoom.set_xlim(lo, hi)
+    inside = (t_s >= lo) & (t_s <= hi)
+    if inside.any():
+        both = np.concatenate([y[inside], y_sim[inside]])
+        pad = 0.05 * float(np.ptp(both)) + 1e-9
+        zoom.set_ylim(float(both.min()) - pad, float(both.max()) + pad)
+    zoom.text(0.01, 0.95, f"zoom: {hi - lo:.0f} s around the largest error ({err[worst]:+.1f} {unit} at "
+              f"t = {t_s[worst]:.1f} s)", transform=zoom.transAxes, va="top", fontsize=10)
+    whole.axvspan(lo, hi, color="tab:orange", alpha=0.15, lw=0)
+    for ax in (whole, err_ax):
+        ax.set_xlim(float(t_s[0]), float(t_s[-1]))
+    for ax in (whole, err_ax, zoom):
+        ax.set_xlabel("time (s)", fontsize=11)
+        ax.tick_params(labelsize=10)
+        ax.grid(alpha=0.3)
+    whole.set_title(f"{title}  fit = {fit_pct(y, y_sim):.2f} %".strip(), fontsize=13)
+    whole.legend(loc="upper right", fontsize=10)
     return _save(fig, path)
 
 

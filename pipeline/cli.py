@@ -670,8 +670,9 @@ def build_parser() -> argparse.ArgumentParser:
     _overwrite_option(p)
     p.set_defaults(func=cmd_replay)
 
-    p = sub.add_parser("report", help="rebuild report.html of a run or a calibrate folder")
-    p.add_argument("run_dir", metavar="RUN_DIR", help="the folder evtorque run or evtorque calibrate wrote")
+    p = sub.add_parser("report", help="write report.html of any evtorque output folder (run, generate, cycle, "
+                       "coverage, train, evaluate, realism, log import, calibrate, replay, batch)")
+    p.add_argument("run_dir", metavar="DIR", help="the folder an evtorque command wrote")
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("export", help="export a trained model as C99 source, JSON weights or an FMU")

@@ -92,13 +92,9 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
 
     # without a C compiler the unit still carries its sources (and run.json says so)
     fmu = export(out / "model", "fmu", out / "model" / FMU_FILE, source_only=find_compiler() is None)
-    say("report")
-    from pipeline.report.html import build_report
-
-    report = build_report(out)
     summary = {
         "out_dir": str(out),
-        "report": str(report),
+        "report": str(out / "report.html"),
         "coverage_pct": cov["coverage_pct"],
         "training_coverage": None if fill is None else {
             "coverage_pct": train_cov["coverage_pct"],
@@ -117,7 +113,11 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         "metrics": {model: metrics.get(model) for model in ("linear", "narx")},
         "train_wall_s": metrics.get("train_wall_s"),
         "fmu": {k: fmu[k] for k in ("guid", "fmi_version", "platforms", "source_only")} | {"path": fmu["files"][0]},
-        "wall_s": round(time.perf_counter() - wall0, 3),
+        "wall_s": round(time.perf_counter() - wall0, 3),  # without the report's few seconds
     }
     write_json(out / "run.json", summary)
+    say("report")
+    from pipeline.report.html import build_report
+
+    build_report(out)  # after run.json: the page links every file of the run, this one too
     return summary

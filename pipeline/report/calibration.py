@@ -14,8 +14,8 @@ def _num(value, digits: int = 2) -> str:
     return "–" if value is None else f"{value:.{digits}f}"
 
 
-def calibration_section(folder: Path) -> str:
-    """HTML of the calibration in `folder` (its calibration.json and figures)."""
+def calibration_section(folder: Path) -> tuple[str, str]:
+    """The heading and the HTML of the calibration in `folder` (its calibration.json and figures)."""
     from pipeline.report.html import _img_file
 
     try:
@@ -46,26 +46,25 @@ def calibration_section(folder: Path) -> str:
         target = (f"<p>Targets on the held-out logs (fit ≥ {targets['fit_pct']:g} %, r ≥ {targets['pearson_r']:g}): "
                   f"<span class='{'ok' if targets['met'] else 'bad'}'>{'met' if targets['met'] else 'not met'}</span>"
                   "</p>")
-    figs = "".join(_img_file(folder / name, caption) for name, caption in (
+    figs = "".join(_img_file(folder / name, caption, wide=name == "replay_worst.png") for name, caption in (
         ("pedal_map.png", "The calibrated pedal map against the fitted logs' steady rows"),
         ("replay_worst.png", "Torque replay of the worst held-out log (the log's pedal and speed fed to the model)"),
         ("road_load.png", "Road-load fit: the drive force from the measured torque against the model")))
-    return (f"<section><h2>Calibration: {html.escape(doc['vehicle'])} from {html.escape(doc['base_vehicle'])}</h2>"
-            "<div class='kpis'>" + "".join(f"<div class='kpi'>{html.escape(k)}<b>{html.escape(v)}</b></div>"
+    title = f"Calibration: {doc['vehicle']} from {doc['base_vehicle']}"
+    return title, ("<div class='kpis'>" + "".join(f"<div class='kpi'>{html.escape(k)}<b>{html.escape(v)}</b></div>"
                                            for k, v in kpis) + "</div>"
             f"<p>Road load: mass {rl['mass_kg']:.0f} ± {rl['mass_se_kg']:.0f} kg, C_rr {rl['rolling_resist_coef']:.4f} ± "
             f"{rl['rolling_resist_se']:.4f}, C_d A {rl['cda_m2']:.3f} ± {rl['cda_se_m2']:.3f} m² (jackknife over the "
             f"fitted logs). VCU: pedal delay {f['delay_s']:g} s, anti-jerk {f['antijerk_s']:g} s, slow share "
             f"{f['slow_share']:g} over {f['slow_s']:g} s. Vehicle file: {html.escape(doc['vehicle_file'])}.</p>"
             f"{target}{pooled}<table><tr><th>log</th><th>role</th><th>torque fit</th><th>r</th><th>max |err|</th>"
-            f"<th>battery power fit</th><th>r</th></tr>{''.join(rows)}</table><div class='figs'>{figs}</div></section>")
+            f"<th>battery power fit</th><th>r</th></tr>{''.join(rows)}</table><div class='figs'>{figs}</div>")
 
 
 def calibration_page(folder: Path, shown: Path | None = None) -> str:
     """The whole page of a calibration (`shown`: the folder's name on the page, if not `folder`)."""
-    from pipeline.report.html import STYLE
+    from pipeline.report.page import page_html, section
 
-    title = "evtorque calibration report"
-    return (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{title}</title><style>{STYLE}</style>"
-            f"</head><body><header><h1>{title}</h1><p>{html.escape(str((shown or folder).resolve()))} — measured logs → "
-            f"road load, losses, pedal map → replay</p></header><main>{calibration_section(folder)}</main></body></html>")
+    title, body = calibration_section(folder)
+    return page_html("evtorque calibration report", f"{html.escape(str((shown or folder).resolve()))} — measured logs "
+                     "→ road load, losses, pedal map → replay", [section(title, body, anchor="calibration")], folder)

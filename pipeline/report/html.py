@@ -9,20 +9,22 @@ from __future__ import annotations
 
 import base64
 import html
-import io
 import json
 import os
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from ident.errors import IdentError
 from ident.fmu import read_fmu_info
 from pipeline.errors import InputError
 from pipeline.jobs.identify import FMU_FILE
 from pipeline.outputs import check_not_builtin
+from pipeline.report.interactive import route_divs, timeseries_div
+from pipeline.report.page import STYLE, anchor_of, file_link, page_html, section, write_page
 from pipeline.report.reading import load_json, reading
+
+__all__ = ["STYLE", "build_report"]
 
 # The paper's figures (Alhanouti & Gauterin 2024, WEVJ 15(3) 103): sections 3-4.
 PAPER = {
@@ -35,80 +37,17 @@ PAPER = {
     "artemis_pedal_max_pct": 77.0,
     "artemis_torque_max_nm": 109.55,
 }
-CLASS_COLOURS = {"urban": "#d62728", "suburban": "#2ca02c", "highway": "#1f77b4", "cycle": "#7f7f7f"}
-STYLE = """
-body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;margin:0;background:#f6f7f9;color:#222}
-header{background:#1f2d3d;color:#fff;padding:18px 32px}
-header h1{margin:0;font-size:22px} header p{margin:4px 0 0;color:#c9d3de}
-main{max-width:1180px;margin:0 auto;padding:12px 24px 48px}
-section{background:#fff;border-radius:8px;box-shadow:0 1px 3px rgba(0,0,0,.08);margin:18px 0;padding:16px 22px}
-h2{font-size:18px;margin:4px 0 12px;border-bottom:1px solid #e3e6ea;padding-bottom:6px}
-table{border-collapse:collapse;font-size:14px;margin:8px 0}
-th,td{border-bottom:1px solid #e3e6ea;padding:5px 10px;text-align:right}
-th:first-child,td:first-child{text-align:left}
-.ok{color:#18794e;font-weight:600}.bad{color:#b42318;font-weight:600}
-.figs{display:flex;flex-wrap:wrap;gap:10px}.figs figure{margin:0;flex:1 1 520px}
-img{max-width:100%;border:1px solid #e3e6ea;border-radius:4px}
-figcaption{font-size:12px;color:#555;margin-top:2px}
-.kpis{display:flex;flex-wrap:wrap;gap:12px}.kpi{background:#f0f3f7;border-radius:6px;padding:8px 14px}
-.kpi b{display:block;font-size:20px}.note{color:#666;font-size:13px}
-"""
 
 
-def _img(data: bytes, caption: str) -> str:
+def _img(data: bytes, caption: str, *, wide: bool = False) -> str:
     b64 = base64.b64encode(data).decode()
-    return (f'<figure><img alt="{html.escape(caption)}" src="data:image/png;base64,{b64}">'
+    kind = " class='wide'" if wide else ""
+    return (f'<figure{kind}><img alt="{html.escape(caption)}" src="data:image/png;base64,{b64}">'
             f"<figcaption>{html.escape(caption)}</figcaption></figure>")
 
 
-def _img_file(path: Path, caption: str) -> str:
-    return _img(path.read_bytes(), caption) if path.is_file() else ""
-
-
-def _png(fig) -> bytes:
-    import matplotlib.pyplot as plt
-
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100)
-    plt.close(fig)
-    return buf.getvalue()
-
-
-def _route_figures(trace: pd.DataFrame) -> list[str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out = []
-    fig, ax = plt.subplots(figsize=(6.4, 6.0))
-    for cls, colour in CLASS_COLOURS.items():
-        m = (trace["road_class"] == cls).to_numpy()
-        if m.any():
-            ax.scatter(trace["x_m"].to_numpy()[m] / 1000, trace["y_m"].to_numpy()[m] / 1000, s=0.6,
-                       color=colour, label=cls, rasterized=True)
-    ax.legend(markerscale=8, fontsize=8, loc="best")
-    x0, y0 = trace["x_m"].iloc[0] / 1000, trace["y_m"].iloc[0] / 1000
-    ax.plot(x0, y0, "k*", ms=10)
-    ax.annotate("start / finish", (x0, y0), xytext=(8, -4), textcoords="offset points", fontsize=8)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (km)")
-    ax.set_ylabel("y (km)")
-    ax.set_title("route by road class")
-    ax.grid(alpha=0.3)
-    out.append(_img(_png(fig), "Route map coloured by road class"))
-
-    fig, ax = plt.subplots(figsize=(6.4, 3.2))
-    d = trace["distance_m"].to_numpy() / 1000
-    ax.fill_between(d, trace["z_m"].to_numpy(), trace["z_m"].min() - 20, color="#c7b299", alpha=0.7)
-    ax.plot(d, trace["z_m"], color="#5b4636", lw=0.8)
-    ax.set_xlabel("distance (km)")
-    ax.set_ylabel("elevation (m a.s.l.)")
-    ax.set_title("elevation profile")
-    ax.grid(alpha=0.3)
-    out.append(_img(_png(fig), "Elevation over distance along the lap"))
-    return out
+def _img_file(path: Path, caption: str, *, wide: bool = False) -> str:
+    return _img(path.read_bytes(), caption, wide=wide) if path.is_file() else ""
 
 
 def _fmt(value, digits=2, unit="") -> str:
@@ -141,14 +80,14 @@ def _realism_section(runs: list[tuple]) -> str:
                         f"<td>{_fmt(hum['accel_std_mps2'], 2)}</td><td>{_fmt(hum['stops_per_km'], 2)}</td>"
                         f"<td>{_check(block['trip']['valid'])}</td></tr>")
     if not rows:
-        return "<section><h2>Realism</h2><p class='note'>No realism figures in this run.</p></section>"
+        return "<p class='note'>No realism figures in this run.</p>"
     head = ("<tr><th>data</th><th>urban: v·a_pos[95] / max (m²/s³), RPA / min (m/s²)</th><th>rural</th>"
             "<th>motorway</th><th>steady share</th><th>accel std (m/s²)</th><th>stops per km</th>"
             "<th>valid RDE trip</th></tr>")
-    return ("<section><h2>Realism</h2><p>EU RDE dynamics (Reg. (EU) 2017/1151 Annex IIIA, App. 7a as amended "
+    return ("<p>EU RDE dynamics (Reg. (EU) 2017/1151 Annex IIIA, App. 7a as amended "
             "by (EU) 2018/1832) of the BEV's speed at 1 Hz, and how steady it is (share of the moving time "
             "with |a| &lt; 0.05 m/s²; real-world cycles: 4-16 %).</p><table>" + head + "".join(rows)
-            + "</table></section>")
+            + "</table>")
 
 
 def _physics_section(runs: list[tuple]) -> str:
@@ -162,7 +101,7 @@ def _physics_section(runs: list[tuple]) -> str:
             rows.append(_physics_row(name, ph))
             limits = (ph["limits"], path)
     if not rows:
-        return "<section><h2>Physics checks</h2><p class='note'>No physics checks in this run.</p></section>"
+        return "<p class='note'>No physics checks in this run.</p>"
     head = ("<tr><th>data</th><th>tracking RMSE (m/s)</th><th>longest behind (s)</th><th>stall (s)</th>"
             "<th>distance / target</th><th>BEV accel min / max (m/s²)</th><th>target accel min / max (m/s²)</th>"
             "<th>max |grade| by class (%)</th><th>passed</th></tr>")
@@ -174,8 +113,8 @@ def _physics_section(runs: list[tuple]) -> str:
                 f"distance within {100 * limits['distance_tolerance']:g} % of the target's; accelerations within "
                 f"{limits['accel_max_mps2']:.1f} m/s² (1.1 g); grades within the class limits of "
                 "pipeline.scenario.grades.")
-    return ("<section><h2>Physics checks</h2><p>Did the BEV follow its target, and is the result physical "
-            f"(pipeline.dataset.checks)? {html.escape(note)}</p><table>" + head + "".join(rows) + "</table></section>")
+    return ("<p>Did the BEV follow its target, and is the result physical "
+            f"(pipeline.dataset.checks)? {html.escape(note)}</p><table>" + head + "".join(rows) + "</table>")
 
 
 def _physics_row(name: str, ph: dict) -> str:
@@ -210,13 +149,13 @@ def _surface_section(runs: list[tuple]) -> str:
                         f"<td>{_fmt(road['wheel_slip_abs_p95_pct'], 2, ' %')} / "
                         f"{_fmt(road['wheel_slip_abs_max_pct'], 2, ' %')}</td></tr>")
     if not rows:
-        return "<section><h2>Road surface</h2><p class='note'>No surface figures in this run.</p></section>"
+        return "<p class='note'>No surface figures in this run.</p>"
     head = ("<tr><th>data</th><th>surface</th><th>time on each peak friction</th><th>traction control active</th>"
             "<th>episodes (launches / climbs)</th><th>driven-axle slip |p95| / |max|</th></tr>")
-    return ("<section><h2>Road surface</h2><p>The road's peak friction under the driven axle (1 = dry asphalt), "
+    return ("<p>The road's peak friction under the driven axle (1 = dry asphalt), "
             "the driven tyres' slip and the time traction control held the moment at the tyres' share of mu Fz "
             "(pipeline.scenario.surface; an episode begins below 5 m/s at a launch, on 3 % or more on a climb)."
-            "</p><table>" + head + "".join(rows) + "</table></section>")
+            "</p><table>" + head + "".join(rows) + "</table>")
 
 
 def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
@@ -301,14 +240,14 @@ def _gap_filling_text(run: Path, fill: dict, after: dict) -> str:
         figs += _img_file(run / "coverage_lap" / name, f"Gap map {cap}, before: the lap")
         figs += _img_file(run / "coverage_train" / name, f"Gap map {cap}, after: the lap and its gap-filled laps")
     dr = after["driver_reach"]
-    return (f"<section><h2>Gap filling</h2><p>{fill['rounds_done']} rounds of manoeuvres planned on the lap's roads "
+    return (f"<p>{fill['rounds_done']} rounds of manoeuvres planned on the lap's roads "
             f"(the training data: the lap plus the filled laps' manoeuvre stretches). Of the "
             f"{dr['drivable_bins']} bins a driver can hold on these roads, {dr['coverage_drivable_pct']:.1f} % are "
             f"visited; {dr['needs_road_bins']} reachable bins need another road.</p>"
             "<table><tr><th>round</th><th>drivable bins</th><th>reachable 3-D bins</th><th>(S_D, ω) cells</th>"
             f"<th>manoeuvres done</th><th>failed</th><th>added lap time</th></tr>{rows}</table>"
             + (f"<p>Needs another road:</p><ul>{needs}</ul>" if needs else "")
-            + f"<div class='figs'>{figs}</div></section>")
+            + f"<div class='figs'>{figs}</div>")
 
 
 def _fmu_paragraph(run: Path, path: Path) -> str:
@@ -334,24 +273,27 @@ def _variables(info: dict, causality: str) -> str:
                      for v in info["variables"] if v["causality"] == causality)
 
 
-def build_report(run_dir: str | Path) -> Path:
-    """Write run_dir/report.html from the stage outputs in run_dir; returns its path.
+def build_report(folder: str | Path) -> Path:
+    """Write folder/report.html from the outputs in `folder` (any evtorque output folder: run,
+    generate, cycle, coverage, train, evaluate, batch, calibrate, ...); returns its path.
 
-    Raises InputError (one line naming the file) for a run folder that is not one, a stage output
-    that is not what evtorque wrote, or a report.html that is not a file.
+    Raises InputError (one line naming the file) for a path that is not a folder or not an output
+    of evtorque, a stage output that is not what evtorque wrote, or a report.html that is not a file.
     """
-    run = Path(run_dir)
+    from pipeline.report.kinds import folder_kinds, kind_page, summary_files
+
+    run = Path(folder)
     if not run.is_dir():
-        raise InputError(f"{run}: not a folder; expected a run folder from evtorque run")
+        raise InputError(f"{run}: not a folder; expected an output folder of evtorque (run, generate, cycle, "
+                         "coverage, train, batch, calibrate, ...)")
     check_not_builtin(run)
     out = run / "report.html"
     if os.path.lexists(out) and (out.is_symlink() or not out.is_file()):
         raise InputError(f"{out}: exists and is not a file; expected the report.html evtorque report replaces "
                          "(move it away)")
-    if (run / "calibration.json").is_file():  # a calibrate output: its own page
-        from pipeline.report.calibration import calibration_page
-
-        return _write_page(run, calibration_page(run))
+    kinds = folder_kinds(run)
+    if kinds and kinds[0] != "run":
+        return write_page(run, kind_page(run, kinds[0]))
     lap_dir, cov_dir, model_dir = run / "lap", run / "coverage", run / "model"
     paths = {"lap": lap_dir / "summary.json", "coverage": cov_dir / "coverage.json",
              "metrics": model_dir / "metrics.json"}
@@ -359,43 +301,50 @@ def build_report(run_dir: str | Path) -> Path:
     cycle_paths = sorted((run / "cycles").glob("*/summary.json"))
     cycles = {p.parent.name: load_json(p) for p in cycle_paths}
     if not any((lap, cycles, cov, metrics)):
-        raise InputError(f"{run}: no stage outputs (lap/, cycles/, coverage/, model/); expected a run folder")
+        raise InputError(f"{run}: not an evtorque output folder (none of {', '.join(summary_files())}; no "
+                         "lap/, cycles/, coverage/ or model/ of a run); expected a folder evtorque run, generate, "
+                         "cycle, coverage, train, evaluate, realism, log import, calibrate, replay or batch wrote")
     runs = [("lap", lap, paths["lap"])] + [(p.parent.name, cycles[p.parent.name], p) for p in cycle_paths]
-    parts = [_headline(lap, cov, metrics, paths)]
+    sections = [section("Headline", _headline(lap, cov, metrics, paths))]
     with reading(paths["metrics"]):
-        parts.append("<section><h2>Results against the paper</h2>" + _results_table(metrics, lap, cycles)
-                     + "</section>")
-    parts.append(_route_section(lap_dir, lap, paths["lap"]))
-    figs = _img_file(lap_dir / "timeseries.png", "Figure 5: V_x, S_D, ω and M_e over the lap") + \
-        _img_file(lap_dir / "vx_omega.png", "Figure 6: V_x against ω")
-    parts.append("<section><h2>Dataset</h2><div class='figs'>" + (figs or "<p class='note'>No dataset figures.</p>")
-                 + "</div></section>")
-    parts.append(_realism_section(runs))
-    parts.append(_physics_section(runs))
-    parts.append(_surface_section(runs))
+        sections.append(section("Results against the paper", _results_table(metrics, lap, cycles)))
+    sections.append(section("Route", _route_section(lap_dir, lap, paths["lap"])))
+    sections.append(section("Dataset", dataset_body(run, lap_dir, "the lap")))
+    sections += [section("Realism", _realism_section(runs)), section("Physics checks", _physics_section(runs)),
+                 section("Road surface", _surface_section(runs))]
     with reading(paths["coverage"]):
-        parts.append(_coverage_section(cov_dir, cov))
-    parts.append(_gap_filling_section(run))
+        sections.append(section("Coverage", _coverage_section(cov_dir, cov)))
+    sections.append(section("Gap filling", _gap_filling_section(run)))
     with reading(paths["metrics"]):
-        parts.append(_identification_section(run, model_dir, metrics))
-    title = "evtorque run report"
-    page = (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{title}</title>"
-            f"<style>{STYLE}</style></head><body><header><h1>{title}</h1><p>{html.escape(str(run.resolve()))} — "
-            "SUMO lap → driver + BEV → coverage → ARX / NARX torque model (after Alhanouti &amp; Gauterin 2024)"
-            f"</p></header><main>{''.join(parts)}</main></body></html>")
-    return _write_page(run, page)
+        sections.append(section("Identification", _identification_section(run, model_dir, metrics)))
+    page = page_html("evtorque run report", f"{html.escape(str(run.resolve()))} — SUMO lap → driver + BEV → coverage → "
+                     "ARX / NARX torque model (after Alhanouti &amp; Gauterin 2024)", sections, run)
+    return write_page(run, page)
 
 
-def _write_page(folder: Path, page: str) -> Path:
-    out = folder / "report.html"
-    tmp = folder / ".report.html.tmp"  # a fixed name: a report killed outright leaves it for the next to replace
-    try:
-        tmp.write_text(page, encoding="utf-8")
-        tmp.replace(out)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    return out
+def dataset_body(root: Path, folder: Path, what: str) -> str:
+    """The interactive time series of `folder`/dataset.parquet (Figure 5) and its V_x-ω figure
+    (Figure 6, PNG), with links to the static figures; `what` names the data on the page."""
+    path = folder / "dataset.parquet"
+    parts = []
+    if os.path.lexists(path):
+        from pipeline.dataset.io import read_dataset
+        from pipeline.report.interactive import PANELS
+
+        wanted = [c for _, curves in PANELS for c, *_ in curves]  # those the data have (a log: some)
+        frame = read_dataset(path, ["t_s"], optional=wanted, numeric=["t_s"]).frame
+        with reading(path):
+            parts.append(timeseries_div(frame, f"ts-{anchor_of(str(folder.relative_to(root)) or 'data')}",
+                                        title=f"Figure 5: {what} — speed, pedals, motor speed and moment (drag to "
+                                              "zoom, double-click to reset)"))
+    figs = _img_file(folder / "vx_omega.png", "Figure 6: V_x against ω")
+    statics = [file_link(root, (folder / n).relative_to(root).as_posix(), n) for n in ("timeseries.png", "vx_omega.png")
+               if (folder / n).is_file()]
+    if statics:
+        parts.append(f"<p class='note'>Static figures: {', '.join(statics)}.</p>")
+    if figs:
+        parts.append(f"<div class='figs'>{figs}</div>")
+    return "".join(parts) or "<p class='note'>No dataset in this folder.</p>"
 
 
 def _headline(lap: dict | None, cov: dict | None, metrics: dict | None, paths: dict) -> str:
@@ -414,31 +363,31 @@ def _headline(lap: dict | None, cov: dict | None, metrics: dict | None, paths: d
         with reading(paths["metrics"]):
             if "train" in metrics.get("narx", {}):
                 kpis.append(("NARX fit (train)", f"{metrics['narx']['train']['fit_sim_pct']:.2f} %"))
-    return ("<section><h2>Headline</h2><div class='kpis'>" + "".join(
-        f"<div class='kpi'>{html.escape(k)}<b>{html.escape(v)}</b></div>" for k, v in kpis) + "</div></section>")
+    return ("<div class='kpis'>" + "".join(
+        f"<div class='kpi'>{html.escape(k)}<b>{html.escape(v)}</b></div>" for k, v in kpis) + "</div>")
 
 
 def _route_section(lap_dir: Path, lap: dict | None, lap_path: Path) -> str:
     trace_path = lap_dir / "trace.parquet"
     if not os.path.lexists(trace_path):
-        return "<section><h2>Route</h2><p class='note'>No lap trace in this run.</p></section>"
+        return "<p class='note'>No lap trace in this run.</p>"
     from pipeline.dataset.io import read_dataset
 
     columns = ["x_m", "y_m", "z_m", "distance_m"]
     trace = read_dataset(trace_path, [*columns, "road_class"], numeric=columns).frame
     with reading(trace_path):
-        figures = "".join(_route_figures(trace))
+        figures = route_divs(trace, f"route-{anchor_of(lap_dir.name)}")
     with reading(lap_path):
         share = lap.get("road_class_share", {}) if lap else {}
         text = ", ".join(f"{k} {100 * v:.0f} %" for k, v in share.items())
-        return (f"<section><h2>Route</h2><p>{html.escape(str(lap.get('scenario', '') if lap else ''))}: time share "
-                f"{text}; max grade {(lap or {}).get('max_abs_grade_pct', 0):.1f} %.</p><div class='figs'>"
-                + figures + "</div></section>")
+        return (f"<p>{html.escape(str(lap.get('scenario', '') if lap else ''))}: time share "
+                f"{text}; max grade {(lap or {}).get('max_abs_grade_pct', 0):.1f} %. Drag to zoom, "
+                "double-click to reset.</p>" + figures)
 
 
 def _coverage_section(cov_dir: Path, cov: dict | None) -> str:
     if not cov:
-        return "<section><h2>Coverage</h2><p class='note'>No coverage analysis in this run.</p></section>"
+        return "<p class='note'>No coverage analysis in this run.</p>"
     gaps = "".join(f"<tr><td>{g['rank']}</td><td>{g['size_bins']}</td><td>{html.escape(g['suggestion'])}</td></tr>"
                    for g in cov.get("gaps", [])[:6])
     comp_txt = "".join(
@@ -451,9 +400,9 @@ def _coverage_section(cov_dir: Path, cov: dict | None) -> str:
         ("fig7bd_pedal_torque.png", "Figure 7b/d: S_D against M_e"),
         ("gapmap_pedal_pct-omega_radps.png", "Gap map S_D–ω"),
         ("gapmap_omega_radps-torque_nm.png", "Gap map ω–M_e with the envelope")))
-    return (f"<section><h2>Coverage</h2><p>{cov['coverage_pct']:.1f} % of {cov['reachable_bins']} reachable "
+    return (f"<p>{cov['coverage_pct']:.1f} % of {cov['reachable_bins']} reachable "
             f"bins visited; {cov.get('gaps_total', 0)} gaps.</p>{comp_txt}<table><tr><th>gap</th><th>bins</th>"
-            f"<th>what would reach it</th></tr>{gaps}</table><div class='figs'>{figs}</div></section>")
+            f"<th>what would reach it</th></tr>{gaps}</table><div class='figs'>{figs}</div>")
 
 
 def _identification_section(run: Path, model_dir: Path, metrics: dict | None) -> str:
@@ -461,9 +410,9 @@ def _identification_section(run: Path, model_dir: Path, metrics: dict | None) ->
     if metrics:
         figs = "".join(_img_file(model_dir / f, Path(f).stem.replace("_", " ")) for f in metrics.get("figures", [])
                        if "narx" in f or "train_linear" in f)
-        return (f"<section><h2>Identification</h2><p>NARX structure: "
+        return (f"<p>NARX structure: "
                 f"{html.escape(json.dumps(metrics.get('structure', {}).get('narx', {})))}</p>"
-                f"{fmu}<div class='figs'>{figs}</div></section>")
+                f"{fmu}<div class='figs'>{figs}</div>")
     if (model_dir / FMU_FILE).exists():
-        return f"<section><h2>Identification</h2>{fmu}</section>"
+        return fmu
     return ""

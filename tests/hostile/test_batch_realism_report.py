@@ -51,8 +51,8 @@ def test_realism_bad_files_and_out(cli, urban_dataset, tmp_path, fifo):
 
 
 def test_report_of_a_folder_without_stages(cli, tmp_path):
-    cli.refused(r"no stage outputs \(lap/, cycles/, coverage/, model/\)", "report", tmp_path, watch=[tmp_path])
-    cli.refused(r"not a folder; expected a run folder", "report", tmp_path / "none", watch=[tmp_path])
+    cli.refused(r"not an evtorque output folder \(none of run\.json, manifest\.json, .*; no lap/, cycles/", "report", tmp_path, watch=[tmp_path])
+    cli.refused(r"not a folder; expected an output folder of evtorque", "report", tmp_path / "none", watch=[tmp_path])
 
 
 def test_run_into_a_folder_of_other_files(cli, tmp_path):

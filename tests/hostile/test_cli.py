@@ -46,7 +46,7 @@ def test_bad_input_through_a_subprocess_is_one_line_and_exit_2(tmp_path):
     (["batch", "b.toml", "--out", ""], "--out"),  # the batch file's [batch] out instead
     (["realism", "a.parquet", "--out", ""], "--out"),  # printed only
     (["batch", "b.toml", "--scheduler", ""], "--scheduler"),  # the local pool instead
-    (["report", ""], "RUN_DIR"),
+    (["report", ""], "DIR"),
     (["train", "--data", "d", "--inputs", "pedal_pct", " ", "--out", "t"], "--inputs"),
 ])
 def test_empty_arguments_are_refused(cli, tmp_path, monkeypatch, argv, option):

@@ -12,6 +12,7 @@ import pytest
 
 from pipeline.cli import main
 from tests.hostile.conftest import snapshot
+from tests.pipeline.report_checks import check_page
 from tests.pipeline.measured_logs import drive_log, synthetic_car, write_tum
 from vehicle import load_vehicle_params
 
@@ -54,6 +55,7 @@ def test_the_known_car_comes_back(calibrated):
     page = (out / "report.html").read_text()
     assert "Calibration: bmw_i3_60ah_calibrated" in page and "<td>Trip4</td><td>held-out</td>" in page
     assert ".staging" not in page
+    check_page(out)  # contents, a link to every file, offline
     (out / "report.html").unlink()
     assert main(["report", str(out)]) == 0 and (out / "report.html").read_text() == page
 

@@ -3,6 +3,7 @@
 import json
 import re
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -10,6 +11,7 @@ from ident.fmu import read_fmu_info
 from pipeline.errors import InputError
 from pipeline.jobs.main import run_main_job
 from pipeline.report.html import build_report
+from tests.pipeline.report_checks import check_page, plot_ids, plot_traces
 
 
 @pytest.fixture(scope="module")
@@ -88,6 +90,16 @@ def test_report_has_every_section_and_no_external_resource(short_run):
     assert "No lap trace" not in page and "No coverage analysis" not in page
     assert len(re.findall(r'src="data:image/png;base64,', page)) >= 8
     assert not re.search(r'(src|href)="(https?:)?//', page), "the page must open without network"
+    check_page(out)  # contents, a link to every file of the run, plotly.js once
+
+
+def test_report_has_the_laps_interactive_time_series_and_route(short_run):
+    out, summary = short_run
+    page = (out / "report.html").read_text()
+    ids = plot_ids(page)
+    assert {"ts-lap", "route-lap-map", "route-lap-elevation"} <= set(ids)
+    speed = next(t for t in plot_traces(page, "ts-lap") if t["name"] == "V_x")
+    assert float(np.nanmax(speed["y"])) == pytest.approx(summary["lap"]["vx_max_mps"] * 3.6, rel=1e-5)
 
 
 
@@ -115,5 +127,5 @@ def test_report_rebuilds_from_the_folder(short_run):
 
 
 def test_report_of_a_folder_without_stages(tmp_path):
-    with pytest.raises(InputError, match="no stage outputs"):
+    with pytest.raises(InputError, match="not an evtorque output folder"):
         build_report(tmp_path)
