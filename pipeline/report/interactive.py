@@ -20,7 +20,7 @@ import pandas as pd
 from vehicle.constants import KMH_PER_MPS
 
 BUCKETS = 4000  # per curve: a wide screen's pixels, twice over (min and max of each)
-ROUTE_STEP_M = 10.0  # the route map's points: one every 10 m of road
+ROUTE_STEP_M = 20.0  # the route map's points: one every 20 m of road (a map 30 km wide: 30 m a pixel on a wide screen)
 CLASS_COLOURS = {"urban": "#d62728", "suburban": "#2ca02c", "highway": "#1f77b4", "cycle": "#7f7f7f"}
 CONFIG = {"responsive": True, "displaylogo": False, "scrollZoom": False,
           "modeBarButtonsToRemove": ["select2d", "lasso2d"]}
@@ -123,7 +123,7 @@ def route_divs(trace: pd.DataFrame, div_id: str) -> str:
     import plotly.graph_objects as go
 
     d = trace["distance_m"].to_numpy(dtype=np.float64)
-    step = np.flatnonzero(np.diff(np.floor(d / ROUTE_STEP_M), prepend=-1) > 0)  # first sample of every 10 m
+    step = np.flatnonzero(np.diff(np.floor(d / ROUTE_STEP_M), prepend=-1) > 0)  # first sample of every 20 m
     keep = np.unique(np.concatenate([step, [len(d) - 1]]))
     x, y = trace["x_m"].to_numpy()[keep] / 1000, trace["y_m"].to_numpy()[keep] / 1000
     cls = trace["road_class"].astype(str).to_numpy()[keep]
@@ -132,9 +132,11 @@ def route_divs(trace: pd.DataFrame, div_id: str) -> str:
         on = cls == name
         if not on.any():
             continue
-        # each stretch of the class joins its neighbour of another class; elsewhere a gap
-        drawn = on | np.roll(on, 1) & (np.arange(on.size) > 0)
-        xs, ys, ds = (np.where(drawn, a, np.nan).astype(np.float32) for a in (x, y, d[keep] / 1000))
+        # the class's stretches, each joined to the point after it (the next class starts there),
+        # apart from each other by a gap
+        idx = np.flatnonzero(on | np.roll(on, 1) & (np.arange(on.size) > 0))
+        cuts = np.flatnonzero(np.diff(idx) > 1) + 1
+        xs, ys, ds = (np.insert(a[idx], cuts, np.nan).astype(np.float32) for a in (x, y, d[keep] / 1000))
         fig.add_trace(go.Scatter(x=xs, y=ys, customdata=ds, name=name, mode="lines", line=dict(width=2, color=colour),
                                  hovertemplate="%{customdata:.2f} km along the lap<extra>" + name + "</extra>"))
     fig.add_trace(go.Scatter(x=[x[0]], y=[y[0]], name="start / finish", mode="markers",

@@ -139,3 +139,26 @@ def test_bad_coverage_file_and_round_options(base, tmp_path, capsys):
     assert main(["generate", "--scenario", str(sc), "--seed", "1", "--out", str(tmp_path / "n"),
                  "--rounds", "2"]) == 2
     assert "without fill_gaps" in capsys.readouterr().err
+
+
+def test_a_rounds_folder_and_a_scenario_folder_get_their_reports(base, rounds, tmp_path):
+    """`evtorque report` of a generate --rounds output: the coverage of every round, the last
+    round's lap as an interactive time series; of a procedural scenario: its files."""
+    import shutil
+
+    from pipeline.report.html import build_report
+    from pipeline.report.kinds import folder_kinds
+    from tests.pipeline.report_checks import check_page, plot_ids
+
+    root, sc, _ = base
+    out = root / "rounds"
+    assert folder_kinds(out)[0] == "rounds"
+    page = check_page(build_report(out).parent)
+    table = page.split("<h2>Coverage by round</h2>", 1)[1].split("</table>", 1)[0]
+    assert table.count("<tr>") == 1 + len(rounds["rounds"]) and "Coverage by gap-filling round" in page
+    assert "ts-round-2" in plot_ids(page)
+    scenario = tmp_path / "scenario"
+    shutil.copytree(sc, scenario, ignore=shutil.ignore_patterns("build", ".*"))
+    assert folder_kinds(scenario) == ["new"]
+    page = check_page(build_report(scenario).parent)
+    assert "href='scenario.toml'" in page
