@@ -1,4 +1,4 @@
-"""The report's section on a calibration: the road-load fit, the pedal map against the logs, the
+"""The report's sections on a calibration: the road-load fit, the pedal map against the logs, the
 torque replay of every log (held-out ones first), read from a calibrate output folder."""
 
 from __future__ import annotations
@@ -14,8 +14,9 @@ def _num(value, digits: int = 2) -> str:
     return "–" if value is None else f"{value:.{digits}f}"
 
 
-def calibration_section(folder: Path) -> tuple[str, str]:
-    """The heading and the HTML of the calibration in `folder` (its calibration.json and figures)."""
+def calibration_sections(folder: Path) -> list:
+    """The sections (`pipeline.report.page.Section`) of the calibration in `folder`: its summary,
+    the replay of every log, the figures (its calibration.json and PNGs)."""
     from pipeline.report.html import _img_file
 
     try:
@@ -50,21 +51,24 @@ def calibration_section(folder: Path) -> tuple[str, str]:
         ("pedal_map.png", "The calibrated pedal map against the fitted logs' steady rows"),
         ("replay_worst.png", "Torque replay of the worst held-out log (the log's pedal and speed fed to the model)"),
         ("road_load.png", "Road-load fit: the drive force from the measured torque against the model")))
-    title = f"Calibration: {doc['vehicle']} from {doc['base_vehicle']}"
-    return title, ("<div class='kpis'>" + "".join(f"<div class='kpi'>{html.escape(k)}<b>{html.escape(v)}</b></div>"
-                                           for k, v in kpis) + "</div>"
-            f"<p>Road load: mass {rl['mass_kg']:.0f} ± {rl['mass_se_kg']:.0f} kg, C_rr {rl['rolling_resist_coef']:.4f} ± "
-            f"{rl['rolling_resist_se']:.4f}, C_d A {rl['cda_m2']:.3f} ± {rl['cda_se_m2']:.3f} m² (jackknife over the "
-            f"fitted logs). VCU: pedal delay {f['delay_s']:g} s, anti-jerk {f['antijerk_s']:g} s, slow share "
-            f"{f['slow_share']:g} over {f['slow_s']:g} s. Vehicle file: {html.escape(doc['vehicle_file'])}.</p>"
-            f"{target}{pooled}<table><tr><th>log</th><th>role</th><th>torque fit</th><th>r</th><th>max |err|</th>"
-            f"<th>battery power fit</th><th>r</th></tr>{''.join(rows)}</table><div class='figs'>{figs}</div>")
+    from pipeline.report.page import file_link, section
+
+    summary = ("<div class='kpis'>" + "".join(f"<div class='kpi'>{html.escape(k)}<b>{html.escape(v)}</b></div>"
+                                              for k, v in kpis) + "</div>"
+               f"<p>Road load: mass {rl['mass_kg']:.0f} ± {rl['mass_se_kg']:.0f} kg, C_rr "
+               f"{rl['rolling_resist_coef']:.4f} ± {rl['rolling_resist_se']:.4f}, C_d A {rl['cda_m2']:.3f} ± "
+               f"{rl['cda_se_m2']:.3f} m² (jackknife over the fitted logs). VCU: pedal delay {f['delay_s']:g} s, "
+               f"anti-jerk {f['antijerk_s']:g} s, slow share {f['slow_share']:g} over {f['slow_s']:g} s. Vehicle file: "
+               f"{file_link(folder, str(doc['vehicle_file']))}.</p>")
+    replay = (f"{target}{pooled}<table><tr><th>log</th><th>role</th><th>torque fit</th><th>r</th><th>max |err|</th>"
+              f"<th>battery power fit</th><th>r</th></tr>{''.join(rows)}</table>")
+    return [section(f"Calibration: {doc['vehicle']} from {doc['base_vehicle']}", summary, anchor="calibration"),
+            section("Replay of every log", replay), section("Figures", f"<div class='figs'>{figs}</div>" if figs else "")]
 
 
 def calibration_page(folder: Path, shown: Path | None = None) -> str:
     """The whole page of a calibration (`shown`: the folder's name on the page, if not `folder`)."""
-    from pipeline.report.page import page_html, section
+    from pipeline.report.page import page_html
 
-    title, body = calibration_section(folder)
     return page_html("evtorque calibration report", f"{html.escape(str((shown or folder).resolve()))} — measured logs "
-                     "→ road load, losses, pedal map → replay", [section(title, body, anchor="calibration")], folder)
+                     "→ road load, losses, pedal map → replay", calibration_sections(folder), folder)
