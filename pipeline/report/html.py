@@ -408,11 +408,22 @@ def _coverage_section(cov_dir: Path, cov: dict | None) -> str:
 def _identification_section(run: Path, model_dir: Path, metrics: dict | None) -> str:
     fmu = _fmu_paragraph(run, model_dir / FMU_FILE)
     if metrics:
-        figs = "".join(_img_file(model_dir / f, Path(f).stem.replace("_", " ")) for f in metrics.get("figures", [])
-                       if "narx" in f or "train_linear" in f)
+        fits, others = model_figures(model_dir, [f for f in metrics.get("figures", [])
+                                                 if isinstance(f, str) and ("narx" in f or "train_linear" in f)])
         return (f"<p>NARX structure: "
                 f"{html.escape(json.dumps(metrics.get('structure', {}).get('narx', {})))}</p>"
-                f"{fmu}<div class='figs'>{figs}</div>")
+                f"{fmu}<div class='figs'>{fits}{others}</div>")
     if (model_dir / FMU_FILE).exists():
         return fmu
     return ""
+
+
+def model_figures(model_dir: Path, figures: list[str]) -> tuple[str, str]:
+    """A training's figures as embedded images: the fit plots over time (each the page's width),
+    then the scatter plots and error maps (side by side)."""
+    def caption(rel: str) -> str:  # figures/fit_lap_seed_0_narx.png -> fit lap seed 0 narx
+        return Path(rel).stem.replace("_", " ")
+
+    fits = [f for f in figures if Path(f).name.startswith("fit_")]
+    return ("".join(_img_file(model_dir / f, caption(f), wide=True) for f in fits),
+            "".join(_img_file(model_dir / f, caption(f)) for f in figures if f not in fits))

@@ -174,7 +174,7 @@ def _ok(valid) -> str:
 def _model_sections(folder: Path) -> list[Section]:
     import json
 
-    from pipeline.report.html import _img_file, _results_table
+    from pipeline.report.html import _results_table, model_figures
 
     path = folder / "metrics.json"
     metrics = load_json(path)
@@ -182,19 +182,13 @@ def _model_sections(folder: Path) -> list[Section]:
         tables = _results_table(metrics, None, {})
         figures = [f for f in metrics.get("figures", []) if isinstance(f, str)]
         structure = json.dumps(metrics.get("structure", {}).get("narx", {}))
-    fits = "".join(_img_file(folder / f, _caption(f), wide=True) for f in figures if Path(f).name.startswith("fit_"))
-    others = "".join(_img_file(folder / f, _caption(f)) for f in figures if not Path(f).name.startswith("fit_"))
+    fits, others = model_figures(folder, figures)
     models = " ".join(file_link(folder, f"{m}/model.json", f"{m}/model.json") for m in ("linear", "narx")
                       if (folder / m / "model.json").is_file())
     return [section("Results", tables + (f"<p>NARX structure: {html.escape(structure)}. Models: {models}.</p>"
                                          if models else "")),
             section("Fit over time", f"<div class='figs'>{fits}</div>" if fits else ""),
             section("Errors and correlation", f"<div class='figs'>{others}</div>" if others else "")]
-
-
-def _caption(rel: str) -> str:
-    """A figure's caption from its file name: ``figures/fit_lap_seed_0_narx.png`` -> ``fit lap seed 0 narx``."""
-    return Path(rel).stem.replace("_", " ")
 
 
 def _replay_sections(folder: Path) -> list[Section]:
