@@ -137,6 +137,25 @@ def test_a_folder_that_is_no_output_is_one_line(tmp_path, capsys):
     assert not (tmp_path / "report.html").exists()
 
 
+def test_every_kind_of_output_has_a_page():
+    from pipeline.outputs import OUTPUT_MARKERS
+    from pipeline.report.kinds import _SECTIONS, KINDS
+
+    assert set(KINDS) == set(OUTPUT_MARKERS) == set(_SECTIONS) | {"run", "calibrate"}
+
+
+def test_a_damaged_summary_is_one_line_naming_it(outputs, tmp_path, capsys):
+    out = tmp_path / "cycle"
+    shutil.copytree(outputs / "cycle", out)
+    (out / "summary.json").write_text('{"samples": 3}')
+    assert main(["report", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "summary.json: key 'duration_s' missing" in err[0]
+    (out / "summary.json").write_text("{not json")
+    assert main(["report", str(out)]) == 2
+    assert "summary.json: not valid JSON" in capsys.readouterr().err
+
+
 def test_minmax_decimation_keeps_each_buckets_extremes():
     """A spike of one sample in 600,000 survives; the curve stays within two points a bucket."""
     t = np.arange(600_000) * 0.1
