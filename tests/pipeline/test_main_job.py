@@ -89,17 +89,19 @@ def test_report_has_every_section_and_no_external_resource(short_run):
         assert f"<h2>{heading}</h2>" in page
     assert "No lap trace" not in page and "No coverage analysis" not in page
     assert len(re.findall(r'src="data:image/png;base64,', page)) >= 8
-    assert not re.search(r'(src|href)="(https?:)?//', page), "the page must open without network"
+    outside_scripts = re.sub(r"<script>.*?</script>", "", page, flags=re.S)  # plotly.js holds URLs it never loads
+    assert not re.search(r'(src|href)="(https?:)?//', outside_scripts), "the page must open without network"
     check_page(out)  # contents, a link to every file of the run, plotly.js once
 
 
 def test_report_has_the_laps_interactive_time_series_and_route(short_run):
-    out, summary = short_run
+    out, _ = short_run
     page = (out / "report.html").read_text()
+    lap = json.loads((out / "lap" / "summary.json").read_text())
     ids = plot_ids(page)
     assert {"ts-lap", "route-lap-map", "route-lap-elevation"} <= set(ids)
     speed = next(t for t in plot_traces(page, "ts-lap") if t["name"] == "V_x")
-    assert float(np.nanmax(speed["y"])) == pytest.approx(summary["lap"]["vx_max_mps"] * 3.6, rel=1e-5)
+    assert float(np.nanmax(speed["y"])) == pytest.approx(lap["vx_max_mps"] * 3.6, rel=1e-5)
 
 
 
