@@ -437,21 +437,6 @@ def slug(name: str, empty: str = "data") -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or empty
 
 
-def toml_value(value) -> str:
-    """A TOML literal of a bool, number, string, list or flat table (the scenario writers' one)."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return repr(value)
-    if isinstance(value, str):
-        return json.dumps(value)
-    if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(toml_value(v) for v in value) + "]"
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{k} = {toml_value(v)}" for k, v in value.items()) + "}"
-    raise TypeError(f"no TOML literal for {type(value).__name__}")
-
-
 def file_sha256(path: str | os.PathLike) -> str:
     """SHA-256 of a file's bytes (read in 1 MiB blocks)."""
     digest = hashlib.sha256()
@@ -461,14 +446,20 @@ def file_sha256(path: str | os.PathLike) -> str:
     return digest.hexdigest()
 
 
-def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object], *, dictionary=()) -> str:
+def write_table(df: pd.DataFrame, path: Path, metadata: dict[str, object], *, dictionary=(),
+                fields: dict[str, dict[str, str]] | None = None) -> str:
     """Write `df` to Parquet with key-value metadata; returns the content hash.
 
     Values of `metadata` that are not strings are stored as JSON. `dictionary`: more columns
-    (besides the categories) whose pages are dictionary-encoded.
+    (besides the categories) whose pages are dictionary-encoded. `fields`: Arrow field metadata
+    by column name (``unit``, ``description``: what pyarrow, and every reader of the Arrow
+    schema, shows with the column's type); it changes no hash.
     """
     digest = content_hash(df)
     table = pa.Table.from_pandas(df, preserve_index=False)
+    if fields:
+        table = table.cast(pa.schema([f.with_metadata(fields[f.name]) if f.name in fields else f
+                                      for f in table.schema], metadata=table.schema.metadata))
     meta = {k: v if isinstance(v, str) else json.dumps(v, sort_keys=True, default=_json_default)
             for k, v in metadata.items()}
     meta["evtorque_version"] = evtorque_version()
