@@ -159,9 +159,36 @@ def _realism_sections(folder: Path) -> list[Section]:
                                      f"<td>{_ok(fig.get('valid'))}</td></tr>")
     trip = ("<table><tr><th>data</th><th>figure</th><th>value</th><th>RDE window</th><th>in it</th></tr>"
             + "".join(trip_rows) + "</table>")
+    with reading(path):
+        against = _against_body(doc["against"]) if doc.get("against") else ""
     safd = _img_file(folder / "safd.png", "Speed-acceleration frequency distribution (SAFD)", wide=True)
+    judged = _img_file(folder / "against.png", "The data's figures against the measured logs' spread", wide=True)
     return [section("Realism", _realism_section(runs)), section("RDE trip", trip),
+            section("Against the logs", against + (f"<div class='figs'>{judged}</div>" if judged else "")),
             section("SAFD", f"<div class='figs'>{safd}</div>" if safd else "")]
+
+
+def _against_body(against: dict) -> str:
+    """realism --against: each file's figures beside the logs' range, IQR and median, and the SAFD
+    distance to the pooled logs beside the logs' own (their halves)."""
+    spread, floor = against["spread"], (against.get("noise_floor") or {}).get("halves") or {}
+    parts = [f"<p>{len(against['logs'])} measured logs. SAFD distance (Hellinger) between two halves of the logs: "
+             f"{html.escape(_plain(floor.get('all')))} (the noise floor).</p>"]
+    for name, figures in against["judged"].items():
+        rows = []
+        for key, fig in figures.items():
+            s = spread.get(key, {})
+            rows.append(f"<tr><td>{html.escape(str(s.get('label', key)))} ({html.escape(str(s.get('unit', '')))})</td>"
+                        f"<td>{html.escape(_plain(fig.get('value')))}</td><td>{html.escape(_plain(s.get('min')))} … "
+                        f"{html.escape(_plain(s.get('max')))}</td><td>{html.escape(_plain(s.get('q25')))} … "
+                        f"{html.escape(_plain(s.get('q75')))}</td><td>{html.escape(_plain(s.get('median')))}</td>"
+                        f"<td>{_ok(fig.get('within_range'))}</td><td>{_ok(fig.get('within_iqr'))}</td></tr>")
+        distance = (against.get("safd_distance") or {}).get(name) or {}
+        parts.append(f"<h3>{html.escape(name)}</h3><p>SAFD distance to the pooled logs: "
+                     f"{html.escape(_plain(distance.get('all')))}.</p><table><tr><th>figure</th><th>value</th>"
+                     "<th>logs' range</th><th>logs' IQR</th><th>logs' median</th><th>in the range</th><th>in the IQR</th>"
+                     "</tr>" + "".join(rows) + "</table>")
+    return "".join(parts)
 
 
 def _ok(valid) -> str:

@@ -45,10 +45,10 @@ def outputs(tmp_path_factory, small_scenario):
     coverage([urban], root / "coverage")
     train([urban], [], root / "train", **QUICK)
     evaluate(root / "train", [urban], root / "evaluate")
-    realism_job([urban], root / "realism")
     car = synthetic_car()
     logs = [write_tum(root / f"Trip{k}.csv.gz", drive_log(car, seed=k, duration_s=300.0)) for k in (1, 2)]
     import_logs(logs, car, root / "logs")
+    realism_job([urban], root / "realism", against=[root / "logs"])
     from pipeline.calibration.replay import replay
 
     replay(car, [root / "logs"], root / "replay")
@@ -109,6 +109,16 @@ def test_a_training_page_shows_the_fit_plots_wide(outputs):
     assert fits and page.count("<figure class='wide'>") >= len(fits)
     assert f"{metrics['narx']['train']['fit_sim_pct']:.2f}" in page
     assert "Plotly.newPlot(" not in page and "plotly.js v" not in page  # no interactive figure, no script
+
+
+def test_a_realism_page_sets_the_data_beside_the_logs(outputs):
+    out = outputs / "realism"
+    page = check_page(build_report(out).parent)
+    section = page.split("<h2>Against the logs</h2>", 1)[1].split("</section>", 1)[0]
+    doc = json.loads((out / "realism.json").read_text())
+    assert "2 measured logs" in section and "steady share (%)" in section and "against.png" in page
+    (name,) = doc["against"]["judged"]
+    assert f"SAFD distance to the pooled logs: {doc['against']['safd_distance'][name]['all']:.6g}." in section
 
 
 def test_a_run_folder_page_links_its_stages(outputs, tmp_path):
