@@ -164,13 +164,9 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
 
     # without a C compiler the unit still carries its sources (and run.json says so)
     fmu = export(out / "model", "fmu", out / "model" / FMU_FILE, source_only=find_compiler() is None)
-    say("report")
-    from pipeline.report.html import build_report
-
-    report = build_report(out)
     summary = {
         "out_dir": str(out),
-        "report": str(report),
+        "report": str(out / "report.html"),
         "coverage_pct": cov["coverage_pct"],
         "training_coverage": None if fill is None else {
             "coverage_pct": train_cov["coverage_pct"],
@@ -191,7 +187,11 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         "vehicle": lap.get("vehicle"),
         "logs": None if not logs else _logs_summary(metrics, out / "model", log_train, log_test),
         "fmu": {k: fmu[k] for k in ("guid", "fmi_version", "platforms", "source_only")} | {"path": fmu["files"][0]},
-        "wall_s": round(time.perf_counter() - wall0, 3),
+        "wall_s": round(time.perf_counter() - wall0, 3),  # without the report's few seconds
     }
     write_json(out / "run.json", summary)
+    say("report")
+    from pipeline.report.html import build_report
+
+    build_report(out)  # after run.json: the page links every file of the run, this one too
     return summary
