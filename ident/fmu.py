@@ -9,8 +9,22 @@ and ``documentation/provenance.json``.
 
 Timing: the model is a sampled system. ``fmi2DoStep(t, h)`` with ``h = k * sample_time_s``
 runs ``k`` samples with the inputs set before the call held; the output after the step is the
-model output of the last of them (the moment to apply over the next interval). It starts at
-rest: inputs, output and their history 0.
+model output of the last of them (the moment to apply over the next interval).
+
+Warm start: ``fmi2ExitInitializationMode`` starts the model from the inputs it has been given, as
+the C export's warm function starts it from measured samples: the model is held at those inputs
+until its output settles (:func:`settled_output`), and its history is filled with the inputs and
+that output. An FMU started mid-drive starts in the drive's state; one started with the car at
+rest starts at rest.
+
+Variables carry their units (``UnitDefinitions``) and ranges: the car's envelope where the model
+knows the car (the pedal's 0-100 %, the motor's top speed, the peak moment) joined with the range
+of the training data. Inputs start at 0, a road friction at 1.0 (a dry road), so a friction input
+left unconnected does not cap the moment.
+
+The same model gives the same bytes: the GUID comes from the model's content hash, there is no
+generationDateAndTime unless one is given, the zip members are sorted with fixed times, and the
+binaries are compiled from relative paths.
 """
 
 from __future__ import annotations
@@ -27,17 +41,21 @@ import sys
 import tempfile
 import uuid
 import zipfile
-from datetime import datetime, timezone
 from pathlib import Path
 from xml.etree import ElementTree as ET
 
+import numpy as np
+
+from ident.data import IdentData
+from ident.derived import FRICTION, FULL_PEDAL, derived_spec
 from ident.errors import ExportError, IdentError
 from ident.export import _check_model, c_sources, model_document
 from ident.files import replacing_file
 
 FMI_VERSION = "2.0"
 # Bumped when the FMU's interface (variables, value references, timing) changes: it enters the GUID.
-FMU_LAYOUT_VERSION = 1
+# 2: units and ranges on every variable, a friction input starting at 1.0, the warm start.
+FMU_LAYOUT_VERSION = 2
 _C_DIR = Path(__file__).with_name("fmi2")
 _INTERFACE_FILES = ("fmi2_api.h", "evtorque_fmu.c")
 CONFIG_HEADER = "evtorque_fmu_config.h"
@@ -55,13 +73,87 @@ UNITS = {
     "m": ("m", {"m": "1"}),
     "s": ("s", {"s": "1"}),
 }
+# Dimensionless channels named without a suffix: unit "1" (no base-unit exponents).
+DIMENSIONLESS = {FRICTION: ("1", {})}
+# Physical ranges of channels whatever the car: the pedals' travel, the peak friction of the
+# surfaces evtorque drives (dry 1.0; a surface option takes up to 1.5).
+PHYSICAL_RANGES = {"pedal_pct": (0.0, 100.0), "brake_pct": (0.0, 100.0), FRICTION: (0.0, 1.5)}
+# Start values of inputs that are not 0: the friction of a dry road.
+INPUT_STARTS = {FRICTION: 1.0}
+# The warm start's settling (evtorque_fmu.c's SETTLE_SAMPLES and SETTLE_TOLERANCE).
+SETTLE_SAMPLES = 20000
+SETTLE_TOLERANCE = 1e-12
 _ZIP_TIME = (1980, 1, 1, 0, 0, 0)  # fixed member times: the same contents give the same members
 _COMPILERS = ("cc", "gcc", "clang")
 
 
 def unit_of(name: str) -> tuple[str, dict] | None:
-    """(unit name, base-unit exponents) of a variable named with an SI suffix, else None."""
+    """(unit name, base-unit exponents) of a variable named with an SI suffix or a dimensionless
+    one (``road_friction``: "1"), else None."""
+    if name in DIMENSIONLESS:
+        return DIMENSIONLESS[name]
     return UNITS.get(name.rsplit("_", 1)[-1].lower()) if "_" in name else None
+
+
+def variable_ranges(model) -> dict[str, tuple[float, float]]:
+    """{variable: (min, max)} of the FMU's inputs and output, physical units: the car's envelope
+    where the model knows it (pedal 0-100 %, friction 0-1.5, motor speed 0 to the motor's top
+    speed, vehicle speed 0 to the limiter's, moment within +-the peak moment) joined with the
+    training data's range (``data_ranges_``); a variable with neither has no entry."""
+    _check_model(model)
+    envelope = dict(PHYSICAL_RANGES)
+    full = derived_spec(model.derived).get(FULL_PEDAL)
+    if full is not None:
+        envelope["omega_radps"] = (0.0, full.omega_max_radps)
+        envelope["vx_mps"] = (0.0, full.limiter_speed_mps)
+    if model.envelope_ is not None:
+        envelope[model.output_name_] = (-model.envelope_.torque_peak_nm, model.envelope_.torque_peak_nm)
+    data = model.data_ranges_ or {}
+    ranges = {}
+    for name in (*model.input_names_, model.output_name_):
+        known = [r for r in (envelope.get(name), data.get(name)) if r is not None]
+        if known:
+            ranges[name] = (min(r[0] for r in known), max(r[1] for r in known))
+    return ranges
+
+
+def input_starts(model) -> list[float]:
+    """Start values of the FMU's inputs, in their order: 0, a friction 1.0 (a dry road)."""
+    return [INPUT_STARTS.get(name, 0.0) for name in model.input_names_]
+
+
+def settled_output(model, inputs) -> float:
+    """The output the FMU's warm start settles at (evtorque_fmu.c's ``start_from_inputs``): the
+    free run with `inputs` held from rest until the output changes by at most
+    ``SETTLE_TOLERANCE * (1 + |y|)`` from one sample to the next, at most ``SETTLE_SAMPLES``.
+
+    Parameters
+    ----------
+    model : fitted ArxModel or NarxModel
+    inputs : array of shape (n_inputs,)
+        The measured inputs, physical units, in the model's order.
+
+    Returns
+    -------
+    float, the output in physical units (the last finite one if the free run diverges)
+    """
+    _check_model(model)
+    row = np.asarray(inputs, dtype=np.float64).reshape(1, -1)
+    w = model.window_
+    n = w + SETTLE_SAMPLES
+    data = IdentData(np.repeat(row, n, axis=0), np.zeros(n), "settle", input_names=model.input_names_,
+                     output_name=model.output_name_, sample_time_s=model.sample_time_s_)
+    with np.errstate(all="ignore"):
+        y = model.simulate(data)[w:]
+    bad = np.flatnonzero(~np.isfinite(y))
+    end = bad[0] if bad.size else y.size
+    if end == 0:
+        return 0.0
+    if end < y.size:
+        return float(y[end - 1])
+    done = np.flatnonzero(np.abs(np.diff(y)) <= SETTLE_TOLERANCE * (1.0 + np.abs(y[1:])))
+    return float(y[done[0] + 1] if done.size else y[-1])
+
 
 
 def platform_folder() -> tuple[str, str]:
@@ -120,8 +212,8 @@ def describe_model(model, metrics: dict | None = None) -> str:
             + f": orders na={s['na']}, nb={s['nb']}, "
             f"nk={s['nk']}, " + (f"{s['units']} sigmoid units, " if s["units"] else "")
             + f"{s['n_params']} parameters; sample time "
-            f"{model.sample_time_s_:g} s, the communication step a multiple of it; starts at rest "
-            "(inputs and output 0).")
+            f"{model.sample_time_s_:g} s, the communication step a multiple of it; starts warm "
+            "from the inputs given at initialization (held until its output settles).")
     datasets = (getattr(model, "provenance_", None) or {}).get("datasets") or []
     by_role: dict[str, list[str]] = {}
     for d in datasets:
@@ -143,12 +235,16 @@ def describe_model(model, metrics: dict | None = None) -> str:
 
 
 def model_description_xml(model, *, identifier: str, guid: str, description: str,
-                          generation_tool: str, generation_date: str,
+                          generation_tool: str, generation_date: str | None = None,
                           variable_descriptions: dict | None = None) -> str:
-    """The ``modelDescription.xml`` text (FMI 2.0, co-simulation)."""
+    """The ``modelDescription.xml`` text (FMI 2.0, co-simulation); no generationDateAndTime
+    unless `generation_date` is given."""
     names = [*model.input_names_, model.output_name_]
     notes = variable_descriptions or {}
-    root = ET.Element("fmiModelDescription", {
+    ranges = variable_ranges(model)
+    starts = dict(zip(model.input_names_, input_starts(model)))
+    data = model.data_ranges_ or {}
+    head = {
         "fmiVersion": FMI_VERSION,
         "modelName": identifier,
         "guid": guid,
@@ -157,7 +253,10 @@ def model_description_xml(model, *, identifier: str, guid: str, description: str
         "generationDateAndTime": generation_date,
         "variableNamingConvention": "flat",
         "numberOfEventIndicators": "0",
-    })
+    }
+    if generation_date is None:
+        del head["generationDateAndTime"]
+    root = ET.Element("fmiModelDescription", head)
     cs = ET.SubElement(root, "CoSimulation", {
         "modelIdentifier": identifier,
         "needsExecutionTool": "false",
@@ -196,19 +295,27 @@ def model_description_xml(model, *, identifier: str, guid: str, description: str
                  "variability": "continuous" if is_input else "discrete"}
         if not is_input:
             attrs["initial"] = "calculated"
-        if notes.get(name):
-            attrs["description"] = notes[name]
-        real = {"start": "0"} if is_input else {}
+        text = notes.get(name) or ""
+        if name in data:
+            text += (" " if text else "") + f"training data {data[name][0]:.6g} to {data[name][1]:.6g}"
+        if text:
+            attrs["description"] = text
+        real = {}
         if (found := unit_of(name)) is not None:
             real["unit"] = found[0]
+        if name in ranges:
+            real["min"], real["max"] = (repr(float(v)) for v in ranges[name])
+        if is_input:
+            real["start"] = repr(float(starts[name]))
         ET.SubElement(ET.SubElement(variables, "ScalarVariable", attrs), "Real", real)
     structure = ET.SubElement(root, "ModelStructure")
     out_index = str(len(names))  # 1-based index of the output among ModelVariables
-    # the output changes only in fmi2DoStep: no direct dependency on the inputs
+    # the output changes only in fmi2DoStep: no direct dependency on the inputs; after the
+    # initialization it is the warm start's output at the inputs given
     ET.SubElement(ET.SubElement(structure, "Outputs"), "Unknown",
                   {"index": out_index, "dependencies": ""})
     ET.SubElement(ET.SubElement(structure, "InitialUnknowns"), "Unknown",
-                  {"index": out_index, "dependencies": ""})
+                  {"index": out_index, "dependencies": " ".join(str(i + 1) for i in range(len(names) - 1))})
     ET.indent(root, space="  ")
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
@@ -217,17 +324,21 @@ def _config_header(model, identifier: str, guid: str) -> str:
     prefix = f"{identifier}_model"
     up = prefix.upper()
     names = ", ".join(json.dumps(n) for n in (*model.input_names_, model.output_name_))
+    starts = ", ".join(f"{v!r}" for v in input_starts(model))
     return f"""/* {CONFIG_HEADER}: generated by evtorque; binds evtorque_fmu.c to the model export. */
 #ifndef EVTORQUE_FMU_CONFIG_H
 #define EVTORQUE_FMU_CONFIG_H
 #include "{prefix}.h"
 #define EVT_FMU_GUID "{guid}"
 #define EVT_FMU_N_INPUTS {up}_N_INPUTS
+#define EVT_FMU_WINDOW {up}_WINDOW
 #define EVT_FMU_SAMPLE_TIME_S {up}_SAMPLE_TIME_S
 #define EVT_FMU_STATE {prefix}_state
 #define EVT_FMU_INIT {prefix}_init
+#define EVT_FMU_WARM {prefix}_warm
 #define EVT_FMU_STEP {prefix}_step
 #define EVT_FMU_VARIABLE_NAMES {{{names}}}
+#define EVT_FMU_INPUT_STARTS {{{starts}}}
 #endif
 """
 
@@ -254,11 +365,11 @@ def find_compiler(compiler=None) -> list[str] | None:
 
 
 def _compile(argv: list[str], sources: Path, library: Path) -> None:
-    cmd = [*argv, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-I", str(sources),
-           "-o", str(library), *(str(sources / f) for f in sorted(os.listdir(sources))
-                                 if f.endswith(".c")), "-lm"]
+    # relative paths, run in the sources folder: no temporary folder's name in the binary
+    cmd = [*argv, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-I", ".",
+           "-o", str(library.resolve()), *(f for f in sorted(os.listdir(sources)) if f.endswith(".c")), "-lm"]
     try:
-        run = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+        run = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=sources)
     except (OSError, subprocess.TimeoutExpired) as exc:
         raise ExportError(f"C compiler {shlex.join(argv)}: could not run ({exc}); expected a "
                           "working C99 compiler") from None
@@ -290,7 +401,8 @@ def export_fmu(model, out_path, *, source_only: bool = False, compiler=None,
     variable_descriptions : dict, optional
         Description per variable name.
     generation_tool, generation_date : str, optional
-        Defaults: ``evtorque <version>`` and now (UTC, ISO 8601).
+        Defaults: ``evtorque <version>`` and none (no generationDateAndTime: the same model
+        gives the same bytes).
 
     Returns
     -------
@@ -330,7 +442,7 @@ def export_fmu(model, out_path, *, source_only: bool = False, compiler=None,
         from ident.persist import software_versions
 
         generation_tool = f"evtorque {software_versions()['evtorque'] or 'unknown'}"
-    date = generation_date or datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    date = generation_date
     description = describe_model(model, metrics)
     xml = model_description_xml(model, identifier=identifier, guid=guid, description=description,
                                 generation_tool=generation_tool, generation_date=date,

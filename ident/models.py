@@ -44,11 +44,14 @@ class RegressorModel:
     ``envelope_`` (a `ident.derived.TorqueEnvelope` or None) is the torque envelope of the car the
     model is of: not learned from the data but set by whoever knows the car (`evtorque train`, from
     the datasets' vehicle) and saved with the model; `ident.metrics.evaluate_model` checks the free
-    run against it.
+    run against it. ``data_ranges_`` ({channel: (min, max)} of the measured inputs and the output
+    over the training data, physical units; None for a model saved before it was recorded) says
+    where the model has seen data (the FMU's variable ranges, `ident.fmu`).
     """
 
     kind = "base"
     envelope_ = None
+    data_ranges_ = None
 
     def _planned_params(self, orders: Orders) -> int:
         """Parameters a fit with these orders will have (offset + linear part)."""
@@ -169,6 +172,7 @@ class RegressorModel:
         self.output_name_ = items[0].output_name
         self.sample_time_s_ = items[0].sample_time_s
         self.scaler_ = Scaler.from_datasets(features)
+        self.data_ranges_ = _data_ranges(items)
         return items
 
     @property
@@ -645,6 +649,15 @@ def _after_held(y_n, bounds, orders) -> np.ndarray:
     for i in range(1, na + 1):
         out |= held[w - i:len(y_n) - i]
     return out
+
+
+def _data_ranges(items: Sequence[IdentData]) -> dict[str, tuple[float, float]]:
+    """{channel: (min, max)} of the measured inputs and the output over the datasets."""
+    u = np.concatenate([d.u for d in items], axis=0)
+    y = np.concatenate([d.y for d in items])
+    names = [*items[0].input_names, items[0].output_name]
+    cols = [u[:, j] for j in range(u.shape[1])] + [y]
+    return {n: (float(np.min(c)), float(np.max(c))) for n, c in zip(names, cols)}
 
 
 def _limit_params(limit) -> dict | None:

@@ -147,6 +147,8 @@ def save_model(model: RegressorModel, directory, provenance: dict | None = None)
             "training": _jsonable(getattr(model, "history_", {})),
             "fit_wall_s": float(getattr(model, "fit_wall_s_", float("nan"))),
             "torque_envelope": None if model.envelope_ is None else model.envelope_.as_dict(),
+            "data_ranges": None if model.data_ranges_ is None else
+            {k: list(v) for k, v in model.data_ranges_.items()},
         }
         doc = json.loads(json.dumps(_jsonable(doc)))  # the values exactly as a reader sees them
         doc[MODEL_HASH_KEY] = _doc_sha256(doc)
@@ -245,6 +247,7 @@ def load_model(directory) -> ArxModel | NarxModel:
         model.provenance_ = doc.get("provenance", {})
         model.fit_wall_s_ = doc.get("fit_wall_s")
         model.envelope_ = _envelope(doc, model)
+        model.data_ranges_ = _data_ranges(doc, model)
     except (KeyError, TypeError, ValueError) as exc:  # IdentError is a ValueError
         raise ModelFormatError(
             f"{path}: incomplete or inconsistent model ({exc!r}); expected a model saved by "
@@ -267,6 +270,24 @@ def _envelope(doc: dict, model) -> TorqueEnvelope | None:
         return TorqueEnvelope.from_dict(doc["torque_envelope"])
     full = derived_spec(model.derived).get(FULL_PEDAL)
     return None if full is None else TorqueEnvelope(full.torque_peak_nm, full.power_max_w)
+
+
+def _data_ranges(doc: dict, model) -> dict | None:
+    """The training data's ranges of model.json ({channel: (min, max)}), None where a model saved
+    before they were recorded has none."""
+    ranges = doc.get("data_ranges")
+    if ranges is None:
+        return None
+    names = [*model.input_names_, model.output_name_]
+    if not isinstance(ranges, dict) or set(ranges) != set(names):
+        raise ValueError(f"data_ranges: got {ranges!r}; expected (min, max) of each of {names}")
+    out = {}
+    for name in names:
+        lo, hi = (float(v) for v in ranges[name])
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
+            raise ValueError(f"data_ranges: {name} {ranges[name]!r}; expected finite min <= max")
+        out[name] = (lo, hi)
+    return out
 
 
 def _first_line(exc: BaseException) -> str:

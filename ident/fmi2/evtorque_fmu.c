@@ -1,19 +1,26 @@
 /* evtorque_fmu.c: FMI 2.0 co-simulation interface around an evtorque C export (written for
  * evtorque; the interface follows the FMI 2.0 standard, declarations in fmi2_api.h).
  *
- * Variables: value references 0 .. EVT_FMU_N_INPUTS - 1 are the model's inputs (Real, start 0),
+ * Variables: value references 0 .. EVT_FMU_N_INPUTS - 1 are the model's inputs (Real, start values
+ * EVT_FMU_INPUT_STARTS: 0, a road friction 1, a dry road),
  * EVT_FMU_N_INPUTS is its output. The model is a sampled system with sample time
  * EVT_FMU_SAMPLE_TIME_S: fmi2DoStep(t, h) with h = k * sample time (k >= 1) runs k samples with
  * the inputs held at the values set before the call; the output after the step is the model's
- * output of the last of them. It starts at rest (inputs and output 0). Any other step size is
- * refused with fmi2Error and a logger message.
+ * output of the last of them. Any other step size is refused with fmi2Error and a logger message.
+ *
+ * Warm start: fmi2ExitInitializationMode starts the model from the inputs set by then (at
+ * instantiation every input is at its start value), as if the car had been held there: the model
+ * runs with those inputs held until its output settles (at most SETTLE_SAMPLES samples), then its
+ * history is filled as the C export's warm function fills it, with the held inputs and the settled
+ * output (the consistent output), which is the output after initialization. An FMU started
+ * mid-drive so starts in the state the drive is in, not at rest.
  *
  * Everything an instance needs is in its struct (allocated with the environment's
  * allocateMemory): no global state, so any number of instances run side by side.
  *
  * evtorque_fmu_config.h (generated at export) includes the model's header and defines
- * EVT_FMU_GUID, EVT_FMU_N_INPUTS, EVT_FMU_SAMPLE_TIME_S, EVT_FMU_STATE, EVT_FMU_INIT,
- * EVT_FMU_STEP and EVT_FMU_VARIABLE_NAMES.
+ * EVT_FMU_GUID, EVT_FMU_N_INPUTS, EVT_FMU_WINDOW, EVT_FMU_SAMPLE_TIME_S, EVT_FMU_STATE,
+ * EVT_FMU_INIT, EVT_FMU_WARM, EVT_FMU_STEP, EVT_FMU_VARIABLE_NAMES and EVT_FMU_INPUT_STARTS.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -24,6 +31,10 @@
 #include "evtorque_fmu_config.h"
 
 #define STEP_TOLERANCE 1e-9 /* relative: a step is k sample times within this */
+/* The warm start's settling: at most this many samples, until the output changes by no more than
+ * SETTLE_TOLERANCE * (1 + |y|) from one sample to the next (ident.fmu.settled_output mirrors it). */
+#define SETTLE_SAMPLES 20000
+#define SETTLE_TOLERANCE 1e-12
 
 typedef enum { MODE_INSTANTIATED, MODE_INITIALIZATION, MODE_STEP_COMPLETE, MODE_TERMINATED,
                MODE_ERROR } fmu_mode;
@@ -43,6 +54,7 @@ typedef struct {
 } instance;
 
 static const char *const variable_names[EVT_FMU_N_INPUTS + 1] = EVT_FMU_VARIABLE_NAMES;
+static const double input_starts[EVT_FMU_N_INPUTS] = EVT_FMU_INPUT_STARTS;
 
 /* A message to the environment's logger. The logger takes a printf format, so the formatted text
  * is passed with its '%' doubled. Errors always go out, other messages only with logging on. */
@@ -92,15 +104,42 @@ static int allowed(instance *c, const char *function, unsigned modes)
 
 #define IN(mode) (1u << (mode))
 
+/* Inputs at their start values, the model's history at rest until the warm start. */
 static void start_at_rest(instance *c)
 {
     int j;
     EVT_FMU_INIT(&c->model);
-    for (j = 0; j < EVT_FMU_N_INPUTS; ++j) c->u[j] = 0.0;
+    for (j = 0; j < EVT_FMU_N_INPUTS; ++j) c->u[j] = input_starts[j];
     c->y = 0.0;
     c->start_time_s = 0.0;
     c->steps = 0.0;
     c->mode = MODE_INSTANTIATED;
+}
+
+/* The warm start (see the top of this file): settle at the held inputs, then fill the history with
+ * them and the settled output. Returns the number of samples it took to settle. */
+static long start_from_inputs(instance *c)
+{
+    double y = 0.0, last = 0.0;
+    long i;
+    int j;
+    EVT_FMU_INIT(&c->model);
+    for (j = 0; j < EVT_FMU_WINDOW; ++j) EVT_FMU_WARM(&c->model, c->u, 0.0);
+    for (i = 0; i < SETTLE_SAMPLES; ++i) {
+        y = EVT_FMU_STEP(&c->model, c->u);
+        if (!isfinite(y)) break;
+        if (i > 0 && fabs(y - last) <= SETTLE_TOLERANCE * (1.0 + fabs(y))) break;
+        last = y;
+    }
+    if (!isfinite(y)) {
+        say(c, fmi2Warning, "fmi2ExitInitializationMode: the model does not settle at the inputs given "
+            "(its output is not finite); starting from the output %g", last);
+        y = last;
+    }
+    EVT_FMU_INIT(&c->model);
+    for (j = 0; j < EVT_FMU_WINDOW; ++j) EVT_FMU_WARM(&c->model, c->u, y);
+    c->y = y;
+    return i + 1;
 }
 
 /* ---- common functions -------------------------------------------------------------------- */
@@ -206,10 +245,13 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component component)
 fmi2Status fmi2ExitInitializationMode(fmi2Component component)
 {
     instance *c = (instance *)component;
+    long samples;
     if (c == NULL) return fmi2Error;
     if (!allowed(c, "fmi2ExitInitializationMode", IN(MODE_INITIALIZATION))) return fmi2Error;
+    samples = start_from_inputs(c);
     c->mode = MODE_STEP_COMPLETE;
-    say(c, fmi2OK, "fmi2ExitInitializationMode: at rest, t = %.17g s", c->start_time_s);
+    say(c, fmi2OK, "fmi2ExitInitializationMode: warm start at the inputs given, output %.17g after "
+        "%ld samples held, t = %.17g s", c->y, samples, c->start_time_s);
     return fmi2OK;
 }
 
@@ -227,7 +269,7 @@ fmi2Status fmi2Reset(fmi2Component component)
     instance *c = (instance *)component;
     if (c == NULL) return fmi2Error;
     start_at_rest(c);
-    say(c, fmi2OK, "fmi2Reset: back at rest");
+    say(c, fmi2OK, "fmi2Reset: inputs at their start values; the warm start follows the next initialization");
     return fmi2OK;
 }
 

@@ -325,7 +325,8 @@ def _fmu_paragraph(run: Path, path: Path) -> str:
     return (f"<p id='fmu'>Test-bench FMU (FMI {html.escape(str(info['fmi_version']))} co-simulation): "
             f"<code>{rel}</code> ({html.escape(str(path.resolve()))}), GUID <code>{html.escape(str(info['guid']))}"
             f"</code>, communication step {_fmt(info['step_size_s'], 3, ' s')} (or a multiple), {built}; "
-            f"made by {html.escape(str(info['generation_tool']))} at {html.escape(str(info['generation_date']))}. "
+            f"made by {html.escape(str(info['generation_tool']))}"
+            + (f" at {html.escape(str(info['generation_date']))}" if info["generation_date"] else "") + ". "
             f"{_variables(info, 'input')} in, {_variables(info, 'output')} out.</p>")
 
 

@@ -1,9 +1,13 @@
 """The FMI 2.0 co-simulation FMU: FMPy accepts and runs it, and it computes the Python free run.
 
 The recorded data are a segment of a real lap (the small procedural loop through SUMO, the
-driver and the BEV). The FMU starts at rest, so its reference is the Python free run from rest:
-``simulate`` on the segment behind ``window_`` samples of zeros.
+driver and the BEV). The FMU starts warm from the inputs it is given at initialization, held
+until its output settles, so its reference is the Python free run started the same way:
+``simulate`` on the segment behind ``window_`` samples of the first inputs with the settled
+output (`ident.fmu.settled_output`).
 """
+
+import hashlib
 
 import json
 import re
@@ -21,7 +25,7 @@ from fmpy.simulation import instantiate_fmu
 from fmpy.validation import validate_fmu
 
 from ident.data import IdentData
-from ident.fmu import find_compiler, fmu_guid, read_fmu_info
+from ident.fmu import find_compiler, fmu_guid, read_fmu_info, settled_output
 from ident.persist import load_model
 from pipeline.cli import main
 from pipeline.errors import InputError
@@ -63,10 +67,13 @@ def fmu(trained, tmp_path_factory):
     return export(trained[0], "fmu", path), path
 
 
-def python_from_rest(model, u):
-    """The Python free run from rest over inputs u of shape (n_samples, n_inputs)."""
+def python_warm(model, u, y0=None):
+    """The Python free run over inputs u of shape (n_samples, n_inputs) started warm: behind
+    ``window_`` samples of the first inputs with the output y0 (default: the output the FMU's warm
+    start settles at)."""
     w = model.window_
-    data = IdentData(np.vstack([np.zeros((w, u.shape[1])), u]), np.zeros(w + u.shape[0]), "rest",
+    y0 = settled_output(model, u[0]) if y0 is None else y0
+    data = IdentData(np.vstack([np.repeat(u[:1], w, axis=0), u]), np.full(w + u.shape[0], y0), "warm",
                      input_names=model.input_names_, output_name=model.output_name_,
                      sample_time_s=model.sample_time_s_)
     return model.simulate(data)[w:]
@@ -96,9 +103,12 @@ class _Slave:
     def _log(self, component, instance, status, category, message):
         self.messages.append((status, message.decode()))
 
-    def start(self):
+    def start(self, row=None):
+        """Initialize, with the inputs `row` set in initialization mode (else at their start values)."""
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
+        if row is not None:
+            self.fmu.setReal(list(range(len(row))), list(row))
         self.fmu.exitInitializationMode()
 
     def step(self, row, t, h) -> float:
@@ -108,8 +118,8 @@ class _Slave:
         return self.fmu.getReal([3])[0]
 
     def run(self, u, ts, k=1) -> np.ndarray:
-        """From initialization over the rows of u, one communication step of k samples each."""
-        self.start()
+        """From initialization at u[0] over the rows of u, one communication step of k samples each."""
+        self.start(u[0])
         return np.array([self.step(row, i * k * ts, k * ts) for i, row in enumerate(u)])
 
 
@@ -126,7 +136,7 @@ def test_fmu_passes_fmpy_validation_and_describes_the_model(fmu, trained, lap):
     assert md.defaultExperiment.stepSize == str(model.sample_time_s_) == "0.1"
     assert md.coSimulation.canHandleVariableCommunicationStepSize is False
     assert md.guid == result["guid"] == fmu_guid(model)
-    assert md.generationTool.startswith("evtorque ") and md.generationDateAndTime.endswith("Z")
+    assert md.generationTool.startswith("evtorque ") and md.generationDateAndTime is None  # same bytes
     # provenance: the training dataset by name and content hash, and its free-run fit
     train_set = model.provenance_["datasets"][0]
     metrics = json.loads((trained[0] / "metrics.json").read_text())["narx"]["train"]
@@ -158,13 +168,14 @@ def test_fmpy_over_a_recorded_lap_segment_gives_the_python_free_run(fmu, trained
     _, path = fmu
     _, model = trained
     data = lap[1]
-    u = data.u[:1500]  # from the start of the lap: the car at rest, as the FMU starts
+    u = data.u[:1500]  # from the start of the lap: the car at rest
     ts = model.sample_time_s_
     res = simulate_fmu(str(path), input=_signals(u, ts, data.input_names), stop_time=len(u) * ts,
                        output_interval=ts)
-    ref = python_from_rest(model, u)
+    ref = python_warm(model, u)
     assert res["time"][1] == pytest.approx(ts) and len(res) == len(u) + 1
-    assert res["torque_nm"][0] == 0.0  # at rest before the first step
+    # before the first step: the warm start's output at the first inputs (the car at rest)
+    assert res["torque_nm"][0] == pytest.approx(settled_output(model, u[0]), abs=1e-9)
     assert np.ptp(ref) > 50.0  # a real drive: the moment moves by tens of Nm
     # after the step from t_k: the output of sample k (inputs at t_k)
     assert np.max(np.abs(res["torque_nm"][1:] - ref)) < 1e-9
@@ -175,16 +186,16 @@ def test_two_instances_in_one_process_are_independent(unzipped, trained, lap):
     ts = model.sample_time_s_
     a, b = _Slave(unzipped), _Slave(unzipped)  # one shared library, two instances
     ua, ub = lap[1].u[:600], lap[1].u[2000:2600]
-    a.start()
-    b.start()
+    a.start(ua[0])
+    b.start(ub[0])
     # interleaved: any state shared between instances would mix the two runs
     ya = np.empty(len(ua))
     yb = np.empty(len(ub))
     for k in range(len(ua)):
         ya[k] = a.step(ua[k], k * ts, ts)
         yb[k] = b.step(ub[k], k * ts, ts)
-    assert np.max(np.abs(ya - python_from_rest(model, ua))) < 1e-9
-    assert np.max(np.abs(yb - python_from_rest(model, ub))) < 1e-9
+    assert np.max(np.abs(ya - python_warm(model, ua))) < 1e-9
+    assert np.max(np.abs(yb - python_warm(model, ub))) < 1e-9
     for s in (a, b):
         s.fmu.terminate()
         s.fmu.freeInstance()
@@ -197,11 +208,12 @@ def test_reset_gives_the_same_run_again(unzipped, trained, lap):
     first = s.run(u, model.sample_time_s_)
     s.fmu.reset()
     s.start()
-    assert s.fmu.getReal([3]) == [0.0]  # back at rest
+    # back at the start values: the warm start at inputs 0 (the car at rest)
+    assert s.fmu.getReal([3])[0] == pytest.approx(settled_output(model, np.zeros(3)), abs=1e-9)
     s.fmu.reset()
     again = s.run(u, model.sample_time_s_)
     assert np.array_equal(first, again)
-    assert np.max(np.abs(first - python_from_rest(model, u))) < 1e-9
+    assert np.max(np.abs(first - python_warm(model, u))) < 1e-9
     s.fmu.freeInstance()
 
 
@@ -211,7 +223,7 @@ def test_step_of_k_samples_holds_the_inputs_and_other_steps_are_refused(unzipped
     s = _Slave(unzipped)
     u = lap[1].u[:200]
     out = s.run(u, ts, k=3)  # three samples per communication step
-    held = python_from_rest(model, np.repeat(u, 3, axis=0))[2::3]
+    held = python_warm(model, np.repeat(u, 3, axis=0))[2::3]
     assert np.max(np.abs(out - held)) < 1e-9
     with pytest.raises(FMICallException) as refused:
         s.fmu.doStep(3 * len(u) * ts, 1.5 * ts)
@@ -249,7 +261,7 @@ def test_source_only_needs_no_compiler_and_its_sources_build_the_fmu(trained, la
         ts = model.sample_time_s_
         res = simulate_fmu(unzipdir, input=_signals(u, ts, model.input_names_), stop_time=len(u) * ts,
                            output_interval=ts)
-        assert np.max(np.abs(res["torque_nm"][1:] - python_from_rest(model, u))) < 1e-9
+        assert np.max(np.abs(res["torque_nm"][1:] - python_warm(model, u))) < 1e-9
     finally:
         shutil.rmtree(unzipdir, ignore_errors=True)
 
@@ -301,3 +313,102 @@ def test_bad_input_is_one_line_exit_2_and_leaves_nothing(case, trained, tmp_path
     assert len(err.splitlines()) == 1 and err.startswith("evtorque: error: ")
     assert re.search(expected, err), err
     assert {p.name: p.read_bytes() for p in out_dir.iterdir()} == before  # no .fmu, no temporary
+
+
+def test_every_variable_has_a_unit_and_a_range_from_the_car_and_the_data(fmu, trained):
+    _, path = fmu
+    _, model = trained
+    md = read_model_description(str(path))
+    units = {u.name for u in md.unitDefinitions}
+    data = model.data_ranges_
+    peak = model.envelope_.torque_peak_nm
+    for v in md.modelVariables:
+        assert v.unit in units, v.name
+        lo, hi = float(v.min), float(v.max)
+        assert lo <= data[v.name][0] and data[v.name][1] <= hi, v.name  # never narrower than the data
+        if v.causality == "input":
+            assert lo <= float(v.start) <= hi
+    ranges = {v.name: (float(v.min), float(v.max)) for v in md.modelVariables}
+    assert ranges["pedal_pct"] == (0.0, 100.0)
+    full = model.derived["full_pedal_nm"]
+    assert ranges["omega_radps"][1] == pytest.approx(max(full["omega_max_radps"], data["omega_radps"][1]))
+    assert ranges["vx_mps"][1] == pytest.approx(max(full["limiter_speed_mps"], data["vx_mps"][1]))
+    assert ranges["torque_nm"] == (-peak, peak) and peak == 280.0  # leaf_2011's peak moment
+
+
+def test_started_mid_drive_the_fmu_starts_in_the_drive_s_state(unzipped, trained):
+    """Steady at 60 km/h with the pedal at 30 %: the FMU initialized there starts where the Python
+    model started warm starts, without the jump of a start from rest."""
+    from vehicle import load_vehicle_params, pedal_torque_request_nm
+
+    _, model = trained
+    car = load_vehicle_params("leaf_2011")
+    vx = 60.0 / 3.6
+    omega = vx * car.gear_ratio / car.wheel_radius_m
+    u = np.tile([30.0, omega, vx], (3, 1))  # 0.3 s
+    ts = model.sample_time_s_
+    s = _Slave(unzipped)
+    out = s.run(u, ts)
+    y0 = s.fmu.getReal([3])[0]
+    settled = settled_output(model, u[0])
+    # the same run as the Python model's warm start with the output it settles at
+    assert np.max(np.abs(out - python_warm(model, u, settled))) < 1e-9
+    # and close to the Python run warm-started with the car's own moment at that pedal and speed
+    car_nm = float(pedal_torque_request_nm(np.array([30.0]), np.array([omega]), car)[0])
+    from_car = python_warm(model, u, car_nm)
+    assert np.max(np.abs(out - from_car)) < 0.1 * car.motor_torque_peak_nm
+    assert np.ptp(out) < 1.0 and abs(out[0] - y0) < 1.0  # held inputs, a held output
+    s.fmu.freeInstance()
+    # a start from rest (the FMU before the warm start) jumps: the same inputs after rest
+    cold = _Slave(unzipped)
+    cold.start()
+    y_cold = np.array([cold.step(row, i * ts, ts) for i, row in enumerate(u)])
+    assert np.max(np.abs(y_cold - out)) > 5 * max(np.ptp(out), 1.0)
+    cold.fmu.freeInstance()
+
+
+def test_two_exports_of_one_model_give_the_same_bytes(trained, tmp_path):
+    _need_compiler()
+    digests = []
+    for run in ("a", "b"):
+        (tmp_path / run).mkdir()
+        path = tmp_path / run / "narx.fmu"
+        export(trained[0], "fmu", path)
+        digests.append(hashlib.sha256(path.read_bytes()).hexdigest())
+        assert validate_fmu(str(path)) == []
+    assert digests[0] == digests[1]
+    src = [export(trained[0], "fmu", tmp_path / run / "src.fmu", source_only=True) for run in ("a", "b")]
+    assert (tmp_path / "a" / "src.fmu").read_bytes() == (tmp_path / "b" / "src.fmu").read_bytes()
+    assert src[0]["guid"] == src[1]["guid"]
+
+
+def test_a_friction_input_left_unconnected_is_a_dry_road(tmp_path):
+    """A model of slippery roads (the tyres' limit at the friction): its road_friction starts at
+    1.0 with the unit "1", so an FMU whose friction input is not connected gives the dry road's
+    moment, not one held near 0."""
+    from ident import NarxModel
+    from ident.derived import TYRE_LIMIT
+    from ident.fmu import export_fmu
+    from tests.ident.test_derived import _slippery_data, _synthetic_tyres
+
+    _need_compiler()
+    limit = {TYRE_LIMIT: _synthetic_tyres().as_dict()}
+    model = NarxModel(na=1, nb=[2, 2, 2, 0], nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5,
+                      output_limit=limit).fit(_slippery_data(0), _slippery_data(1))
+    path = tmp_path / "mu.fmu"
+    export_fmu(model, path)
+    assert validate_fmu(str(path)) == []
+    md = read_model_description(str(path))
+    mu = next(v for v in md.modelVariables if v.name == "road_friction")
+    assert (mu.causality, float(mu.start), mu.unit, float(mu.min), float(mu.max)) == ("input", 1.0, "1", 0.0, 1.5)
+    assert "1" in {u.name for u in md.unitDefinitions}
+    test = _slippery_data(2)
+    u = test.u[:400]
+    ts = model.sample_time_s_
+    dry = u.copy()
+    dry[:, 3] = 1.0
+    res = simulate_fmu(str(path), input=_signals(u[:, :3], ts, model.input_names_[:3]), stop_time=len(u) * ts,
+                       output_interval=ts)  # no road_friction among the inputs: its start value
+    ref = python_warm(model, dry)
+    assert np.max(np.abs(res["torque_nm"][1:] - ref)) < 1e-9
+    assert np.max(ref) > 50.0  # the dry road's moment, not one held near 0
