@@ -9,9 +9,9 @@ import numpy as np
 
 def _figure(**kw):
     """A figure with its own Agg canvas: no pyplot, no global backend."""
-    from matplotlib.figure import Figure
+    from pipeline.figures import agg_figure
 
-    return Figure(**kw)
+    return agg_figure(**kw)
 
 
 def pedal_map_figure(segments, vehicle, path: Path, speeds_kmh=(10, 30, 50, 80, 110)) -> Path:

@@ -25,10 +25,7 @@ def _thin(n: int) -> np.ndarray:
 
 def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
     """Write the coverage figures into ``out_dir``; returns their file names."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from pipeline.figures import agg_figure
 
     from vehicle.physics import pedal_torque_request_nm, torque_envelope_nm
 
@@ -36,7 +33,7 @@ def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
     names = []
 
     # Figure 4b: surface + samples + gaps
-    fig = plt.figure(figsize=(8, 6.5))
+    fig = agg_figure(figsize=(8, 6.5))
     ax = fig.add_subplot(projection="3d")
     p = np.linspace(0.0, 100.0, 41)
     w = np.linspace(0.0, vehicle.motor_speed_max_radps, 45)
@@ -59,11 +56,11 @@ def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
     ax.legend(loc="upper left", fontsize=7, markerscale=4)
     fig.tight_layout()
     fig.savefig(out_dir / "fig4b_surface.png", dpi=110)
-    plt.close(fig)
     names.append("fig4b_surface.png")
 
     # Figure 7a/c: histograms
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    fig = agg_figure(figsize=(11, 4))
+    axes = fig.subplots(1, 2)
     for k, d in enumerate(data):
         axes[0].hist(d.values[:, 0], bins=grid.edges[0], density=True, histtype="step", color=f"C{k}", label=d.name)
         axes[1].hist(d.values[:, 2], bins=grid.edges[2], density=True, histtype="step", color=f"C{k}", label=d.name)
@@ -78,11 +75,11 @@ def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
         ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(out_dir / "fig7ac_histograms.png", dpi=110)
-    plt.close(fig)
     names.append("fig7ac_histograms.png")
 
     # Figure 7b/d: S_D against M_e per dataset
-    fig, axes = plt.subplots(1, len(data), figsize=(5.2 * len(data), 4.2), squeeze=False, sharey=True)
+    fig = agg_figure(figsize=(5.2 * len(data), 4.2))
+    axes = fig.subplots(1, len(data), squeeze=False, sharey=True)
     for k, (ax, d) in enumerate(zip(axes[0], data)):
         sel = _thin(len(d.values))
         ax.scatter(d.values[sel, 0], d.values[sel, 2], s=1, color=f"C{k}", rasterized=True)
@@ -93,7 +90,6 @@ def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
     axes[0][0].set_ylabel(AXIS_LABELS["torque_nm"])
     fig.tight_layout()
     fig.savefig(out_dir / "fig7bd_pedal_torque.png", dpi=110)
-    plt.close(fig)
     names.append("fig7bd_pedal_torque.png")
 
     # gap maps per projection
@@ -111,7 +107,8 @@ def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
         cat = np.where(reach, np.where(visited, 2, 1), np.where(visited, 3, 0))
         if ia > ib:
             cat = cat.T
-        fig, ax = plt.subplots(figsize=(7, 5))
+        fig = agg_figure(figsize=(7, 5))
+        ax = fig.subplots()
         ax.pcolormesh(grid.edges[ia], grid.edges[ib], cat.T, cmap=cmap, vmin=-0.5, vmax=3.5, edgecolors="0.9", lw=0.1)
         if (a, b) == ("omega_radps", "torque_nm"):
             w = np.linspace(0.0, vehicle.motor_speed_max_radps * 1.02, 300)
@@ -135,7 +132,6 @@ def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
         ax.set_title(f"Gap map {key}: {result.summary['coverage_2d'][key]['coverage_pct']:.1f} % covered", fontsize=10)
         fig.tight_layout()
         fig.savefig(out_dir / f"gapmap_{key}.png", dpi=110)
-        plt.close(fig)
         names.append(f"gapmap_{key}.png")
     return names
 
@@ -197,13 +193,11 @@ def coverage_markdown(summary: dict, *, max_gaps: int = 8) -> str:
 
 def coverage_rounds_figure(history: list[dict], path: Path, *, target_pct: float | None = None) -> Path:
     """Coverage against gap-filling round: drivable bins, all reachable 3-D bins, (S_D, ω) cells."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from pipeline.figures import agg_figure
 
     rounds = [e["round"] for e in history]
-    fig, ax = plt.subplots(figsize=(6.5, 4.0))
+    fig = agg_figure(figsize=(6.5, 4.0))
+    ax = fig.subplots()
     for key, label in (("coverage_drivable_pct", "drivable 3-D bins"), ("coverage_pct", "reachable 3-D bins"),
                        ("coverage_2d_pct", "(S_D, ω) cells")):
         ax.plot(rounds, [e[key] for e in history], marker="o", label=label)
@@ -218,5 +212,4 @@ def coverage_rounds_figure(history: list[dict], path: Path, *, target_pct: float
     ax.set_title("Coverage by round")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path

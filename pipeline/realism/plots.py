@@ -90,10 +90,7 @@ def safd_figure(datasets, out_dir) -> Path:
     Path
         ``out_dir / "safd.png"``.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from pipeline.figures import agg_figure
     from matplotlib.colors import LogNorm
 
     datasets = list(datasets)
@@ -102,8 +99,8 @@ def safd_figure(datasets, out_dir) -> Path:
               for _, t, v in datasets]
     positive = np.concatenate([s[s > 0] for s in shares])
     norm = LogNorm(vmin=positive.min(), vmax=positive.max())
-    fig, axes = plt.subplots(1, len(datasets), figsize=(5.5 * len(datasets) + 1, 4.8),
-                             sharex=True, sharey=True, squeeze=False)
+    fig = agg_figure(figsize=(5.5 * len(datasets) + 1, 4.8))
+    axes = fig.subplots(1, len(datasets), sharex=True, sharey=True, squeeze=False)
     for ax, (name, _, _), share in zip(axes[0], datasets, shares):
         mesh = ax.pcolormesh(v_edges, a_edges, np.ma.masked_equal(share, 0.0).T, norm=norm,
                              cmap="viridis")
@@ -114,5 +111,4 @@ def safd_figure(datasets, out_dir) -> Path:
     fig.colorbar(mesh, ax=axes[0].tolist(), label="share of time (%)")
     path = Path(out_dir) / "safd.png"
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path

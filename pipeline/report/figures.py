@@ -12,13 +12,11 @@ from vehicle.constants import KMH_PER_MPS
 
 def dataset_figures(df: pd.DataFrame, out_dir: Path, *, title: str) -> list[str]:
     """Write timeseries.png (Fig. 5) and vx_omega.png (Fig. 6); returns the file names."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from pipeline.figures import agg_figure
 
     t = df["t_s"].to_numpy()
-    fig, axes = plt.subplots(4, 1, figsize=(11, 9), sharex=True)
+    fig = agg_figure(figsize=(11, 9))
+    axes = fig.subplots(4, 1, sharex=True)
     axes[0].plot(t, df["v_target_mps"] * KMH_PER_MPS, color="0.6", lw=0.8, label="target")
     axes[0].plot(t, df["vx_mps"] * KMH_PER_MPS, color="C0", lw=0.8, label="V_x")
     axes[0].set_ylabel("speed (km/h)")
@@ -37,9 +35,9 @@ def dataset_figures(df: pd.DataFrame, out_dir: Path, *, title: str) -> list[str]
     fig.suptitle(f"{title}: speed, pedal, motor speed and moment")
     fig.tight_layout()
     fig.savefig(out_dir / "timeseries.png", dpi=110)
-    plt.close(fig)
 
-    fig, ax = plt.subplots(figsize=(6.5, 5))
+    fig = agg_figure(figsize=(6.5, 5))
+    ax = fig.subplots()
     sc = ax.scatter(df["vx_mps"] * KMH_PER_MPS, df["omega_radps"], c=df["torque_nm"], s=1.5, cmap="viridis",
                     rasterized=True)
     v = np.linspace(0.0, float(df["vx_mps"].max()) * KMH_PER_MPS, 50)
@@ -55,5 +53,4 @@ def dataset_figures(df: pd.DataFrame, out_dir: Path, *, title: str) -> list[str]
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(out_dir / "vx_omega.png", dpi=110)
-    plt.close(fig)
     return ["timeseries.png", "vx_omega.png"]

@@ -66,23 +66,18 @@ def _img_file(path: Path, caption: str) -> str:
 
 
 def _png(fig) -> bytes:
-    import matplotlib.pyplot as plt
-
     fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100)
-    plt.close(fig)
     return buf.getvalue()
 
 
 def _route_figures(trace: pd.DataFrame) -> list[str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from pipeline.figures import agg_figure
 
     out = []
-    fig, ax = plt.subplots(figsize=(6.4, 6.0))
+    fig = agg_figure(figsize=(6.4, 6.0))
+    ax = fig.subplots()
     for cls, colour in CLASS_COLOURS.items():
         m = (trace["road_class"] == cls).to_numpy()
         if m.any():
@@ -99,7 +94,8 @@ def _route_figures(trace: pd.DataFrame) -> list[str]:
     ax.grid(alpha=0.3)
     out.append(_img(_png(fig), "Route map coloured by road class"))
 
-    fig, ax = plt.subplots(figsize=(6.4, 3.2))
+    fig = agg_figure(figsize=(6.4, 3.2))
+    ax = fig.subplots()
     d = trace["distance_m"].to_numpy() / 1000
     ax.fill_between(d, trace["z_m"].to_numpy(), trace["z_m"].min() - 20, color="#c7b299", alpha=0.7)
     ax.plot(d, trace["z_m"], color="#5b4636", lw=0.8)
