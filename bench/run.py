@@ -7,6 +7,7 @@ measures, and the headline numbers. Target (issue 7): under 5 minutes on these 2
 from __future__ import annotations
 
 import json
+import logging
 import sys
 import tempfile
 import time
@@ -19,6 +20,17 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
 from pipeline.jobs.main import run_main_job  # noqa: E402
 
 
+class _StageMarks(logging.Handler):
+    """(stage, time) of every stage the main job logs."""
+
+    def __init__(self, stages: list):
+        super().__init__(logging.INFO)
+        self.stages = stages
+
+    def emit(self, record: logging.LogRecord) -> None:
+        self.stages.append((record.getMessage(), time.perf_counter()))
+
+
 def main(argv=None) -> dict:
     import argparse
 
@@ -26,11 +38,18 @@ def main(argv=None) -> dict:
     parser.add_argument("--out", help="keep the run in this folder (default: a temporary one)")
     args = parser.parse_args(argv)
     stages: list[tuple[str, float]] = []
-    with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        summary = run_main_job(Path(args.out) if args.out else Path(tmp) / "run", overwrite=bool(args.out),
-                               stage=lambda name: stages.append((name, time.perf_counter())))
-        wall = time.perf_counter() - t0
+    # the main job logs each stage as it starts (INFO, pipeline.jobs.main's logger)
+    marker = _StageMarks(stages)
+    stage_log = logging.getLogger("pipeline.jobs.main")
+    stage_log.addHandler(marker)
+    stage_log.setLevel(logging.INFO)
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            summary = run_main_job(Path(args.out) if args.out else Path(tmp) / "run", overwrite=bool(args.out))
+            wall = time.perf_counter() - t0
+    finally:
+        stage_log.removeHandler(marker)
     marks = [t for _, t in stages] + [t0 + wall]
     figures = {
         "wall_s": round(wall, 1),

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import os
 import platform
 import re
@@ -51,6 +52,8 @@ from ident.derived import FRICTION, FULL_PEDAL, derived_spec
 from ident.errors import ExportError, IdentError
 from ident.export import _check_model, c_sources, model_document
 from ident.files import replacing_file
+
+_log = logging.getLogger(__name__)
 
 FMI_VERSION = "2.0"
 # Bumped when the FMU's interface (variables, value references, timing) changes: it enters the GUID.
@@ -368,6 +371,7 @@ def _compile(argv: list[str], sources: Path, library: Path) -> None:
     # relative paths, run in the sources folder: no temporary folder's name in the binary
     cmd = [*argv, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-I", ".",
            "-o", str(library.resolve()), *(f for f in sorted(os.listdir(sources)) if f.endswith(".c")), "-lm"]
+    _log.debug("compiling the FMU's binary in %s: %s", sources, shlex.join(cmd))
     try:
         run = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=sources)
     except (OSError, subprocess.TimeoutExpired) as exc:

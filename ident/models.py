@@ -572,8 +572,6 @@ class NarxModel(RegressorModel):
         self,
         datasets: IdentData | Sequence[IdentData],
         validation: IdentData | Sequence[IdentData] | None = None,
-        *,
-        progress=None,
     ) -> "NarxModel":
         """Train on one or several datasets; early stopping on the free-run fit (see select_with_train).
 
@@ -583,8 +581,9 @@ class NarxModel(RegressorModel):
             Training experiments (never joined into one sequence).
         validation : IdentData or sequence of IdentData, optional
             Experiments whose free-run fit selects the weights; default: the training ones.
-        progress : callable(stage: str, val_fit_pct: float), optional
-            Called at every validation check (one-step restarts, free-run windows).
+
+        Every validation check (one-step restarts, free-run windows) is logged (INFO, the logger
+        of `ident.training`), every iteration as progress.
 
         Raises
         ------
@@ -625,7 +624,6 @@ class NarxModel(RegressorModel):
             val_groups=val_groups,
             orders=self.orders_,
             config=self.get_params(),
-            progress=progress,
         )
         self.fit_wall_s_ = time.perf_counter() - t0
         return self

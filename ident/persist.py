@@ -247,7 +247,6 @@ def load_model(directory) -> ArxModel | NarxModel:
         model.provenance_ = doc.get("provenance", {})
         model.fit_wall_s_ = doc.get("fit_wall_s")
         model.envelope_ = _envelope(doc, model)
-        model.data_ranges_ = _data_ranges(doc, model)
     except (KeyError, TypeError, ValueError) as exc:  # IdentError is a ValueError
         raise ModelFormatError(
             f"{path}: incomplete or inconsistent model ({exc!r}); expected a model saved by "
@@ -260,6 +259,10 @@ def load_model(directory) -> ArxModel | NarxModel:
             f"{model.orders_.n_regressors} for {model.orders_.describe()}"
         )
     _check_consistent(path, weights, doc, model)
+    try:
+        model.data_ranges_ = _data_ranges(doc, model)
+    except (TypeError, ValueError) as exc:
+        raise ModelFormatError(f"{path}: {exc}; expected model.json as save_model wrote it") from None
     return model
 
 

@@ -27,6 +27,7 @@ Choices, each measured on the project's BEV lap (50,000 samples) against the alt
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 
@@ -36,6 +37,8 @@ import torch
 from ident import network
 from ident.network import NetParams
 from ident.regressors import Orders, initial_history
+
+_log = logging.getLogger(__name__)
 
 _DTYPE = torch.float64
 
@@ -352,8 +355,7 @@ def _least_squares(design: np.ndarray, target: np.ndarray) -> np.ndarray:
     return np.linalg.solve(gram + ridge * np.eye(gram.shape[0]), design.T @ target)
 
 
-def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, config: dict, progress=None,
-               val_groups=None):
+def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, config: dict, val_groups=None):
     """Train the NARX map.
 
     Parameters
@@ -382,13 +384,23 @@ def train_narx(arx: NetParams, rows, train_seqs, val_seqs, orders: Orders, confi
     threads_before = torch.get_num_threads()
     torch.set_num_threads(int(config["n_threads"]))
     try:
-        return _train(arx, rows, train_seqs, val_seqs, orders, config, progress, val_groups)
+        return _train(arx, rows, train_seqs, val_seqs, orders, config, val_groups)
     finally:
         torch.set_num_threads(threads_before)
 
 
-def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_groups=None):
-    say = progress or (lambda stage, fit: None)
+def _check_logged(stage: str, fit: float) -> None:
+    _log.info("NARX %s: selection free-run fit %.2f %%", stage, fit)
+
+
+def _iteration_logged(stage: str, done: int, total: int, loss: float) -> None:
+    """One LM iteration as a progress record (a bar on a terminal, a throttled line on a pipe)."""
+    _log.info("NARX %s: iteration %d/%d, loss %.4g", stage, done, total, loss,
+              extra={"progress": {"task": f"NARX {stage}", "done": done, "total": total, "unit": "it"}})
+
+
+def _train(arx, rows, train_seqs, val_seqs, orders, config, val_groups=None):
+    say = _check_logged
     units, na = int(config["units"]), orders.na
     lay = _Layout(orders.n_regressors, units)
     decay = float(config["weight_decay"])
@@ -422,10 +434,11 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
     screen = int(config.get("screen_iters") or 0)
     screen = screen if 0 < screen < n_iter and len(seeds) > 1 else n_iter
 
-    def one_step_stage(theta, lm, losses, iters):
-        for _ in range(iters):
+    def one_step_stage(theta, lm, losses, iters, stage):
+        for i in range(iters):
             theta, loss, ok = lm.step(theta, len(losses) % k_rows)
             losses.append(loss)
+            _iteration_logged(stage, i + 1, iters, loss)
             if not ok and lm.mu > 1e9:
                 break  # converged
         return theta
@@ -436,7 +449,7 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
                                          int(config["init_draws"]), feedback))
         lm = _LM(one_step_residuals, [b[1].shape[0] for b in row_batches], decay, reg, free)
         losses = []
-        theta = one_step_stage(theta, lm, losses, screen)
+        theta = one_step_stage(theta, lm, losses, screen, f"one-step start {r + 1}/{len(seeds)}")
         cand = lay.params(theta)
         fit = _val_fit(cand, val_seqs, orders, val_groups)
         history["restarts"].append({"restart": r, "iters": len(losses), "one_step_loss": losses[-1] if losses
@@ -446,7 +459,7 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
             best, best_fit, best_losses, best_theta, best_lm = cand, fit, losses, theta, lm
     theta = best_theta
     if screen < n_iter:  # the best screened start goes on to the full one-step stage
-        theta = one_step_stage(theta, best_lm, best_losses, n_iter - len(best_losses))
+        theta = one_step_stage(theta, best_lm, best_losses, n_iter - len(best_losses), "one-step stage")
         best = lay.params(theta)
         best_fit = _val_fit(best, val_seqs, orders, val_groups)
         say("one-step stage", best_fit)
@@ -501,6 +514,7 @@ def _train(arx, rows, train_seqs, val_seqs, orders, config, progress=None, val_g
         history["stages"].append(stage)
         for it in range(1, n_iter + 1):
             theta, loss, ok = lm.step(theta, 0)
+            _iteration_logged(f"free run, {int(horizon)}-sample windows", it, n_iter, loss)
             stage["loss"].append(loss)
             stage["mu"].append(lm.mu)
             converged = not ok and lm.mu > 1e9

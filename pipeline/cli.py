@@ -1,6 +1,8 @@
 """The `evtorque` command line: parses arguments and calls library functions.
 
-Only this module prints, exits and configures logging. Bad input (InputError and the packages'
+Only this module prints, exits and configures logging (`pipeline.console`): results on stdout,
+progress and messages on stderr, --quiet (warnings and errors) and --verbose (debug) before the
+command. Bad input (InputError and the packages'
 own ValueError subclasses, and argparse's own complaints) ends with one line on stderr and exit
 status 2; a simulation that ran but failed (SimulationError, a failed physics check) with one
 line and exit status 1. Ctrl-C and SIGTERM unwind the command (its staged outputs removed, an
@@ -12,6 +14,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import logging
 import os
 import signal
 import sys
@@ -21,29 +24,12 @@ from pathlib import Path
 from pipeline.errors import InputError, SimulationError, Terminated
 
 
-def _progress_bar(total: float, unit: str, desc: str, by_time: bool = False):
-    """A lap's bar: metres of the route, or (by_time) simulated seconds of a run cut short."""
-    from tqdm import tqdm
-
-    bar = tqdm(total=round(total), unit=unit, desc=desc, leave=False, disable=None,
-               bar_format="{desc}: {percentage:3.0f}%|{bar}| {n_fmt}/{total_fmt} {unit} [{elapsed}<{remaining}]")
-
-    def update(sim_time_s: float, distance_m: float) -> None:
-        bar.n = min(round(sim_time_s if by_time else distance_m), bar.total)
-        bar.set_postfix_str(f"{distance_m / 1000:.1f} km" if by_time else f"t={sim_time_s:.0f} s", refresh=False)
-        bar.refresh()
-
-    return bar, update
+_log = logging.getLogger(__name__)
 
 
-def _lap_progress(scenario: str, duration_s: float | None = None):
-    """The bar of a generate run: the whole lap in metres, or the requested duration in seconds."""
-    from pipeline.scenario.model import build_scenario, resolve_scenario
-
-    built = build_scenario(resolve_scenario(scenario))
-    if duration_s is not None:
-        return _progress_bar(duration_s, "s", f"SUMO {built.scenario.name}", by_time=True)
-    return _progress_bar(built.route_info()["length_m"], "m", f"SUMO {built.scenario.name}")
+def _note(text: str) -> None:
+    """A note on stderr (`evtorque: note: ...`); --quiet leaves it out."""
+    _log.info("note: %s", text)
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -119,8 +105,7 @@ def cmd_scenario(args) -> int:
         result = import_osm(args.osm, args.via, args.target, heightmap=args.heightmap, flat=args.flat,
                             density=args.density, path=args.path, snap_max_m=args.snap_max_m,
                             seed=args.seed, overwrite=args.overwrite, max_grade_pct=args.max_grade_pct,
-                            surface=_surface_plan(args.surface),
-                            progress=lambda text: print(f"[import] {text}", flush=True))
+                            surface=_surface_plan(args.surface))
         print(f"wrote scenario {args.target}: lap {result['route_length_m'] / 1000:.1f} km through "
               f"{len(result['waypoints'])} waypoints, {result['signals_on_route']} signals on the route, "
               f"elevation {result['elevation_min_m']:.0f}-{result['elevation_max_m']:.0f} m "
@@ -144,7 +129,7 @@ def cmd_generate(args) -> int:
     if args.rounds is not None or args.target_pct is not None:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
                            regen=args.regen, plots=args.plots, fill_gaps=args.fill_gaps, rounds=args.rounds,
-                           target_pct=args.target_pct, say=lambda text: print(f"[fill-gaps] {text}", flush=True),
+                           target_pct=args.target_pct,
                            accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, surface=args.surface)
         print(f"wrote {Path(args.out) / 'summary.json'}")
         for e in summary["rounds"]:
@@ -155,13 +140,9 @@ def cmd_generate(args) -> int:
         return 0
     check_generate_args(args.scenario, args.seed, args.out, duration_s=args.duration_s, fill_gaps=args.fill_gaps,
                         vehicle=args.vehicle, overwrite=args.overwrite, surface=args.surface)  # before the build
-    bar, update = _lap_progress(args.scenario, args.duration_s)
-    try:
-        summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
-                           regen=args.regen, progress=update, plots=args.plots, fill_gaps=args.fill_gaps,
-                           accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, surface=args.surface)
-    finally:
-        bar.close()
+    summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
+                       regen=args.regen, plots=args.plots, fill_gaps=args.fill_gaps,
+                       accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, surface=args.surface)
     _print_physics(summary["physics"])
     road = summary["surface"]
     print(f"  surface: {road['lap']} ({road['source']}), traction control {road['tcs_active_s']:.0f} s "
@@ -182,7 +163,7 @@ def cmd_cycle(args) -> int:
     summary = cycle(args.cycle, args.out, vehicle=args.vehicle, seed=args.seed, regen=args.regen,
                     plots=args.plots, accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, **csv)
     for note in (summary.get("cycle_metadata") or {}).get("notes", []):
-        print(f"evtorque: note: {note}", file=sys.stderr)
+        _note(note)
     _print_physics(summary["physics"])
     _print_summary(Path(args.out), summary, ("samples", "duration_s", "distance_m", "vx_max_mps",
                                              "pedal_max_pct", "torque_max_nm", "tracking_rmse_mps",
@@ -199,8 +180,8 @@ def cmd_coverage(args) -> int:
     out = Path(args.out)
     for d in result.get("datasets", []):
         if d.get("samples_dropped"):
-            print(f"evtorque: note: {d['name']}: {d['samples_dropped']} rows with a NaN pedal_pct, omega_radps or "
-                  f"torque_nm left out (first: row {d['first_dropped_row']})", file=sys.stderr)
+            _note(f"{d['name']}: {d['samples_dropped']} rows with a NaN pedal_pct, omega_radps or "
+                  f"torque_nm left out (first: row {d['first_dropped_row']})")
     print(f"wrote {out / 'coverage.json'}, {out / 'coverage.md'} and figures")
     print(f"  3-D coverage: {result['coverage_pct']:.1f} % of {result['reachable_bins']} reachable bins "
           f"({result['visited_bins']} visited); {result['gaps_total']} gaps")
@@ -217,16 +198,12 @@ def cmd_train(args) -> int:
 
     options = {"inputs": args.inputs} if args.inputs else {}
     metrics = train(args.data, args.val or [], args.out, test_paths=args.test or [], seed=args.seed,
-                    progress=_train_progress, overwrite=args.overwrite, **options)
+                    overwrite=args.overwrite, **options)
     for key in ("inputs_note", "torque_envelope_note"):
         if metrics.get(key):
-            print(f"note: {metrics[key]}")
+            _note(metrics[key])
     _print_metrics(Path(args.out), metrics)
     return 0
-
-
-def _train_progress(stage: str, val_fit_pct: float) -> None:
-    print(f"[train] NARX {stage}: selection free-run fit {val_fit_pct:.2f} %", flush=True)
 
 
 def cmd_evaluate(args) -> int:
@@ -254,17 +231,10 @@ def cmd_export(args) -> int:
 def cmd_run(args) -> int:
     from pipeline.jobs.main import run_main_job
     from pipeline.outputs import check_output_dir
-    from pipeline.scenario.model import DEFAULT_SCENARIO
 
     out = check_output_dir(args.out, "run", overwrite=args.overwrite)  # before the long work
-    bar, update = _lap_progress(DEFAULT_SCENARIO)
-    try:
-        summary = run_main_job(out, progress=update, stage=lambda name: print(f"[evtorque run] {name}", flush=True),
-                               train_progress=_train_progress,
-                               **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
-                               overwrite=args.overwrite)
-    finally:
-        bar.close()
+    summary = run_main_job(out, **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
+                           overwrite=args.overwrite)
     lap = summary["lap"]
     print(f"main job -> {out} ({summary['wall_s']:.0f} s)")
     print(f"  lap dataset: {out / 'lap' / 'dataset.parquet'} ({lap['samples']} samples, "
@@ -288,47 +258,15 @@ def cmd_run(args) -> int:
 
 
 def cmd_batch(args) -> int:
-    from tqdm import tqdm
-
     from pipeline.batch.run import run_batch
     from pipeline.batch.spec import load_batch
 
     batch = load_batch(args.batch)
     for note in batch.notes:
-        print(f"evtorque: note: {note}", file=sys.stderr)
+        _note(note)
     out = Path(args.out).resolve() if args.out else batch.out_dir
-    bar = tqdm(total=len(batch.jobs), unit="job", desc="batch", disable=None)
-    laps: dict[str, float] = {}
-    running: set[str] = set()
-    failed = 0
-
-    def progress(event) -> None:
-        nonlocal failed
-        bar.total = event.total
-        bar.n = event.done
-        if event.status == "worker-lost":  # on Dask: which worker, and what it was running
-            bar.write(f"  worker lost          {event.worker}" + (f": {event.job} runs again" if event.job else ""))
-        elif event.status == "running":
-            running.add(event.job)
-            if event.attempt and event.attempt > 1:
-                bar.write(f"  running again        {event.job} (start {event.attempt}, on {event.worker})")
-        elif event.status != "submitted":
-            running.discard(event.job)
-            laps.pop(event.job, None)
-            failed += event.status == "failed"
-            bar.write(f"  {event.status:20s} {event.job}" + (f": {event.error}" if event.error else ""))
-        if event.route_length_m and event.distance_m is not None:
-            laps[event.job] = event.distance_m / event.route_length_m
-        lap_text = ", ".join(f"{job} {100 * share:.0f} %" for job, share in sorted(laps.items()) if share < 1.0)
-        bar.set_postfix_str(f"{len(running)} running, {failed} failed" + (f"; {lap_text}"[:80] if lap_text else ""),
-                            refresh=False)
-        bar.refresh()
-
-    try:
-        manifest = run_batch(args.batch, workers=args.workers, scheduler=args.scheduler, out_dir=args.out,
-                             progress=progress)
-    finally:
-        bar.close()
+    manifest = run_batch(args.batch, workers=args.workers, scheduler=args.scheduler, out_dir=args.out,
+                         progress=_BatchProgress())
     jobs = manifest["jobs"]
     counts: dict[str, int] = {}
     for record in jobs.values():
@@ -340,6 +278,35 @@ def cmd_batch(args) -> int:
             print(f"evtorque: job {name} failed: {jobs[name].get('error')}", file=sys.stderr)
         return 1
     return 0
+
+
+class _BatchProgress:
+    """A batch's events as log records: a line per job that ends or starts again, and progress
+    (jobs done, running, failed, the laps of running jobs) for the bar or the pipe's lines."""
+
+    def __init__(self):
+        self.laps: dict[str, float] = {}
+        self.running: set[str] = set()
+        self.failed = 0
+
+    def __call__(self, event) -> None:
+        if event.status == "worker-lost":  # on Dask: which worker, and what it was running
+            _log.info("worker lost %s%s", event.worker, f": {event.job} runs again" if event.job else "")
+        elif event.status == "running":
+            self.running.add(event.job)
+            if event.attempt and event.attempt > 1:
+                _log.info("running again %s (start %s, on %s)", event.job, event.attempt, event.worker)
+        elif event.status != "submitted":
+            self.running.discard(event.job)
+            self.laps.pop(event.job, None)
+            self.failed += event.status == "failed"
+            _log.info("%-20s %s%s", event.status, event.job, f": {event.error}" if event.error else "")
+        if event.route_length_m and event.distance_m is not None:
+            self.laps[event.job] = event.distance_m / event.route_length_m
+        lap_text = ", ".join(f"{job} {100 * share:.0f} %" for job, share in sorted(self.laps.items()) if share < 1.0)
+        _log.info("batch: %d/%d jobs done, %d running, %d failed%s", event.done, event.total, len(self.running),
+                  self.failed, f"; {lap_text}"[:80] if lap_text else "",
+                  extra={"progress": {"task": "batch", "done": event.done, "total": event.total, "unit": "job"}})
 
 
 def cmd_realism(args) -> int:
@@ -366,14 +333,13 @@ def cmd_log(args) -> int:
     from pipeline.logs.importer import import_logs
 
     columns, units = _roles(args)
-    summary = import_logs(args.files, args.vehicle, args.out, columns=columns, units=units, overwrite=args.overwrite,
-                          progress=lambda text: print(f"[log import] {text}", flush=True))
+    summary = import_logs(args.files, args.vehicle, args.out, columns=columns, units=units, overwrite=args.overwrite)
     out = Path(args.out)
     print(f"wrote {out / 'logs.json'} and {summary['logs_imported']} datasets ({summary['kept_rows']} of "
           f"{summary['rows']} rows kept, {summary['wall_s']:.1f} s)")
     for log in summary["logs"]:
         for note in log["notes"]:
-            print(f"evtorque: note: {log['name']}: {note}", file=sys.stderr)
+            _note(f"{log['name']}: {note}")
     return 0
 
 
@@ -382,7 +348,7 @@ def cmd_calibrate(args) -> int:
 
     columns, units = _roles(args)
     doc = calibrate(args.logs, args.vehicle, args.out, holdout=args.holdout or (), overwrite=args.overwrite,
-                    columns=columns, units=units, progress=lambda text: print(f"[calibrate] {text}", flush=True))
+                    columns=columns, units=units)
     out = Path(args.out)
     rl = doc["road_load"]
     print(f"wrote {out / doc['vehicle_file']}, {out / 'calibration.json'}, metrics.csv and "
@@ -451,7 +417,7 @@ def _print_physics(check: dict) -> None:
           f"behind {check['behind_longest_s']:.1f} s, distance {'n/a' if ratio is None else f'{100 * ratio:.2f} %'} "
           "of the target's")
     for line in check["failures"]:
-        print(f"evtorque: warning: physics check: {line}", file=sys.stderr)
+        _log.warning("physics check: %s", line)
 
 
 def _print_summary(out: Path, summary: dict, keys) -> None:
@@ -486,6 +452,10 @@ def build_parser() -> argparse.ArgumentParser:
                             "and NARX identification of the motor torque demand")
     parser.add_argument("--version", action="version", version=f"evtorque {_version()}",
                         help="print the version and exit")
+    loud = parser.add_mutually_exclusive_group()
+    loud.add_argument("-q", "--quiet", action="store_true", help="on stderr only warnings and errors (no progress, "
+                      "no notes); the results on stdout as ever")
+    loud.add_argument("-v", "--verbose", action="store_true", help="debug messages on stderr too")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("run", help="main job on the built-in defaults")
@@ -734,13 +704,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
-    for note in _deprecation_notes(argv):
-        print(f"evtorque: note: {note}", file=sys.stderr)
     from ident.errors import IdentError
+    from pipeline.console import console, level_of
     from vehicle.errors import DriverParamsError, TraceError, VehicleParamsError
 
     bad_input = (InputError, IdentError, VehicleParamsError, DriverParamsError, TraceError)
-    with _sigterm_unwinds(), _named_stdout():
+    with _sigterm_unwinds(), _named_stdout(), console(level_of(args.quiet, args.verbose)):
+        for note in _deprecation_notes(argv):
+            _note(note)
         try:
             _check_current_folder()
             status = args.func(args)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import logging
 import multiprocessing
 import os
 import queue as queue_module
@@ -67,8 +68,10 @@ class LocalExecutor:
 
     def _start(self) -> None:
         self._queue = self._ctx.Queue()
+        # the workers log at this process's level (their records come back through the queue)
+        level = logging.getLogger(__name__).getEffectiveLevel()
         self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=self._ctx,
-                                         initializer=init_local_worker, initargs=(self._queue,))
+                                         initializer=init_local_worker, initargs=(self._queue, level))
 
     reruns_lost_jobs = False  # a dead worker breaks the pool: the caller finds the job that killed it
 

@@ -25,6 +25,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import logging
 import os
 import resource
 import shutil
@@ -43,6 +44,7 @@ from ident.persist import replace_dir
 from pipeline.outputs import file_sha256
 
 _LOCAL_QUEUE = None  # set in local pool workers: (kind, job, ...) messages to the parent
+_CURRENT_JOB = ""  # the job a local pool worker runs (its log records name it)
 MAX_STARTS = 2  # a job lost with its worker runs once more, not a third time
 LEDGER = "ledger"
 # keys whose values differ between identical runs (timings) or between output folders (paths)
@@ -89,15 +91,33 @@ def model_hash(model_dir: str | Path) -> str:
 
 
 # ---- the worker entry point ----------------------------------------------------------------
-def init_local_worker(queue) -> None:
+def init_local_worker(queue, log_level: int = logging.WARNING) -> None:
     """Initializer of the local pool's processes: a progress queue; Ctrl-C only inside jobs.
 
-    Messages: ("started", job, pid) and ("running", job, pid, sim_time_s, distance_m,
-    route_length_m) from a generate job's lap.
+    Messages: ("started", job, pid), ("running", job, pid, sim_time_s, distance_m,
+    route_length_m) from a generate job's lap, and ("log", job, pid, level, logger name, text):
+    the library's log records of `log_level` and up (the parent's level), progress records left
+    out (the laps report through "running"), for the parent to log again.
     """
     global _LOCAL_QUEUE
     _LOCAL_QUEUE = queue
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # an idle worker ignores Ctrl-C; the parent ends it
+    from pipeline.console import LIBRARY_LOGGERS
+
+    handler = _QueueLogHandler()
+    for name in LIBRARY_LOGGERS:
+        logger = logging.getLogger(name)
+        logger.setLevel(log_level)
+        logger.addHandler(handler)
+        logger.propagate = False
+
+
+class _QueueLogHandler(logging.Handler):
+    """A worker's log records to the parent, through the progress queue."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        if getattr(record, "progress", None) is None:
+            _tell("log", _CURRENT_JOB, record.levelno, record.name, record.getMessage())
 
 
 def run_job(task: dict) -> dict:
@@ -123,6 +143,8 @@ def run_job(task: dict) -> dict:
         return {"error": f"WorkerDied: the job's worker died {len(starts) - 1} times ({where}); not run again",
                 "traceback": None, "outputs": {}, "summary": {}, "wall_s": 0.0, "worker": _worker_info()}
     result = {"error": None, "traceback": None, "outputs": {}, "summary": {}}
+    global _CURRENT_JOB
+    _CURRENT_JOB = task["name"]
     _tell("started", task["name"])
     stage = None
     try:

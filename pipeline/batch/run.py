@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import logging
 import os
 import shutil
 import time
@@ -269,6 +270,9 @@ class _Run:
         elif kind == "started" and name in self.inflight:
             starts = ledger_starts(self.run_dir, self.batch.jobs[name].slug)
             self._emit(name, "running", worker_pid=pid, worker=rest[0] if rest else None, attempt=len(starts) or None)
+        elif kind == "log":  # a worker's log record, again in this process
+            level, logger, text = rest
+            logging.getLogger(logger).log(level, "%s: %s", name or f"worker {pid}", text)
         elif kind == "worker-lost":
             address = name
             running = [job for job in self.inflight  # started there (and maybe already again elsewhere)

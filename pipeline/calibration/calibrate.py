@@ -19,6 +19,7 @@ motor, another mass, another pedal map) is refused by name.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import time
 from pathlib import Path
 
@@ -34,6 +35,8 @@ from vehicle.calibration.pedal_map import fit_pedal_map
 from vehicle.calibration.road_load import fit_road_load
 from vehicle.constants import GRAVITY_MPS2
 from vehicle.parameters import vehicle_params_toml
+
+_log = logging.getLogger(__name__)
 
 MASS_TOLERANCE = 0.25  # a log's own mass this far from the pooled one is another car (or a load)
 FIT_GAP_PCT = 25.0  # a log this far below the median replay fit is driven by another pedal map
@@ -75,10 +78,10 @@ def _rate_limit(logs: list[MeasuredLog], base: float) -> float:
     return float(max(base, RATE_MARGIN * np.percentile(rates, 99.9)))
 
 
-def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog], *, progress=None):
+def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
     """Fit `base` to `logs`; returns the calibrated parameters, what was fitted (JSON-ready) and
-    the road-load fit (for its figure)."""
-    say = progress or (lambda text: None)
+    the road-load fit (for its figure). Each stage is logged as it starts (INFO)."""
+    say = _log.info
     segs = _segments(logs)
     say(f"road load from {len(logs)} logs")
     road = fit_road_load(segs, gear_ratio=base.gear_ratio, gear_efficiency=base.gear_efficiency,
@@ -151,7 +154,7 @@ def _notes(fitted: dict, logs: list[str]) -> dict[str, str]:
 
 
 def calibrate(logs, vehicle, out_dir, *, holdout=(), overwrite: bool = False, columns=None, units=None,
-              progress=None, figures: bool = True) -> dict:
+              figures: bool = True) -> dict:
     """Fit `vehicle` to `logs`; write ``<car>.toml``, ``calibration.json``, ``metrics.csv`` and figures.
 
     Parameters
@@ -185,10 +188,9 @@ def calibrate(logs, vehicle, out_dir, *, holdout=(), overwrite: bool = False, co
     inputs = [lg.path for lg in fit_logs + held]
     check_output_dir(out_dir, "calibrate", overwrite=overwrite, inputs=inputs)
     _check_other_car(fit_logs, base)
-    car, fitted, road = calibrated_vehicle(base, fit_logs, progress=progress)
+    car, fitted, road = calibrated_vehicle(base, fit_logs)
     roles = {lg.name: "fitted" for lg in fit_logs} | {lg.name: "held-out" for lg in held}
-    if progress:
-        progress(f"replay of {len(roles)} logs")
+    _log.info("replay of %d logs", len(roles))
     result = replay_logs(fit_logs + held, car, roles)
     runs = result.pop("runs")
     fits = {n: m["fit_pct"] for n, m in result["logs"].items() if m["role"] == "fitted" and m["fit_pct"] is not None}

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import logging
 import threading
 import time
 from pathlib import Path
@@ -26,6 +27,8 @@ from pipeline.scenario.model import build_scenario, resolve_scenario
 from pipeline.sumo.replay import LAP_FOLDER, write_lap_files
 from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
 from vehicle.parameters import DEFAULT_VEHICLE
+
+_log = logging.getLogger(__name__)
 
 
 def _vehicle(name_or_path):
@@ -103,7 +106,7 @@ def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=N
 def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: str | Path | None = None,
              duration_s: float | None = None, regen: bool = False, progress=None,
              plots: bool = False, fill_gaps: str | Path | None = None, rounds: int | None = None,
-             target_pct: float | None = None, overlap: bool = True, say=None,
+             target_pct: float | None = None, overlap: bool = True,
              accept_infeasible: bool = False, overwrite: bool = False, surface=None) -> dict:
     """Run the scenario with `seed`, drive the BEV after the ego, write the outputs.
 
@@ -129,7 +132,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
             raise InputError("rounds / target_pct: given without fill_gaps; expected --fill-gaps COVERAGE.json")
         return generate_rounds(scenario, seed, out_dir, fill_gaps, rounds=1 if rounds is None else rounds,
                                target_pct=target_pct, vehicle=vehicle, duration_s=duration_s, regen=regen,
-                               say=say, plots=plots, overlap=overlap, accept_infeasible=accept_infeasible,
+                               plots=plots, overlap=overlap, accept_infeasible=accept_infeasible,
                                overwrite=overwrite, surface=surface)
     wall0 = time.perf_counter()
     seed, duration_s, inputs = check_generate_args(scenario, seed, out_dir, duration_s=duration_s,
@@ -311,7 +314,7 @@ SEGMENTS_FILE = "manoeuvres.parquet"  # a filled lap's (and a rounds folder's) m
 
 def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_gaps: str | Path, *,
                     rounds: int, target_pct: float | None = None, vehicle: str | Path | None = None,
-                    duration_s: float | None = None, regen: bool = False, say=None, plots: bool = False,
+                    duration_s: float | None = None, regen: bool = False, plots: bool = False,
                     overlap: bool = True, accept_infeasible: bool = False, overwrite: bool = False,
                     surface=None) -> dict:
     """Gap filling in rounds: coverage -> plan -> lap -> coverage, until ``target_pct`` or ``rounds``.
@@ -324,7 +327,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     to stop. Writes ``summary.json`` with every round's coverage, manoeuvres done / failed and
     added lap time, ``coverage_rounds.png`` and ``manoeuvres.parquet``: every round's stretches
     around its manoeuvres (`manoeuvre_segments`), one segmented dataset, the training data the
-    rounds add to the lap. ``say``: called with a line per round.
+    rounds add to the lap. Logs a line per round.
     """
     from pipeline.coverage.analysis import coverage
     from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
@@ -360,9 +363,8 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
         for r in range(1, rounds + 1):
             if target_pct is not None and history[-1]["coverage_drivable_pct"] >= target_pct:
                 break
-            if say:
-                say(f"round {r}/{rounds}: {len(doc['unvisited_drivable']['rows'])} drivable bins unvisited, "
-                    f"coverage {history[-1]['coverage_drivable_pct']:.1f} %")
+            _log.info("gap filling round %d/%d: %d drivable bins unvisited, coverage %.1f %%", r, rounds,
+                      len(doc['unvisited_drivable']['rows']), history[-1]['coverage_drivable_pct'])
             plan = plan_manoeuvres(doc, params, seed=seed * 1000 + r)
             lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
                              progress=None, overlap=overlap, out_dir=Path(out_dir) / f"round_{r}",
@@ -471,7 +473,9 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
     trace = resolve_cycle(name_or_path, seed=seed, **csv_options)
     seed = 0 if seed is None else seed
     params = _vehicle(vehicle)
+    _log.info("cycle %s: %d samples through the driver and %s", trace.name, len(trace.t_s), params.name)
     df = dataset_from_cycle(trace, params, regen=regen)
+    _log.debug("cycle %s: driven in %.2f s (regen %s)", trace.name, time.perf_counter() - wall0, regen)
     summary = dataset_summary(df)
     bev_m = df["distance_m"].to_numpy(dtype=float)
     summary["physics"] = enforce(physics_check(

@@ -362,8 +362,8 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
         such as road_friction, get one lag each by default), ``output``
         (default torque_nm), ``figures`` (bool, default True), and the
         :class:`ident.NarxModel` hyperparameters (defaults in ``DEFAULT_OPTIONS``, else the
-        class defaults); the linear model uses the same orders; ``progress``
-        (callable(stage, validation fit %), called at every validation check).
+        class defaults); the linear model uses the same orders. The training logs its
+        validation checks (`ident.training`).
 
     Returns
     -------
@@ -376,7 +376,6 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
         Missing/bad dataset files or columns, NaN values, bad options.
     """
     opts = dict(options)
-    progress = opts.pop("progress", None)
     inputs_given = "inputs" in opts
     o = check_train_options(opts)
     inputs, measured, output, make_figures, tyre_limit = o.inputs, o.measured, o.output, o.figures, o.tyre_limit
@@ -431,8 +430,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
         t0 = time.perf_counter()
         try:
             arx.fit([p for d in train_sets for p in d.parts])
-            narx.fit([p for d in train_sets for p in d.parts], [p for d in val_sets for p in d.parts] or None,
-                     progress=progress)
+            narx.fit([p for d in train_sets for p in d.parts], [p for d in val_sets for p in d.parts] or None)
         except IdentError as exc:
             raise InputError(str(exc)) from None
         train_wall_s = time.perf_counter() - t0

@@ -10,6 +10,7 @@ with the headline numbers.
 
 from __future__ import annotations
 
+import logging
 import time
 from pathlib import Path
 
@@ -18,6 +19,8 @@ from pipeline.errors import InputError
 from pipeline.jobs.generate import cycle, generate
 from pipeline.outputs import replacing_output, write_json
 from pipeline.scenario.model import DEFAULT_SCENARIO
+
+_log = logging.getLogger(__name__)
 
 HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
 # Gap-filling rounds of the main job: three take the lap's 46.7 % of the drivable bins to 77.9 %
@@ -29,12 +32,11 @@ FILL_ROUNDS = 3
 
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
                  cycles=CYCLE_NAMES, duration_s: float | None = None, train_options: dict | None = None,
-                 fill_rounds: int = FILL_ROUNDS, progress=None, stage=None, train_progress=None,
-                 overwrite: bool = False) -> dict:
+                 fill_rounds: int = FILL_ROUNDS, overwrite: bool = False) -> dict:
     """Run every stage into `out_dir`; returns the run summary (also written to run.json).
 
     ``fill_rounds``: rounds of gap filling whose manoeuvre stretches join the training data (0:
-    train on the lap alone). `stage(name)` is called as each stage starts (for progress display).
+    train on the lap alone). Each stage is logged as it starts (INFO, this module's logger).
     `out_dir` is new, empty or an earlier run (replaced as a whole; on failure it is put back);
     any other folder only with `overwrite` (`pipeline.outputs.replacing_output`).
     """
@@ -44,16 +46,14 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
         raise InputError(f"fill_rounds: got {fill_rounds!r}; expected a whole number of rounds, 0..{MAX_ROUNDS}")
     with replacing_output(out_dir, "run", overwrite=overwrite) as out:
         return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
-                           train_options=train_options, fill_rounds=fill_rounds, progress=progress,
-                           stage=stage, train_progress=train_progress)
+                           train_options=train_options, fill_rounds=fill_rounds)
 
 
-def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds, progress, stage,
-                train_progress) -> dict:
+def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds) -> dict:
     wall0 = time.perf_counter()
-    say = stage or (lambda name: None)
+    say = _log.info
     say("SUMO lap -> driver + BEV dataset")
-    lap = generate(scenario, seed, out / "lap", duration_s=duration_s, progress=progress, plots=True)
+    lap = generate(scenario, seed, out / "lap", duration_s=duration_s, plots=True)
     cycle_summaries = {}
     for name in cycles:
         say(f"cycle {name}")
@@ -85,7 +85,7 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
     val = [out / "cycles" / name / "dataset.parquet" for name in cycles if name not in HELD_OUT_CYCLES]
     test = [out / "cycles" / name / "dataset.parquet" for name in cycles if name in HELD_OUT_CYCLES]
     metrics = train(train_paths, val or test, out / "model", test_paths=test if val else (),
-                    progress=train_progress, **(train_options or {}))
+                    **(train_options or {}))
     say("FMU: the NARX as an FMI 2.0 co-simulation unit")
     from ident.fmu import find_compiler
     from pipeline.jobs.identify import FMU_FILE, export

@@ -20,6 +20,7 @@ The input files are only read (their SHA-256 is recorded).
 from __future__ import annotations
 
 import glob
+import logging
 import os
 import time
 from pathlib import Path
@@ -33,6 +34,8 @@ from pipeline.logs.profile import grade_from_elevation
 from pipeline.logs.signals import SignalSet, choose_signals
 from pipeline.logs.table import read_log_table
 from pipeline.timegrid import GRID_TOLERANCE
+
+_log = logging.getLogger(__name__)
 
 LOG_SUFFIXES = (".csv", ".txt", ".tsv", ".dat", ".log")
 COMPRESSED = (".gz", ".bz2", ".xz")
@@ -265,8 +268,7 @@ def _grade_check(t, v, accel, grade_pct, keep) -> dict:
             "correlation": float(np.corrcoef(g_acc[m], g_el[m])[0, 1]) if both_vary else None}
 
 
-def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite: bool = False,
-                progress=None) -> dict:
+def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite: bool = False) -> dict:
     """Import logger exports of one car: ``<out>/<log>/dataset.parquet`` each, and ``logs.json``.
 
     Parameters
@@ -280,6 +282,8 @@ def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite:
         New, empty or an earlier ``log import`` output (replaced as a whole).
     columns, units : dict, optional
         role -> column name, role -> unit (``--column``, ``--unit``).
+
+    Each log read is logged (INFO: rows kept, segments, cuts).
 
     Returns
     -------
@@ -302,9 +306,8 @@ def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite:
         report["name"] = name
         report["sha256"] = file_sha256(path)
         done.append((path, frame, report))
-        if progress:
-            progress(f"{name}: {report['kept_share_pct']:.1f} % kept, {report['segments']} segments, "
-                     f"{len(report['cuts'])} cuts")
+        _log.info("%s: %.1f %% kept, %d segments, %d cuts", name, report['kept_share_pct'], report['segments'],
+                  len(report['cuts']))
     from pipeline.outputs import slug
 
     with staged_output(out_dir, "logs", overwrite=overwrite, inputs=paths) as stage:

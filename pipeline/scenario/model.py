@@ -13,6 +13,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import logging
 import math
 import os
 import re
@@ -28,6 +29,8 @@ from pipeline.errors import InputError, check_input_file
 from pipeline.scenario.surface import DRY_PLAN, SurfacePlan
 from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
 from pipeline.sumo.replay import write_scenario_files
+
+_log = logging.getLogger(__name__)
 
 SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 DEFAULT_SCENARIO = "rwd_loop"
@@ -396,6 +399,7 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
     digest = sources_hash(scenario)
     build_dir = scenario.build_dir
     if not force and _built(build_dir, digest):
+        _log.debug("scenario %s: build %s up to date (sources %s)", scenario.name, build_dir, digest[:12])
         if _build_leftovers(scenario.directory):
             with _building(scenario.directory, wait=False) as alone:
                 if alone:
@@ -406,6 +410,7 @@ def build_scenario(scenario: Scenario, *, force: bool = False) -> BuiltScenario:
             return BuiltScenario(scenario, build_dir / "net.net.xml", build_dir / "route.json", digest)
         _remove_build_leftovers(scenario.directory)
         _check_build_dir(build_dir)
+        _log.debug("scenario %s: building the network (netconvert) into %s", scenario.name, build_dir)
         return _build(scenario, digest)
 
 

@@ -2,8 +2,9 @@
 that nothing was written or left over.
 
 Every case runs `pipeline.cli.main([...])` in this process (fast: no interpreter start, no
-import of torch or SUMO per case) and checks the exit status, that stderr is exactly one line
-naming what was wrong, and that the folders involved hold the same files as before (no output,
+import of torch or SUMO per case) and checks the exit status, that stderr ends with exactly one
+line naming what was wrong (before it only the progress and messages of the work done, see
+`tests.stderr`), and that the folders involved hold the same files as before (no output,
 no staging folder, no probe). `tests/hostile/test_cli.py` runs a handful through a real
 subprocess for argparse's own messages.
 """
@@ -18,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from pipeline.cli import main
+from tests.stderr import error_lines
 
 
 def snapshot(*roots: Path) -> dict[str, bytes | None]:
@@ -53,13 +55,15 @@ class Cli:
         return code, out, err
 
     def refused(self, pattern: str, *argv, watch=(), code: int = 2) -> str:
-        """Run argv, expect exit `code` with one stderr line matching `pattern`, and the folders in
+        """Run argv, expect exit `code` with one stderr line matching `pattern` (the last line: the
+        progress and messages of the work done before it may precede it), and the folders in
         `watch` unchanged. Returns the line."""
         before = snapshot(*watch)
         status, _, err = self(*argv)
-        lines = err.strip().splitlines()
+        lines = error_lines(err)
         assert status == code, f"exit {status}, expected {code}: {err}"
-        assert len(lines) == 1, f"expected one line on stderr, got {len(lines)}: {err}"
+        assert len(lines) == 1, f"expected one line on stderr besides progress, got {len(lines)}: {err}"
+        assert err.strip().splitlines()[-1] == lines[0], f"expected the error as the last line: {err}"
         prefix = "evtorque: error: " if code == 2 else "evtorque: simulation failed: "
         assert lines[0].startswith(prefix), lines[0]
         assert re.search(pattern, lines[0]), f"{pattern!r} not in {lines[0]!r}"

@@ -438,6 +438,9 @@ def test_cli_batch_exit_status_names_the_failed_job(tmp_path, capsys):
     captured = capsys.readouterr()
     assert "broken.nod.xml" in captured.err and "bad" in captured.err
     assert "1 done" in captured.out and "1 failed" in captured.out
+    # the workers' messages reach the batch's stderr, named by job; the job lines too
+    assert re.search(r"^\[jobs\.generate\] c\S*: cycle artemis-urban: \d+ samples", captured.err, re.M), captured.err
+    assert re.search(r"^evtorque: failed +bad\S*: InputError", captured.err, re.M), captured.err
 
 
 def _short_and_long(scenario: Path, short_seeds: str, long_name: str, long_seed: int, long_duration: str = "") -> str:

@@ -14,6 +14,7 @@ from pipeline.cli import main
 from tests.hostile.conftest import snapshot
 from tests.pipeline.measured_logs import drive_log, synthetic_car, write_tum
 from vehicle import load_vehicle_params
+from tests.stderr import error_lines
 
 
 @pytest.fixture(scope="module")
@@ -89,7 +90,7 @@ def test_a_log_of_another_car_is_refused(logs, tmp_path, capsys):
     before = snapshot(tmp_path)
     code = main(["calibrate", *map(str, files[:3]), str(heavy), "--vehicle", "bmw_i3_60ah", "--out",
                  str(tmp_path / "cal")])
-    err = capsys.readouterr().err.strip().splitlines()
+    err = error_lines(capsys.readouterr().err)
     assert code == 2 and len(err) == 1 and "Other.csv.gz" in err[0] and "another car" in err[0]
     assert snapshot(tmp_path) == before
 

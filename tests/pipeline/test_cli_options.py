@@ -3,11 +3,12 @@ batch file's keys with "-" for "_"), older spellings read with a note, progress 
 at what was asked for."""
 
 import argparse
+import logging
 import re
 
 import pytest
 
-from pipeline.cli import DEPRECATED_OPTIONS, _lap_progress, build_parser, main
+from pipeline.cli import DEPRECATED_OPTIONS, build_parser, main
 
 
 def _subparsers(parser: argparse.ArgumentParser, path=()):
@@ -53,18 +54,19 @@ def test_older_spellings_work_with_a_note(tmp_path, capsys, small_scenario):
     assert "samples: 200" in captured.out
 
 
-def test_the_progress_bar_of_a_short_run_ends_at_its_duration(small_scenario):
-    bar, update = _lap_progress(str(small_scenario), 600.0)
-    try:
-        assert bar.total == 600  # seconds of simulated time
-        update(300.0, 4000.0)
-        assert bar.n == 300
-        update(600.0, 8000.0)
-        assert bar.n == bar.total
-    finally:
-        bar.close()
-    bar, update = _lap_progress(str(small_scenario))  # the whole lap: metres of the route
-    try:
-        assert bar.total > 10_000
-    finally:
-        bar.close()
+def test_the_progress_of_a_short_run_ends_at_its_duration(caplog):
+    """A lap's progress records (the bar on a terminal, the lines on a pipe): simulated seconds of a
+    run cut short, metres of the route for a whole lap."""
+    from types import SimpleNamespace
+
+    from pipeline.sumo.run import _progress_logger
+
+    caplog.set_level(logging.INFO, logger="pipeline.sumo.run")
+    short = _progress_logger(SimpleNamespace(route_info={"length_m": 12_000.0}, seed=3, duration_s=600.0))
+    short(300.0, 4000.0)
+    short(600.0, 8000.0)
+    lap = _progress_logger(SimpleNamespace(route_info={"length_m": 12_000.0}, seed=3, duration_s=None))
+    lap(300.0, 4000.0)
+    got = [(r.progress["done"], r.progress["total"], r.progress["unit"]) for r in caplog.records]
+    assert got == [(300.0, 600.0, "s"), (600.0, 600.0, "s"), (4000.0, 12_000.0, "m")]
+    assert caplog.records[0].getMessage() == "SUMO lap, seed 3: 4.0 km, t = 300 s"

@@ -14,6 +14,7 @@ from pipeline.jobs.generate import generate
 from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
 from pipeline.scenario.model import build_scenario, load_scenario
 from vehicle import load_vehicle_params
+from tests.stderr import error_lines
 
 
 @pytest.fixture(scope="module")
@@ -133,7 +134,7 @@ def test_bad_coverage_file_and_round_options(base, tmp_path, capsys):
         out = tmp_path / f"o{len(words)}"
         fill = [] if "--fill-gaps" in argv else ["--fill-gaps", str(cov)]
         assert main(["generate", "--scenario", str(sc), "--seed", "1", "--out", str(out), *fill, *argv]) == 2
-        err = capsys.readouterr().err.strip().splitlines()
+        err = error_lines(capsys.readouterr().err)
         assert len(err) == 1 and words in err[0], err
         assert not out.exists()
     assert main(["generate", "--scenario", str(sc), "--seed", "1", "--out", str(tmp_path / "n"),

@@ -1,6 +1,7 @@
 """The main job on a short configuration and the report it writes."""
 
 import json
+import logging
 import re
 
 import pandas as pd
@@ -12,16 +13,38 @@ from pipeline.jobs.main import run_main_job
 from pipeline.report.html import build_report
 
 
+class _Records(logging.Handler):
+    """The messages of one logger (progress records left out)."""
+
+    def __init__(self):
+        super().__init__(logging.INFO)
+        self.records = []
+
+    def emit(self, record):
+        if getattr(record, "progress", None) is None:
+            self.records.append(record)
+
+
 @pytest.fixture(scope="module")
 def short_run(tmp_path_factory, small_scenario):
     out = tmp_path_factory.mktemp("run") / "run"
-    checks, stages = [], []
-    summary = run_main_job(out, scenario=small_scenario, cycles=("artemis-urban", "artemis-motorway130"),
-                           train_options={"units": 3, "one_step_iters": 40, "horizons": (20, 100),
-                                          "free_run_iters": 6, "check_every": 3, "patience": 1},
-                           fill_rounds=3, stage=stages.append,
-                           train_progress=lambda stage, fit: checks.append((stage, fit)))
-    summary["_checks"], summary["_stages"] = checks, stages
+    stages, checks = _Records(), _Records()
+    loggers = [(logging.getLogger("pipeline.jobs.main"), stages), (logging.getLogger("ident.training"), checks)]
+    for logger, handler in loggers:
+        logger.addHandler(handler)
+        logger.setLevel(logging.INFO)
+    try:
+        summary = run_main_job(out, scenario=small_scenario, cycles=("artemis-urban", "artemis-motorway130"),
+                               train_options={"units": 3, "one_step_iters": 40, "horizons": (20, 100),
+                                              "free_run_iters": 6, "check_every": 3, "patience": 1},
+                               fill_rounds=3)
+    finally:
+        for logger, handler in loggers:
+            logger.removeHandler(handler)
+            logger.setLevel(logging.NOTSET)
+    # the stages as the main job logs them; the training's checks (stage, validation fit)
+    summary["_stages"] = [r.getMessage() for r in stages.records]
+    summary["_checks"] = [(r.args[0], r.args[1]) for r in checks.records]
     return out, summary
 
 

@@ -14,6 +14,7 @@ from pipeline.errors import InputError
 from pipeline.scenario.model import SCENARIO_ROOT, build_scenario, load_scenario, resolve_scenario
 from pipeline.scenario.procedural import SMALL_LOOP as SMALL
 from pipeline.scenario.procedural import LoopParams, profile_params, write_loop_scenario
+from tests.stderr import error_lines
 
 
 def _node_z(directory: Path) -> np.ndarray:
@@ -127,7 +128,7 @@ def test_seeds_change_the_layout(tmp_path):
 # ---- bad input: one clear line, exit 2, nothing left in the output folder -------------------
 def _cli_error(capsys, argv) -> str:
     assert main(argv) == 2
-    err = capsys.readouterr().err.strip().splitlines()
+    err = error_lines(capsys.readouterr().err)
     assert len(err) == 1, err
     return err[0]
 

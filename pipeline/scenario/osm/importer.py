@@ -25,6 +25,7 @@ error nothing is left behind.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 import os
 import random
@@ -35,7 +36,7 @@ import tempfile
 import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import Sequence
 
 from pipeline.errors import InputError, check_input_file
 from pipeline.outputs import toml_value
@@ -52,6 +53,8 @@ from pipeline.outputs import check_output_dir, evtorque_version, file_sha256, st
 from pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
 from pipeline.scenario.procedural import VTYPES_XML, ego_style_lines
 from pipeline.sumo.env import sumo_binary, sumo_env
+
+_log = logging.getLogger(__name__)
 
 OSM_NETCONVERT_OPTIONS = (
     "--proj.utm", "true",
@@ -224,8 +227,7 @@ def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: 
 def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | os.PathLike, *,
                heightmap: str | os.PathLike | None = None, flat: bool = False, density: float = 1.0,
                path: str = "fastest", snap_max_m: float = 200.0, seed: int = 0, name: str | None = None,
-               overwrite: bool = False, max_grade_pct: float | None = None, surface=None,
-               progress: Callable[[str], None] | None = None) -> dict:
+               overwrite: bool = False, max_grade_pct: float | None = None, surface=None) -> dict:
     """Import an OSM extract as a scenario folder with a closed ego lap through `waypoints`.
 
     Parameters
@@ -250,7 +252,6 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
         network of steeper real roads; written to scenario.toml.
     surface : the scenario's [surface] (`pipeline.scenario.surface.surface_option`: a name, a peak
         friction, a surface file or a SurfacePlan; default dry); its stretches are checked on the lap.
-    progress : called with a short text as each stage starts.
 
     Returns
     -------
@@ -261,10 +262,11 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
     max_abs_grade_pct, max_abs_grade_pct_by_class, elevation_cleaning (what the cleaning changed,
     `pipeline.scenario.osm.elevation`), density, netconvert_wall_s, wall_s.
 
-    Raises InputError (one line naming the file, waypoint or option) on bad input.
+    Each stage is logged as it starts (INFO). Raises InputError (one line naming the file, waypoint
+    or option) on bad input.
     """
     wall0 = time.perf_counter()
-    say = progress or (lambda text: None)
+    say = _log.info
     osm_path, out_dir = Path(osm_path), Path(out_dir)
     check_input_file(osm_path, "an .osm or .osm.gz file")
     points = [parse_waypoint(w, k) if isinstance(w, str) else _check_latlon(*_pair(w, k), k)
