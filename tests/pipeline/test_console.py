@@ -162,3 +162,41 @@ print(json.dumps([before, after_import, matplotlib.get_backend(), "matplotlib.py
     before, after_import, after_plots, pyplot = json.loads(proc.stdout.strip().splitlines()[-1])
     assert before == after_import == after_plots == "svg" and pyplot is False
     assert all((tmp_path / name).stat().st_size > 1000 for name in ("rounds.png", "safd.png", "fit.png"))
+
+
+def test_on_a_terminal_progress_is_a_bar_and_messages_print_above_it():
+    stream = io.StringIO()
+    handler = ConsoleHandler(stream, terminal=True)
+    log = logging.getLogger("pipeline.test_console_tty")
+    log.addHandler(handler)
+    log.setLevel(logging.INFO)
+    log.propagate = False
+    try:
+        for done in (0.0, 50.0):
+            _progress(log, done)
+        assert list(handler.bars) == ["lap"]
+        log.info("a message")
+        _progress(log, 100.0)  # the task done: its bar closes
+        assert handler.bars == {}
+    finally:
+        log.removeHandler(handler)
+        handler.close()
+    text = stream.getvalue()
+    assert "lap:  50%|" in text and "50/100" in text and "[pipeline.test_console_tty] a message\n" in text
+    assert "[pipeline.test_console_tty] lap" not in text  # progress only in the bar
+
+
+def test_the_sumo_worker_s_own_messages_are_debug_lines_and_kept_for_an_error(caplog):
+    """SUMO writes its warnings to the worker's stderr: each line a debug record of the parent
+    (shown with --verbose), the last 20 kept for the message of a worker that dies."""
+    import collections
+
+    from pipeline.sumo.run import _drain_stderr
+
+    tail = collections.deque(maxlen=20)
+    caplog.set_level(logging.DEBUG, logger="pipeline.sumo.run")
+    lines = b"".join(b"Warning: Teleporting vehicle 'bg%d'\n" % k for k in range(25)) + b"\n"
+    _drain_stderr(io.BytesIO(lines), tail)
+    got = [(r.levelno, r.getMessage()) for r in caplog.records]
+    assert got == [(logging.DEBUG, f"SUMO worker: Warning: Teleporting vehicle 'bg{k}'") for k in range(25)]
+    assert len(tail) == 20 and tail[-1] == b"\n" and tail[0] == b"Warning: Teleporting vehicle 'bg6'\n"
