@@ -158,7 +158,6 @@ def settled_output(model, inputs) -> float:
     return float(y[done[0] + 1] if done.size else y[-1])
 
 
-
 def platform_folder() -> tuple[str, str]:
     """(binaries folder, shared-library suffix) of this machine, as FMI 2.0 names them."""
     bits = "64" if sys.maxsize > 2**32 else "32"
