@@ -44,11 +44,14 @@ class RegressorModel:
     ``envelope_`` (a `ident.derived.TorqueEnvelope` or None) is the torque envelope of the car the
     model is of: not learned from the data but set by whoever knows the car (`evtorque train`, from
     the datasets' vehicle) and saved with the model; `ident.metrics.evaluate_model` checks the free
-    run against it.
+    run against it. ``data_ranges_`` ({channel: (min, max)} of the measured inputs and the output
+    over the training data, physical units; None for a model saved before it was recorded) says
+    where the model has seen data (the FMU's variable ranges, `ident.fmu`).
     """
 
     kind = "base"
     envelope_ = None
+    data_ranges_ = None
 
     def _planned_params(self, orders: Orders) -> int:
         """Parameters a fit with these orders will have (offset + linear part)."""
@@ -169,6 +172,7 @@ class RegressorModel:
         self.output_name_ = items[0].output_name
         self.sample_time_s_ = items[0].sample_time_s
         self.scaler_ = Scaler.from_datasets(features)
+        self.data_ranges_ = _data_ranges(items)
         return items
 
     @property
@@ -568,8 +572,6 @@ class NarxModel(RegressorModel):
         self,
         datasets: IdentData | Sequence[IdentData],
         validation: IdentData | Sequence[IdentData] | None = None,
-        *,
-        progress=None,
     ) -> "NarxModel":
         """Train on one or several datasets; early stopping on the free-run fit (see select_with_train).
 
@@ -579,8 +581,9 @@ class NarxModel(RegressorModel):
             Training experiments (never joined into one sequence).
         validation : IdentData or sequence of IdentData, optional
             Experiments whose free-run fit selects the weights; default: the training ones.
-        progress : callable(stage: str, val_fit_pct: float), optional
-            Called at every validation check (one-step restarts, free-run windows).
+
+        Every validation check (one-step restarts, free-run windows) is logged (INFO, the logger
+        of `ident.training`), every iteration as progress.
 
         Raises
         ------
@@ -621,7 +624,6 @@ class NarxModel(RegressorModel):
             val_groups=val_groups,
             orders=self.orders_,
             config=self.get_params(),
-            progress=progress,
         )
         self.fit_wall_s_ = time.perf_counter() - t0
         return self
@@ -645,6 +647,15 @@ def _after_held(y_n, bounds, orders) -> np.ndarray:
     for i in range(1, na + 1):
         out |= held[w - i:len(y_n) - i]
     return out
+
+
+def _data_ranges(items: Sequence[IdentData]) -> dict[str, tuple[float, float]]:
+    """{channel: (min, max)} of the measured inputs and the output over the datasets."""
+    u = np.concatenate([d.u for d in items], axis=0)
+    y = np.concatenate([d.y for d in items])
+    names = [*items[0].input_names, items[0].output_name]
+    cols = [u[:, j] for j in range(u.shape[1])] + [y]
+    return {n: (float(np.min(c)), float(np.max(c))) for n, c in zip(names, cols)}
 
 
 def _limit_params(limit) -> dict | None:

@@ -10,6 +10,7 @@ with the headline numbers.
 
 from __future__ import annotations
 
+import logging
 import time
 from pathlib import Path
 
@@ -18,6 +19,8 @@ from pipeline.errors import InputError
 from pipeline.jobs.generate import cycle, generate
 from pipeline.outputs import replacing_output, write_json
 from pipeline.scenario.model import DEFAULT_SCENARIO
+
+_log = logging.getLogger(__name__)
 
 HELD_OUT_CYCLES = ("artemis-motorway150",)  # evaluated, not used for validation
 # Gap-filling rounds of the main job: three take the lap's 46.7 % of the drivable bins to 77.9 %
@@ -33,15 +36,15 @@ HOLDOUT_EVERY = 4  # without holdout_logs, every fourth log (in name order) is h
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
                  cycles=CYCLE_NAMES, duration_s: float | None = None, train_options: dict | None = None,
                  fill_rounds: int = FILL_ROUNDS, vehicle: str | Path | None = None, regen: bool = False,
-                 logs=(), holdout_logs=None, progress=None, stage=None, train_progress=None,
-                 overwrite: bool = False) -> dict:
+                 logs=(), holdout_logs=None, overwrite: bool = False) -> dict:
     """Run every stage into `out_dir`; returns the run summary (also written to run.json).
 
     ``fill_rounds``: rounds of gap filling whose manoeuvre stretches join the training data (0:
     train on the lap alone). ``vehicle``: NAME in vehicle/params or a TOML file (default the
     paper's car); ``regen``: regenerative braking (a one-pedal car such as the calibrated i3
     needs it). ``logs``: the car's measured logs, ``holdout_logs``: those to hold out (default
-    every fourth of ``logs`` in name order); see the module's description. `stage(name)` is called as each stage starts (for progress display).
+    every fourth of ``logs`` in name order); see the module's description. Each stage is logged
+    as it starts (INFO, this module's logger).
     `out_dir` is new, empty or an earlier run (replaced as a whole; on failure it is put back);
     any other folder only with `overwrite` (`pipeline.outputs.replacing_output`).
     """
@@ -54,8 +57,7 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     with replacing_output(out_dir, "run", overwrite=overwrite) as out:
         return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
                            train_options=train_options, fill_rounds=fill_rounds, vehicle=vehicle, regen=regen,
-                           logs=list(logs or ()), holdout_logs=holdout_logs, progress=progress, stage=stage,
-                           train_progress=train_progress)
+                           logs=list(logs or ()), holdout_logs=holdout_logs)
 
 
 def _split_logs(out: Path, vehicle, logs, holdout_logs) -> tuple[list[Path], list[Path]]:
@@ -106,13 +108,13 @@ def _logs_summary(metrics: dict, model_dir: Path, log_train, log_test) -> dict:
 
 
 def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds, vehicle, regen, logs,
-                holdout_logs, progress, stage, train_progress) -> dict:
+                holdout_logs) -> dict:
     wall0 = time.perf_counter()
-    say = stage or (lambda name: None)
+    say = _log.info
     car = {"vehicle": vehicle, "regen": regen}
     log_train, log_test = _split_logs(out, vehicle, logs, holdout_logs) if logs else ([], [])
     say("SUMO lap -> driver + BEV dataset")
-    lap = generate(scenario, seed, out / "lap", duration_s=duration_s, progress=progress, plots=True, **car)
+    lap = generate(scenario, seed, out / "lap", duration_s=duration_s, plots=True, **car)
     cycle_summaries = {}
     for name in cycles:
         say(f"cycle {name}")
@@ -156,8 +158,7 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
     test = [out / "cycles" / name / "dataset.parquet" for name in cycles if name in HELD_OUT_CYCLES]
     if not val:
         val, test = test, []
-    metrics = train(train_paths, val, out / "model", test_paths=test + list(log_test),
-                    progress=train_progress, **(train_options or {}))
+    metrics = train(train_paths, val, out / "model", test_paths=test + list(log_test), **(train_options or {}))
     say("FMU: the NARX as an FMI 2.0 co-simulation unit")
     from ident.fmu import find_compiler
     from pipeline.jobs.identify import FMU_FILE, export
