@@ -43,8 +43,16 @@ EVTORQUE = Path(sys.executable).parent / "evtorque"
 CYCLES = ("artemis-urban", "artemis-rural", "artemis-motorway130")
 
 
+RESUME = False  # --resume: a step whose output folder holds its summary is not run again
+
+
 def run(*args) -> float:
     """Run one evtorque command; its wall time, s. A failing command stops the bench with its output."""
+    if RESUME and "--out" in args:
+        out = Path(args[list(args).index("--out") + 1])
+        if any((out / name).is_file() for name in ("summary.json", "metrics.json", "coverage.json", "logs.json",
+                                                   "calibration.json", "rounds.json")):
+            return float("nan")
     started = time.perf_counter()
     done = subprocess.run([str(EVTORQUE), *map(str, args)], capture_output=True, text=True)
     if done.returncode:
@@ -66,15 +74,11 @@ def evaluation(model_dir: Path, data, out: Path) -> dict:
 
 
 def per_dataset(doc: dict) -> dict:
-    """name -> free-run fit, r, max error, envelope exceeded, from an evaluate metrics.json."""
-    block = doc.get("narx", doc)
-    out = {}
-    for name, m in block["datasets"].items():
-        free = m.get("free_run", m)
-        out[name] = {"fit_pct": free.get("fit_pct"), "pearson_r": free.get("pearson_r"),
-                     "max_abs_err_nm": free.get("max_abs_err_nm"),
-                     "envelope_exceeded": free.get("envelope_exceeded")}
-    return out
+    """name -> free-run fit, r, max error, envelope exceeded, from an evaluate metrics.json (None
+    where the free run diverged)."""
+    return {name: {"fit_pct": m.get("fit_sim_pct"), "pearson_r": m.get("pearson_r"),
+                   "max_abs_err_nm": m.get("max_abs_err_nm"), "envelope_exceeded": m.get("envelope_exceeded")}
+            for name, m in doc["narx"].items()}
 
 
 def summary(rows: dict) -> dict:
@@ -93,7 +97,12 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=2, help="gap-filling rounds (0: none)")
     ap.add_argument("--measured", type=Path, default=ROOT.parent / "shared" / "measured" / "bmw_i3")
     ap.add_argument("--work", type=Path, default=None, help="keep the outputs here (default: a temporary folder)")
+    ap.add_argument("--resume", action="store_true", help="keep the steps already done in --work")
+    ap.add_argument("--train-option", action="append", default=[], metavar="OPTION",
+                    help="an option for every evtorque train, e.g. --train-option=--nb=8,1,1,1 (repeatable)")
     args = ap.parse_args()
+    global RESUME
+    RESUME = args.resume and args.work is not None
     seeds = [int(s) for s in args.seeds.split(",")]
     files = sorted(args.measured.glob("TripA*.csv.gz")) or sorted(args.measured.glob("*.csv*"))
     if not files:
@@ -141,7 +150,8 @@ def main() -> None:
     for label, spec in trainings.items():
         out = work / "train" / label.replace(" + ", "_").replace(" ", "_")
         val = ["--val", *spec["val"]] if spec["val"] else []
-        wall = run("train", "--data", *spec["data"], *val, "--out", out, "--overwrite")
+        options = [part for opt in args.train_option for part in opt.replace("=", " ").replace(",", " ").split()]
+        wall = run("train", "--data", *spec["data"], *val, *options, "--out", out, "--overwrite")
         trips = per_dataset(evaluation(out, [p / "dataset.parquet" for p in held], work / "eval" / f"{out.name}_trips"))
         arts = per_dataset(evaluation(out, cycles, work / "eval" / f"{out.name}_cycles"))
         table[label] = {"train_rows": rows_of(spec["data"]), "train_s": wall, "held_out_trips": summary(trips),

@@ -35,10 +35,11 @@ class TraceDrive:
     another thread: the chunks wait and the caller's pipe reader never stalls).
     """
 
-    def __init__(self, vehicle, *, sample_time_s: float, regen: bool = False, ready=None):
+    def __init__(self, vehicle, *, sample_time_s: float, regen: bool = False, initial_soc_pct: float = 90.0,
+                 ready=None):
         from vehicle import DriveStream
 
-        self._stream = DriveStream(sample_time_s, vehicle=vehicle, regen=regen)
+        self._stream = DriveStream(sample_time_s, vehicle=vehicle, regen=regen, initial_soc_pct=initial_soc_pct)
         self._ready = ready
         self._pending: list[dict] = []
         self._last_m: float | None = None

@@ -158,6 +158,14 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     return summary
 
 
+# The state of charge a lap starts at: 90 % (a car charged the usual way), a lap with gap-filling
+# manoeuvres 100 %, a test drive of its own started full. The Leaf's 24 kWh hold the default lap
+# (it ends at 18 %) but not the lap with three rounds' manoeuvres too: at 90 % that one ran empty
+# 0.9 km before its end (rwd_loop seed 0, issue 27's battery limits).
+LAP_SOC_PCT = 90.0
+FILLED_LAP_SOC_PCT = 100.0
+
+
 def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source, out_dir,
                accept_infeasible: bool = False, surface=None) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
@@ -173,7 +181,8 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     # it arrives (SUMO runs on in its own process): the lap's BEV run is done when SUMO is
     warm = threading.Thread(target=_warm_vehicle, args=(params,), daemon=True)
     warm.start()
-    drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen,
+    soc_pct = FILLED_LAP_SOC_PCT if plan is not None and plan.events else LAP_SOC_PCT
+    drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen, initial_soc_pct=soc_pct,
                        ready=lambda: overlap and not warm.is_alive())
     trace, stats, built = run_scenario_trace(built, seed, duration_s=duration_s, progress=progress,
                                              on_rows=drive, gap_plan=plan, record_replay=True, surface=road,
@@ -192,7 +201,8 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     summary["surface"] = surface_summary(df, road, built.scenario.surface if surface is None else
                                          surface_option(surface), ego_decel_mps2=stats.get("ego_decel_mps2"))
     summary.update(scenario=sc.name, seed=int(seed), **_vehicle_keys(vehicle, params, out_dir),
-                   regen=bool(regen), lap_completed=tsum["lap_completed"], sumo_wall_s=tsum["sumo_wall_s"])
+                   regen=bool(regen), initial_soc_pct=soc_pct, lap_completed=tsum["lap_completed"],
+                   sumo_wall_s=tsum["sumo_wall_s"])
     sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
     summary["physics"] = enforce(physics_check(df, target_distance_m=sumo_m, place=_lap_place(trace, df),
                                                grade_override_pct=sc.config.get("network", {}).get("max_grade_pct"),
