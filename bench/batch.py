@@ -24,9 +24,9 @@ from pathlib import Path
 BENCH = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
 
-from pipeline.batch.run import run_batch  # noqa: E402
-from pipeline.batch.executors import default_workers  # noqa: E402
-from pipeline.scenario.model import DEFAULT_SCENARIO  # noqa: E402
+from evtorque.pipeline.batch.run import run_batch  # noqa: E402
+from evtorque.pipeline.batch.executors import default_workers  # noqa: E402
+from evtorque.pipeline.scenario.model import DEFAULT_SCENARIO  # noqa: E402
 
 TARGET_SPEEDUP = 1.8
 
@@ -63,7 +63,7 @@ def _cpu_speedup(n: int = 20_000_000) -> float:
 
 def _warm_up() -> None:
     """Scenario build and numba cache in place, so both runs measure the same work."""
-    from pipeline.jobs.generate import generate
+    from evtorque.pipeline.jobs.generate import generate
 
     with tempfile.TemporaryDirectory() as tmp:
         generate(DEFAULT_SCENARIO, 0, Path(tmp) / "warm", duration_s=20.0)

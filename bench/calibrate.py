@@ -20,8 +20,8 @@ from pathlib import Path
 # bench/ holds vehicle.py and coverage.py, named like the packages: keep it off the import path
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
-from pipeline.calibration.calibrate import calibrate  # noqa: E402
-from pipeline.logs.importer import import_logs  # noqa: E402
+from evtorque.pipeline.calibration.calibrate import calibrate  # noqa: E402
+from evtorque.pipeline.logs.importer import import_logs  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 MEASURED = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "measured" / "bmw_i3"

@@ -24,9 +24,9 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__)
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from pipeline.coverage.analysis import coverage  # noqa: E402
-from pipeline.dataset.drive import DATASET_COLUMNS  # noqa: E402
-from vehicle import load_vehicle_params, pedal_torque_request_nm, torque_envelope_nm  # noqa: E402
+from evtorque.pipeline.coverage.analysis import coverage  # noqa: E402
+from evtorque.pipeline.dataset.drive import DATASET_COLUMNS  # noqa: E402
+from evtorque.vehicle import load_vehicle_params, pedal_torque_request_nm, torque_envelope_nm  # noqa: E402
 
 N_ROWS = 1_000_000
 

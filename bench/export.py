@@ -46,8 +46,8 @@ ROUNDS = 3
 
 def timing_model(root: Path) -> tuple[Path, Path]:
     """(model directory, dataset) of a briefly fitted NARX with the default structure."""
-    from pipeline.jobs.generate import cycle
-    from pipeline.jobs.identify import DEFAULT_OPTIONS, train
+    from evtorque.pipeline.jobs.generate import cycle
+    from evtorque.pipeline.jobs.identify import DEFAULT_OPTIONS, train
 
     cycle("artemis-urban", root / "cycle")
     data = root / "cycle" / "dataset.parquet"
@@ -133,7 +133,7 @@ def fmpy_figures(fmu_path: Path, model, u: np.ndarray, steps: int) -> dict:
 
 def ctypes_c_step_ns(model, u: np.ndarray, steps: int, work: Path) -> float:
     """The export's step function called through ctypes, per call."""
-    from ident.export import export_c
+    from evtorque.ident.export import export_c
 
     cc = shutil.which("cc")
     src, _ = export_c(model, work / "model.c")
@@ -161,7 +161,7 @@ def fmpy_vs_python(fmu_path: Path, model, data) -> float:
     """Largest |FMPy simulation - Python free run from rest| over the whole dataset, Nm."""
     from fmpy import simulate_fmu
 
-    from ident.data import IdentData
+    from evtorque.ident.data import IdentData
 
     ts, w = model.sample_time_s_, model.window_
     signals = np.array([(k * ts, *row) for k, row in enumerate(data.u)],
@@ -179,8 +179,8 @@ def main(argv=None) -> int:
     parser.add_argument("--steps", type=int, default=20000, help="calls per timing round")
     args = parser.parse_args(argv)
 
-    from ident.fmu import find_compiler
-    from pipeline.jobs.identify import _load_models, export, read_ident_dataset
+    from evtorque.ident.fmu import find_compiler
+    from evtorque.pipeline.jobs.identify import _load_models, export, read_ident_dataset
 
     if find_compiler() is None:
         print("no C compiler: nothing to time", file=sys.stderr)
@@ -192,7 +192,7 @@ def main(argv=None) -> int:
         else:
             model_dir, data_path = timing_model(work)
         if data_path is None:
-            from pipeline.jobs.generate import cycle
+            from evtorque.pipeline.jobs.generate import cycle
 
             cycle("artemis-urban", work / "cycle")
             data_path = work / "cycle" / "dataset.parquet"

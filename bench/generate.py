@@ -23,10 +23,10 @@ _sumo_trace = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_sumo_trace)
 bare_replay_command, timed = _sumo_trace.bare_replay_command, _sumo_trace.timed  # the bare SUMO floor
 
-from pipeline.jobs.generate import generate  # noqa: E402
-from pipeline.scenario.model import DEFAULT_SCENARIO, build_scenario, resolve_scenario  # noqa: E402
-from pipeline.sumo.trace import make_request  # noqa: E402
-from vehicle import DEFAULT_VEHICLE, load_vehicle_params, top_speed_mps  # noqa: E402
+from evtorque.pipeline.jobs.generate import generate  # noqa: E402
+from evtorque.pipeline.scenario.model import DEFAULT_SCENARIO, build_scenario, resolve_scenario  # noqa: E402
+from evtorque.pipeline.sumo.trace import make_request  # noqa: E402
+from evtorque.vehicle import DEFAULT_VEHICLE, load_vehicle_params, top_speed_mps  # noqa: E402
 
 
 def main(seed: int = 0, repeats: int = 3) -> dict:

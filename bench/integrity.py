@@ -24,10 +24,10 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
 
-from pipeline.dataset.io import read_dataset, write_dataset  # noqa: E402
-from pipeline.dataset.schema import DATASET_COLUMNS  # noqa: E402
-from pipeline.integrity import COLUMN_HASHES_KEY, SKIP_HASH_ENV  # noqa: E402
-from vehicle import load_vehicle_params  # noqa: E402
+from evtorque.pipeline.dataset.io import read_dataset, write_dataset  # noqa: E402
+from evtorque.pipeline.dataset.schema import DATASET_COLUMNS  # noqa: E402
+from evtorque.pipeline.integrity import COLUMN_HASHES_KEY, SKIP_HASH_ENV  # noqa: E402
+from evtorque.vehicle import load_vehicle_params  # noqa: E402
 
 N_ROWS = 1_000_000
 COVERAGE = ["pedal_pct", "omega_radps", "torque_nm", "vx_mps", "grade_pct", "speed_limit_mps"]

@@ -24,8 +24,8 @@ from pathlib import Path
 _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
-from pipeline.jobs.generate import generate  # noqa: E402
-from pipeline.scenario.osm.importer import import_osm  # noqa: E402
+from evtorque.pipeline.jobs.generate import generate  # noqa: E402
+from evtorque.pipeline.scenario.osm.importer import import_osm  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 TOWN = ROOT / "tests" / "pipeline" / "data" / "osm" / "town.osm"

@@ -17,7 +17,7 @@ from pathlib import Path
 BENCH = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
 
-from pipeline.jobs.main import run_main_job  # noqa: E402
+from evtorque.pipeline.jobs.main import run_main_job  # noqa: E402
 
 
 class _StageMarks(logging.Handler):
@@ -40,7 +40,7 @@ def main(argv=None) -> dict:
     stages: list[tuple[str, float]] = []
     # the main job logs each stage as it starts (INFO, pipeline.jobs.main's logger)
     marker = _StageMarks(stages)
-    stage_log = logging.getLogger("pipeline.jobs.main")
+    stage_log = logging.getLogger("evtorque.pipeline.jobs.main")
     stage_log.addHandler(marker)
     stage_log.setLevel(logging.INFO)
     try:

@@ -21,16 +21,16 @@ import tempfile
 import time
 from pathlib import Path
 
-from pipeline.scenario.model import DEFAULT_SCENARIO, build_scenario, resolve_scenario
-from pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
-from pipeline.sumo.replay import background_routes_xml
-from pipeline.sumo.run import run_trace, sumo_command_args
-from pipeline.sumo.trace import make_request
+from evtorque.pipeline.scenario.model import DEFAULT_SCENARIO, build_scenario, resolve_scenario
+from evtorque.pipeline.sumo.env import sumo_binary, sumo_env, sumo_version
+from evtorque.pipeline.sumo.replay import background_routes_xml
+from evtorque.pipeline.sumo.run import run_trace, sumo_command_args
+from evtorque.pipeline.sumo.trace import make_request
 
 
 _LIBSUMO_REPLAY = """
 import sys
-from pipeline.sumo.worker import ego_reader, load_libsumo
+from evtorque.pipeline.sumo.worker import ego_reader, load_libsumo
 sim = load_libsumo()
 args, record = sys.argv[1:-1], sys.argv[-1] == "record"
 end = float(args[args.index("--end") + 1])

@@ -23,11 +23,11 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from ident import network  # noqa: E402
-from ident.derived import TyreLimit  # noqa: E402
-from ident.metrics import fit_pct  # noqa: E402
-from ident.regressors import initial_history  # noqa: E402
-from pipeline.jobs.identify import _load_models, read_ident_dataset  # noqa: E402
+from evtorque.ident import network  # noqa: E402
+from evtorque.ident.derived import TyreLimit  # noqa: E402
+from evtorque.ident.metrics import fit_pct  # noqa: E402
+from evtorque.ident.regressors import initial_history  # noqa: E402
+from evtorque.pipeline.jobs.identify import _load_models, read_ident_dataset  # noqa: E402
 
 EXIT_SAMPLES = 10
 

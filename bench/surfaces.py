@@ -23,8 +23,8 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != BENCH]
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from pipeline.scenario.surface import adaptation  # noqa: E402
-from vehicle import load_vehicle_params, top_speed_mps  # noqa: E402
+from evtorque.pipeline.scenario.surface import adaptation  # noqa: E402
+from evtorque.vehicle import load_vehicle_params, top_speed_mps  # noqa: E402
 
 
 def explained_lap_s(dry_trace: pd.DataFrame, friction: float, top_mps: float) -> dict:
@@ -81,7 +81,7 @@ if __name__ == "__main__":
     if len(sys.argv) == 3:
         main(Path(sys.argv[1]), Path(sys.argv[2]))
     else:
-        from pipeline.jobs.generate import generate
+        from evtorque.pipeline.jobs.generate import generate
 
         with tempfile.TemporaryDirectory() as tmp:
             generate("rwd_loop", 0, Path(tmp) / "dry")

@@ -99,9 +99,9 @@ def synthetic_elevation(seed: int, length_m: float = 400e3, step_m: float = 10.0
 
 
 def make_synthetic_lap(path: Path, duration_s: float = 5000.0, seed: int = 1) -> None:
-    from pipeline.dataset.drive import drive_to_frame
-    from pipeline.outputs import write_table
-    from vehicle import RouteProfile, load_vehicle_params, simulate_drive
+    from evtorque.pipeline.dataset.drive import drive_to_frame
+    from evtorque.pipeline.outputs import write_table
+    from evtorque.vehicle import RouteProfile, load_vehicle_params, simulate_drive
 
     v_target = synthetic_target_speed(duration_s, seed)
     t_s = np.arange(v_target.size) * DT_S
@@ -117,7 +117,7 @@ def make_synthetic_lap(path: Path, duration_s: float = 5000.0, seed: int = 1) ->
 
 
 def make_cycles(root: Path) -> dict[str, Path]:
-    from pipeline.jobs.generate import cycle
+    from evtorque.pipeline.jobs.generate import cycle
 
     out = {}
     for name in CYCLES:
@@ -128,8 +128,8 @@ def make_cycles(root: Path) -> dict[str, Path]:
 
 # ----------------------------------------------------------------------------- speed figures
 def sim_speed(model_dir: Path, data_path: Path) -> dict:
-    from ident.persist import load_model
-    from pipeline.jobs.identify import read_ident_dataset
+    from evtorque.ident.persist import load_model
+    from evtorque.pipeline.jobs.identify import read_ident_dataset
 
     model = load_model(model_dir)
     data = read_ident_dataset(data_path, model.input_names_, model.output_name_).data
@@ -172,7 +172,7 @@ int main(void)
 
 
 def c_latency(model_dir: Path) -> dict:
-    from pipeline.jobs.identify import export
+    from evtorque.pipeline.jobs.identify import export
 
     cc = shutil.which("cc")
     if cc is None:
@@ -197,7 +197,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", help="output directory (default: a temporary one)")
     args = parser.parse_args(argv)
 
-    from pipeline.jobs.identify import evaluate, train
+    from evtorque.pipeline.jobs.identify import evaluate, train
 
     keep = args.out is not None
     out = Path(args.out) if keep else Path(tempfile.mkdtemp(prefix="evtorque-bench-train-"))

@@ -30,8 +30,8 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
 import numpy as np  # noqa: E402
 
-import vehicle  # noqa: E402
-from vehicle.synthetic import synthetic_route, synthetic_speed_trace  # noqa: E402
+from evtorque import vehicle  # noqa: E402
+from evtorque.vehicle.synthetic import synthetic_route, synthetic_speed_trace  # noqa: E402
 
 DURATION_S = 5600.0
 DT_S = 0.1

@@ -4,11 +4,11 @@ Pure numerics on arrays (no file formats of the pipeline, nothing from ``pipelin
 imported only when a NARX model is trained.
 """
 
-from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, DEFAULT_SAMPLE_TIME_S, IdentData
-from ident.errors import IdentError, ModelFormatError, NotFittedError
-from ident.export import export_c, export_json
-from ident.fmu import export_fmu
-from ident.metrics import (
+from evtorque.ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, DEFAULT_SAMPLE_TIME_S, IdentData
+from evtorque.ident.errors import IdentError, ModelFormatError, NotFittedError
+from evtorque.ident.export import export_c, export_json
+from evtorque.ident.fmu import export_fmu
+from evtorque.ident.metrics import (
     evaluate_model,
     fit_pct,
     max_abs_err,
@@ -16,9 +16,9 @@ from ident.metrics import (
     pearson_r,
     rmse,
 )
-from ident.models import ArxModel, NarxModel
-from ident.persist import FORMAT_VERSION, load_model, save_model
-from ident.regressors import Orders, Scaler
+from evtorque.ident.models import ArxModel, NarxModel
+from evtorque.ident.persist import FORMAT_VERSION, load_model, save_model
+from evtorque.ident.regressors import Orders, Scaler
 
 __all__ = [
     "DEFAULT_INPUTS",

@@ -12,7 +12,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ident.errors import IdentError
+from evtorque.ident.errors import IdentError
 
 DEFAULT_INPUTS = ("pedal_pct", "omega_radps", "vx_mps")
 DEFAULT_OUTPUT = "torque_nm"

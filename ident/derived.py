@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from ident.errors import IdentError
+from evtorque.ident.errors import IdentError
 
 FULL_PEDAL = "full_pedal_nm"
 SOURCES = ("omega_radps", "vx_mps")  # the measured inputs it is computed from
@@ -43,7 +43,7 @@ class FullPedalMoment:
     @classmethod
     def from_vehicle(cls, params) -> "FullPedalMoment":
         """From a `vehicle.VehicleParams` (or the dict of its fields, as dataset metadata hold it)."""
-        from vehicle.constants import RADPS_PER_RPM
+        from evtorque.vehicle.constants import RADPS_PER_RPM
 
         values = _vehicle_values(params, {
             "torque_peak_nm": "motor_torque_peak_nm", "power_max_w": "motor_power_max_w",
@@ -186,8 +186,8 @@ class TyreLimit:
     def from_vehicle(cls, params) -> "TyreLimit":
         """From a `vehicle.VehicleParams` (or the dict of its fields, as dataset metadata hold it),
         through the car model's own constants (`vehicle.physics.kernel_vehicle`)."""
-        from vehicle import vehicle_params_from_dict
-        from vehicle.physics import kernel_vehicle
+        from evtorque.vehicle import vehicle_params_from_dict
+        from evtorque.vehicle.physics import kernel_vehicle
 
         p = vehicle_params_from_dict(dict(params), "dataset metadata vehicle") if isinstance(params, dict) else params
         kv = kernel_vehicle(p)

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ident.derived import C_FUNCTION, FRICTION, SOURCES, SPEED, derived_spec, limit_spec
-from ident.errors import IdentError, NotFittedError
-from ident.files import replacing_file
-from ident.models import RegressorModel
+from evtorque.ident.derived import C_FUNCTION, FRICTION, SOURCES, SPEED, derived_spec, limit_spec
+from evtorque.ident.errors import IdentError, NotFittedError
+from evtorque.ident.files import replacing_file
+from evtorque.ident.models import RegressorModel
 
 JSON_FORMAT_NAME = "evtorque-ident-weights"
 JSON_FORMAT_VERSION = 1

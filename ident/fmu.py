@@ -47,11 +47,11 @@ from xml.etree import ElementTree as ET
 
 import numpy as np
 
-from ident.data import IdentData
-from ident.derived import FRICTION, FULL_PEDAL, derived_spec
-from ident.errors import ExportError, IdentError
-from ident.export import _check_model, c_sources, model_document
-from ident.files import replacing_file
+from evtorque.ident.data import IdentData
+from evtorque.ident.derived import FRICTION, FULL_PEDAL, derived_spec
+from evtorque.ident.errors import ExportError, IdentError
+from evtorque.ident.export import _check_model, c_sources, model_document
+from evtorque.ident.files import replacing_file
 
 _log = logging.getLogger(__name__)
 
@@ -442,7 +442,7 @@ def export_fmu(model, out_path, *, source_only: bool = False, compiler=None,
     identifier = model_identifier(out)
     guid, sha = fmu_guid(model), content_sha256(model)
     if generation_tool is None:
-        from ident.persist import software_versions
+        from evtorque.ident.persist import software_versions
 
         generation_tool = f"evtorque {software_versions()['evtorque'] or 'unknown'}"
     date = generation_date

@@ -10,9 +10,9 @@ from typing import Sequence
 
 import numpy as np
 
-from ident.data import IdentData
-from ident.derived import OMEGA
-from ident.errors import IdentError
+from evtorque.ident.data import IdentData
+from evtorque.ident.derived import OMEGA
+from evtorque.ident.errors import IdentError
 
 
 def _pair(y, y_hat) -> tuple[np.ndarray, np.ndarray]:

@@ -14,12 +14,12 @@ from typing import Sequence
 
 import numpy as np
 
-from ident import network
-from ident.data import IdentData, as_dataset_list
-from ident.derived import FRICTION, SOURCES, SPEED, derived_spec, limit_spec
-from ident.errors import IdentError, NotFittedError
-from ident.network import NetParams
-from ident.regressors import (
+from evtorque.ident import network
+from evtorque.ident.data import IdentData, as_dataset_list
+from evtorque.ident.derived import FRICTION, SOURCES, SPEED, derived_spec, limit_spec
+from evtorque.ident.errors import IdentError, NotFittedError
+from evtorque.ident.network import NetParams
+from evtorque.ident.regressors import (
     Orders,
     Scaler,
     check_length,
@@ -596,7 +596,7 @@ class NarxModel(RegressorModel):
         val_items = items if validation is None else as_dataset_list(validation, "validation")
         val_items = [self._check_data(d, "validation") for d in val_items]
 
-        from ident import training  # torch is needed for training only
+        from evtorque.ident import training  # torch is needed for training only
 
         t0 = time.perf_counter()
         x, target = _stacked_rows(self, items)

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vehicle.numba_cache import cache_enabled
+from evtorque.vehicle.numba_cache import cache_enabled
 
 _CACHE = cache_enabled(__file__)  # before numba reads its environment (vehicle.numba_cache)
 

@@ -22,12 +22,12 @@ from pathlib import Path
 import numpy as np
 from safetensors.numpy import load_file, save_file
 
-from ident.derived import FULL_PEDAL, TorqueEnvelope, derived_spec
-from ident.errors import IdentError, ModelFormatError, NotFittedError
-from ident.files import make_temp_dir, ordinary_mode
-from ident.models import ArxModel, NarxModel, RegressorModel
-from ident.network import NetParams
-from ident.regressors import Orders, Scaler
+from evtorque.ident.derived import FULL_PEDAL, TorqueEnvelope, derived_spec
+from evtorque.ident.errors import IdentError, ModelFormatError, NotFittedError
+from evtorque.ident.files import make_temp_dir, ordinary_mode
+from evtorque.ident.models import ArxModel, NarxModel, RegressorModel
+from evtorque.ident.network import NetParams
+from evtorque.ident.regressors import Orders, Scaler
 
 FORMAT_NAME = "evtorque-ident-model"
 FORMAT_VERSION = 2  # 2: model_sha256 over model.json

@@ -14,8 +14,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import TwoSlopeNorm
 from matplotlib.figure import Figure
 
-from ident.metrics import fit_pct, pearson_r
-from ident.files import ordinary_mode
+from evtorque.ident.metrics import fit_pct, pearson_r
+from evtorque.ident.files import ordinary_mode
 
 
 def _save(fig: Figure, path) -> Path:

@@ -17,8 +17,8 @@ from typing import Sequence
 
 import numpy as np
 
-from ident.data import IdentData
-from ident.errors import IdentError
+from evtorque.ident.data import IdentData
+from evtorque.ident.errors import IdentError
 
 
 def _per_input(value, n_inputs: int, argname: str) -> tuple[int, ...]:

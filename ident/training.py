@@ -34,9 +34,9 @@ import time
 import numpy as np
 import torch
 
-from ident import network
-from ident.network import NetParams
-from ident.regressors import Orders, initial_history
+from evtorque.ident import network
+from evtorque.ident.network import NetParams
+from evtorque.ident.regressors import Orders, initial_history
 
 _log = logging.getLogger(__name__)
 

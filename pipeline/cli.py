@@ -21,7 +21,7 @@ import sys
 import threading
 from pathlib import Path
 
-from pipeline.errors import InputError, SimulationError, Terminated
+from evtorque.pipeline.errors import InputError, SimulationError, Terminated
 
 
 _log = logging.getLogger(__name__)
@@ -60,7 +60,7 @@ def _text(value: str) -> str:
 
 # ---- commands -------------------------------------------------------------------------------
 def cmd_scenario(args) -> int:
-    from pipeline.scenario import model as sc
+    from evtorque.pipeline.scenario import model as sc
 
     if args.action == "list":
         for name in sc.list_scenarios():
@@ -74,15 +74,15 @@ def cmd_scenario(args) -> int:
               f"{info['signals_on_route']} signals on the route, max grade {info['max_abs_grade_pct']:.1f} %")
         return 0
     if args.action == "new":
-        from pipeline.scenario.procedural import (PROFILE_DESCRIPTIONS, LoopParams, profile_params,
+        from evtorque.pipeline.scenario.procedural import (PROFILE_DESCRIPTIONS, LoopParams, profile_params,
                                                   write_loop_scenario)
 
         fields = {k: v for k, v in vars(args).items() if k in LoopParams.__dataclass_fields__ and v is not None}
         params = profile_params(args.profile, **fields)
         plan = None
         if args.fill_gaps:
-            from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres, scenario_adjustments
-            from vehicle.parameters import load_vehicle_params
+            from evtorque.pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres, scenario_adjustments
+            from evtorque.vehicle.parameters import load_vehicle_params
 
             doc = load_coverage_doc(args.fill_gaps)
             car = load_vehicle_params(doc["vehicle"])
@@ -100,7 +100,7 @@ def cmd_scenario(args) -> int:
               f"{info['signals_on_route']} signals on the route")
         return 0
     if args.action == "import":
-        from pipeline.scenario.osm.importer import import_osm
+        from evtorque.pipeline.scenario.osm.importer import import_osm
 
         result = import_osm(args.osm, args.via, args.target, heightmap=args.heightmap, flat=args.flat,
                             density=args.density, path=args.path, snap_max_m=args.snap_max_m,
@@ -118,13 +118,13 @@ def cmd_scenario(args) -> int:
 
 
 def _surface_plan(text):
-    from pipeline.scenario.surface import DRY_PLAN, surface_option
+    from evtorque.pipeline.scenario.surface import DRY_PLAN, surface_option
 
     return DRY_PLAN if text is None else surface_option(text)
 
 
 def cmd_generate(args) -> int:
-    from pipeline.jobs.generate import check_generate_args, generate
+    from evtorque.pipeline.jobs.generate import check_generate_args, generate
 
     if args.rounds is not None or args.target_pct is not None:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
@@ -156,7 +156,7 @@ def cmd_generate(args) -> int:
 
 
 def cmd_cycle(args) -> int:
-    from pipeline.jobs.generate import cycle
+    from evtorque.pipeline.jobs.generate import cycle
 
     csv = {k: v for k, v in (("time_column", args.time_column), ("speed_column", args.speed_column),
                              ("unit", args.unit), ("grade_column", args.grade_column)) if v is not None}
@@ -172,7 +172,7 @@ def cmd_cycle(args) -> int:
 
 
 def cmd_coverage(args) -> int:
-    from pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.coverage.analysis import coverage
 
     result = coverage(args.data, args.out, vehicle=args.vehicle, pedal_bin_pct=args.pedal_bin_pct,
                       omega_bin_radps=args.omega_bin_radps, torque_bin_nm=args.torque_bin_nm,
@@ -194,7 +194,7 @@ def cmd_coverage(args) -> int:
 
 
 def cmd_train(args) -> int:
-    from pipeline.jobs.identify import train
+    from evtorque.pipeline.jobs.identify import train
 
     options = {"inputs": args.inputs} if args.inputs else {}
     options.update(_given_hyperparameters(args))
@@ -279,7 +279,7 @@ def _given_hyperparameters(args) -> dict:
 
 
 def cmd_evaluate(args) -> int:
-    from pipeline.jobs.identify import evaluate
+    from evtorque.pipeline.jobs.identify import evaluate
 
     metrics = evaluate(args.model, args.data, args.out, overwrite=args.overwrite)
     _print_metrics(Path(args.out), metrics)
@@ -287,7 +287,7 @@ def cmd_evaluate(args) -> int:
 
 
 def cmd_export(args) -> int:
-    from pipeline.jobs.identify import export
+    from evtorque.pipeline.jobs.identify import export
 
     result = export(args.model, args.format, args.out, source_only=args.source_only, overwrite=args.overwrite,
                     **({} if args.prefix is None else {"prefix": args.prefix}))
@@ -302,8 +302,8 @@ def cmd_export(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from pipeline.jobs.main import run_main_job
-    from pipeline.outputs import check_output_dir
+    from evtorque.pipeline.jobs.main import run_main_job
+    from evtorque.pipeline.outputs import check_output_dir
 
     out = check_output_dir(args.out, "run", overwrite=args.overwrite)  # before the long work
     summary = run_main_job(out, **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
@@ -338,8 +338,8 @@ def cmd_run(args) -> int:
 
 
 def cmd_batch(args) -> int:
-    from pipeline.batch.run import run_batch
-    from pipeline.batch.spec import load_batch
+    from evtorque.pipeline.batch.run import run_batch
+    from evtorque.pipeline.batch.spec import load_batch
 
     batch = load_batch(args.batch)
     for note in batch.notes:
@@ -390,7 +390,7 @@ class _BatchProgress:
 
 
 def cmd_realism(args) -> int:
-    from pipeline.realism.files import realism_job
+    from evtorque.pipeline.realism.files import realism_job
 
     result = realism_job(args.files, args.out, against=args.against, overwrite=args.overwrite)
     if args.out:
@@ -411,13 +411,13 @@ def cmd_realism(args) -> int:
 
 
 def _roles(args) -> tuple[dict, dict]:
-    from pipeline.logs.signals import parse_assignments
+    from evtorque.pipeline.logs.signals import parse_assignments
 
     return parse_assignments(args.column, "--column"), parse_assignments(args.unit, "--unit")
 
 
 def cmd_log(args) -> int:
-    from pipeline.logs.importer import import_logs
+    from evtorque.pipeline.logs.importer import import_logs
 
     columns, units = _roles(args)
     summary = import_logs(args.files, args.vehicle, args.out, columns=columns, units=units, overwrite=args.overwrite)
@@ -431,7 +431,7 @@ def cmd_log(args) -> int:
 
 
 def cmd_calibrate(args) -> int:
-    from pipeline.calibration.calibrate import calibrate
+    from evtorque.pipeline.calibration.calibrate import calibrate
 
     columns, units = _roles(args)
     doc = calibrate(args.logs, args.vehicle, args.out, holdout=args.holdout or (), overwrite=args.overwrite,
@@ -450,7 +450,7 @@ def cmd_calibrate(args) -> int:
 
 
 def cmd_replay(args) -> int:
-    from pipeline.calibration.replay import replay
+    from evtorque.pipeline.calibration.replay import replay
 
     doc = replay(args.vehicle, args.data, args.out, overwrite=args.overwrite)
     print(f"wrote {Path(args.out) / 'metrics.json'} and {Path(args.out) / 'metrics.csv'}")
@@ -470,7 +470,7 @@ def _print_replay(result: dict) -> None:
 
 
 def cmd_report(args) -> int:
-    from pipeline.report.html import build_report
+    from evtorque.pipeline.report.html import build_report
 
     print(f"wrote {build_report(args.run_dir)}")
     return 0
@@ -572,7 +572,7 @@ def build_parser() -> argparse.ArgumentParser:
     a.set_defaults(func=cmd_scenario)
     a = acts.add_parser("new", help="write a new procedural closed-loop scenario")
     a.add_argument("target", metavar="DIR", help="the new scenario folder")
-    from pipeline.scenario.procedural import PROFILES, LoopParams
+    from evtorque.pipeline.scenario.procedural import PROFILES, LoopParams
 
     a.add_argument("--profile", choices=sorted(PROFILES), default="paper",
                    help="parameter set: paper (the default lap, rwd_loop) or rde (a valid EU RDE trip, "
@@ -808,9 +808,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
-    from ident.errors import IdentError
-    from pipeline.console import console, level_of
-    from vehicle.errors import DriverParamsError, TraceError, VehicleParamsError
+    from evtorque.ident.errors import IdentError
+    from evtorque.pipeline.console import console, level_of
+    from evtorque.vehicle.errors import DriverParamsError, TraceError, VehicleParamsError
 
     bad_input = (InputError, IdentError, VehicleParamsError, DriverParamsError, TraceError)
     with _sigterm_unwinds(), _named_stdout(), console(level_of(args.quiet, args.verbose)):

@@ -22,7 +22,7 @@ import time
 
 # The loggers of the library's packages (a module's logger is logging.getLogger(__name__)); "evtorque"
 # is the package name they install under.
-LIBRARY_LOGGERS = ("pipeline", "vehicle", "ident", "evtorque")
+LIBRARY_LOGGERS = ("evtorque",)
 PROGRESS = "progress"  # the LogRecord attribute of a progress record
 PIPE_PROGRESS_INTERVAL_S = 5.0
 PIPE_HEARTBEAT_S = 9.0
@@ -75,7 +75,7 @@ class _Formatter(logging.Formatter):
         if record.levelno >= logging.WARNING:
             return f"evtorque: {record.levelname.lower()}: {text}"
         if record.levelno < logging.INFO:
-            return f"evtorque: debug: {record.name}: {text}"
+            return f"evtorque: debug: {record.name.removeprefix('evtorque.')}: {text}"
         if record.name.endswith("cli"):
             return f"evtorque: {text}"
         return f"[{'.'.join(record.name.split('.')[-2:])}] {text}"

@@ -34,7 +34,7 @@ import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 SKIP_HASH_ENV = "EVTORQUE_SKIP_HASH_CHECK"
 COLUMN_HASHES_KEY = "column_hashes"

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 SEED_MAX = 2**31 - 1  # SUMO's --seed is a C int (a larger one: "Could not parse commandline options")
 DURATION_MIN_S = 1.0  # ten samples at 0.1 s: the least the driver + BEV and the summary work on

@@ -32,8 +32,8 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from pipeline.errors import InputError
-from pipeline.integrity import COLUMN_HASHES_KEY, column_hashes, content_hash
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.integrity import COLUMN_HASHES_KEY, column_hashes, content_hash
 
 
 def evtorque_version() -> str:
@@ -177,10 +177,14 @@ def _resolve_output(out: Path) -> Path:
 
 
 def builtin_scenario_dirs() -> list[Path]:
-    """The installed built-in scenario folders (sumo_scenarios/<name>/ with a scenario.toml)."""
-    from pipeline.scenario.model import SCENARIO_ROOT, list_scenarios
+    """The built-in scenario folders (sumo_scenarios/<name>/ with a scenario.toml) and, for an
+    installed package, their working copies in the cache."""
+    from evtorque.pipeline.scenario.model import SCENARIO_ROOT, cache_root, installed_package, list_scenarios
 
-    return [(SCENARIO_ROOT / name).resolve() for name in list_scenarios()]
+    folders = [(SCENARIO_ROOT / name).resolve() for name in list_scenarios()]
+    if installed_package():
+        folders += [(cache_root() / "scenarios" / name).resolve() for name in list_scenarios()]
+    return folders
 
 
 def check_not_builtin(out: Path, full: Path | None = None) -> None:

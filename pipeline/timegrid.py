@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 GRID_TOLERANCE = 0.01  # a step within 1 % of the median is on the grid (loggers print 3-4 digits)
 GAP_FACTOR = 1.5  # a step longer than 1.5 median steps is a hole in the data, not jitter

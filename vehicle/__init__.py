@@ -4,9 +4,9 @@ and the driver model that turns a target speed trace into pedals.
 Pure numerics: takes arrays and parameter objects, imports nothing from ``pipeline``.
 """
 
-from vehicle.driver import DriverParams
-from vehicle.errors import DriverParamsError, TraceError, VehicleParamsError
-from vehicle.parameters import (
+from evtorque.vehicle.driver import DriverParams
+from evtorque.vehicle.errors import DriverParamsError, TraceError, VehicleParamsError
+from evtorque.vehicle.parameters import (
     DEFAULT_VEHICLE,
     VehicleParams,
     available_vehicles,
@@ -14,7 +14,7 @@ from vehicle.parameters import (
     vehicle_params_dict,
     vehicle_params_from_dict,
 )
-from vehicle.physics import (
+from evtorque.vehicle.physics import (
     aero_drag_force_n,
     battery_state,
     grade_force_n,
@@ -26,8 +26,8 @@ from vehicle.physics import (
     torque_envelope_nm,
     wheel_force_n,
 )
-from vehicle.route import RouteProfile
-from vehicle.simulate import (COLUMNS, ENERGY_TERMS, DriveStream, replay_vcu, simulate_drive,
+from evtorque.vehicle.route import RouteProfile
+from evtorque.vehicle.simulate import (COLUMNS, ENERGY_TERMS, DriveStream, replay_vcu, simulate_drive,
                               simulate_drive_energy, simulate_pedal)
 
 __all__ = [

@@ -16,8 +16,8 @@ import math
 import unicodedata
 from typing import Any, NamedTuple
 
-from vehicle.constants import RADPS_PER_RPM
-from vehicle.errors import VehicleParamsError
+from evtorque.vehicle.constants import RADPS_PER_RPM
+from evtorque.vehicle.errors import VehicleParamsError
 
 
 class Bound(NamedTuple):

@@ -23,7 +23,7 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
-from vehicle.errors import DriverParamsError
+from evtorque.vehicle.errors import DriverParamsError
 
 
 @dataclass(frozen=True)

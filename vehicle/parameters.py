@@ -13,13 +13,14 @@ import dataclasses
 import math
 import tomllib
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from vehicle.bounds import INT_BOUNDS, SPEED_MAX_MPS, SPEED_REASON, check_bound, check_cross_fields, check_text
-from vehicle.bounds import field_error as _fail
-from vehicle.constants import RADPS_PER_RPM
-from vehicle.errors import VehicleParamsError
+from evtorque.vehicle.bounds import INT_BOUNDS, SPEED_MAX_MPS, SPEED_REASON, check_bound, check_cross_fields, check_text
+from evtorque.vehicle.bounds import field_error as _fail
+from evtorque.vehicle.constants import RADPS_PER_RPM
+from evtorque.vehicle.errors import VehicleParamsError
 
 DEFAULT_VEHICLE = "leaf_2011"
 
@@ -337,9 +338,8 @@ def _flatten(source: str, doc: dict[str, Any]) -> dict[str, Any]:
 
 
 def _params_dir() -> Path:
-    # beside this file, not importlib.resources.files("vehicle"): under some test runners the
-    # name "vehicle" can resolve to a namespace directory (tests/vehicle) instead of this package
-    return Path(__file__).resolve().parent / "params"
+    """The built-in vehicle files: package data (evtorque.vehicle.params)."""
+    return Path(str(resources.files("evtorque.vehicle.params")))
 
 
 def available_vehicles() -> list[str]:
@@ -423,7 +423,7 @@ def vehicle_params_toml(params: VehicleParams, *, header: str = "", notes: dict[
     `header` becomes comment lines at the top; `notes` (field -> text) a comment after a value
     (where it came from). tomli-w writes the values (`vehicle.tomlfile`).
     """
-    from vehicle.tomlfile import toml_document
+    from evtorque.vehicle.tomlfile import toml_document
 
     data = vehicle_params_dict(params)
     starts = {first: table for table, first in _TABLES}

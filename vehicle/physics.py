@@ -11,12 +11,12 @@ import functools
 
 import numpy as np
 
-import vehicle._kernel as _kernel
-from vehicle._kernel import KDriver, KMap, KVehicle
-from vehicle.constants import GRAVITY_MPS2
-from vehicle.driver import DriverParams
-from vehicle.errors import TraceError
-from vehicle.parameters import VehicleParams
+import evtorque.vehicle._kernel as _kernel
+from evtorque.vehicle._kernel import KDriver, KMap, KVehicle
+from evtorque.vehicle.constants import GRAVITY_MPS2
+from evtorque.vehicle.driver import DriverParams
+from evtorque.vehicle.errors import TraceError
+from evtorque.vehicle.parameters import VehicleParams
 
 
 @functools.lru_cache(maxsize=32)

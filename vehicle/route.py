@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vehicle.errors import TraceError
+from evtorque.vehicle.errors import TraceError
 
 
 def as_profile_array(name: str, values: object, n: int | None) -> np.ndarray:

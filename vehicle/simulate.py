@@ -12,12 +12,12 @@ import math
 
 import numpy as np
 
-import vehicle._kernel as _kernel
-from vehicle.driver import DriverParams
-from vehicle.errors import TraceError
-from vehicle.parameters import VehicleParams
-from vehicle.physics import kernel_cell_table, kernel_driver, kernel_map, kernel_vehicle
-from vehicle.route import RouteProfile, as_profile_array, check_friction
+import evtorque.vehicle._kernel as _kernel
+from evtorque.vehicle.driver import DriverParams
+from evtorque.vehicle.errors import TraceError
+from evtorque.vehicle.parameters import VehicleParams
+from evtorque.vehicle.physics import kernel_cell_table, kernel_driver, kernel_map, kernel_vehicle
+from evtorque.vehicle.route import RouteProfile, as_profile_array, check_friction
 
 COLUMNS = (
     "t_s", "vx_mps", "pedal_pct", "brake_pct", "omega_radps", "torque_nm", "torque_demand_nm",

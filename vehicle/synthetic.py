@@ -10,8 +10,8 @@ import math
 
 import numpy as np
 
-from vehicle.constants import KMH_PER_MPS
-from vehicle.route import RouteProfile
+from evtorque.vehicle.constants import KMH_PER_MPS
+from evtorque.vehicle.route import RouteProfile
 
 # (share of the segments, cruise speeds km/h, peak acceleration m/s^2, stop probability)
 _ROAD_CLASSES = (

@@ -31,8 +31,8 @@ from concurrent.futures import CancelledError, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
-from pipeline.batch.jobs import LEDGER, init_local_worker, run_job
-from pipeline.errors import InputError
+from evtorque.pipeline.batch.jobs import LEDGER, init_local_worker, run_job
+from evtorque.pipeline.errors import InputError
 
 
 def default_workers() -> int:

@@ -39,9 +39,9 @@ import traceback
 import urllib.parse
 from pathlib import Path
 
-from pipeline.errors import InputError, SimulationError
-from ident.persist import replace_dir
-from pipeline.outputs import file_sha256
+from evtorque.pipeline.errors import InputError, SimulationError
+from evtorque.ident.persist import replace_dir
+from evtorque.pipeline.outputs import file_sha256
 
 _LOCAL_QUEUE = None  # set in local pool workers: (kind, job, ...) messages to the parent
 _CURRENT_JOB = ""  # the job a local pool worker runs (its log records name it)
@@ -55,7 +55,7 @@ _VOLATILE_KEYS = frozenset({"wall_s", "train_wall_s", "fit_wall_s", "sumo_wall_s
 # ---- hashes (parent and workers) -----------------------------------------------------------
 def dataset_file_hash(path: str | Path) -> str:
     """The content hash an evtorque Parquet file records, else the file's SHA-256."""
-    from pipeline.outputs import read_metadata
+    from evtorque.pipeline.outputs import read_metadata
 
     try:
         recorded = read_metadata(Path(path)).get("content_hash")
@@ -102,7 +102,7 @@ def init_local_worker(queue, log_level: int = logging.WARNING) -> None:
     global _LOCAL_QUEUE
     _LOCAL_QUEUE = queue
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # an idle worker ignores Ctrl-C; the parent ends it
-    from pipeline.console import LIBRARY_LOGGERS
+    from evtorque.pipeline.console import LIBRARY_LOGGERS
 
     handler = _QueueLogHandler()
     for name in LIBRARY_LOGGERS:
@@ -270,8 +270,8 @@ def _file_lock(path: Path):
 
 # ---- one function per kind: run into `dest`, return the library's summary -------------------
 def _generate(task: dict, dest: Path) -> dict:
-    from pipeline.jobs.generate import generate
-    from pipeline.scenario.model import build_scenario, resolve_scenario
+    from evtorque.pipeline.jobs.generate import generate
+    from evtorque.pipeline.scenario.model import build_scenario, resolve_scenario
 
     a, name = task["args"], task["name"]
     # jobs of one scenario build it once, one after the other (the build folder is shared)
@@ -296,7 +296,7 @@ def _generate(task: dict, dest: Path) -> dict:
 
 
 def _cycle(task: dict, dest: Path) -> dict:
-    from pipeline.jobs.generate import cycle
+    from evtorque.pipeline.jobs.generate import cycle
 
     a = task["args"]
     return cycle(a["cycle"], dest, vehicle=a["vehicle"], seed=a["seed"], regen=a["regen"], plots=a["plots"],
@@ -304,9 +304,9 @@ def _cycle(task: dict, dest: Path) -> dict:
 
 
 def _coverage(task: dict, dest: Path) -> dict:
-    from pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.coverage.analysis import coverage
 
-    from pipeline.outputs import relative_path, write_json
+    from evtorque.pipeline.outputs import relative_path, write_json
 
     a = task["args"]
     doc = coverage(task["inputs"]["datasets"], dest, vehicle=a["vehicle"], **a["options"])
@@ -319,7 +319,7 @@ def _coverage(task: dict, dest: Path) -> dict:
 
 
 def _train(task: dict, dest: Path) -> dict:
-    from pipeline.jobs.identify import train
+    from evtorque.pipeline.jobs.identify import train
 
     inputs = task["inputs"]
     return train(inputs["train"], inputs.get("val", []), dest, test_paths=inputs.get("test", []),
@@ -327,7 +327,7 @@ def _train(task: dict, dest: Path) -> dict:
 
 
 def _evaluate(task: dict, dest: Path) -> dict:
-    from pipeline.jobs.identify import evaluate
+    from evtorque.pipeline.jobs.identify import evaluate
 
     inputs = task["inputs"]
     return evaluate(inputs["model"][0], inputs["datasets"], dest, figures=task["args"]["figures"])
@@ -358,8 +358,8 @@ def dataset_relpath(source: str, seed: int, vehicle: str, regen: bool, entry: st
 
 def _publish(task: dict, src: Path, doc: dict) -> dict:
     """Rename the staged outputs into the batch folder; returns role -> {path, hash}."""
-    from pipeline.dataset.io import write_with_provenance
-    from pipeline.outputs import write_json
+    from evtorque.pipeline.dataset.io import write_with_provenance
+    from evtorque.pipeline.outputs import write_json
 
     out, kind, job_slug = Path(task["out"]), task["kind"], task["slug"]
     if not (Path(task["run_dir"]) / "active").is_file():

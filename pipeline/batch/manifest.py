@@ -15,9 +15,9 @@ import shutil
 from collections import Counter
 from pathlib import Path
 
-from pipeline.batch.jobs import PARTITIONS
-from pipeline.errors import InputError
-from pipeline.outputs import evtorque_version, write_json
+from evtorque.pipeline.batch.jobs import PARTITIONS
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.outputs import evtorque_version, write_json
 
 MANIFEST_FILE = "manifest.json"
 MANIFEST_FORMAT = "evtorque-batch-manifest"

@@ -49,14 +49,14 @@ import uuid
 from dataclasses import dataclass
 from pathlib import Path
 
-from pipeline.batch.executors import DaskExecutor, LocalExecutor, default_workers, outcome
-from pipeline.batch.jobs import MAX_STARTS, dataset_file_hash, ledger_starts, model_hash, worker_label
-from pipeline.batch.manifest import (BAD, CANCELLED, DONE, FAILED, MANIFEST_FILE, OK, SKIPPED, UP_TO_DATE,
+from evtorque.pipeline.batch.executors import DaskExecutor, LocalExecutor, default_workers, outcome
+from evtorque.pipeline.batch.jobs import MAX_STARTS, dataset_file_hash, ledger_starts, model_hash, worker_label
+from evtorque.pipeline.batch.manifest import (BAD, CANCELLED, DONE, FAILED, MANIFEST_FILE, OK, SKIPPED, UP_TO_DATE,
                                      exclusive, manifest_doc, now, previous_records, sha256_text, sweep,
                                      write_manifest)
-from pipeline.batch.spec import Batch, Job, load_batch
-from pipeline.errors import InputError
-from pipeline.outputs import check_output_dir, evtorque_version, file_sha256, relative_path
+from evtorque.pipeline.batch.spec import Batch, Job, load_batch
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.outputs import check_output_dir, evtorque_version, file_sha256, relative_path
 
 KEY_FORMAT = 3  # 2: hive partitions source, seed, vehicle, regen, job; 3: those as columns in the files
 _ROLE_OUTPUT = {"datasets": "dataset", "train": "dataset", "val": "dataset", "test": "dataset", "model": "model",
@@ -367,7 +367,7 @@ class _Run:
 
     def _scenario(self, scenario: str) -> tuple:
         if ("scenario", scenario) not in self._hashes:
-            from pipeline.scenario.model import sources_hash, resolve_scenario  # the build's own identity
+            from evtorque.pipeline.scenario.model import sources_hash, resolve_scenario  # the build's own identity
 
             sc = resolve_scenario(scenario)
             self._hashes[("scenario", scenario)] = (sources_hash(sc), str(sc.directory), sc.name)
@@ -375,8 +375,8 @@ class _Run:
 
     def _vehicle(self, vehicle: str) -> str:
         if ("vehicle", vehicle) not in self._hashes:
-            from pipeline.dataset.io import vehicle_metadata
-            from vehicle import load_vehicle_params
+            from evtorque.pipeline.dataset.io import vehicle_metadata
+            from evtorque.vehicle import load_vehicle_params
 
             self._hashes[("vehicle", vehicle)] = (sha256_text(vehicle_metadata(load_vehicle_params(vehicle))),)
         return self._hashes[("vehicle", vehicle)][0]

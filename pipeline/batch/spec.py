@@ -74,10 +74,10 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from pipeline.errors import InputError
-from pipeline.limits import BATCH_JOBS_MAX, SEED_MAX, check_duration
-from pipeline.outputs import slug
-from vehicle.parameters import DEFAULT_VEHICLE
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.limits import BATCH_JOBS_MAX, SEED_MAX, check_duration
+from evtorque.pipeline.outputs import slug
+from evtorque.vehicle.parameters import DEFAULT_VEHICLE
 
 KINDS = ("generate", "cycle", "coverage", "train", "evaluate")
 DATASET_KINDS = ("generate", "cycle")
@@ -318,7 +318,7 @@ def _is_int(value) -> bool:
 
 def _rounds(entry: dict, ctx: str) -> dict:
     """A generate entry's ``rounds`` and ``target_pct`` (gap filling in rounds), checked."""
-    from pipeline.jobs.generate import MAX_ROUNDS
+    from evtorque.pipeline.jobs.generate import MAX_ROUNDS
 
     if "rounds" not in entry and "target_pct" not in entry:
         return {}
@@ -397,7 +397,7 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
             common.update(_rounds(entry, ctx))
         else:
             items = _str_list(entry, "cycles", ctx)
-            from pipeline.cycles.csv_file import load_cycle_csv
+            from evtorque.pipeline.cycles.csv_file import load_cycle_csv
 
             common["csv"] = _table(entry, "csv", ctx, _keywords(load_cycle_csv))
             builtin = [c for c in items if not c.endswith(".csv")]
@@ -427,9 +427,9 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
                     yield Job(job_name, kind, name, index, params, args), refs
         return
     if kind == "coverage":
-        from pipeline.coverage.analysis import coverage
+        from evtorque.pipeline.coverage.analysis import coverage
 
-        from pipeline.coverage.analysis import check_coverage_options
+        from evtorque.pipeline.coverage.analysis import check_coverage_options
 
         options = _table(entry, "options", ctx, _keywords(coverage, drop={"vehicle", "overwrite"}))
         vehicle = entry.get("vehicle", default_vehicle or DEFAULT_VEHICLE)
@@ -444,8 +444,8 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
         args = {**params, "vehicle": _vehicle_arg(base, vehicle)}
         yield Job(name, kind, name, index, params, args), {"datasets": _str_list(entry, "data", ctx)}
     elif kind == "train":
-        from pipeline.jobs.identify import TRAIN_OPTIONS as allowed
-        from pipeline.jobs.identify import check_train_options
+        from evtorque.pipeline.jobs.identify import TRAIN_OPTIONS as allowed
+        from evtorque.pipeline.jobs.identify import check_train_options
 
         params = {"options": _table(entry, "options", ctx, allowed)}
         try:
@@ -468,7 +468,7 @@ def _expand(kind, name, index, entry, ctx, base: Path, default_vehicle):
 
 def _check_vehicle(base: Path, vehicle: str, ctx: str) -> None:
     """A job's vehicle loads (a name in vehicle/params or a TOML file relative to the batch file)."""
-    from vehicle.parameters import load_vehicle_params
+    from evtorque.vehicle.parameters import load_vehicle_params
 
     try:
         load_vehicle_params(_vehicle_arg(base, vehicle))
@@ -479,8 +479,8 @@ def _check_vehicle(base: Path, vehicle: str, ctx: str) -> None:
 def _check_source(kind: str, source: str, csv: dict | None, ctx: str) -> None:
     """A generate job's scenario (a built-in name or a scenario folder, its scenario.toml read and
     checked) or a cycle job's cycle (a built-in name, or a CSV file read with its csv options)."""
-    from pipeline.cycles import CYCLE_NAMES, load_cycle_csv
-    from pipeline.scenario.model import resolve_scenario
+    from evtorque.pipeline.cycles import CYCLE_NAMES, load_cycle_csv
+    from evtorque.pipeline.scenario.model import resolve_scenario
 
     try:
         if kind == "generate":
@@ -498,7 +498,7 @@ def _check_source(kind: str, source: str, csv: dict | None, ctx: str) -> None:
 def _surface(value, ctx: str, base: Path):
     """A generate job's surface: (as written, the argument of generate): a name or a number, or a
     surface file relative to the batch file (read and checked here)."""
-    from pipeline.scenario.surface import surface_option
+    from evtorque.pipeline.scenario.surface import surface_option
 
     if isinstance(value, str) and (value.endswith(".toml") or "/" in value):
         path = _local_path(base, value)
@@ -562,9 +562,9 @@ def _resolve_refs(job: Job, refs: dict, jobs: dict[str, Job], where: _Where, bas
 def _check_input(role: str, target: Path, ctx: str) -> None:
     """A file or folder a job reads by path is what the job takes: a dataset file, a coverage.json
     of evtorque coverage, a model folder of evtorque train."""
-    from pipeline.batch.jobs import model_hash
-    from pipeline.coverage.gapfill import load_coverage_doc
-    from pipeline.dataset.io import dataset_schema
+    from evtorque.pipeline.batch.jobs import model_hash
+    from evtorque.pipeline.coverage.gapfill import load_coverage_doc
+    from evtorque.pipeline.dataset.io import dataset_schema
 
     try:
         if role == "model":

@@ -25,16 +25,16 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.calibration.logs import MeasuredLog, read_measured_logs
-from pipeline.calibration.replay import metrics_csv, replay_logs
-from pipeline.errors import InputError
-from vehicle import (VehicleParams, load_vehicle_params, top_speed_mps, torque_envelope_nm, vehicle_params_dict,
+from evtorque.pipeline.calibration.logs import MeasuredLog, read_measured_logs
+from evtorque.pipeline.calibration.replay import metrics_csv, replay_logs
+from evtorque.pipeline.errors import InputError
+from evtorque.vehicle import (VehicleParams, load_vehicle_params, top_speed_mps, torque_envelope_nm, vehicle_params_dict,
                      vehicle_params_from_dict)
-from vehicle.calibration.losses import fit_losses
-from vehicle.calibration.pedal_map import fit_pedal_map
-from vehicle.calibration.road_load import fit_road_load
-from vehicle.constants import GRAVITY_MPS2
-from vehicle.parameters import vehicle_params_toml
+from evtorque.vehicle.calibration.losses import fit_losses
+from evtorque.vehicle.calibration.pedal_map import fit_pedal_map
+from evtorque.vehicle.calibration.road_load import fit_road_load
+from evtorque.vehicle.constants import GRAVITY_MPS2
+from evtorque.vehicle.parameters import vehicle_params_toml
 
 _log = logging.getLogger(__name__)
 
@@ -175,7 +175,7 @@ def calibrate(logs, vehicle, out_dir, *, holdout=(), overwrite: bool = False, co
         calibration.json: the fitted values with their uncertainty, the replay of every log
         (role ``fitted`` or ``held-out``) and pooled per role, the targets, the vehicle file.
     """
-    from pipeline.outputs import check_output_dir, relative_path, staged_output, write_json
+    from evtorque.pipeline.outputs import check_output_dir, relative_path, staged_output, write_json
 
     started = time.perf_counter()
     base = load_vehicle_params(vehicle)
@@ -222,7 +222,7 @@ def calibrate(logs, vehicle, out_dir, *, holdout=(), overwrite: bool = False, co
         for lg in fit_logs + held:
             result["logs"][lg.name]["path"] = relative_path(lg.path, out_dir)
         if figures:
-            from pipeline.calibration.figures import pedal_map_figure, replay_figure, road_load_figure
+            from evtorque.pipeline.calibration.figures import pedal_map_figure, replay_figure, road_load_figure
 
             doc["figures"].append(pedal_map_figure(_segments(fit_logs), car, stage / "pedal_map.png").name)
             doc["figures"].append(road_load_figure(road, stage / "road_load.png").name)
@@ -233,7 +233,7 @@ def calibrate(logs, vehicle, out_dir, *, holdout=(), overwrite: bool = False, co
         write_json(stage / "calibration.json", doc)
         (stage / "metrics.csv").write_text(metrics_csv(result))
         if figures:
-            from pipeline.report.calibration import calibration_page
+            from evtorque.pipeline.report.calibration import calibration_page
 
             (stage / "report.html").write_text(calibration_page(stage, Path(out_dir)), encoding="utf-8")
     return doc

@@ -9,7 +9,7 @@ import numpy as np
 
 def _figure(**kw):
     """A figure with its own Agg canvas: no pyplot, no global backend."""
-    from pipeline.figures import agg_figure
+    from evtorque.pipeline.figures import agg_figure
 
     return agg_figure(**kw)
 
@@ -17,7 +17,7 @@ def _figure(**kw):
 def pedal_map_figure(segments, vehicle, path: Path, speeds_kmh=(10, 30, 50, 80, 110)) -> Path:
     """Measured torque against the pedal in speed bands (medians of steady rows: pedal held
     within 1 % for a second) beside the calibrated map at the band's centre."""
-    from vehicle import pedal_torque_request_nm
+    from evtorque.vehicle import pedal_torque_request_nm
 
     import matplotlib
 

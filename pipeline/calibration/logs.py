@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.dataset.io import SEGMENT_COLUMN, dataset_paths, read_dataset
-from pipeline.errors import InputError
-from pipeline.logs.importer import is_log_name, log_name, log_paths, read_log
-from vehicle.calibration import LogSegment
+from evtorque.pipeline.dataset.io import SEGMENT_COLUMN, dataset_paths, read_dataset
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.logs.importer import is_log_name, log_name, log_paths, read_log
+from evtorque.vehicle.calibration import LogSegment
 
 _NEEDED = ["t_s", "vx_mps", "pedal_pct", "torque_nm"]
 _OPTIONAL = ["omega_radps", "grade_pct", "battery_power_w", "hvac_power_w", "brake_pct", SEGMENT_COLUMN]

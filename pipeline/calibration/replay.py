@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ident.metrics import fit_pct, pearson_r
-from pipeline.calibration.logs import MeasuredLog, read_measured_logs
-from vehicle import VehicleParams, replay_vcu
+from evtorque.ident.metrics import fit_pct, pearson_r
+from evtorque.pipeline.calibration.logs import MeasuredLog, read_measured_logs
+from evtorque.vehicle import VehicleParams, replay_vcu
 
 
 def replay_log(log: MeasuredLog, vehicle: VehicleParams) -> dict[str, np.ndarray]:
@@ -97,8 +97,8 @@ def metrics_csv(result: dict) -> str:
 
 def replay(vehicle, data, out_dir, *, overwrite: bool = False, plots: bool = True) -> dict:
     """`evtorque replay --vehicle FILE --data LOGS... --out DIR` -> metrics.json, metrics.csv."""
-    from pipeline.outputs import check_output_dir, relative_path, staged_output, write_json
-    from vehicle import load_vehicle_params
+    from evtorque.pipeline.outputs import check_output_dir, relative_path, staged_output, write_json
+    from evtorque.vehicle import load_vehicle_params
 
     car = vehicle if isinstance(vehicle, VehicleParams) else load_vehicle_params(str(vehicle))
     logs = read_measured_logs(data, car, what="--data")
@@ -113,7 +113,7 @@ def replay(vehicle, data, out_dir, *, overwrite: bool = False, plots: bool = Tru
         if doc["vehicle_file"]:
             doc["vehicle_file"] = relative_path(doc["vehicle_file"], out_dir)
         if plots:
-            from pipeline.calibration.figures import replay_figure
+            from evtorque.pipeline.calibration.figures import replay_figure
 
             worst = min(doc["logs"], key=lambda n: doc["logs"][n]["fit_pct"] if doc["logs"][n]["fit_pct"]
                         is not None else 1e9)

@@ -28,16 +28,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.coverage.grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts, bin_means, check_bin_width,
+from evtorque.pipeline.coverage.grid import (AXES, PROJECTIONS, CoverageGrid, bin_counts, bin_means, check_bin_width,
                                     label_components, make_grid, nearest_source, pedal_map_range,
                                     reachable_region)
-from pipeline.coverage.reach import KINDS, DriverReach, driver_reach, reach_summary, road_envelope
-from pipeline.dataset.io import dataset_paths as expand_dataset_paths
-from pipeline.dataset.io import read_dataset
-from pipeline.errors import InputError
-from pipeline.outputs import check_output_dir, relative_path, staged_output, write_json
-from vehicle.constants import GRAVITY_MPS2, KMH_PER_MPS
-from vehicle.parameters import DEFAULT_VEHICLE
+from evtorque.pipeline.coverage.reach import KINDS, DriverReach, driver_reach, reach_summary, road_envelope
+from evtorque.pipeline.dataset.io import dataset_paths as expand_dataset_paths
+from evtorque.pipeline.dataset.io import read_dataset
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.outputs import check_output_dir, relative_path, staged_output, write_json
+from evtorque.vehicle.constants import GRAVITY_MPS2, KMH_PER_MPS
+from evtorque.vehicle.parameters import DEFAULT_VEHICLE
 
 _COLUMNS = ["pedal_pct", "omega_radps", "torque_nm", "vx_mps"]
 # a measured log has no posted limit and, where its elevation channel is flat, no grade: NaN
@@ -154,12 +154,12 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
     with staged_output(out_dir, "coverage", overwrite=overwrite, inputs=inputs) as stage:
         names = []
         if figures:
-            from pipeline.coverage.plots import coverage_figures
+            from evtorque.pipeline.coverage.plots import coverage_figures
 
             names = coverage_figures(result, data, params, stage)
         summary["figures"] = names
         summary["wall_s"] = round(time.perf_counter() - t0, 3)
-        from pipeline.coverage.plots import coverage_markdown
+        from evtorque.pipeline.coverage.plots import coverage_markdown
 
         (stage / "coverage.md").write_text(coverage_markdown(summary))
         write_json(stage / "coverage.json", summary)
@@ -167,7 +167,7 @@ def coverage(dataset_paths, out_dir, *, vehicle=DEFAULT_VEHICLE, pedal_bin_pct: 
 
 
 def _vehicle_params(vehicle):
-    from vehicle.parameters import VehicleParams, load_vehicle_params
+    from evtorque.vehicle.parameters import VehicleParams, load_vehicle_params
 
     if isinstance(vehicle, VehicleParams):
         return vehicle
@@ -243,7 +243,7 @@ def analyse_coverage(data: list[CoverageData], vehicle, widths: tuple[float, flo
     reach = reach | (union & negative)
     # how a driver reaches each bin on the roads the data drove; the gaps are of the bins a
     # manoeuvre can reach, the others are listed apart (needs_another_road)
-    from vehicle import top_speed_mps
+    from evtorque.vehicle import top_speed_mps
 
     roads = road_envelope([d.grade_pct for d in data], [d.vx_mps for d in data],
                           [d.speed_limit_mps if d.speed_limit_mps is not None else np.full(len(d.values), np.nan)
@@ -302,7 +302,7 @@ def analyse_coverage(data: list[CoverageData], vehicle, widths: tuple[float, flo
 def coverage_by_surface(data: list[CoverageData], grid: CoverageGrid, reach: np.ndarray, min_dwell: int) -> list[dict]:
     """Per peak friction of the data (all datasets together): samples, visited reachable bins,
     coverage %, the torque reached and the share of the samples with traction control acting."""
-    from pipeline.scenario.surface import PEAK_FRICTION
+    from evtorque.pipeline.scenario.surface import PEAK_FRICTION
 
     names = {v: k for k, v in PEAK_FRICTION.items()}
     mus = [d.road_friction if d.road_friction is not None else np.ones(len(d.values)) for d in data]
@@ -506,7 +506,7 @@ def suggest_manoeuvre(bounds: dict, centroid: list[float], vehicle) -> dict:
     ``speed_kmh`` [lo, hi], ``steady_grade_pct`` (None if not steady), ``flat_accel_mps2`` and
     a plain-language ``suggestion``.
     """
-    from vehicle.physics import aero_drag_force_n, road_load_force_n, wheel_force_n
+    from evtorque.vehicle.physics import aero_drag_force_n, road_load_force_n, wheel_force_n
 
     r, i = vehicle.wheel_radius_m, vehicle.gear_ratio
     w_lo, w_hi = bounds["omega_radps"]

@@ -30,10 +30,10 @@ from collections import defaultdict
 from pathlib import Path
 
 
-from pipeline.errors import InputError, read_json_file
-from pipeline.limits import COVERAGE_BINS_MAX
-from pipeline.scenario.manoeuvres import Manoeuvre, ManoeuvrePlan
-from vehicle.constants import GRAVITY_MPS2
+from evtorque.pipeline.errors import InputError, read_json_file
+from evtorque.pipeline.limits import COVERAGE_BINS_MAX
+from evtorque.pipeline.scenario.manoeuvres import Manoeuvre, ManoeuvrePlan
+from evtorque.vehicle.constants import GRAVITY_MPS2
 
 MAX_EVENTS = 60
 CRAWL_MAX_MPS = 15.0 / 3.6        # stop-and-go in queues: below 15 km/h
@@ -156,8 +156,8 @@ def _level(value: float, step: float) -> int:
 
 def plan_manoeuvres(doc: dict, vehicle, *, seed: int, max_events: int = MAX_EVENTS) -> ManoeuvrePlan:
     """Manoeuvres for the unvisited drivable bins of a coverage document (largest groups first)."""
-    from vehicle import top_speed_mps
-    from vehicle.physics import road_load_force_n, torque_envelope_nm, wheel_force_n
+    from evtorque.vehicle import top_speed_mps
+    from evtorque.vehicle.physics import road_load_force_n, torque_envelope_nm, wheel_force_n
 
     rng = random.Random(seed * 104729 + 17)
     rows = doc["unvisited_drivable"]["rows"]

@@ -35,8 +35,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.errors import InputError
-from pipeline.limits import COVERAGE_BINS_MAX
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.limits import COVERAGE_BINS_MAX
 
 AXES = ("pedal_pct", "omega_radps", "torque_nm")
 AXIS_LABELS = {"pedal_pct": "S_D (%)", "omega_radps": "ω (rad/s)", "torque_nm": "M_e (Nm)"}
@@ -159,7 +159,7 @@ def pedal_map_range(grid: CoverageGrid, vehicle, *, n_sub: int = 8):
     t_min, t_max : arrays of shape (n_pedal_bins, n_omega_bins), Nm
     inside : bool array of that shape, the bin overlaps the physical domain
     """
-    from vehicle.physics import pedal_torque_request_nm
+    from evtorque.vehicle.physics import pedal_torque_request_nm
 
     p_pts, p_ok = _sub_points(grid.edges[0], 0.0, 100.0, n_sub)
     w_pts, w_ok = _sub_points(grid.edges[1], 0.0, vehicle.motor_speed_max_radps, n_sub)

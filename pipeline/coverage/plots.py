@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.coverage.grid import AXES, AXIS_LABELS, PROJECTIONS
+from evtorque.pipeline.coverage.grid import AXES, AXIS_LABELS, PROJECTIONS
 
 _MAX_SCATTER = 30000  # points per dataset in the scatter plots (evenly thinned, deterministic)
 
@@ -25,9 +25,9 @@ def _thin(n: int) -> np.ndarray:
 
 def coverage_figures(result, data, vehicle, out_dir: Path) -> list[str]:
     """Write the coverage figures into ``out_dir``; returns their file names."""
-    from pipeline.figures import agg_figure
+    from evtorque.pipeline.figures import agg_figure
 
-    from vehicle.physics import pedal_torque_request_nm, torque_envelope_nm
+    from evtorque.vehicle.physics import pedal_torque_request_nm, torque_envelope_nm
 
     grid = result.grid
     names = []
@@ -193,7 +193,7 @@ def coverage_markdown(summary: dict, *, max_gaps: int = 8) -> str:
 
 def coverage_rounds_figure(history: list[dict], path: Path, *, target_pct: float | None = None) -> Path:
     """Coverage against gap-filling round: drivable bins, all reachable 3-D bins, (S_D, ω) cells."""
-    from pipeline.figures import agg_figure
+    from evtorque.pipeline.figures import agg_figure
 
     rounds = [e["round"] for e in history]
     fig = agg_figure(figsize=(6.5, 4.0))

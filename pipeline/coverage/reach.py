@@ -41,8 +41,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.coverage.grid import CoverageGrid
-from pipeline.scenario.model import EgoStyle
+from evtorque.pipeline.coverage.grid import CoverageGrid
+from evtorque.pipeline.scenario.model import EgoStyle
 
 KINDS = ("steady", "accelerate", "decelerate", "needs_road")
 KIND_CODE = {k: i for i, k in enumerate(KINDS)}
@@ -141,7 +141,7 @@ def driver_reach(grid: CoverageGrid, reach: np.ndarray, t_min: np.ndarray, t_max
     top_speed_mps : the car's top speed (its limiter): bins above it need a descent
     min_dwell_samples, sample_time_s : the dwell that makes a bin visited
     """
-    from vehicle.physics import road_load_force_n, wheel_force_n
+    from evtorque.vehicle.physics import road_load_force_n, wheel_force_n
 
     a_hold = hold_acceleration_mps2(grid, vehicle, min_dwell_samples=min_dwell_samples, sample_time_s=sample_time_s)
     r_over_i = vehicle.wheel_radius_m / vehicle.gear_ratio

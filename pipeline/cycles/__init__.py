@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pipeline.cycles.artemis import artemis_cycle
-from pipeline.cycles.base import CYCLE_NAMES, CycleTrace
-from pipeline.cycles.csv_file import load_cycle_csv
-from pipeline.errors import InputError
+from evtorque.pipeline.cycles.artemis import artemis_cycle
+from evtorque.pipeline.cycles.base import CYCLE_NAMES, CycleTrace
+from evtorque.pipeline.cycles.csv_file import load_cycle_csv
+from evtorque.pipeline.errors import InputError
 
 __all__ = ["CYCLE_NAMES", "CycleTrace", "artemis_cycle", "load_cycle_csv", "resolve_cycle"]
 

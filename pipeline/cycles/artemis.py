@@ -41,9 +41,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.cycles.base import CYCLE_NAMES, CycleTrace, check_sample_time
-from vehicle.constants import MPS_PER_KMH
-from pipeline.errors import InputError
+from evtorque.pipeline.cycles.base import CYCLE_NAMES, CycleTrace, check_sample_time
+from evtorque.vehicle.constants import MPS_PER_KMH
+from evtorque.pipeline.errors import InputError
 
 ARTEMIS_SOURCE = (
     'André M. (2004), "The ARTEMIS European driving cycles for measuring car pollutant '

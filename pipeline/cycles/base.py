@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 CYCLE_NAMES = ("artemis-urban", "artemis-rural", "artemis-motorway130", "artemis-motorway150")
 

@@ -9,10 +9,10 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.cycles.base import GRADE_MAX_PCT, SPEED_MAX_KMH, CycleTrace, check_sample_time
-from pipeline.errors import InputError, check_input_file
-from pipeline.limits import DURATION_MAX_S
-from vehicle.constants import MPS_PER_KMH, MPS_PER_MPH
+from evtorque.pipeline.cycles.base import GRADE_MAX_PCT, SPEED_MAX_KMH, CycleTrace, check_sample_time
+from evtorque.pipeline.errors import InputError, check_input_file
+from evtorque.pipeline.limits import DURATION_MAX_S
+from evtorque.vehicle.constants import MPS_PER_KMH, MPS_PER_MPH
 
 # --------------------------------------------------------------------------------------------
 # CSV import
@@ -219,7 +219,7 @@ def load_cycle_csv(path, *, time_column: str | None = None, speed_column: str | 
         values[:, 2] = grade = 100.0 * np.tan(np.clip(angle, -1.5, 1.5))
 
     _check_values(path, [header[i] for i in columns], line_nos, values, t_s, speed, speed_unit)
-    from pipeline.timegrid import check_cycle_time
+    from evtorque.pipeline.timegrid import check_cycle_time
 
     time_kind = check_cycle_time(t_s, f"{path}: column {header[i_time]!r}")
 
@@ -266,7 +266,7 @@ def _timestamps(path: Path, header: str, cells: list[str]):
     """Seconds from the first row if the time column holds timestamps (ISO 8601), else None."""
     if not cells or not any(c and not _is_number(c) for c in cells[:5]):
         return None
-    from pipeline.timegrid import seconds_from_cells
+    from evtorque.pipeline.timegrid import seconds_from_cells
 
     unit = _split_header(header)[1]
     if unit is not None and unit in _TIME_UNITS:

@@ -45,8 +45,8 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
-from pipeline.errors import SimulationError
-from pipeline.scenario.grades import grade_limit_pct
+from evtorque.pipeline.errors import SimulationError
+from evtorque.pipeline.scenario.grades import grade_limit_pct
 
 GRAVITY_MPS2 = 9.80665
 
@@ -79,7 +79,7 @@ def _battery_figures(df: pd.DataFrame, vehicle, dt: float, limits: PhysicsLimits
                "terminal_voltage_min_v": None}
     if vehicle is None:
         return figures, k_empty
-    from vehicle import battery_state, torque_envelope_nm
+    from evtorque.vehicle import battery_state, torque_envelope_nm
 
     omega = df["omega_radps"].to_numpy(dtype=float)
     torque = df["torque_nm"].to_numpy(dtype=float)

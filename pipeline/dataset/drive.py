@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from pipeline.dataset.schema import DATASET_COLUMNS, ROAD_CLASS_CATEGORIES
+from evtorque.pipeline.dataset.schema import DATASET_COLUMNS, ROAD_CLASS_CATEGORIES
 
 
 def _lookup_by_distance(trace: pd.DataFrame, distance_m: np.ndarray, column: str) -> np.ndarray:
@@ -37,7 +37,7 @@ class TraceDrive:
 
     def __init__(self, vehicle, *, sample_time_s: float, regen: bool = False, initial_soc_pct: float = 90.0,
                  ready=None):
-        from vehicle import DriveStream
+        from evtorque.vehicle import DriveStream
 
         self._stream = DriveStream(sample_time_s, vehicle=vehicle, regen=regen, initial_soc_pct=initial_soc_pct)
         self._ready = ready
@@ -84,7 +84,7 @@ def dataset_from_trace(trace: pd.DataFrame, vehicle, *, regen: bool = False) -> 
 
 def dataset_from_cycle(cycle, vehicle, *, regen: bool = False) -> pd.DataFrame:
     """Drive the BEV on a drive cycle: flat road unless the cycle carries a grade."""
-    from vehicle import RouteProfile, simulate_drive
+    from evtorque.vehicle import RouteProfile, simulate_drive
 
     route = None
     if cycle.grade_pct is not None:

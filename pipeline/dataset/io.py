@@ -22,10 +22,10 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from pipeline.dataset.schema import DATASET_COLUMNS, PROVENANCE_COLUMNS, field_metadata
-from pipeline.errors import InputError, check_input_file
-from pipeline.integrity import COLUMN_HASHES_KEY, check_table
-from pipeline.outputs import decode_metadata, write_table
+from evtorque.pipeline.dataset.schema import DATASET_COLUMNS, PROVENANCE_COLUMNS, field_metadata
+from evtorque.pipeline.errors import InputError, check_input_file
+from evtorque.pipeline.integrity import COLUMN_HASHES_KEY, check_table
+from evtorque.pipeline.outputs import decode_metadata, write_table
 
 
 @dataclass(frozen=True)
@@ -288,6 +288,6 @@ def _natural(text) -> list:
 
 
 def vehicle_metadata(vehicle) -> str:
-    from vehicle import vehicle_params_dict
+    from evtorque.vehicle import vehicle_params_dict
 
     return json.dumps(vehicle_params_dict(vehicle), sort_keys=True)

@@ -16,23 +16,23 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.cycles.base import CYCLE_NAMES
-from pipeline.dataset.checks import enforce, physics_check
-from pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
-from pipeline.dataset.io import SEGMENT_COLUMN, write_dataset
-from pipeline.errors import InputError
-from pipeline.limits import check_duration, check_seed
-from pipeline.outputs import check_output_dir, relative_path, staged_output, write_json, write_table
-from pipeline.scenario.model import build_scenario, resolve_scenario
-from pipeline.sumo.replay import LAP_FOLDER, write_lap_files
-from pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
-from vehicle.parameters import DEFAULT_VEHICLE
+from evtorque.pipeline.cycles.base import CYCLE_NAMES
+from evtorque.pipeline.dataset.checks import enforce, physics_check
+from evtorque.pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
+from evtorque.pipeline.dataset.io import SEGMENT_COLUMN, write_dataset
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.limits import check_duration, check_seed
+from evtorque.pipeline.outputs import check_output_dir, relative_path, staged_output, write_json, write_table
+from evtorque.pipeline.scenario.model import build_scenario, resolve_scenario
+from evtorque.pipeline.sumo.replay import LAP_FOLDER, write_lap_files
+from evtorque.pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
+from evtorque.vehicle.parameters import DEFAULT_VEHICLE
 
 _log = logging.getLogger(__name__)
 
 
 def _vehicle(name_or_path):
-    from vehicle import load_vehicle_params
+    from evtorque.vehicle import load_vehicle_params
 
     return load_vehicle_params(DEFAULT_VEHICLE if name_or_path is None else name_or_path)
 
@@ -68,8 +68,8 @@ def _vehicle_keys(vehicle, params, out_dir) -> dict:
 
 def _realism(df) -> dict | None:
     """The RDE and human-likeness figures of the BEV's own speed (None below the minimum of data)."""
-    from pipeline.realism import realism_figures
-    from pipeline.realism.files import MIN_DURATION_S
+    from evtorque.pipeline.realism import realism_figures
+    from evtorque.pipeline.realism.files import MIN_DURATION_S
 
     t = df["t_s"].to_numpy(dtype=float)
     if len(t) < 2 or t[-1] - t[0] < MIN_DURATION_S:
@@ -83,7 +83,7 @@ def _realism(df) -> dict | None:
 
 def _warm_vehicle(params) -> None:
     """Load the compiled BEV kernel (numba cache) on a short trace."""
-    from vehicle import DriveStream
+    from evtorque.vehicle import DriveStream
 
     stream = DriveStream(0.1, vehicle=params)
     stream.extend(np.linspace(0.0, 2.0, 20), np.linspace(0.0, 2.0, 20), np.zeros(20), np.zeros(20))
@@ -94,7 +94,7 @@ def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=N
                         overwrite: bool = False, surface=None) -> tuple[int, float | None, list[Path]]:
     """The cheap checks of `generate` (seed, duration, the surface option, output folder), before
     anything is built: (seed, duration_s, the input paths the output folder may not hold)."""
-    from pipeline.scenario.surface import surface_option
+    from evtorque.pipeline.scenario.surface import surface_option
 
     surface_file = surface if isinstance(surface, (str, Path)) and Path(surface).is_file() else None
     inputs = _input_paths(fill_gaps, scenario, vehicle, surface_file)
@@ -143,7 +143,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
     params = _vehicle(vehicle)
     plan = None
     if fill_gaps is not None:
-        from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
+        from evtorque.pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
 
         plan = plan_manoeuvres(load_coverage_doc(fill_gaps, vehicle_name=params.name), params, seed=seed)
     built = build_scenario(resolve_scenario(scenario))
@@ -169,10 +169,10 @@ FILLED_LAP_SOC_PCT = 100.0
 def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source, out_dir,
                accept_infeasible: bool = False, surface=None) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
-    from pipeline.scenario.manoeuvres import scenario_plan
-    from pipeline.scenario.surface import surface_option
-    from pipeline.sumo.surface import lap_surface
-    from vehicle import top_speed_mps
+    from evtorque.pipeline.scenario.manoeuvres import scenario_plan
+    from evtorque.pipeline.scenario.surface import surface_option
+    from evtorque.pipeline.sumo.surface import lap_surface
+    from evtorque.vehicle import top_speed_mps
 
     if plan is None:  # baked in by scenario new --fill-gaps (reported like a given plan)
         plan = scenario_plan(built.scenario)
@@ -227,7 +227,7 @@ def _write_lap(stage: Path, lap: dict, *, plots: bool) -> dict:
     summary["sumo_files"] = write_lap_files(stage / LAP_FOLDER, lap["built"], lap["seed"], lap["trace"], lap["stats"],
                                             surface=lap["stats"].get("surface"))
     if plots:
-        from pipeline.report.figures import dataset_figures
+        from evtorque.pipeline.report.figures import dataset_figures
 
         summary["figures"] = dataset_figures(lap["df"], stage, title=lap["title"])
     return summary
@@ -341,8 +341,8 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     around its manoeuvres (`manoeuvre_segments`), one segmented dataset, the training data the
     rounds add to the lap. Logs a line per round.
     """
-    from pipeline.coverage.analysis import coverage
-    from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
+    from evtorque.pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
 
     wall0 = time.perf_counter()
     if isinstance(rounds, bool) or not isinstance(rounds, int) or not 1 <= rounds <= MAX_ROUNDS:
@@ -356,7 +356,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
             raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %")
     seed, duration_s = check_seed(seed), check_duration(duration_s)
     if surface is not None:
-        from pipeline.scenario.surface import surface_option
+        from evtorque.pipeline.scenario.surface import surface_option
 
         surface_option(surface)
     inputs = _input_paths(fill_gaps, scenario, vehicle)
@@ -413,7 +413,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                          dataset=f"round_{r}/dataset.parquet",
                          segments=f"round_{r}/{SEGMENTS_FILE}" if segments is not None else None)
             history.append(entry)
-        from pipeline.coverage.plots import coverage_rounds_figure
+        from evtorque.pipeline.coverage.plots import coverage_rounds_figure
 
         figure = coverage_rounds_figure(history, stage / "coverage_rounds.png", target_pct=target_pct)
         segments_hash = None
@@ -446,7 +446,7 @@ def _dataset_path(path: str, coverage_json: Path) -> Path:
 
 def _base_lap_s(paths, scenario_name: str, seed: int) -> float | None:
     """Duration of the datasets' own lap of this scenario and seed (the lap without manoeuvres)."""
-    from pipeline.outputs import read_metadata
+    from evtorque.pipeline.outputs import read_metadata
 
     for p in paths:
         meta = read_metadata(p)
@@ -475,7 +475,7 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
     Checked against physics and written as `generate` is (accept_infeasible, overwrite). `seed`
     (default 0) is the Artemis-style generator's; a CSV cycle refuses one (it would change nothing).
     """
-    from pipeline.cycles import resolve_cycle
+    from evtorque.pipeline.cycles import resolve_cycle
 
     wall0 = time.perf_counter()
     if seed is not None:
@@ -495,7 +495,7 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
         place=lambda k: f"{bev_m[min(k, len(bev_m) - 1)] / 1000:.2f} km into the cycle", vehicle=params),
         accept_infeasible=accept_infeasible, what=f"cycle {trace.name}")
     summary["realism"] = _realism(df)
-    from pipeline.scenario.surface import DRY_PLAN
+    from evtorque.pipeline.scenario.surface import DRY_PLAN
 
     summary["surface"] = surface_summary(df, None, dataclasses.replace(DRY_PLAN, source="cycle"))
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
@@ -507,7 +507,7 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
             "cycle": json.dumps(trace.metadata, sort_keys=True, default=str), "scenario": "null",
             "regen": str(bool(regen))}, params)
         if plots:
-            from pipeline.report.figures import dataset_figures
+            from evtorque.pipeline.report.figures import dataset_figures
 
             summary["figures"] = dataset_figures(df, stage, title=trace.name)
         summary["wall_s"] = round(time.perf_counter() - wall0, 3)

@@ -19,21 +19,21 @@ from typing import Sequence
 
 import numpy as np
 
-import ident.plots as plots
-from ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
-from ident.derived import (FRICTION, FULL_PEDAL, SOURCES, SPEED, TYRE_LIMIT, FullPedalMoment, TorqueEnvelope,
+import evtorque.ident.plots as plots
+from evtorque.ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
+from evtorque.ident.derived import (FRICTION, FULL_PEDAL, SOURCES, SPEED, TYRE_LIMIT, FullPedalMoment, TorqueEnvelope,
                            TyreLimit)
-from ident.errors import IdentError
-from ident.export import export_c, export_json
-from ident.fmu import export_fmu
-from ident.metrics import evaluate_model
-from ident.models import MIN_ROWS_PER_PARAM, ArxModel, NarxModel
-from ident.persist import MODEL_FILE, load_model, save_model
-from ident.threads import blas_threads
-from pipeline.dataset.io import SEGMENT_COLUMN, dataset_paths, distinct_names, read_dataset
-from pipeline.dataset.schema import DATASET_COLUMNS, MOMENT_COLUMNS
-from pipeline.errors import InputError, read_json_file
-from pipeline.outputs import check_output_dir, relative_path, slug, staged_output, write_json
+from evtorque.ident.errors import IdentError
+from evtorque.ident.export import export_c, export_json
+from evtorque.ident.fmu import export_fmu
+from evtorque.ident.metrics import evaluate_model
+from evtorque.ident.models import MIN_ROWS_PER_PARAM, ArxModel, NarxModel
+from evtorque.ident.persist import MODEL_FILE, load_model, save_model
+from evtorque.ident.threads import blas_threads
+from evtorque.pipeline.dataset.io import SEGMENT_COLUMN, dataset_paths, distinct_names, read_dataset
+from evtorque.pipeline.dataset.schema import DATASET_COLUMNS, MOMENT_COLUMNS
+from evtorque.pipeline.errors import InputError, read_json_file
+from evtorque.pipeline.outputs import check_output_dir, relative_path, slug, staged_output, write_json
 
 MODEL_KEYS = {"arx": "linear", "narx": "narx"}
 FORMATS = ("c", "json", "fmu")
@@ -810,7 +810,7 @@ def _written_by_export(path: Path) -> bool:
 def _check_export_target(out_path, fmt: str, overwrite: bool) -> None:
     """The export's files may be written: --out names a file (not a folder) in a writable folder,
     and what is there already came from an earlier export (or `overwrite`)."""
-    from pipeline.outputs import check_not_builtin, check_writable
+    from evtorque.pipeline.outputs import check_not_builtin, check_writable
 
     text = os.fspath(out_path) if isinstance(out_path, (str, os.PathLike)) else ""
     if not text.strip():

@@ -14,11 +14,11 @@ import logging
 import time
 from pathlib import Path
 
-from pipeline.cycles import CYCLE_NAMES
-from pipeline.errors import InputError
-from pipeline.jobs.generate import cycle, generate
-from pipeline.outputs import replacing_output, write_json
-from pipeline.scenario.model import DEFAULT_SCENARIO
+from evtorque.pipeline.cycles import CYCLE_NAMES
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.generate import cycle, generate
+from evtorque.pipeline.outputs import replacing_output, write_json
+from evtorque.pipeline.scenario.model import DEFAULT_SCENARIO
 
 _log = logging.getLogger(__name__)
 
@@ -48,7 +48,7 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     `out_dir` is new, empty or an earlier run (replaced as a whole; on failure it is put back);
     any other folder only with `overwrite` (`pipeline.outputs.replacing_output`).
     """
-    from pipeline.jobs.generate import MAX_ROUNDS
+    from evtorque.pipeline.jobs.generate import MAX_ROUNDS
 
     if isinstance(fill_rounds, bool) or not isinstance(fill_rounds, int) or not 0 <= fill_rounds <= MAX_ROUNDS:
         raise InputError(f"fill_rounds: got {fill_rounds!r}; expected a whole number of rounds, 0..{MAX_ROUNDS}")
@@ -62,8 +62,8 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
 
 def _split_logs(out: Path, vehicle, logs, holdout_logs) -> tuple[list[Path], list[Path]]:
     """(training logs, held-out logs) as dataset files; logger exports are imported into logs/."""
-    from pipeline.dataset.io import dataset_paths
-    from pipeline.logs.importer import import_logs, is_log_name
+    from evtorque.pipeline.dataset.io import dataset_paths
+    from evtorque.pipeline.logs.importer import import_logs, is_log_name
 
     exports = [item for item in logs if is_log_name(Path(item).name)]
     datasets = [item for item in logs if item not in exports]
@@ -120,7 +120,7 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         say(f"cycle {name}")
         cycle_summaries[name] = cycle(name, out / "cycles" / name, plots=name == "artemis-motorway130", **car)
     say("coverage: lap against the motorway cycle")
-    from pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.coverage.analysis import coverage
 
     reference = {"vehicle": vehicle}
     compare = [out / "lap" / "dataset.parquet"] + [out / "cycles" / n / "dataset.parquet" for n in cycles
@@ -133,7 +133,7 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         say(f"coverage of {len(log_train)} logs against the car ({len(log_test)} held out)")
         coverage(log_train, out / "coverage_logs", **reference)
     if fill_rounds:
-        from pipeline.jobs.generate import generate_rounds
+        from evtorque.pipeline.jobs.generate import generate_rounds
 
         if log_train:
             say(f"gap filling: up to {fill_rounds} rounds of manoeuvres for what the logs missed")
@@ -150,7 +150,7 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
                              + [out / "gapfill" / e["dataset"] for e in fill["rounds"][1:]], out / "coverage_train",
                              **reference)
     say("identification: linear ARX and NARX")
-    from pipeline.jobs.identify import train
+    from evtorque.pipeline.jobs.identify import train
 
     # motorway150 runs into the top-speed limiter, which the lap reaches only briefly: it tests
     # extrapolation and is reported, but does not choose the weights (it picked worse ones)
@@ -160,8 +160,8 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         val, test = test, []
     metrics = train(train_paths, val, out / "model", test_paths=test + list(log_test), **(train_options or {}))
     say("FMU: the NARX as an FMI 2.0 co-simulation unit")
-    from ident.fmu import find_compiler
-    from pipeline.jobs.identify import FMU_FILE, export
+    from evtorque.ident.fmu import find_compiler
+    from evtorque.pipeline.jobs.identify import FMU_FILE, export
 
     # without a C compiler the unit still carries its sources (and run.json says so)
     fmu = export(out / "model", "fmu", out / "model" / FMU_FILE, source_only=find_compiler() is None)
@@ -192,7 +192,7 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
     }
     write_json(out / "run.json", summary)
     say("report")
-    from pipeline.report.html import build_report
+    from evtorque.pipeline.report.html import build_report
 
     build_report(out)  # after run.json: the page links every file of the run, this one too
     return summary

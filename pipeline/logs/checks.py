@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.timegrid import median_step_s, time_breaks
+from evtorque.pipeline.timegrid import median_step_s, time_breaks
 
 SPEED_MIN_MPS = -0.5 / 3.6
 SPEED_TOP_FACTOR = 1.15

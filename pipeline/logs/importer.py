@@ -28,12 +28,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.errors import InputError
-from pipeline.logs.checks import CheckResult, check_log
-from pipeline.logs.profile import grade_from_elevation
-from pipeline.logs.signals import SignalSet, choose_signals
-from pipeline.logs.table import read_log_table
-from pipeline.timegrid import GRID_TOLERANCE
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.logs.checks import CheckResult, check_log
+from evtorque.pipeline.logs.profile import grade_from_elevation
+from evtorque.pipeline.logs.signals import SignalSet, choose_signals
+from evtorque.pipeline.logs.table import read_log_table
+from evtorque.pipeline.timegrid import GRID_TOLERANCE
 
 _log = logging.getLogger(__name__)
 
@@ -105,7 +105,7 @@ def read_log(path, vehicle, *, columns=None, units=None) -> tuple[pd.DataFrame, 
     sig = choose_signals(table, columns=columns, units=units)
     t = sig["time"]
     v = sig["speed"]
-    from vehicle import top_speed_mps
+    from evtorque.vehicle import top_speed_mps
 
     top = min(top_speed_mps(vehicle), vehicle.vcu_speed_limiter_mps)
     checks = check_log(t, v, sig["pedal"], sig["torque"], top_speed_mps=top,
@@ -249,7 +249,7 @@ def _battery_power(sig: SignalSet):
 
 def _grade_check(t, v, accel, grade_pct, keep) -> dict:
     """The elevation's grade against the accelerometer's (a_x - dv/dt = g sin(theta)), 5 s means."""
-    from vehicle.constants import GRAVITY_MPS2
+    from evtorque.vehicle.constants import GRAVITY_MPS2
 
     dt = float(np.median(np.diff(t)))
     n = max(int(round(5.0 / dt)), 1)
@@ -291,10 +291,10 @@ def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite:
         logs.json: ``vehicle``, ``logs`` (one report each: rows kept, segments, cuts with time,
         signal and reason, column mapping, derived columns, elevation status), totals.
     """
-    from pipeline.dataset.io import vehicle_metadata
-    from pipeline.dataset.schema import field_metadata
-    from pipeline.outputs import check_output_dir, file_sha256, relative_path, staged_output, write_json, write_table
-    from vehicle import VehicleParams, load_vehicle_params
+    from evtorque.pipeline.dataset.io import vehicle_metadata
+    from evtorque.pipeline.dataset.schema import field_metadata
+    from evtorque.pipeline.outputs import check_output_dir, file_sha256, relative_path, staged_output, write_json, write_table
+    from evtorque.vehicle import VehicleParams, load_vehicle_params
 
     started = time.perf_counter()
     car = vehicle if isinstance(vehicle, VehicleParams) else load_vehicle_params(vehicle)
@@ -309,7 +309,7 @@ def import_logs(items, vehicle, out_dir, *, columns=None, units=None, overwrite:
         done.append((path, frame, report))
         _log.info("%s: %.1f %% kept, %d segments, %d cuts", name, report['kept_share_pct'], report['segments'],
                   len(report['cuts']))
-    from pipeline.outputs import slug
+    from evtorque.pipeline.outputs import slug
 
     with staged_output(out_dir, "logs", overwrite=overwrite, inputs=paths) as stage:
         logs = []

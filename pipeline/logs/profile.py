@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.scenario.osm.elevation import LAMBDA_M4, ROBUST_ROUNDS, ROBUST_SCALE_MIN_M, TENSION_M2, TUKEY_C
+from evtorque.pipeline.scenario.osm.elevation import LAMBDA_M4, ROBUST_ROUNDS, ROBUST_SCALE_MIN_M, TENSION_M2, TUKEY_C
 
 GRID_STEP_M = 10.0
 

@@ -19,10 +19,10 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from pipeline.errors import InputError
-from pipeline.logs.table import LogTable
-from pipeline.timegrid import TIME_UNITS_S, seconds_from_cells
-from vehicle.constants import GRAVITY_MPS2, MPS_PER_KMH, MPS_PER_MPH, RADPS_PER_RPM
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.logs.table import LogTable
+from evtorque.pipeline.timegrid import TIME_UNITS_S, seconds_from_cells
+from evtorque.vehicle.constants import GRAVITY_MPS2, MPS_PER_KMH, MPS_PER_MPH, RADPS_PER_RPM
 
 
 @dataclass(frozen=True)

@@ -15,15 +15,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.realism.grid import (
+from evtorque.pipeline.realism.grid import (
     acceleration_mps2,
     check_trace,
     resample_1hz,
     speed_bin_masks,
 )
-from pipeline.realism.human import human_figures
-from pipeline.realism.pedal import pedal_figures
-from pipeline.realism.rde import dynamics_figures, trip_figures
+from evtorque.pipeline.realism.human import human_figures
+from evtorque.pipeline.realism.pedal import pedal_figures
+from evtorque.pipeline.realism.rde import dynamics_figures, trip_figures
 
 __all__ = ["realism_figures"]
 

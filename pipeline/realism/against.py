@@ -24,9 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.realism.grid import BINS, KMH_PER_MPS, acceleration_mps2, json_number, resample_1hz, speed_bin_masks
-from pipeline.realism.human import MOVING_MIN_MPS
-from pipeline.realism.rde import N_POS_MIN
+from evtorque.pipeline.realism.grid import BINS, KMH_PER_MPS, acceleration_mps2, json_number, resample_1hz, speed_bin_masks
+from evtorque.pipeline.realism.human import MOVING_MIN_MPS
+from evtorque.pipeline.realism.rde import N_POS_MIN
 
 # (block, key, label, unit, median target): the figures judged against the logs; the median
 # target (the lap within the logs' inter-quartile range) is asked where issue 26 asks it

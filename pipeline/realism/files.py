@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.errors import InputError, check_input_file
-from pipeline.realism import realism_figures
+from evtorque.pipeline.errors import InputError, check_input_file
+from evtorque.pipeline.realism import realism_figures
 
 MIN_DURATION_S = 60.0
 # speed, elevation and limit columns of the two Parquet kinds (time is t_s in both)
@@ -127,7 +127,7 @@ def realism_job(paths, out_dir=None, *, against=None, overwrite: bool = False) -
         raise InputError("paths: no files given; " + _EXPECTED)
     log_paths = []
     if against is not None:
-        from pipeline.dataset.io import dataset_paths
+        from evtorque.pipeline.dataset.io import dataset_paths
 
         log_paths = dataset_paths(against, what="logs of --against (datasets of evtorque log import)")
         both = sorted({p.resolve() for p in paths} & {p.resolve() for p in log_paths})
@@ -135,7 +135,7 @@ def realism_job(paths, out_dir=None, *, against=None, overwrite: bool = False) -
             raise InputError(f"{both[0]}: given both as a FILE and as a log of --against; expected the logs "
                              "apart from the files they judge")
     if out_dir is not None:
-        from pipeline.outputs import check_output_dir
+        from evtorque.pipeline.outputs import check_output_dir
 
         check_output_dir(out_dir, "realism", overwrite=overwrite, inputs=paths + log_paths)
     traces = _unique_names([read_speed_trace(p) for p in paths])
@@ -148,8 +148,8 @@ def realism_job(paths, out_dir=None, *, against=None, overwrite: bool = False) -
     if logs:
         result["against"] = _against(traces, logs, result["realism"])
     if out_dir is not None:
-        from pipeline.outputs import relative_path, staged_output, write_json
-        from pipeline.realism.plots import against_figure, safd_figure
+        from evtorque.pipeline.outputs import relative_path, staged_output, write_json
+        from evtorque.pipeline.realism.plots import against_figure, safd_figure
 
         for item in result["files"] + result.get("against", {}).get("logs", []):
             item["path"] = relative_path(item["path"], out_dir)  # where the files are, relative to realism.json
@@ -163,7 +163,7 @@ def realism_job(paths, out_dir=None, *, against=None, overwrite: bool = False) -
 
 
 def _against(traces, logs, realism) -> dict:
-    from pipeline.realism.against import MovingSeconds, judge, log_spread, noise_floor, safd_distance, summarise_judgement
+    from evtorque.pipeline.realism.against import MovingSeconds, judge, log_spread, noise_floor, safd_distance, summarise_judgement
 
     log_figures = {log.name: log.figures() for log in logs}
     spread = log_spread(log_figures)
@@ -185,7 +185,7 @@ def _against(traces, logs, realism) -> dict:
 # ---- readers --------------------------------------------------------------------------------
 def _load_cycle_csv(path: Path):
     # the one place that names the CSV reader's module (moving to the package pipeline.cycles)
-    from pipeline.cycles import load_cycle_csv
+    from evtorque.pipeline.cycles import load_cycle_csv
 
     return load_cycle_csv(path)
 
@@ -206,8 +206,8 @@ def _read_parquet(path: Path) -> SpeedTrace:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from pipeline.integrity import check_table
-    from pipeline.outputs import decode_metadata
+    from evtorque.pipeline.integrity import check_table
+    from evtorque.pipeline.outputs import decode_metadata
 
     try:
         schema = pq.read_schema(path)
@@ -236,7 +236,7 @@ def _read_parquet(path: Path) -> SpeedTrace:
                              "timestamps or booleans")
         return table.column(name).to_numpy(zero_copy_only=False).astype(float)
 
-    from pipeline.dataset.io import dataset_name
+    from evtorque.pipeline.dataset.io import dataset_name
 
     return SpeedTrace(name=dataset_name(path, meta) if meta.get("source") else path.stem, path=path, t_s=column("t_s"),
                       speed_mps=column(cols["speed"]), elevation_m=column(cols["elevation"]),
@@ -257,7 +257,7 @@ def _check(trace: SpeedTrace) -> None:
         i = int(np.argmax(step <= 0))
         raise InputError(f"{path}: t_s not increasing at row {i + 1} (t_s={t[i + 1]:g} after "
                          f"{t[i]:g}); expected strictly increasing time")
-    from pipeline.timegrid import check_time_line
+    from evtorque.pipeline.timegrid import check_time_line
 
     if trace.segment is None:  # the one rule for time: a hole is refused, never interpolated
         check_time_line(t, f"{path}: t_s")

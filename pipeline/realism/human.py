@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.realism.grid import KMH_PER_MPS, json_number
+from evtorque.pipeline.realism.grid import KMH_PER_MPS, json_number
 
 MOVING_MIN_MPS = 2.0       # "moving" for the human figures, m/s
 STEADY_MAX_MPS2 = 0.05     # |a| below this counts as holding the speed, m/s²

@@ -27,8 +27,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.realism.grid import json_number
-from pipeline.realism.human import MOVING_MIN_MPS
+from evtorque.pipeline.realism.grid import json_number
+from evtorque.pipeline.realism.human import MOVING_MIN_MPS
 
 REVERSAL_HYSTERESIS_PCT = 0.5
 ZERO_PEDAL_MAX_PCT = 0.5

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.realism.grid import (
+from evtorque.pipeline.realism.grid import (
     KMH_PER_MPS,
     acceleration_mps2,
     check_trace,
@@ -90,7 +90,7 @@ def safd_figure(datasets, out_dir) -> Path:
     Path
         ``out_dir / "safd.png"``.
     """
-    from pipeline.figures import agg_figure
+    from evtorque.pipeline.figures import agg_figure
     from matplotlib.colors import LogNorm
 
     datasets = list(datasets)
@@ -133,8 +133,8 @@ def against_figure(traces, logs, against: dict, out_dir) -> Path:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from pipeline.realism.against import SAFD_ACCEL_EDGES_MPS2, MovingSeconds
-    from pipeline.realism.pedal import pedal_rates
+    from evtorque.pipeline.realism.against import SAFD_ACCEL_EDGES_MPS2, MovingSeconds
+    from evtorque.pipeline.realism.pedal import pedal_rates
 
     spread, judged = against["spread"], against["judged"]
     names = [n for n, s in spread.items() if s["min"] is not None]

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.realism.grid import BINS, KMH_PER_MPS, json_number
+from evtorque.pipeline.realism.grid import BINS, KMH_PER_MPS, json_number
 
 A_POS_MIN_MPS2 = 0.1            # App. 7a symbols: a_pos is an acceleration > 0.1 m/s²
 N_POS_MIN = 150                 # App. 7a: samples with a_pos (M_k) needed per bin

@@ -7,7 +7,7 @@ import html
 import json
 from pathlib import Path
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 
 def _num(value, digits: int = 2) -> str:
@@ -17,7 +17,7 @@ def _num(value, digits: int = 2) -> str:
 def calibration_sections(folder: Path) -> list:
     """The sections (`pipeline.report.page.Section`) of the calibration in `folder`: its summary,
     the replay of every log, the figures (its calibration.json and PNGs)."""
-    from pipeline.report.html import _img_file
+    from evtorque.pipeline.report.html import _img_file
 
     try:
         doc = json.loads((folder / "calibration.json").read_text())
@@ -51,7 +51,7 @@ def calibration_sections(folder: Path) -> list:
         ("pedal_map.png", "The calibrated pedal map against the fitted logs' steady rows"),
         ("replay_worst.png", "Torque replay of the worst held-out log (the log's pedal and speed fed to the model)"),
         ("road_load.png", "Road-load fit: the drive force from the measured torque against the model")))
-    from pipeline.report.page import file_link, section
+    from evtorque.pipeline.report.page import file_link, section
 
     summary = ("<div class='kpis'>" + "".join(f"<div class='kpi'>{html.escape(k)}<b>{html.escape(v)}</b></div>"
                                               for k, v in kpis) + "</div>"
@@ -68,7 +68,7 @@ def calibration_sections(folder: Path) -> list:
 
 def calibration_page(folder: Path, shown: Path | None = None) -> str:
     """The whole page of a calibration (`shown`: the folder's name on the page, if not `folder`)."""
-    from pipeline.report.page import page_html
+    from evtorque.pipeline.report.page import page_html
 
     return page_html("evtorque calibration report", f"{html.escape(str((shown or folder).resolve()))} — measured logs "
                      "→ road load, losses, pedal map → replay", calibration_sections(folder), folder)

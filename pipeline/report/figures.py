@@ -7,12 +7,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from vehicle.constants import KMH_PER_MPS
+from evtorque.vehicle.constants import KMH_PER_MPS
 
 
 def dataset_figures(df: pd.DataFrame, out_dir: Path, *, title: str) -> list[str]:
     """Write timeseries.png (Fig. 5) and vx_omega.png (Fig. 6); returns the file names."""
-    from pipeline.figures import agg_figure
+    from evtorque.pipeline.figures import agg_figure
 
     t = df["t_s"].to_numpy()
     fig = agg_figure(figsize=(11, 9))

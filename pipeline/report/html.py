@@ -15,14 +15,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ident.errors import IdentError
-from ident.fmu import read_fmu_info
-from pipeline.errors import InputError
-from pipeline.jobs.identify import FMU_FILE
-from pipeline.outputs import check_not_builtin
-from pipeline.report.interactive import route_divs, timeseries_div
-from pipeline.report.page import STYLE, anchor_of, file_link, page_html, section, write_page
-from pipeline.report.reading import load_json, reading
+from evtorque.ident.errors import IdentError
+from evtorque.ident.fmu import read_fmu_info
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.identify import FMU_FILE
+from evtorque.pipeline.outputs import check_not_builtin
+from evtorque.pipeline.report.interactive import route_divs, timeseries_div
+from evtorque.pipeline.report.page import STYLE, anchor_of, file_link, page_html, section, write_page
+from evtorque.pipeline.report.reading import load_json, reading
 
 __all__ = ["STYLE", "build_report"]
 
@@ -281,7 +281,7 @@ def build_report(folder: str | Path) -> Path:
     Raises InputError (one line naming the file) for a path that is not a folder or not an output
     of evtorque, a stage output that is not what evtorque wrote, or a report.html that is not a file.
     """
-    from pipeline.report.kinds import folder_kinds, kind_page, summary_files
+    from evtorque.pipeline.report.kinds import folder_kinds, kind_page, summary_files
 
     run = Path(folder)
     if not run.is_dir():
@@ -329,8 +329,8 @@ def dataset_body(root: Path, folder: Path, what: str) -> str:
     path = folder / "dataset.parquet"
     parts = []
     if os.path.lexists(path):
-        from pipeline.dataset.io import read_dataset
-        from pipeline.report.interactive import PANELS
+        from evtorque.pipeline.dataset.io import read_dataset
+        from evtorque.pipeline.report.interactive import PANELS
 
         wanted = [c for _, curves in PANELS for c, *_ in curves]  # those the data have (a log: some)
         frame = read_dataset(path, ["t_s"], optional=wanted, numeric=["t_s"]).frame
@@ -372,7 +372,7 @@ def _route_section(lap_dir: Path, lap: dict | None, lap_path: Path) -> str:
     trace_path = lap_dir / "trace.parquet"
     if not os.path.lexists(trace_path):
         return "<p class='note'>No lap trace in this run.</p>"
-    from pipeline.dataset.io import read_dataset
+    from evtorque.pipeline.dataset.io import read_dataset
 
     columns = ["x_m", "y_m", "z_m", "distance_m"]
     trace = read_dataset(trace_path, [*columns, "road_class"], numeric=columns).frame

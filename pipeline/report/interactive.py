@@ -17,7 +17,7 @@ import html
 import numpy as np
 import pandas as pd
 
-from vehicle.constants import KMH_PER_MPS
+from evtorque.vehicle.constants import KMH_PER_MPS
 
 BUCKETS = 4000  # per curve: a wide screen's pixels, twice over (min and max of each)
 ROUTE_STEP_M = 20.0  # the route map's points: one every 20 m of road (a map 30 km wide: 30 m a pixel on a wide screen)

@@ -12,10 +12,10 @@ from __future__ import annotations
 import html
 from pathlib import Path
 
-from pipeline.errors import read_json_object
-from pipeline.outputs import OUTPUT_MARKERS, earlier_output
-from pipeline.report.page import Section, anchor_of, file_link, href, page_html, section
-from pipeline.report.reading import load_json, reading
+from evtorque.pipeline.errors import read_json_object
+from evtorque.pipeline.outputs import OUTPUT_MARKERS, earlier_output
+from evtorque.pipeline.report.page import Section, anchor_of, file_link, href, page_html, section
+from evtorque.pipeline.report.reading import load_json, reading
 
 # the order a folder's kind is looked for in: a run before the stages it holds, rounds before datasets
 KINDS = ("run", "batch", "calibrate", "replay", "train", "evaluate", "rounds", "dataset", "coverage", "realism",
@@ -45,7 +45,7 @@ def summary_files() -> list[str]:
 def kind_page(folder: Path, kind: str) -> str:
     """The page of `folder`, an output of `kind` (one of KINDS but run)."""
     if kind == "calibrate":
-        from pipeline.report.calibration import calibration_page
+        from evtorque.pipeline.report.calibration import calibration_page
 
         return calibration_page(folder)
     sections = _SECTIONS[kind](folder)
@@ -82,7 +82,7 @@ def _plain(value) -> str:
 
 # ---- generate / cycle ---------------------------------------------------------------------------
 def _dataset_sections(folder: Path) -> list[Section]:
-    from pipeline.report.html import (_physics_section, _realism_section, _route_section, _surface_section,
+    from evtorque.pipeline.report.html import (_physics_section, _realism_section, _route_section, _surface_section,
                                       dataset_body)
 
     path = folder / "summary.json"
@@ -104,7 +104,7 @@ def _dataset_sections(folder: Path) -> list[Section]:
 
 
 def _rounds_sections(folder: Path) -> list[Section]:
-    from pipeline.report.html import _fmt, _img_file, dataset_body
+    from evtorque.pipeline.report.html import _fmt, _img_file, dataset_body
 
     path = folder / "summary.json"
     doc = load_json(path)
@@ -130,7 +130,7 @@ def _rounds_sections(folder: Path) -> list[Section]:
 
 # ---- coverage, realism ------------------------------------------------------------------------
 def _coverage_sections(folder: Path) -> list[Section]:
-    from pipeline.report.html import _coverage_section
+    from evtorque.pipeline.report.html import _coverage_section
 
     path = folder / "coverage.json"
     cov = load_json(path)
@@ -143,7 +143,7 @@ def _coverage_sections(folder: Path) -> list[Section]:
 
 
 def _realism_sections(folder: Path) -> list[Section]:
-    from pipeline.report.html import _img_file, _realism_section
+    from evtorque.pipeline.report.html import _img_file, _realism_section
 
     path = folder / "realism.json"
     doc = load_json(path)
@@ -192,7 +192,7 @@ def _against_body(against: dict) -> str:
 
 
 def _ok(valid) -> str:
-    from pipeline.report.html import _check
+    from evtorque.pipeline.report.html import _check
 
     return _check(valid)
 
@@ -201,7 +201,7 @@ def _ok(valid) -> str:
 def _model_sections(folder: Path) -> list[Section]:
     import json
 
-    from pipeline.report.html import _results_table, model_figures
+    from evtorque.pipeline.report.html import _results_table, model_figures
 
     path = folder / "metrics.json"
     metrics = load_json(path)
@@ -219,7 +219,7 @@ def _model_sections(folder: Path) -> list[Section]:
 
 
 def _replay_sections(folder: Path) -> list[Section]:
-    from pipeline.report.html import _fmt, _img_file
+    from evtorque.pipeline.report.html import _fmt, _img_file
 
     path = folder / "metrics.json"
     doc = load_json(path)
@@ -242,7 +242,7 @@ def _replay_sections(folder: Path) -> list[Section]:
 
 # ---- log import, batch, scenarios -------------------------------------------------------------
 def _logs_sections(folder: Path) -> list[Section]:
-    from pipeline.report.html import _fmt, dataset_body
+    from evtorque.pipeline.report.html import _fmt, dataset_body
 
     path = folder / "logs.json"
     # not load_json: its "derived" table maps column names (distance_m) to how they were made

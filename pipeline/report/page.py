@@ -74,7 +74,7 @@ def section(title: str, body: str, anchor: str | None = None) -> Section:
 def page_html(title: str, subtitle: str, sections: list[Section], folder: Path) -> str:
     """The whole page: head (styles, plotly.js once if a section has an interactive figure),
     header, table of contents, sections and the folder's files (the last section)."""
-    from pipeline.report.interactive import plotly_script
+    from evtorque.pipeline.report.interactive import plotly_script
 
     sections = [s for s in sections if s.body] + [section("Files", files_list(folder))]
     script = plotly_script() if any("Plotly.newPlot(" in s.body for s in sections) else ""

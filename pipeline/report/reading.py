@@ -14,7 +14,7 @@ import json
 import re
 from pathlib import Path
 
-from pipeline.errors import InputError, read_json_object
+from evtorque.pipeline.errors import InputError, read_json_object
 
 # unit suffixes of the keys evtorque writes (m, s, %, Nm, m/s, m/s², rad/s, km/h, m²/s³, W, ...)
 _UNIT_KEY = re.compile(r"_(m|s|pct|nm|mps|mps2|radps|kmh|m2ps3|w|kw|kwh|j|kg|mb|rpm|hz)$")

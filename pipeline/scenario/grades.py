@@ -32,7 +32,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 GRADE_LIMITS_PCT = {"urban": 35.0, "suburban": 20.0, "highway": 10.0}
 DESIGN_GRADE_PCT = {"urban": 12.0, "suburban": 8.0, "highway": 6.0}  # RASt 06, RAL 2012, AASHTO / RAA

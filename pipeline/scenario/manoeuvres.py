@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 KINDS = ("accelerate", "decelerate", "hold", "crawl", "limiter")
 SPACING_M = 700.0      # at least this far between the trigger points of two manoeuvres

@@ -21,18 +21,21 @@ import shutil
 import tomllib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 
-from ident.files import make_temp_dir
-from pipeline.errors import InputError, check_input_file
-from pipeline.scenario.surface import DRY_PLAN, SurfacePlan
-from pipeline.sumo.env import sumo_version
-from pipeline.sumo.netconvert import DRY_NET_STEM, NETCONVERT_OPTIONS, build_net, patch_friction
-from pipeline.sumo.replay import write_scenario_files
+from evtorque.ident.files import make_temp_dir
+from evtorque.pipeline.errors import InputError, check_input_file
+from evtorque.pipeline.scenario.surface import DRY_PLAN, SurfacePlan
+from evtorque.pipeline.sumo.env import sumo_version
+from evtorque.pipeline.sumo.netconvert import DRY_NET_STEM, NETCONVERT_OPTIONS, build_net, patch_friction
+from evtorque.pipeline.sumo.replay import write_scenario_files
 
 _log = logging.getLogger(__name__)
 
-SCENARIO_ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
+# the built-in scenarios: package data (sumo_scenarios/ of a source tree, evtorque/sumo_scenarios/
+# of an installed wheel)
+SCENARIO_ROOT = Path(str(resources.files("evtorque.sumo_scenarios")))
 DEFAULT_SCENARIO = "rwd_loop"
 # 3: grades checked against the road-class limits, vehicle types checked; 4: <name>.sumocfg and <name>.rou.xml;
 # 5: the road surface ([surface]): lane friction in net.net.xml, its profile in route.json; 6: road classes
@@ -118,6 +121,52 @@ def list_scenarios() -> list[str]:
     return sorted(p.name for p in SCENARIO_ROOT.iterdir() if (p / "scenario.toml").is_file())
 
 
+def cache_root() -> Path:
+    """Where evtorque keeps what it makes for itself: ``EVTORQUE_CACHE_DIR``, else
+    ``$XDG_CACHE_HOME/evtorque``, else ``~/.cache/evtorque``."""
+    if os.environ.get("EVTORQUE_CACHE_DIR"):
+        return Path(os.environ["EVTORQUE_CACHE_DIR"]).expanduser()
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache").expanduser() / "evtorque"
+
+
+def installed_package() -> bool:
+    """Whether the built-in scenarios are an installed package's data (a wheel in site-packages),
+    not the sumo_scenarios/ folder of a source tree (which keeps each build beside its scenario)."""
+    return not (SCENARIO_ROOT.parent / "pyproject.toml").is_file()
+
+
+def builtin_scenario_folder(name: str) -> Path:
+    """The folder a built-in scenario is loaded from (and built in).
+
+    A source tree's own folder; for an installed package its working copy in the cache,
+    ``<cache>/scenarios/<name>/`` (:func:`cache_root`): its sources copied from the package
+    data wherever they differ, its build/ beside them, so nothing is ever written into the
+    installed package.
+    """
+    source = SCENARIO_ROOT / name
+    if not installed_package():
+        return source
+    copy = cache_root() / "scenarios" / name
+    wanted = {p.relative_to(source) for p in source.rglob("*") if p.is_file()
+              and not any(part == "build" or part.startswith((".", "__")) for part in p.relative_to(source).parts)}
+    try:
+        for rel in sorted(wanted):
+            target = copy / rel
+            data = (source / rel).read_bytes()
+            if not target.is_file() or target.read_bytes() != data:
+                target.parent.mkdir(parents=True, exist_ok=True)
+                tmp = target.with_name(f".{target.name}.tmp-{os.getpid()}")
+                tmp.write_bytes(data)
+                os.replace(tmp, target)
+        for old in [p for p in copy.rglob("*") if p.is_file() and "build" not in p.relative_to(copy).parts]:
+            if old.relative_to(copy) not in wanted:
+                old.unlink()
+    except OSError as exc:
+        raise InputError(f"{copy}: cannot hold the working copy of the built-in scenario {name} ({exc}); expected "
+                         "a writable cache folder (set EVTORQUE_CACHE_DIR)") from None
+    return copy
+
+
 def resolve_scenario(name_or_dir: str | os.PathLike) -> Scenario:
     """A built-in scenario by name, or a scenario folder by path (an empty one is refused: it
     would be the current folder)."""
@@ -128,7 +177,7 @@ def resolve_scenario(name_or_dir: str | os.PathLike) -> Scenario:
     if path.is_dir():
         return load_scenario(path)
     if (SCENARIO_ROOT / str(name_or_dir)).is_dir() and "/" not in str(name_or_dir):
-        return load_scenario(SCENARIO_ROOT / str(name_or_dir))
+        return load_scenario(builtin_scenario_folder(str(name_or_dir)))
     names = ", ".join(list_scenarios()) or "none"
     raise InputError(f"{name_or_dir}: no such scenario folder or built-in scenario; "
                      f"expected a folder with scenario.toml or one of: {names}")
@@ -179,7 +228,7 @@ def _strings(table: dict, key: str, where: str, *, min_len: int = 0) -> list[str
 
 def load_scenario(directory: Path) -> Scenario:
     """Read and check `scenario.toml` of a scenario folder (files must exist)."""
-    from pipeline.scenario.grades import check_override
+    from evtorque.pipeline.scenario.grades import check_override
 
     directory = Path(directory).resolve()
     toml_path = directory / "scenario.toml"
@@ -262,7 +311,7 @@ def load_scenario(directory: Path) -> Scenario:
     vtype = ego_cfg.get("vtype", "ego")
     if not isinstance(vtype, str) or not vtype:
         raise InputError(f"{where} [ego]: field vtype = {vtype!r}; expected the id of a vType (a string)")
-    from pipeline.scenario.surface import plan_from_table
+    from evtorque.pipeline.scenario.surface import plan_from_table
 
     surface = DRY_PLAN
     if "surface" in config:
@@ -484,7 +533,7 @@ def _build(scenario: Scenario, digest: str) -> BuiltScenario:
             shutil.copyfile(scenario.sources["net"], net_path)
         else:
             build_net(scenario, tmp, stem)
-        from pipeline.sumo.net import read_net, route_info_from_net, stitch_route  # sumolib: build only
+        from evtorque.pipeline.sumo.net import read_net, route_info_from_net, stitch_route  # sumolib: build only
 
         net = read_net(net_path)
         edges = stitch_route(scenario, net)
@@ -514,7 +563,7 @@ def _build_surface(scenario: Scenario, info: dict, net_path: Path) -> dict:
     friction in the built network: netconvert's edge patch over the dry network `net_path`
     (`pipeline.sumo.netconvert.patch_friction`: build/net.net.xml); a dry lap leaves the network
     as netconvert wrote it."""
-    from pipeline.scenario.surface import edge_friction, surface_profile
+    from evtorque.pipeline.scenario.surface import edge_friction, surface_profile
 
     where = str(scenario.directory / "scenario.toml")
     if scenario.sources.get("surface"):

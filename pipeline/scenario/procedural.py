@@ -23,12 +23,12 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.errors import InputError
-from vehicle.constants import MPS_PER_KMH
-from pipeline.scenario.manoeuvres import ManoeuvrePlan
-from pipeline.scenario.model import EgoStyle
-from pipeline.scenario.surface import DRY_PLAN, SurfacePlan, surface_table
-from vehicle.tomlfile import toml_document
+from evtorque.pipeline.errors import InputError
+from evtorque.vehicle.constants import MPS_PER_KMH
+from evtorque.pipeline.scenario.manoeuvres import ManoeuvrePlan
+from evtorque.pipeline.scenario.model import EgoStyle
+from evtorque.pipeline.scenario.surface import DRY_PLAN, SurfacePlan, surface_table
+from evtorque.vehicle.tomlfile import toml_document
 
 
 @dataclass(frozen=True)
@@ -76,7 +76,7 @@ class LoopParams:
             ("interchange_spacing_km", 2.0 <= self.interchange_spacing_km <= self.lap_length_km,
              "2..lap_length_km"),
         ]
-        from pipeline.limits import check_seed
+        from evtorque.pipeline.limits import check_seed
 
         check_seed(self.seed, f"{source}: seed")
         checks.append(("rural_limits_kmh", len(self.rural_limits_kmh) > 0 and all(
@@ -631,7 +631,7 @@ def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None
     folder only with `overwrite` (`pipeline.outputs.check_output_dir`); `inputs`: files it was made
     from (a coverage.json), which it may not hold.
     """
-    from pipeline.outputs import check_output_dir, staged_output
+    from evtorque.pipeline.outputs import check_output_dir, staged_output
 
     directory = Path(directory)
     check_output_dir(directory, "new", overwrite=overwrite, inputs=inputs)
@@ -642,7 +642,7 @@ def write_loop_scenario(directory: Path, params: LoopParams, *, name: str | None
         write_sources(net, tmp)
         (tmp / "vtypes.add.xml").write_text(VTYPES_XML)
         (tmp / "scenario.toml").write_text(scenario_toml_text(name, description, params, net, gap_plan, surface))
-        from pipeline.scenario.model import build_scenario, load_scenario
+        from evtorque.pipeline.scenario.model import build_scenario, load_scenario
 
         try:
             scenario = load_scenario(tmp)  # it reads back before it is the user's (nothing is left if not)

@@ -68,7 +68,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from pipeline.errors import InputError, check_input_file
+from evtorque.pipeline.errors import InputError, check_input_file
 
 PEAK_FRICTION = {"dry": 1.0, "wet": 0.7, "snow": 0.25, "ice": 0.1}  # sources in the module docstring
 SURFACE_NAMES = tuple(PEAK_FRICTION)

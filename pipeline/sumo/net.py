@@ -11,10 +11,10 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.errors import InputError
-from pipeline.limits import ROAD_CLASSES, check_posted_speed
-from pipeline.scenario.grades import check_lap_grades
-from vehicle.constants import KMH_PER_MPS
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.limits import ROAD_CLASSES, check_posted_speed
+from evtorque.pipeline.scenario.grades import check_lap_grades
+from evtorque.vehicle.constants import KMH_PER_MPS
 
 PASSENGER = "passenger"
 
@@ -208,7 +208,7 @@ def route_info_from_net(scenario, net, route: list[str]) -> dict:
 
 def _latlon_of(net):
     """(x, y) -> (lat, lon) of a network built with a UTM projection (an OSM import), else None."""
-    from pipeline.scenario.osm.geo import NetProjection
+    from evtorque.pipeline.scenario.osm.geo import NetProjection
 
     location = getattr(net, "_location", None) or {}
     if "+proj=utm" not in str(location.get("projParameter", "")) or "netOffset" not in location:

@@ -25,8 +25,8 @@ import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from pipeline.errors import InputError
-from pipeline.sumo.env import sumo_binary, sumo_env
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.sumo.env import sumo_binary, sumo_env
 
 FRICTION_FILE = "friction.edg.xml"
 DRY_NET_STEM = "dry"  # a build with a road surface: dry.netccfg -> dry.net.xml, then net.netccfg patches it

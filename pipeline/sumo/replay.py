@@ -91,7 +91,7 @@ def _arrival_pos_m(scenario, route_info: dict) -> float:
 def write_scenario_files(build_dir: Path, scenario, route_info: dict) -> dict[str, str]:
     """``<name>.sumocfg`` and ``<name>.rou.xml`` in `build_dir` (the build's future place, whose
     ``net.net.xml`` is there); returns their names."""
-    from pipeline.outputs import slug
+    from evtorque.pipeline.outputs import slug
 
     name = slug(scenario.name, empty="scenario")
     edges = " ".join(e["id"] for e in route_info["edges"])
@@ -127,7 +127,7 @@ def write_lap_files(folder: Path, built, seed: int, trace, stats: dict, surface=
     (folder / _VTYPES).write_bytes(sc.sources["vtypes"].read_bytes())
     additional = _VTYPES
     if surface is not None:
-        from pipeline.sumo.surface import ADDITIONAL_FILE
+        from evtorque.pipeline.sumo.surface import ADDITIONAL_FILE
 
         (folder / ADDITIONAL_FILE).write_text(surface.additional_text)
         additional = f"{_VTYPES},{ADDITIONAL_FILE}"

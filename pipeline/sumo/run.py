@@ -21,9 +21,9 @@ from dataclasses import asdict
 
 import numpy as np
 
-from pipeline.errors import InputError, SimulationError
-from pipeline.sumo.env import sumo_env
-from pipeline.sumo.worker import RunRequest, sumo_command_args
+from evtorque.pipeline.errors import InputError, SimulationError
+from evtorque.pipeline.sumo.env import sumo_env
+from evtorque.pipeline.sumo.worker import RunRequest, sumo_command_args
 
 _log = logging.getLogger(__name__)
 
@@ -51,7 +51,7 @@ def run_trace(req: RunRequest, progress=None, *, on_rows=None, timeout_s: float 
     read_fd, write_fd = os.pipe()
     env = sumo_env()
     env["EVTORQUE_WORKER_FD"] = str(write_fd)
-    proc = subprocess.Popen([sys.executable, "-m", "pipeline.sumo.worker"], stdin=subprocess.PIPE,
+    proc = subprocess.Popen([sys.executable, "-m", "evtorque.pipeline.sumo.worker"], stdin=subprocess.PIPE,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, pass_fds=(write_fd,),
                             env=env)
     os.close(write_fd)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from pipeline.scenario.surface import (DRY, SurfacePlan, adaptation, check_climbs, edge_friction, grip_coefficients,
+from evtorque.pipeline.scenario.surface import (DRY, SurfacePlan, adaptation, check_climbs, edge_friction, grip_coefficients,
                                        profile_is_dry, surface_key, surface_profile)
 
 def net_lanes(net_text: str) -> list[tuple[str, str, float]]:
@@ -172,7 +172,7 @@ def _friction_net_text(built, by_edge: dict[str, float], default: float) -> str:
     dry network (`pipeline.sumo.netconvert.patch_friction`), in a temporary folder."""
     import tempfile
 
-    from pipeline.sumo.netconvert import DRY_NET_STEM, patch_friction
+    from evtorque.pipeline.sumo.netconvert import DRY_NET_STEM, patch_friction
 
     dry = built.net_path.with_name(f"{DRY_NET_STEM}.net.xml")
     base = dry if dry.is_file() else built.net_path

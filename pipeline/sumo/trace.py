@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events, scenario_plan
-from pipeline.scenario.model import BuiltScenario, build_scenario, resolve_scenario
-from pipeline.sumo.run import RunRequest, run_trace
+from evtorque.pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events, scenario_plan
+from evtorque.pipeline.scenario.model import BuiltScenario, build_scenario, resolve_scenario
+from evtorque.pipeline.sumo.run import RunRequest, run_trace
 
 TRACE_COLUMNS = {  # name: unit / meaning (trace.parquet)
     "t_s": "s, time from run start",
@@ -69,7 +69,7 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
     if surface is None:
         result = run_trace(req, progress=progress, on_rows=on_rows)
     else:
-        from pipeline.sumo.surface import ADDITIONAL_FILE
+        from evtorque.pipeline.sumo.surface import ADDITIONAL_FILE
 
         with tempfile.TemporaryDirectory(prefix="evtorque-surface-") as tmp:
             net, extra = Path(tmp) / "net.net.xml", Path(tmp) / ADDITIONAL_FILE

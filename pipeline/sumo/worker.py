@@ -48,7 +48,7 @@ import traceback
 import types
 from dataclasses import dataclass
 
-from pipeline.errors import InputError, SimulationError
+from evtorque.pipeline.errors import InputError, SimulationError
 
 RED_STATES = set("rRyYu")
 KICK_DOWN_LIMIT_MAX_MPS = 100.0 / 3.6 + 0.5  # limits up to 100 km/h: roads where people kick down

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.cli import main
+from evtorque.pipeline.cli import main
 from tests.stderr import error_lines
 
 
@@ -86,7 +86,7 @@ def fifo(tmp_path) -> Path:
 @pytest.fixture(scope="session")
 def urban_dataset(tmp_path_factory) -> Path:
     """artemis-urban through the driver + BEV (a real dataset.parquet, about a second)."""
-    from pipeline.jobs.generate import cycle
+    from evtorque.pipeline.jobs.generate import cycle
 
     out = tmp_path_factory.mktemp("hostile-urban") / "urban"
     cycle("artemis-urban", out)
@@ -96,7 +96,7 @@ def urban_dataset(tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def tiny_model(urban_dataset, tmp_path_factory) -> Path:
     """A small ARX + NARX trained on the urban cycle (a few seconds)."""
-    from pipeline.jobs.identify import train
+    from evtorque.pipeline.jobs.identify import train
 
     out = tmp_path_factory.mktemp("hostile-model") / "model"
     train([urban_dataset], [], out, figures=False, na=1, nb=1, nk=0, units=3, one_step_iters=20,
@@ -131,7 +131,7 @@ BAD_VEHICLES = [
 
 def bad_vehicle(folder: Path, old: str, new: str) -> Path:
     """leaf_2011.toml with one line changed, as folder/bad.toml."""
-    from vehicle.parameters import _params_dir
+    from evtorque.vehicle.parameters import _params_dir
 
     text = (_params_dir() / "leaf_2011.toml").read_text()
     assert old in text, old

@@ -76,8 +76,8 @@ def test_batch_out_of_the_file_is_never_above_the_current_folder_nor_a_folder_of
     """`[batch] out = "/"` wrote datasets/, jobs/ and manifest.json into /: the root is above every
     current folder, as ../.. is above this one (a folder of the test's own: a batch that ignored the
     rule would write there, not into /)."""
-    from pipeline.errors import InputError
-    from pipeline.outputs import check_output_dir
+    from evtorque.pipeline.errors import InputError
+    from evtorque.pipeline.outputs import check_output_dir
 
     with pytest.raises(InputError, match=r"^/: is the current folder, the home folder or one above them"):
         check_output_dir("/", "batch")
@@ -107,8 +107,8 @@ def test_batch_out_holding_a_strangers_files_the_batch_file_or_the_current_folde
 def test_a_batch_workspace_is_known_by_its_manifest(tmp_path):
     """A batch resumes into its own folder (tests/pipeline/test_batch.py runs it), one whose first
     job never finished included: the manifest is written before anything else."""
-    from pipeline.errors import InputError
-    from pipeline.outputs import check_output_dir
+    from evtorque.pipeline.errors import InputError
+    from evtorque.pipeline.outputs import check_output_dir
 
     out = tmp_path / "out"
     out.mkdir()

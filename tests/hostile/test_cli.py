@@ -17,7 +17,7 @@ import pytest
     (["cycle", "artemis-urban", "--out", "x", "--unit", "furlong/fortnight"], "argument --unit: invalid choice"),
 ])
 def test_argparse_errors_are_one_line(argv, pattern, tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "pipeline.cli", *argv], capture_output=True, text=True,
+    proc = subprocess.run([sys.executable, "-m", "evtorque.pipeline.cli", *argv], capture_output=True, text=True,
                           cwd=tmp_path, timeout=120)
     lines = proc.stderr.strip().splitlines()
     assert proc.returncode == 2
@@ -29,7 +29,7 @@ def test_argparse_errors_are_one_line(argv, pattern, tmp_path):
 def test_bad_input_through_a_subprocess_is_one_line_and_exit_2(tmp_path):
     """The whole path, as a user meets it: a plain file as --out."""
     (tmp_path / "out").write_text("mine")
-    proc = subprocess.run([sys.executable, "-m", "pipeline.cli", "cycle", "artemis-urban", "--out", "out"],
+    proc = subprocess.run([sys.executable, "-m", "evtorque.pipeline.cli", "cycle", "artemis-urban", "--out", "out"],
                           capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert proc.returncode == 2 and proc.stderr.strip() == (
         "evtorque: error: out: exists and is not a folder; expected an output folder")
@@ -57,11 +57,11 @@ def test_empty_arguments_are_refused(cli, tmp_path, monkeypatch, argv, option):
 
 def test_empty_paths_in_the_library(tmp_path, monkeypatch):
     """The same for library callers (batch files refuse empty strings in their own check)."""
-    from pipeline.coverage.analysis import coverage
-    from pipeline.errors import InputError
-    from pipeline.scenario.model import resolve_scenario
-    from vehicle import load_vehicle_params
-    from vehicle.errors import VehicleParamsError
+    from evtorque.pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.errors import InputError
+    from evtorque.pipeline.scenario.model import resolve_scenario
+    from evtorque.vehicle import load_vehicle_params
+    from evtorque.vehicle.errors import VehicleParamsError
 
     monkeypatch.chdir(tmp_path)
     with pytest.raises(InputError, match=r"'': an empty dataset argument; expected datasets"):
@@ -78,13 +78,13 @@ def test_standard_output_full_or_closed(tmp_path):
     import os
 
     with open("/dev/full", "w") as full:
-        proc = subprocess.run([sys.executable, "-m", "pipeline.cli", "scenario", "list"], stdout=full,
+        proc = subprocess.run([sys.executable, "-m", "evtorque.pipeline.cli", "scenario", "list"], stdout=full,
                               stderr=subprocess.PIPE, text=True, cwd=tmp_path, timeout=120)
     assert proc.returncode == 2 and proc.stderr == "evtorque: error: standard output: No space left on device\n"
     read, write = os.pipe()
     os.close(read)  # the reader is gone before the first line
     try:
-        proc = subprocess.run([sys.executable, "-m", "pipeline.cli", "scenario", "list"], stdout=write,
+        proc = subprocess.run([sys.executable, "-m", "evtorque.pipeline.cli", "scenario", "list"], stdout=write,
                               stderr=subprocess.PIPE, text=True, cwd=tmp_path, timeout=120)
     finally:
         os.close(write)
@@ -93,8 +93,8 @@ def test_standard_output_full_or_closed(tmp_path):
 
 _NO_CACHE_PROBE = """
 import json, os, sys
-import ident.network, vehicle._kernel as kernel
-from pipeline.cli import main
+import evtorque.ident.network, evtorque.vehicle._kernel as kernel
+from evtorque.pipeline.cli import main
 try:
     main(["--version"])
 except SystemExit as done:
@@ -113,7 +113,7 @@ def test_no_writable_checkout_nor_home(tmp_path):
     import shutil
     from pathlib import Path
 
-    import vehicle
+    from evtorque import vehicle
 
     root = Path(vehicle.__file__).resolve().parents[1]
     src = tmp_path / "src"
@@ -138,7 +138,7 @@ def test_no_writable_checkout_nor_home(tmp_path):
 
 def test_no_cache_folder_anywhere(tmp_path):
     """Nothing writable (the temporary folder neither): compile without a cache."""
-    from vehicle.numba_cache import choose_cache_dir
+    from evtorque.vehicle.numba_cache import choose_cache_dir
 
     (tmp_path / "file").write_text("a file: no folder can be made below it")
     blocked = tmp_path / "file"

@@ -93,7 +93,7 @@ def test_earlier_coverage_is_replaced_as_a_whole(cli, urban_dataset, tmp_path):
 def coverage_doc(urban_dataset, tmp_path_factory):
     import json
 
-    from pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.coverage.analysis import coverage
 
     out = tmp_path_factory.mktemp("hostile-cov") / "cov"
     coverage([urban_dataset], out, figures=False)

@@ -204,7 +204,7 @@ def test_read_only_scenario_folder_without_build(cli, scenario_copy, tmp_path):
 @pytest.fixture(scope="module")
 def weak_car(tmp_path_factory) -> Path:
     """The Leaf with a 6 kW, 40 Nm motor: it cannot follow the SUMO ego's starts."""
-    from vehicle.parameters import _params_dir
+    from evtorque.vehicle.parameters import _params_dir
 
     text = (_params_dir() / "leaf_2011.toml").read_text()
     text = text.replace("motor_power_max_w = 80000.0", "motor_power_max_w = 6000.0")
@@ -265,7 +265,7 @@ def test_out_holding_the_scenario_or_the_vehicle_is_refused(cli, small_scenario,
                 watch=[tmp_path])
     out = tmp_path / "out"
     out.mkdir()
-    from vehicle.parameters import _params_dir
+    from evtorque.vehicle.parameters import _params_dir
 
     (out / "car.toml").write_text((_params_dir() / "leaf_2011.toml").read_text())
     cli.refused(r"holds the input .*car\.toml", *_gen(small_scenario, out, *SHORT, "--vehicle", out / "car.toml",

@@ -7,7 +7,7 @@ import shutil
 import pandas as pd
 import pytest
 
-from ident.persist import MODEL_HASH_KEY, _doc_sha256
+from evtorque.ident.persist import MODEL_HASH_KEY, _doc_sha256
 
 
 @pytest.mark.parametrize("rows, pattern", [
@@ -162,7 +162,7 @@ def test_model_json_of_nested_lists_is_one_line(cli, model_copy, urban_dataset, 
 
 
 def _rehash_weights(model_dir):
-    from ident.persist import _sha256
+    from evtorque.ident.persist import _sha256
 
     _edit_model_json(model_dir, lambda d: d.update(weights_sha256=_sha256(model_dir / "narx" / "weights.safetensors")),
                      rehash=True)
@@ -258,7 +258,7 @@ def test_a_free_run_outside_the_torque_envelope_is_marked(cli, model_copy, urban
 
 def test_a_model_saved_before_the_envelope_takes_it_from_its_derived_input(model_copy):
     """Older model.json files have no torque_envelope; the full-pedal moment's constants are the car's."""
-    from ident.persist import load_model
+    from evtorque.ident.persist import load_model
 
     _edit_model_json(model_copy, lambda d: d.pop("torque_envelope"), rehash=True)
     env = load_model(model_copy / "narx").envelope_

@@ -10,8 +10,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.dataset.io import read_dataset
-from pipeline.integrity import COLUMN_HASHES_KEY, SKIP_HASH_ENV
+from evtorque.pipeline.dataset.io import read_dataset
+from evtorque.pipeline.integrity import COLUMN_HASHES_KEY, SKIP_HASH_ENV
 
 MISMATCH = r"column 'torque_nm' does not match its hash in the file's metadata \(the file was changed after " \
            r"evtorque wrote it\); expected the values it was written with \(make it again, or set " \

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.errors import InputError
-from pipeline.outputs import replacing_output, staged_output
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.outputs import replacing_output, staged_output
 from tests.hostile.conftest import snapshot
 
 
@@ -106,7 +106,7 @@ def builtin(small_scenario, tmp_path, monkeypatch) -> Path:
     root = tmp_path / "sumo_scenarios"
     for name in ("rwd_loop", "winter_loop"):
         shutil.copytree(small_scenario, root / name, ignore=shutil.ignore_patterns("build", ".*"))
-    monkeypatch.setattr("pipeline.scenario.model.SCENARIO_ROOT", root)
+    monkeypatch.setattr("evtorque.pipeline.scenario.model.SCENARIO_ROOT", root)
     return root / "rwd_loop"
 
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.outputs import check_output_dir, replacing_output, staged_output
+from evtorque.pipeline.outputs import check_output_dir, replacing_output, staged_output
 from tests.hostile.conftest import snapshot
 
 
@@ -57,7 +57,7 @@ def test_sigterm_during_run_puts_the_earlier_run_back(tmp_path):
     """The whole path, a real process: SIGTERM once the earlier run is set aside."""
     out = _earlier_run(tmp_path / "F")
     before = snapshot(tmp_path)
-    proc = subprocess.Popen([sys.executable, "-m", "pipeline.cli", "run", "--out", str(out)], cwd=tmp_path,
+    proc = subprocess.Popen([sys.executable, "-m", "evtorque.pipeline.cli", "run", "--out", str(out)], cwd=tmp_path,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 120
@@ -81,7 +81,7 @@ def test_sigterm_with_a_half_written_lap_puts_the_earlier_run_back(cli, tmp_path
         (out / "lap" / "dataset.parquet").write_bytes(b"PAR1 half")
         _terminate_self()
 
-    monkeypatch.setattr("pipeline.jobs.main._run_stages", stages)
+    monkeypatch.setattr("evtorque.pipeline.jobs.main._run_stages", stages)
     _terminated(cli, "run", "--out", out)
     assert snapshot(tmp_path) == before
 
@@ -93,7 +93,7 @@ def test_sigterm_while_coverage_stages_leaves_nothing(cli, urban_dataset, tmp_pa
         out.mkdir()
         (out / "coverage.json").write_text(json.dumps({"reachable_bins": 1}))
     before = snapshot(tmp_path)
-    monkeypatch.setattr("pipeline.coverage.analysis.write_json", _terminate_self)
+    monkeypatch.setattr("evtorque.pipeline.coverage.analysis.write_json", _terminate_self)
     _terminated(cli, "coverage", urban_dataset, "--out", out)
     assert snapshot(tmp_path) == before  # no .staging-*, no new --out folder
 

@@ -12,7 +12,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.dataset.io import read_dataset
+from evtorque.pipeline.dataset.io import read_dataset
 
 
 def _write(path, text):
@@ -34,14 +34,14 @@ def test_a_sampled_cycle_with_a_hole_is_refused(cli, tmp_path):
 
 
 def test_a_breakpoint_table_keeps_its_long_holds(tmp_path):
-    from pipeline.cycles import load_cycle_csv
+    from evtorque.pipeline.cycles import load_cycle_csv
 
     trace = load_cycle_csv(_write(tmp_path / "bp.csv", "t,v [km/h]\n0,0\n20,50\n300,50\n320,0\n"))
     assert trace.metadata["time_kind"] == "breakpoints" and trace.speed_mps[1000] == pytest.approx(50 / 3.6)
 
 
 def test_timestamps_in_a_cycle_are_converted(tmp_path):
-    from pipeline.cycles import load_cycle_csv
+    from evtorque.pipeline.cycles import load_cycle_csv
 
     rows = "".join(f"2019-06-25 13:21:{s:02d},{v}\n" for s, v in zip(range(0, 30), range(0, 60, 2)))
     trace = load_cycle_csv(_write(tmp_path / "ts.csv", "time,v [km/h]\n" + rows))
@@ -69,7 +69,7 @@ def test_timestamps_as_t_s_are_refused_by_name(cli, tmp_path, urban_dataset):
 
 
 def test_a_grade_in_degrees_is_converted_and_an_unknown_unit_refused(cli, tmp_path):
-    from pipeline.cycles import load_cycle_csv
+    from evtorque.pipeline.cycles import load_cycle_csv
 
     t = np.arange(0, 60)
     rows = "".join(f"{a},{20 + a % 5},{2.0}\n" for a in t)

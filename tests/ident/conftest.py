@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from ident.data import IdentData
+from evtorque.ident.data import IdentData
 
 
 def steps_input(n_samples, seed, amplitudes):
@@ -80,7 +80,7 @@ def torque_like_data():
 @pytest.fixture(scope="session")
 def small_narx(narx_data):
     """A quickly trained small NARX model of the known system (per-input orders)."""
-    from ident.models import NarxModel
+    from evtorque.ident.models import NarxModel
 
     train, val = narx_data
     model = NarxModel(na=2, nb=(2, 1), nk=(1, 0), units=3, one_step_iters=60, horizons=(20,),

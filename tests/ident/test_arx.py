@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from ident.errors import NotFittedError
-from ident.models import ArxModel
+from evtorque.ident.errors import NotFittedError
+from evtorque.ident.models import ArxModel
 
 
 def test_arx_recovers_exact_coefficients(arx_data):
@@ -49,8 +49,8 @@ def test_unfitted_model_raises_one_clear_error(arx_data):
 
 
 def test_other_channels_at_simulation(arx_data):
-    from ident.data import IdentData
-    from ident.errors import IdentError
+    from evtorque.ident.data import IdentData
+    from evtorque.ident.errors import IdentError
 
     model = ArxModel(na=1, nb=1, nk=1).fit(arx_data)
     other = IdentData(arx_data.u, arx_data.y, "o", input_names=("a", "b"), output_name="y")

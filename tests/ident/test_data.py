@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from ident.data import IdentData
-from ident.errors import IdentError
-from ident.models import ArxModel, NarxModel
-from ident.regressors import Orders
+from evtorque.ident.data import IdentData
+from evtorque.ident.errors import IdentError
+from evtorque.ident.models import ArxModel, NarxModel
+from evtorque.ident.regressors import Orders
 
 
 def test_length_mismatch_names_both_lengths():

@@ -8,13 +8,13 @@ import json
 import numpy as np
 import pytest
 
-from ident import ArxModel, IdentData, NarxModel
-from ident.derived import FULL_PEDAL, FullPedalMoment, derived_spec
-from ident.errors import IdentError
-from ident.persist import load_model, save_model
-from pipeline.errors import InputError
-from pipeline.jobs.identify import train
-from vehicle import load_vehicle_params
+from evtorque.ident import ArxModel, IdentData, NarxModel
+from evtorque.ident.derived import FULL_PEDAL, FullPedalMoment, derived_spec
+from evtorque.ident.errors import IdentError
+from evtorque.ident.persist import load_model, save_model
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.identify import train
+from evtorque.vehicle import load_vehicle_params
 
 # leaf_2011: 280 Nm, 80 kW, 10,390 rpm, limiter 41.667 m/s with 120 Nm per m/s
 LEAF = FullPedalMoment.from_vehicle(load_vehicle_params("leaf_2011"))
@@ -122,7 +122,7 @@ def test_train_takes_the_car_from_the_data_or_says_why_not(tmp_path):
 def _synthetic_tyres():
     """Tyres whose limit reads 120 mu / (1 + 0.3 mu) + 20 a driving, -120 mu / (1 - 0.3 mu) + 20 a
     regenerating (unit wheel and gear, no resistances, the spin-up mass the rotating mass)."""
-    from ident.derived import TyreLimit
+    from evtorque.ident.derived import TyreLimit
 
     return TyreLimit(friction_use=1.0, static_load_n=120.0, transfer_ratio=0.3, driven_inertia_kg=20.0,
                      rotating_mass_kg=20.0, rolling_force_n=0.0, aero_n_per_mps2=0.0, wheel_radius_m=1.0,
@@ -148,9 +148,9 @@ def _slippery_data(seed, n=4000, mu_levels=(1.0, 0.25)):
 
 
 def test_the_tyre_limit_by_hand_and_in_the_recursion(tmp_path):
-    from ident import network
-    from ident.derived import TYRE_LIMIT, TyreLimit
-    from ident.network import NetParams
+    from evtorque.ident import network
+    from evtorque.ident.derived import TYRE_LIMIT, TyreLimit
+    from evtorque.ident.network import NetParams
     from tests.ident.test_export import _run_c
 
     # leaf_2011 on a wet road (mu 0.7), launching at 3.236 m/s² through 9.2 m/s (the wet lap's
@@ -244,8 +244,8 @@ def test_the_tyre_limit_is_the_moment_traction_control_holds(vehicle):
     car's traction control holds the motor moment at the tyres' limit read from the friction,
     the speed and the acceleration of the sample before (within 0.3 %: the acceleration changes a
     little over a sample). The climb lowers it, through the acceleration alone."""
-    from ident.derived import TyreLimit
-    from vehicle import RouteProfile, simulate_pedal
+    from evtorque.ident.derived import TyreLimit
+    from evtorque.vehicle import RouteProfile, simulate_pedal
 
     car = load_vehicle_params(vehicle)
     tyres = TyreLimit.from_vehicle(car)
@@ -267,7 +267,7 @@ def test_the_free_run_jacobian_with_an_output_limit_is_the_derivative():
     uncut sensitivity carried on through the feedback (central differences of the recursion)."""
     import torch
 
-    from ident.training import _free_run, _Layout
+    from evtorque.ident.training import _free_run, _Layout
 
     na, n_u, units, horizon, batch = 2, 3, 4, 30, 5
     lay = _Layout(na + n_u, units)
@@ -297,8 +297,8 @@ def test_the_free_run_jacobian_with_an_output_limit_is_the_derivative():
 def test_the_one_step_stage_leaves_out_rows_after_a_held_output():
     """Rows whose past outputs (na of them) include one held at the limit are left out of the
     one-step stage: the model feeds back its uncut output, which measured data do not have there."""
-    from ident.models import _after_held
-    from ident.regressors import Orders
+    from evtorque.ident.models import _after_held
+    from evtorque.ident.regressors import Orders
 
     orders = Orders.from_spec(2, 1, 0, 1)  # na 2: window 2
     y = np.array([0.0, 0.5, 0.2, 1.0, 1.0, 0.3, 0.1, 0.2, 0.0, -0.99999, 0.4, 0.4])
@@ -311,7 +311,7 @@ def test_the_one_step_stage_leaves_out_rows_after_a_held_output():
 def test_torque_envelope_by_hand():
     """leaf_2011: 280 Nm up to 80 kW / 280 Nm = 285.7 rad/s, then 80 kW / omega (200 Nm at 400 rad/s);
     a free run counts as outside beyond the envelope and 2 % of the peak moment and 1 Nm (6.6 Nm)."""
-    from ident.derived import TorqueEnvelope
+    from evtorque.ident.derived import TorqueEnvelope
 
     env = TorqueEnvelope(280.0, 80_000.0)
     assert env.tolerance_nm == pytest.approx(6.6)
@@ -328,9 +328,9 @@ def test_torque_envelope_by_hand():
 
 def test_the_cars_own_moment_stays_within_its_envelope():
     """The car model holds torque_nm <= envelope(omega) row by row: measured data are never flagged."""
-    from ident.derived import TorqueEnvelope
-    from vehicle import load_vehicle_params, simulate_drive
-    from vehicle.synthetic import synthetic_route, synthetic_speed_trace
+    from evtorque.ident.derived import TorqueEnvelope
+    from evtorque.vehicle import load_vehicle_params, simulate_drive
+    from evtorque.vehicle.synthetic import synthetic_route, synthetic_speed_trace
 
     car = load_vehicle_params("leaf_2011")
     t, v = synthetic_speed_trace(600.0, seed=2, accel_scale=2.0)  # brisk: the moment rides the envelope

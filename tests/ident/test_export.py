@@ -7,10 +7,10 @@ import subprocess
 import numpy as np
 import pytest
 
-from ident.errors import NotFittedError
-from ident.export import export_c, export_json
-from ident.models import ArxModel, NarxModel
-from ident.network import sigmoid
+from evtorque.ident.errors import NotFittedError
+from evtorque.ident.export import export_c, export_json
+from evtorque.ident.models import ArxModel, NarxModel
+from evtorque.ident.network import sigmoid
 
 HARNESS = r"""
 #include <stdio.h>

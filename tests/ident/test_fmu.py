@@ -24,12 +24,12 @@ from fmpy.fmi2 import fmi2Error
 from fmpy.simulation import instantiate_fmu
 from fmpy.validation import validate_fmu
 
-from ident.data import IdentData
-from ident.fmu import find_compiler, fmu_guid, read_fmu_info, settled_output
-from ident.persist import load_model
-from pipeline.cli import main
-from pipeline.errors import InputError
-from pipeline.jobs.identify import export, read_ident_dataset, train
+from evtorque.ident.data import IdentData
+from evtorque.ident.fmu import find_compiler, fmu_guid, read_fmu_info, settled_output
+from evtorque.ident.persist import load_model
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.identify import export, read_ident_dataset, train
 
 # the default inputs: pedal, motor speed, vehicle speed and the derived full-pedal moment (computed
 # inside the FMU from the two speeds)
@@ -45,7 +45,7 @@ def _need_compiler():
 @pytest.fixture(scope="module")
 def lap(small_scenario, tmp_path_factory):
     """400 s of a recorded lap: dataset.parquet and its identification data."""
-    from pipeline.jobs.generate import generate
+    from evtorque.pipeline.jobs.generate import generate
 
     out = tmp_path_factory.mktemp("lap") / "lap"
     generate(small_scenario, 0, out, duration_s=400.0)
@@ -339,7 +339,7 @@ def test_every_variable_has_a_unit_and_a_range_from_the_car_and_the_data(fmu, tr
 def test_started_mid_drive_the_fmu_starts_in_the_drive_s_state(unzipped, trained):
     """Steady at 60 km/h with the pedal at 30 %: the FMU initialized there starts where the Python
     model started warm starts, without the jump of a start from rest."""
-    from vehicle import load_vehicle_params, pedal_torque_request_nm
+    from evtorque.vehicle import load_vehicle_params, pedal_torque_request_nm
 
     _, model = trained
     car = load_vehicle_params("leaf_2011")
@@ -386,9 +386,9 @@ def test_a_friction_input_left_unconnected_is_a_dry_road(tmp_path):
     """A model of slippery roads (the tyres' limit at the friction): its road_friction starts at
     1.0 with the unit "1", so an FMU whose friction input is not connected gives the dry road's
     moment, not one held near 0."""
-    from ident import NarxModel
-    from ident.derived import TYRE_LIMIT
-    from ident.fmu import export_fmu
+    from evtorque.ident import NarxModel
+    from evtorque.ident.derived import TYRE_LIMIT
+    from evtorque.ident.fmu import export_fmu
     from tests.ident.test_derived import _slippery_data, _synthetic_tyres
 
     _need_compiler()

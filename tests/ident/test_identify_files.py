@@ -11,8 +11,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.errors import InputError
-from pipeline.jobs.identify import evaluate, export, train
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.identify import evaluate, export, train
 
 QUICK = dict(na=1, nb=1, nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5)
 KEYS = {"fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples",
@@ -173,7 +173,7 @@ def test_held_out_datasets_are_reported_but_never_choose_the_weights(trained, fi
 def test_a_segmented_dataset_is_one_experiment_per_segment(torque_like_data, tmp_path):
     """Stretches cut from laps (a `segment` column): never joined, each its own experiment; the
     time grid only has to be even inside a segment."""
-    from pipeline.jobs.identify import read_ident_dataset
+    from evtorque.pipeline.jobs.identify import read_ident_dataset
 
     data, val = torque_like_data
     n = len(data.y)

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from ident.errors import IdentError
-from ident.metrics import fit_pct, max_abs_err, metrics_from_outputs, pearson_r, rmse
+from evtorque.ident.errors import IdentError
+from evtorque.ident.metrics import fit_pct, max_abs_err, metrics_from_outputs, pearson_r, rmse
 
 
 def test_fit_is_matlab_nrmse_by_hand():

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from ident.errors import IdentError, NotFittedError
-from ident.metrics import evaluate_model, fit_pct
-from ident.models import ArxModel, NarxModel
+from evtorque.ident.errors import IdentError, NotFittedError
+from evtorque.ident.metrics import evaluate_model, fit_pct
+from evtorque.ident.models import ArxModel, NarxModel
 
 
 @pytest.mark.parametrize("feedback", [False, True])
@@ -69,8 +69,8 @@ def test_k_step_prediction_between_one_step_and_free_run(small_narx, narx_data):
     np.testing.assert_allclose(model.predict(val, k=n), model.simulate(val), atol=1e-9)
     one = model.predict(val, k=1)
     # one-step by hand: the map on measured regressors
-    from ident.regressors import input_regressors, output_regressors
-    from ident.network import one_step
+    from evtorque.ident.regressors import input_regressors, output_regressors
+    from evtorque.ident.network import one_step
 
     u_n, y_n = model.scaler_.u(val.u), model.scaler_.y(val.y)
     x = np.concatenate([output_regressors(y_n, model.orders_),
@@ -83,7 +83,7 @@ def test_several_datasets_are_not_joined(narx_data):
     """Two halves of a record fitted as two datasets give the ARX of the whole record minus the
     regressor rows that would straddle the cut (checked against stacked least squares)."""
     train, _ = narx_data
-    from ident.data import IdentData
+    from evtorque.ident.data import IdentData
 
     half = train.n_samples // 2
     parts = [IdentData(train.u[s], train.y[s], f"p{i}", input_names=train.input_names,
@@ -165,7 +165,7 @@ def test_the_free_run_stage_trains_where_the_model_is_worst():
     weights, the other half evenly spread over the rest; a window it diverges in is left out."""
     import torch
 
-    from ident.training import _Layout, _pick_windows
+    from evtorque.ident.training import _Layout, _pick_windows
 
     n_win, horizon, na = 40, 10, 1
     lay = _Layout(na + 1, 0)
@@ -192,7 +192,7 @@ def test_the_free_run_stage_trains_where_the_model_is_worst():
 def test_stretches_of_one_dataset_count_once_in_the_selection_fit(narx_data):
     """Experiments of one group (stretches cut from one lap) are one experiment of the selection
     fit: the fit over all of them together, beside each validation experiment."""
-    from ident.data import IdentData
+    from evtorque.ident.data import IdentData
 
     train, val = narx_data
     cuts = [(0, 700), (700, 1900), (1900, 3000)]
@@ -211,8 +211,8 @@ def test_the_compiled_free_run_is_the_recursion_of_the_map():
     """network.free_run (a compiled loop over the feedback) against the map's definition,
     y(t) = c + x(t) . l + sigmoid(x(t) W + b) . a with x(t) = [y(t-1) .. y(t-na), u(t)], one
     sample at a time: NARX and ARX (no units), one to three past outputs, several sequences."""
-    from ident import network
-    from ident.network import NetParams
+    from evtorque.ident import network
+    from evtorque.ident.network import NetParams
 
     rng = np.random.default_rng(3)
     for na, units in ((2, 5), (1, 3), (3, 0)):

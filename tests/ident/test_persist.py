@@ -7,9 +7,9 @@ import sys
 import numpy as np
 import pytest
 
-from ident.errors import ModelFormatError, NotFittedError
-from ident.models import ArxModel, NarxModel
-from ident.persist import FORMAT_VERSION, load_model, save_model
+from evtorque.ident.errors import ModelFormatError, NotFittedError
+from evtorque.ident.models import ArxModel, NarxModel
+from evtorque.ident.persist import FORMAT_VERSION, load_model, save_model
 
 
 def test_save_load_bit_identical(small_narx, narx_data, tmp_path):
@@ -80,7 +80,7 @@ def test_inference_needs_no_torch(small_narx, narx_data, tmp_path):
 import sys
 sys.modules["torch"] = None  # any 'import torch' now raises ImportError
 import numpy as np
-from ident import IdentData, load_model
+from evtorque.ident import IdentData, load_model
 m = load_model({str(tmp_path / "m")!r})
 d = IdentData(np.load({str(tmp_path / "u.npy")!r}), np.load({str(tmp_path / "y.npy")!r}), "v",
               input_names=("u1", "u2"), output_name="y")

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-import ident.plots as plots
-from ident.metrics import fit_pct, pearson_r
+import evtorque.ident.plots as plots
+from evtorque.ident.metrics import fit_pct, pearson_r
 
 
 def _title(path) -> str:

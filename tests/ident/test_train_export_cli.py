@@ -10,9 +10,9 @@ import subprocess
 
 import pytest
 
-from ident.models import NarxModel
-from pipeline.cli import TRAIN_HYPERPARAMETERS, build_parser, main
-from pipeline.jobs.identify import DEFAULT_OPTIONS, TRAIN_OPTIONS
+from evtorque.ident.models import NarxModel
+from evtorque.pipeline.cli import TRAIN_HYPERPARAMETERS, build_parser, main
+from evtorque.pipeline.jobs.identify import DEFAULT_OPTIONS, TRAIN_OPTIONS
 from tests.ident.test_identify_files import files  # noqa: F401  (the fixture: a lap and a validation file)
 
 TINY = ["--units", "2", "--restarts", "1", "--one-step-iters", "15", "--horizons", "20", "--free-run-iters", "3",

@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.scenario.model import SCENARIO_ROOT
+from evtorque.pipeline.scenario.model import SCENARIO_ROOT
 
 
 @pytest.fixture

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.cycles import artemis_cycle
-from vehicle import RouteProfile, load_vehicle_params, simulate_drive
+from evtorque.pipeline.cycles import artemis_cycle
+from evtorque.vehicle import RouteProfile, load_vehicle_params, simulate_drive
 
 PEDAL_KNOTS = (0.0, 10.0, 25.0, 35.0, 50.0, 70.0, 100.0)
 SPEED_KNOTS_MPS = (0.0, 5.0, 15.0, 30.0, 42.0)

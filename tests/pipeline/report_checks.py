@@ -14,7 +14,7 @@ from urllib.parse import unquote, urlsplit
 
 import numpy as np
 
-from pipeline.report.page import output_files
+from evtorque.pipeline.report.page import output_files
 
 
 class _Tags(HTMLParser):

@@ -19,11 +19,11 @@ import pandas as pd
 import pyarrow.dataset as pads
 import pytest
 
-from pipeline.batch.run import run_batch
-from pipeline.batch.spec import load_batch
-from pipeline.errors import InputError
-from pipeline.jobs.generate import cycle, generate
-from pipeline.outputs import read_metadata
+from evtorque.pipeline.batch.run import run_batch
+from evtorque.pipeline.batch.spec import load_batch
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.generate import cycle, generate
+from evtorque.pipeline.outputs import read_metadata
 
 TINY_NARX = ('{units = 2, one_step_iters = 20, horizons = [20], free_run_iters = 3, check_every = 5, '
              'figures = false}')
@@ -186,8 +186,8 @@ def test_batch_folder_reads_as_one_dataset(local_run):
 
 
 def test_coverage_train_and_evaluate_take_the_batch_folder_and_globs(local_run, tmp_path):
-    from pipeline.coverage.analysis import coverage
-    from pipeline.jobs.identify import evaluate, train
+    from evtorque.pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.jobs.identify import evaluate, train
 
     manifest, out, _ = local_run
     folder = coverage([out / "datasets"], tmp_path / "cov", figures=False)
@@ -433,7 +433,7 @@ datasets = ["laps/*/compact_150kw"]
 
 
 def test_cli_batch_exit_status_names_the_failed_job(tmp_path, capsys):
-    from pipeline.cli import main
+    from evtorque.pipeline.cli import main
 
     broken = tmp_path / "broken_loop"
     broken.mkdir()

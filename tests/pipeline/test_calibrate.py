@@ -10,11 +10,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.cli import main
+from evtorque.pipeline.cli import main
 from tests.hostile.conftest import snapshot
 from tests.pipeline.report_checks import check_page
 from tests.pipeline.measured_logs import drive_log, synthetic_car, write_tum
-from vehicle import load_vehicle_params
+from evtorque.vehicle import load_vehicle_params
 from tests.stderr import error_lines
 
 
@@ -74,7 +74,7 @@ def test_replay_reports_each_log_and_the_pool(calibrated, logs, tmp_path):
 
 def test_the_calibrated_car_regenerates_at_lift_off(calibrated, tmp_path):
     out, doc = calibrated
-    from pipeline.jobs.generate import cycle
+    from evtorque.pipeline.jobs.generate import cycle
 
     summary = cycle("artemis-urban", tmp_path / "cyc", vehicle=str(out / doc["vehicle_file"]))
     assert summary["physics"]["ok"]

@@ -8,7 +8,7 @@ import re
 
 import pytest
 
-from pipeline.cli import DEPRECATED_OPTIONS, build_parser, main
+from evtorque.pipeline.cli import DEPRECATED_OPTIONS, build_parser, main
 
 
 def _subparsers(parser: argparse.ArgumentParser, path=()):
@@ -37,7 +37,7 @@ def test_one_spelling_per_option_as_the_batch_file_and_the_library_spell_it():
     assert generate.parse_args(["--scenario", "x", "--seed", "1", "--out", "o", "--duration-s", "60"]).duration_s == 60
     args = coverage.parse_args(["d.parquet", "--out", "o", "--pedal-bin-pct", "2.5", "--min-dwell-samples", "4"])
     assert (args.pedal_bin_pct, args.min_dwell_samples) == (2.5, 4)
-    from pipeline.coverage.analysis import coverage as coverage_fn
+    from evtorque.pipeline.coverage.analysis import coverage as coverage_fn
     import inspect
 
     keywords = set(inspect.signature(coverage_fn).parameters)
@@ -59,9 +59,9 @@ def test_the_progress_of_a_short_run_ends_at_its_duration(caplog):
     run cut short, metres of the route for a whole lap."""
     from types import SimpleNamespace
 
-    from pipeline.sumo.run import _progress_logger
+    from evtorque.pipeline.sumo.run import _progress_logger
 
-    caplog.set_level(logging.INFO, logger="pipeline.sumo.run")
+    caplog.set_level(logging.INFO, logger="evtorque.pipeline.sumo.run")
     short = _progress_logger(SimpleNamespace(route_info={"length_m": 12_000.0}, seed=3, duration_s=600.0))
     short(300.0, 4000.0)
     short(600.0, 8000.0)

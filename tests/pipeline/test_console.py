@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.cli import main
-from pipeline.console import PIPE_HEARTBEAT_S, PIPE_PROGRESS_INTERVAL_S, ConsoleHandler, ProgressThrottle, console
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.console import PIPE_HEARTBEAT_S, PIPE_PROGRESS_INTERVAL_S, ConsoleHandler, ProgressThrottle, console
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -35,7 +35,7 @@ def test_on_a_pipe_progress_lines_come_at_least_every_10_s_and_not_in_a_flood():
     clock = FakeClock()
     stream = io.StringIO()
     handler = ConsoleHandler(stream, terminal=False, throttle=ProgressThrottle(clock=clock))
-    log = logging.getLogger("pipeline.test_console_pipe")
+    log = logging.getLogger("evtorque.pipeline.test_console_pipe")
     log.addHandler(handler)
     log.setLevel(logging.INFO)
     log.propagate = False
@@ -121,12 +121,12 @@ def test_results_on_stdout_messages_on_stderr_quiet_and_verbose(tmp_path, capsys
 
 
 def test_the_console_leaves_the_loggers_as_it_found_them():
-    names = ("pipeline", "vehicle", "ident", "evtorque")
+    names = ("evtorque",)  # the one library logger: evtorque.pipeline, evtorque.vehicle, evtorque.ident below it
     before = [(logging.getLogger(n).level, logging.getLogger(n).propagate, list(logging.getLogger(n).handlers))
               for n in names]
     with console(logging.DEBUG, io.StringIO()) as handler:
         assert all(handler in logging.getLogger(n).handlers for n in names)
-        assert logging.getLogger("ident.training").getEffectiveLevel() == logging.DEBUG
+        assert logging.getLogger("evtorque.ident.training").getEffectiveLevel() == logging.DEBUG
     assert before == [(logging.getLogger(n).level, logging.getLogger(n).propagate, list(logging.getLogger(n).handlers))
                       for n in names]
 
@@ -139,14 +139,15 @@ import json, sys
 import numpy as np
 import matplotlib
 before = matplotlib.get_backend()
-import pipeline.cli, pipeline.coverage.plots, pipeline.realism.plots, pipeline.report.figures
-import pipeline.report.html, pipeline.calibration.figures, ident.plots
+import evtorque.pipeline.cli, evtorque.pipeline.coverage.plots, evtorque.pipeline.realism.plots
+import evtorque.pipeline.report.figures, evtorque.pipeline.report.html, evtorque.pipeline.calibration.figures
+import evtorque.ident.plots
 after_import = matplotlib.get_backend()
 from pathlib import Path
 out = Path({str(tmp_path)!r})
-from pipeline.coverage.plots import coverage_rounds_figure
-from pipeline.realism.plots import safd_figure
-from ident.plots import plot_fit
+from evtorque.pipeline.coverage.plots import coverage_rounds_figure
+from evtorque.pipeline.realism.plots import safd_figure
+from evtorque.ident.plots import plot_fit
 coverage_rounds_figure([{{"round": 0, "coverage_drivable_pct": 40.0, "coverage_pct": 30.0, "coverage_2d_pct": 50.0}},
                         {{"round": 1, "coverage_drivable_pct": 60.0, "coverage_pct": 45.0, "coverage_2d_pct": 70.0}}],
                        out / "rounds.png")
@@ -167,7 +168,7 @@ print(json.dumps([before, after_import, matplotlib.get_backend(), "matplotlib.py
 def test_on_a_terminal_progress_is_a_bar_and_messages_print_above_it():
     stream = io.StringIO()
     handler = ConsoleHandler(stream, terminal=True)
-    log = logging.getLogger("pipeline.test_console_tty")
+    log = logging.getLogger("evtorque.pipeline.test_console_tty")
     log.addHandler(handler)
     log.setLevel(logging.INFO)
     log.propagate = False
@@ -191,10 +192,10 @@ def test_the_sumo_worker_s_own_messages_are_debug_lines_and_kept_for_an_error(ca
     (shown with --verbose), the last 20 kept for the message of a worker that dies."""
     import collections
 
-    from pipeline.sumo.run import _drain_stderr
+    from evtorque.pipeline.sumo.run import _drain_stderr
 
     tail = collections.deque(maxlen=20)
-    caplog.set_level(logging.DEBUG, logger="pipeline.sumo.run")
+    caplog.set_level(logging.DEBUG, logger="evtorque.pipeline.sumo.run")
     lines = b"".join(b"Warning: Teleporting vehicle 'bg%d'\n" % k for k in range(25)) + b"\n"
     _drain_stderr(io.BytesIO(lines), tail)
     got = [(r.levelno, r.getMessage()) for r in caplog.records]

@@ -10,13 +10,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.coverage.analysis import coverage
-from pipeline.coverage.grid import label_components, make_grid, nearest_source, reachable_region
-from pipeline.dataset.drive import DATASET_COLUMNS
-from pipeline.errors import InputError
-import vehicle.parameters
-from vehicle.parameters import load_vehicle_params
-from vehicle.physics import torque_envelope_nm
+from evtorque.pipeline.coverage.analysis import coverage
+from evtorque.pipeline.coverage.grid import label_components, make_grid, nearest_source, reachable_region
+from evtorque.pipeline.dataset.drive import DATASET_COLUMNS
+from evtorque.pipeline.errors import InputError
+from evtorque.vehicle import parameters as vehicle_parameters
+from evtorque.vehicle.parameters import load_vehicle_params
+from evtorque.vehicle.physics import torque_envelope_nm
 
 WIDTHS = (5.0, 25.0, 10.0)
 
@@ -24,7 +24,7 @@ WIDTHS = (5.0, 25.0, 10.0)
 @pytest.fixture(scope="module")
 def leaf():
     # by file path: under pytest the bare name can resolve against tests/vehicle (a namespace dir)
-    return load_vehicle_params(Path(vehicle.parameters.__file__).parent / "params" / "leaf_2011.toml")
+    return load_vehicle_params(Path(vehicle_parameters.__file__).parent / "params" / "leaf_2011.toml")
 
 
 @pytest.fixture(scope="module")

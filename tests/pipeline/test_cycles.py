@@ -6,12 +6,12 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from pipeline.cycles.csv_file import _pchip
-from pipeline.cycles import CYCLE_NAMES, CycleTrace, artemis_cycle, load_cycle_csv, resolve_cycle
-from pipeline.errors import InputError
-from pipeline.realism.grid import acceleration_mps2, resample_1hz
-from pipeline.realism.human import count_stops, human_figures
-from pipeline.realism.rde import bin_dynamics
+from evtorque.pipeline.cycles.csv_file import _pchip
+from evtorque.pipeline.cycles import CYCLE_NAMES, CycleTrace, artemis_cycle, load_cycle_csv, resolve_cycle
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.realism.grid import acceleration_mps2, resample_1hz
+from evtorque.pipeline.realism.human import count_stops, human_figures
+from evtorque.pipeline.realism.rde import bin_dynamics
 
 # Published CADC figures (André 2004, Sci. Total Environ. 334-335): duration s, distance m,
 # top speed km/h.

@@ -19,8 +19,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.batch.run import run_batch
-from pipeline.outputs import read_metadata
+from evtorque.pipeline.batch.run import run_batch
+from evtorque.pipeline.outputs import read_metadata
 
 
 def _csv_cycle(path: Path) -> Path:
@@ -107,9 +107,9 @@ def test_a_file_says_what_its_columns_are(batch):
 
 
 def test_evtorque_reads_new_and_key_format_2_folders(batch, tmp_path):
-    from pipeline.coverage.analysis import coverage
-    from pipeline.dataset.io import dataset_paths, read_dataset
-    from pipeline.jobs.generate import cycle
+    from evtorque.pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.dataset.io import dataset_paths, read_dataset
+    from evtorque.pipeline.jobs.generate import cycle
 
     out, rows = batch
     # a key-format-2 folder: the dataset as a job wrote it, under hive folder names

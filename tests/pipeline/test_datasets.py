@@ -7,11 +7,11 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.cli import main
-from pipeline.dataset.io import read_dataset
-from pipeline.dataset.schema import DATASET_COLUMNS
-from pipeline.errors import InputError
-from pipeline.jobs.generate import cycle, generate
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.dataset.io import read_dataset
+from evtorque.pipeline.dataset.schema import DATASET_COLUMNS
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.generate import cycle, generate
 
 SPEC_SUMMARY_KEYS = ("samples", "duration_s", "distance_m", "elevation_min_m", "elevation_max_m",
                      "max_abs_grade_pct", "pedal_max_pct", "torque_max_nm", "omega_max_radps",
@@ -28,7 +28,7 @@ def small_runs(tmp_path_factory, small_scenario_module):
 
 @pytest.fixture(scope="module")
 def small_scenario_module(tmp_path_factory):
-    from pipeline.scenario.procedural import SMALL_LOOP, LoopParams, write_loop_scenario
+    from evtorque.pipeline.scenario.procedural import SMALL_LOOP, LoopParams, write_loop_scenario
 
     return write_loop_scenario(tmp_path_factory.mktemp("sc") / "small", LoopParams(seed=3, **SMALL_LOOP))
 
@@ -111,9 +111,9 @@ def test_read_dataset_errors(tmp_path):
 
 def test_the_bev_driven_while_sumo_runs_is_the_bev_driven_afterwards(small_runs):
     """generate drives the BEV on each chunk of the trace as SUMO sends it: same bits as one go."""
-    from pipeline.dataset.drive import dataset_from_trace
-    from pipeline.outputs import content_hash
-    from vehicle import load_vehicle_params
+    from evtorque.pipeline.dataset.drive import dataset_from_trace
+    from evtorque.pipeline.outputs import content_hash
+    from evtorque.vehicle import load_vehicle_params
 
     path, summary = small_runs["a"]
     trace = pd.read_parquet(path / "trace.parquet")

@@ -3,8 +3,8 @@
 import pandas as pd
 import pytest
 
-from pipeline.jobs.generate import cycle, generate
-from vehicle import load_vehicle_params, torque_envelope_nm
+from evtorque.pipeline.jobs.generate import cycle, generate
+from evtorque.vehicle import load_vehicle_params, torque_envelope_nm
 
 
 @pytest.fixture(scope="module")
@@ -86,7 +86,7 @@ def _passes_with_margin(physics: dict) -> None:
 
 def test_the_lap_and_the_four_cycles_pass_the_physics_check_with_margin(lap, tmp_path):
     """The thresholds of pipeline.dataset.checks sit far above what the normal datasets show."""
-    from pipeline.cycles import CYCLE_NAMES
+    from evtorque.pipeline.cycles import CYCLE_NAMES
 
     _passes_with_margin(lap[0]["physics"])
     for name in CYCLE_NAMES:

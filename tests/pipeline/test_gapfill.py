@@ -6,20 +6,20 @@ import tomllib
 import numpy as np
 import pytest
 
-from pipeline.cli import main
-from pipeline.coverage.analysis import coverage
-from pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
-from pipeline.errors import InputError
-from pipeline.jobs.generate import generate
-from pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
-from pipeline.scenario.model import build_scenario, load_scenario
-from vehicle import load_vehicle_params
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.coverage.analysis import coverage
+from evtorque.pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.generate import generate
+from evtorque.pipeline.scenario.manoeuvres import ManoeuvrePlan, place_events
+from evtorque.pipeline.scenario.model import build_scenario, load_scenario
+from evtorque.vehicle import load_vehicle_params
 from tests.stderr import error_lines
 
 
 @pytest.fixture(scope="module")
 def base(tmp_path_factory):
-    from pipeline.scenario.procedural import SMALL_LOOP, LoopParams, write_loop_scenario
+    from evtorque.pipeline.scenario.procedural import SMALL_LOOP, LoopParams, write_loop_scenario
 
     root = tmp_path_factory.mktemp("gap")
     sc = write_loop_scenario(root / "small", LoopParams(seed=8, **SMALL_LOOP))
@@ -102,7 +102,7 @@ def test_plan_covers_every_kind_and_events_sit_where_limit_and_grade_allow(base)
 
 def test_scenario_new_bakes_the_plan_into_the_scenario(base, tmp_path):
     root, _, _ = base
-    from pipeline.scenario.procedural import SMALL_LOOP
+    from evtorque.pipeline.scenario.procedural import SMALL_LOOP
 
     options = [f"--{k.replace('_', '-')}={v}" for k, v in SMALL_LOOP.items()]
     assert main(["scenario", "new", str(tmp_path / "f"), "--seed", "8", *options,
@@ -147,8 +147,8 @@ def test_a_rounds_folder_and_a_scenario_folder_get_their_reports(base, rounds, t
     round's lap as an interactive time series; of a procedural scenario: its files."""
     import shutil
 
-    from pipeline.report.html import build_report
-    from pipeline.report.kinds import folder_kinds
+    from evtorque.pipeline.report.html import build_report
+    from evtorque.pipeline.report.kinds import folder_kinds
     from tests.pipeline.report_checks import check_page, plot_ids
 
     root, sc, _ = base

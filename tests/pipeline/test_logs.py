@@ -11,9 +11,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.dataset.io import read_dataset
-from pipeline.errors import InputError
-from pipeline.logs.importer import import_logs, read_log
+from evtorque.pipeline.dataset.io import read_dataset
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.logs.importer import import_logs, read_log
 from tests.pipeline.measured_logs import drive_log, synthetic_car, write_german, write_other, write_tum
 
 MEASURED = Path(__file__).resolve().parents[3] / "shared" / "measured" / "bmw_i3"
@@ -154,8 +154,8 @@ def test_import_writes_datasets_the_other_stages_read(tmp_path, car, log):
     ds = read_dataset(tmp_path / "out" / "TripX1" / "dataset.parquet", ["t_s", "vx_mps", "pedal_pct", "torque_nm"])
     assert ds.meta["source"] == "measured/TripX1" and ds.meta["measured"] == "true"
     assert "omega_radps" in json.loads(ds.meta["log"])["derived"]
-    from pipeline.coverage.analysis import coverage
-    from pipeline.realism.files import realism_job
+    from evtorque.pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.realism.files import realism_job
 
     cov = coverage([tmp_path / "out"], tmp_path / "cov", vehicle=car)
     assert cov["visited_bins"] > 0

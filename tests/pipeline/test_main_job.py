@@ -9,10 +9,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from ident.fmu import read_fmu_info
-from pipeline.errors import InputError
-from pipeline.jobs.main import run_main_job
-from pipeline.report.html import build_report
+from evtorque.ident.fmu import read_fmu_info
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.main import run_main_job
+from evtorque.pipeline.report.html import build_report
 from tests.pipeline.report_checks import check_page, plot_ids, plot_traces
 
 
@@ -32,7 +32,7 @@ class _Records(logging.Handler):
 def short_run(tmp_path_factory, small_scenario):
     out = tmp_path_factory.mktemp("run") / "run"
     stages, checks = _Records(), _Records()
-    loggers = [(logging.getLogger("pipeline.jobs.main"), stages), (logging.getLogger("ident.training"), checks)]
+    loggers = [(logging.getLogger("evtorque.pipeline.jobs.main"), stages), (logging.getLogger("evtorque.ident.training"), checks)]
     for logger, handler in loggers:
         logger.addHandler(handler)
         logger.setLevel(logging.INFO)

@@ -13,9 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.scenario.grades import GRADE_LIMITS_PCT
-from pipeline.scenario.osm.geo import NetProjection
-from pipeline.scenario.osm.importer import import_osm
+from evtorque.pipeline.scenario.grades import GRADE_LIMITS_PCT
+from evtorque.pipeline.scenario.osm.geo import NetProjection
+from evtorque.pipeline.scenario.osm.importer import import_osm
 
 DATA = Path(__file__).parent / "data" / "osm"
 HILLS = DATA / "hills.osm"
@@ -200,7 +200,7 @@ def test_geotiff_deflate_read_with_pillow(tmp_path):
     """A compressed GeoTIFF (Deflate, as DEMs are shipped) of the terrain: sampled like the CSV."""
     from PIL import Image
 
-    from pipeline.scenario.osm.geo import load_heightmap_geotiff
+    from evtorque.pipeline.scenario.osm.geo import load_heightmap_geotiff
 
     xs, ys = np.arange(-200.0, 2201.0, 25.0), np.arange(1800.0, -201.0, -25.0)  # rows north to south
     lat_n, lon_w = hills.to_latlon(xs[0], ys[0])
@@ -220,7 +220,7 @@ def test_geotiff_deflate_read_with_pillow(tmp_path):
 def test_generate_on_the_cleaned_lap_is_a_sane_dataset(tagged, tmp_path):
     """Issue 15's target for a real hilly city: grades within the class limits, tracking RMSE
     under 0.5 m/s and the BEV's distance within 2 % of SUMO's."""
-    from pipeline.jobs.generate import generate
+    from evtorque.pipeline.jobs.generate import generate
 
     summary = generate(tagged[0], 0, tmp_path / "lap")
     physics = summary["physics"]

@@ -19,10 +19,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.errors import InputError
-from pipeline.scenario.osm.geo import Heightmap, NetProjection, load_heightmap_csv
-from pipeline.scenario.osm.importer import import_osm, parse_waypoint
-from pipeline.scenario.osm.source import fill_elevation, road_class, scan_osm
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.scenario.osm.geo import Heightmap, NetProjection, load_heightmap_csv
+from evtorque.pipeline.scenario.osm.importer import import_osm, parse_waypoint
+from evtorque.pipeline.scenario.osm.source import fill_elevation, road_class, scan_osm
 
 DATA = Path(__file__).parent / "data" / "osm"
 TOWN = DATA / "town.osm"
@@ -63,7 +63,7 @@ def imported(tmp_path_factory) -> tuple[Path, dict]:
 @pytest.fixture(scope="module")
 def generated(imported, tmp_path_factory) -> dict:
     """`evtorque scenario build DIR` and `evtorque generate --scenario DIR` on the import."""
-    from pipeline.cli import main
+    from evtorque.pipeline.cli import main
 
     assert main(["scenario", "build", str(imported[0])]) == 0
     out = tmp_path_factory.mktemp("gen") / "town"
@@ -179,7 +179,7 @@ def test_csv_heightmap_gives_the_tag_elevations_within_the_interpolation_error(
     # between nodes the tag import is linear while the heightmap follows the terrain: the lap's
     # elevation range agrees within the chord error of the longest rural-road segment (~165 m)
     chord_m = 165.0 ** 2 / 8.0 * CURVATURE_PER_M
-    from pipeline.jobs.generate import generate
+    from evtorque.pipeline.jobs.generate import generate
 
     s = generate(out, 1, tmp_path / "gen")
     assert s["elevation_min_m"] == pytest.approx(generated["elevation_min_m"], abs=bilinear_m + 0.06)
@@ -374,7 +374,7 @@ def test_the_fixture_is_what_its_generator_writes():
 
 
 def test_cli_import_then_generate(tmp_path, capsys):
-    from pipeline.cli import main
+    from evtorque.pipeline.cli import main
 
     via = [f"--via={lat:.7f},{lon:.7f}" for lat, lon in WAYPOINTS]
     assert main(["scenario", "import", "--osm", str(TOWN), *via, str(tmp_path / "town")]) == 0

@@ -16,12 +16,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.errors import InputError
-from pipeline.scenario.grades import GRADE_LIMITS_PCT, grade_limit_pct
-from pipeline.scenario.osm.elevation import clean_elevation
-from pipeline.scenario.osm.importer import OSM_NETCONVERT_OPTIONS, _netconvert, import_osm
-from pipeline.scenario.osm.levels import LEVEL_GAP_M, separate_levels
-from pipeline.scenario.osm.source import OsmScan, fill_elevation, scan_osm, type_file_text, write_with_elevation
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.scenario.grades import GRADE_LIMITS_PCT, grade_limit_pct
+from evtorque.pipeline.scenario.osm.elevation import clean_elevation
+from evtorque.pipeline.scenario.osm.importer import OSM_NETCONVERT_OPTIONS, _netconvert, import_osm
+from evtorque.pipeline.scenario.osm.levels import LEVEL_GAP_M, separate_levels
+from evtorque.pipeline.scenario.osm.source import OsmScan, fill_elevation, scan_osm, type_file_text, write_with_elevation
 
 DATA = Path(__file__).parent / "data" / "osm"
 COAST = DATA / "coast.osm"
@@ -165,7 +165,7 @@ def test_import_of_the_coast_keeps_the_levels_apart(imported):
     ends = lambda edges: {n for e in root.iter("edge") if e.get("id") in edges for n in (e.get("from"), e.get("to"))}
     assert not ends(viaduct_edges) & ends(salita_edges)  # no junction between the viaduct and the Salita
     # every lane point within 3 m in plan of the crossing is at its own road's height there
-    from pipeline.scenario.osm.geo import NetProjection
+    from evtorque.pipeline.scenario.osm.geo import NetProjection
 
     projection = NetProjection.from_net(out / "net.net.xml")
     lanes = _lanes(root)
@@ -241,7 +241,7 @@ def test_import_summary_says_what_was_repaired(imported):
 
 
 def test_generate_drives_the_coast(imported, tmp_path):
-    from pipeline.jobs.generate import generate
+    from evtorque.pipeline.jobs.generate import generate
 
     summary = generate(imported[0], 0, tmp_path / "lap")
     physics = summary["physics"]

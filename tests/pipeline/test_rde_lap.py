@@ -2,8 +2,8 @@
 
 import pytest
 
-from pipeline.jobs.generate import generate
-from vehicle.constants import KMH_PER_MPS
+from evtorque.pipeline.jobs.generate import generate
+from evtorque.vehicle.constants import KMH_PER_MPS
 
 
 @pytest.fixture(scope="module")

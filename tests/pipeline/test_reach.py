@@ -8,19 +8,19 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import vehicle.parameters
-from pipeline.coverage.grid import make_grid, pedal_map_range, reachable_region
-from pipeline.coverage.reach import KIND_CODE, driver_reach, hold_acceleration_mps2, road_envelope
-from vehicle import top_speed_mps
-from vehicle.constants import GRAVITY_MPS2
-from vehicle.parameters import load_vehicle_params
+from evtorque.vehicle import parameters as vehicle_parameters
+from evtorque.pipeline.coverage.grid import make_grid, pedal_map_range, reachable_region
+from evtorque.pipeline.coverage.reach import KIND_CODE, driver_reach, hold_acceleration_mps2, road_envelope
+from evtorque.vehicle import top_speed_mps
+from evtorque.vehicle.constants import GRAVITY_MPS2
+from evtorque.vehicle.parameters import load_vehicle_params
 
 WIDTHS = (5.0, 25.0, 10.0)
 
 
 @pytest.fixture(scope="module")
 def leaf():
-    return load_vehicle_params(Path(vehicle.parameters.__file__).parent / "params" / "leaf_2011.toml")
+    return load_vehicle_params(Path(vehicle_parameters.__file__).parent / "params" / "leaf_2011.toml")
 
 
 @pytest.fixture(scope="module")

@@ -10,12 +10,12 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.errors import InputError
-from pipeline.realism import realism_figures
-from pipeline.realism.files import realism_job, realism_of_file
-from pipeline.realism.human import count_stops
-from pipeline.realism.plots import safd_histogram
-from pipeline.realism.rde import bin_dynamics, rpa_min_mps2, va_pos95_max_m2ps3
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.realism import realism_figures
+from evtorque.pipeline.realism.files import realism_job, realism_of_file
+from evtorque.pipeline.realism.human import count_stops
+from evtorque.pipeline.realism.plots import safd_histogram
+from evtorque.pipeline.realism.rde import bin_dynamics, rpa_min_mps2, va_pos95_max_m2ps3
 
 
 def _leaves(tree, prefix=""):

@@ -12,9 +12,9 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.cli import main
-from pipeline.errors import InputError
-from pipeline.realism.against import (
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.realism.against import (
     MovingSeconds,
     hellinger,
     judge,
@@ -23,8 +23,8 @@ from pipeline.realism.against import (
     safd_distance,
     summarise_judgement,
 )
-from pipeline.realism.files import realism_job
-from pipeline.realism.pedal import count_reversals, pedal_figures, pedal_rates
+from evtorque.pipeline.realism.files import realism_job
+from evtorque.pipeline.realism.pedal import count_reversals, pedal_figures, pedal_rates
 
 
 # ---- pedal figures ----------------------------------------------------------------------------
@@ -209,8 +209,8 @@ def test_a_lap_of_the_calibrated_i3_drives_within_the_i3_drivers_spread(tmp_path
     """Seed 0 of the short test loop with the calibrated i3 (regeneration on) against the 32 summer
     trips: the pedal's and the speed's figures lie within the trips' range. (The torque rate p95
     does not yet: 37 Nm/s against the trips' 44-119; see the README.)"""
-    from pipeline.jobs.generate import generate
-    from pipeline.logs.importer import import_logs
+    from evtorque.pipeline.jobs.generate import generate
+    from evtorque.pipeline.logs.importer import import_logs
 
     import_logs(sorted(MEASURED.glob("TripA*.csv.gz")), "bmw_i3_60ah", tmp_path / "logs")
     generate(small_scenario, 0, tmp_path / "lap", vehicle="bmw_i3_60ah_calibrated", regen=True)

@@ -5,10 +5,10 @@ import shutil
 
 import pytest
 
-from ident.fmu import find_compiler, read_fmu_info
-from pipeline.jobs.generate import cycle
-from pipeline.jobs.identify import FMU_FILE, export, train
-from pipeline.report.html import build_report
+from evtorque.ident.fmu import find_compiler, read_fmu_info
+from evtorque.pipeline.jobs.generate import cycle
+from evtorque.pipeline.jobs.identify import FMU_FILE, export, train
+from evtorque.pipeline.report.html import build_report
 
 QUICK = dict(na=1, nb=1, nk=0, units=2, one_step_iters=20, horizons=(20,), free_run_iters=3, restarts=1,
              figures=False)

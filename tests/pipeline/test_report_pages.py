@@ -17,12 +17,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.cli import main
-from pipeline.report.html import build_report
-from pipeline.report.interactive import BUCKETS, minmax_indices
-from pipeline.report.kinds import folder_kinds
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.report.html import build_report
+from evtorque.pipeline.report.interactive import BUCKETS, minmax_indices
+from evtorque.pipeline.report.kinds import folder_kinds
 from tests.pipeline.report_checks import check_page, plot_ids, plot_traces
-from vehicle.constants import KMH_PER_MPS
+from evtorque.vehicle.constants import KMH_PER_MPS
 
 QUICK = dict(na=1, nb=1, nk=0, units=2, one_step_iters=20, horizons=(20,), free_run_iters=3, restarts=1)
 
@@ -31,11 +31,11 @@ QUICK = dict(na=1, nb=1, nk=0, units=2, one_step_iters=20, horizons=(20,), free_
 def outputs(tmp_path_factory, small_scenario):
     """Small real outputs of generate, cycle, coverage, train, evaluate, realism, log import,
     replay and batch, each in a folder of its own."""
-    from pipeline.coverage.analysis import coverage
-    from pipeline.jobs.generate import cycle, generate
-    from pipeline.jobs.identify import evaluate, train
-    from pipeline.logs.importer import import_logs
-    from pipeline.realism.files import realism_job
+    from evtorque.pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.jobs.generate import cycle, generate
+    from evtorque.pipeline.jobs.identify import evaluate, train
+    from evtorque.pipeline.logs.importer import import_logs
+    from evtorque.pipeline.realism.files import realism_job
     from tests.pipeline.measured_logs import drive_log, synthetic_car, write_tum
 
     root = tmp_path_factory.mktemp("kinds")
@@ -49,7 +49,7 @@ def outputs(tmp_path_factory, small_scenario):
     logs = [write_tum(root / f"Trip{k}.csv.gz", drive_log(car, seed=k, duration_s=300.0)) for k in (1, 2)]
     import_logs(logs, car, root / "logs")
     realism_job([urban], root / "realism", against=[root / "logs"])
-    from pipeline.calibration.replay import replay
+    from evtorque.pipeline.calibration.replay import replay
 
     replay(car, [root / "logs"], root / "replay")
     (root / "batch.toml").write_text('[[job]]\nkind = "cycle"\nname = "c"\ncycles = ["artemis-urban"]\n')
@@ -148,8 +148,8 @@ def test_a_folder_that_is_no_output_is_one_line(tmp_path, capsys):
 
 
 def test_every_kind_of_output_has_a_page():
-    from pipeline.outputs import OUTPUT_MARKERS
-    from pipeline.report.kinds import _SECTIONS, KINDS
+    from evtorque.pipeline.outputs import OUTPUT_MARKERS
+    from evtorque.pipeline.report.kinds import _SECTIONS, KINDS
 
     assert set(KINDS) == set(OUTPUT_MARKERS) == set(_SECTIONS) | {"run", "calibrate"}
 

@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.cli import main
-from pipeline.errors import InputError
-from pipeline.scenario.model import SCENARIO_ROOT, build_scenario, load_scenario, resolve_scenario
-from pipeline.scenario.procedural import SMALL_LOOP as SMALL
-from pipeline.scenario.procedural import LoopParams, profile_params, write_loop_scenario
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.scenario.model import SCENARIO_ROOT, build_scenario, load_scenario, resolve_scenario
+from evtorque.pipeline.scenario.procedural import SMALL_LOOP as SMALL
+from evtorque.pipeline.scenario.procedural import LoopParams, profile_params, write_loop_scenario
 from tests.stderr import error_lines
 
 
@@ -24,7 +24,7 @@ def _node_z(directory: Path) -> np.ndarray:
 
 @pytest.mark.parametrize("name", ["rwd_loop", "rde_loop", "winter_loop"])
 def test_builtin_loop_is_what_the_generator_writes_for_its_recorded_parameters(name, tmp_path):
-    from pipeline.scenario.surface import plan_from_table
+    from evtorque.pipeline.scenario.surface import plan_from_table
 
     source = SCENARIO_ROOT / name
     config = tomllib.loads((source / "scenario.toml").read_text())

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.scenario.model import build_scenario, load_scenario
-from pipeline.sumo.env import sumo_binary, sumo_env
+from evtorque.pipeline.scenario.model import build_scenario, load_scenario
+from evtorque.pipeline.sumo.env import sumo_binary, sumo_env
 
 README = Path(__file__).resolve().parents[2] / "README.md"
 

@@ -11,9 +11,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.jobs.generate import generate
-from pipeline.scenario.model import build_scenario, load_scenario
-from pipeline.sumo.env import sumo_binary, sumo_env
+from evtorque.pipeline.jobs.generate import generate
+from evtorque.pipeline.scenario.model import build_scenario, load_scenario
+from evtorque.pipeline.sumo.env import sumo_binary, sumo_env
 
 # measured on the small loop, seed 0 (SUMO 1.28): the ego's replayed x, y and speed differ from the
 # trace by the rounding of ego.fcd.xml (1 mm, 1e-4 m/s); the background is the same vehicle for

@@ -6,14 +6,14 @@ import numpy as np
 import pandas as pd
 import pyarrow.parquet as pq
 
-from pipeline.scenario.model import EgoStyle
+from evtorque.pipeline.scenario.model import EgoStyle
 import pytest
 
-from pipeline.cli import main
-from pipeline.jobs.generate import generate
-from pipeline.scenario.model import build_scenario, load_scenario
-from pipeline.sumo.run import run_trace
-from pipeline.sumo.trace import TRACE_COLUMNS, make_request
+from evtorque.pipeline.cli import main
+from evtorque.pipeline.jobs.generate import generate
+from evtorque.pipeline.scenario.model import build_scenario, load_scenario
+from evtorque.pipeline.sumo.run import run_trace
+from evtorque.pipeline.sumo.trace import TRACE_COLUMNS, make_request
 
 
 @pytest.fixture(scope="module")
@@ -104,7 +104,7 @@ def test_the_worker_loads_libsumo_without_its_heavy_package_init():
     import subprocess
     import sys
 
-    from pipeline.sumo.env import sumo_env
+    from evtorque.pipeline.sumo.env import sumo_env
 
     probe = ("import sys, json; from pipeline.sumo.worker import load_libsumo; sim = load_libsumo(); "
              "print(json.dumps([sorted({'numpy', 'traci', 'sumolib', 'pyarrow'} & set(sys.modules)), "

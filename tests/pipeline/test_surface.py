@@ -15,14 +15,14 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline.errors import InputError
-from pipeline.jobs.generate import generate
-from pipeline.scenario.model import build_scenario, load_scenario
-from pipeline.scenario.surface import (PEAK_FRICTION, adaptation, grip_coefficients, max_climb_grade_pct,
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.generate import generate
+from evtorque.pipeline.scenario.model import build_scenario, load_scenario
+from evtorque.pipeline.scenario.surface import (PEAK_FRICTION, adaptation, grip_coefficients, max_climb_grade_pct,
                                        plan_from_table, surface_option, surface_profile, traction_accel_mps2)
-from pipeline.sumo.env import sumo_env
+from evtorque.pipeline.sumo.env import sumo_env
 from tests.vehicle.vehicle_hand_calc import launch_accel_limit_mps2
-from vehicle import load_vehicle_params
+from evtorque.vehicle import load_vehicle_params
 
 SHORT_S = 300.0
 
@@ -113,7 +113,7 @@ def test_build_puts_the_friction_on_the_lanes_and_the_profile_in_route_json(smal
     assert 'friction.edg.xml' in (built.net_path.parent / "net.netccfg").read_text()
     # SUMO reads it: lane.getFriction in a libsumo process of its own
     code = textwrap.dedent(f"""
-        from pipeline.sumo.worker import load_libsumo
+        from evtorque.pipeline.sumo.worker import load_libsumo
         sim = load_libsumo()
         sim.simulation.start(["sumo", "-n", {str(built.net_path)!r}, "--no-step-log", "true"])
         print(sim.lane.getFriction("{edge}_0"), sim.lane.getFriction("{small.route_info()['edges'][0]['id']}_0"))
@@ -203,8 +203,8 @@ def test_stretches_put_the_surface_where_they_say(small, tmp_path):
 
 
 def test_coverage_per_surface_and_a_model_with_friction_as_input(snow_runs, tmp_path):
-    from pipeline.coverage.analysis import coverage
-    from pipeline.jobs.identify import train
+    from evtorque.pipeline.coverage.analysis import coverage
+    from evtorque.pipeline.jobs.identify import train
 
     dry, snow = snow_runs["dry"][0] / "dataset.parquet", snow_runs["snow"][0] / "dataset.parquet"
     doc = coverage([dry, snow], tmp_path / "cov", figures=False)
@@ -221,7 +221,7 @@ def test_coverage_per_surface_and_a_model_with_friction_as_input(snow_runs, tmp_
     # the friction feeds the tyres' limit only, no regressor of the network
     assert metrics["structure"]["narx"]["nb"][-1] == 0 and np.isfinite(metrics["narx"]["train"]["fit_sim_pct"])
     # with the road's friction the model holds its output at the tyres' limit (the car of the data)
-    from ident.derived import TyreLimit
+    from evtorque.ident.derived import TyreLimit
 
     tyres = TyreLimit(**metrics["structure"]["narx"]["output_limit"]["tyre_limit_nm"])
     assert tyres.transfer_ratio == pytest.approx(0.55 / 2.70) and tyres.friction_use == 0.95  # the front-driven Leaf
@@ -242,7 +242,7 @@ TINY_OPTIONS = "units = 3, na = 1, nb = 1, nk = 0, one_step_iters = 20, horizons
 
 
 def test_the_surfaces_batch_example_is_valid():
-    from pipeline.batch.spec import load_batch
+    from evtorque.pipeline.batch.spec import load_batch
 
     batch = load_batch(EXAMPLE)
     jobs = batch.jobs
@@ -256,7 +256,7 @@ def test_the_surfaces_batch_example_is_valid():
 
 def test_a_small_form_of_the_surfaces_batch_runs(tmp_path):
     """The example with 90 s laps and tiny models: every job runs, the models are told apart."""
-    from pipeline.batch.run import run_batch
+    from evtorque.pipeline.batch.run import run_batch
 
     text = EXAMPLE.read_text()
     text = re.sub(r"^(seeds = \d+)", r"\1\nduration_s = 90", text, flags=re.M)

@@ -8,10 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.cli import main
-from vehicle import load_vehicle_params
-from vehicle.parameters import vehicle_params_toml
-from vehicle.tomlfile import toml_document
+from evtorque.pipeline.cli import main
+from evtorque.vehicle import load_vehicle_params
+from evtorque.vehicle.parameters import vehicle_params_toml
+from evtorque.vehicle.tomlfile import toml_document
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -62,7 +62,7 @@ def test_vehicle_file_with_text_outside_the_bmp_reads_back_equal(tmp_path):
 
 
 def test_scenario_import_toml_reads_back():
-    from pipeline.scenario.osm.importer import _scenario_toml
+    from evtorque.pipeline.scenario.osm.importer import _scenario_toml
 
     text = _scenario_toml("town_😀", 'OSM "extract" 😀', {"osm_file": "town.osm", "osm_sha256": "ab"}, 12.5, 0.5,
                           3600.0, True, 9.0)

@@ -2,7 +2,7 @@
 
 import pytest
 
-import vehicle
+from evtorque import vehicle
 
 
 

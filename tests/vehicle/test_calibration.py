@@ -9,12 +9,12 @@ import dataclasses
 import numpy as np
 import pytest
 
-from vehicle import RouteProfile, load_vehicle_params, replay_vcu, simulate_drive
-from vehicle.calibration import LogSegment
-from vehicle.calibration.losses import fit_losses
-from vehicle.calibration.pedal_map import VcuFilters, fit_pedal_map
-from vehicle.calibration.road_load import fit_road_load
-from vehicle.constants import GRAVITY_MPS2
+from evtorque.vehicle import RouteProfile, load_vehicle_params, replay_vcu, simulate_drive
+from evtorque.vehicle.calibration import LogSegment
+from evtorque.vehicle.calibration.losses import fit_losses
+from evtorque.vehicle.calibration.pedal_map import VcuFilters, fit_pedal_map
+from evtorque.vehicle.calibration.road_load import fit_road_load
+from evtorque.vehicle.constants import GRAVITY_MPS2
 
 PEDAL = (0.0, 10.0, 25.0, 35.0, 50.0, 70.0, 100.0)
 SPEED = (0.0, 5.0, 15.0, 30.0, 42.0)

@@ -7,8 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from vehicle import battery_state, simulate_drive, simulate_pedal
-from vehicle.simulate import simulate_drive_energy
+from evtorque.vehicle import battery_state, simulate_drive, simulate_pedal
+from evtorque.vehicle.simulate import simulate_drive_energy
 
 # the Leaf's pack at 50 % SOC: 96 cells of 3.80 V in series, 2 in parallel of 2 mOhm each
 OCV_50 = 96 * 3.80  # 364.8 V

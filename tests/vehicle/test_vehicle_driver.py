@@ -6,8 +6,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from vehicle import DriverParams, DriverParamsError, RouteProfile, simulate_drive
-from vehicle.synthetic import synthetic_route, synthetic_speed_trace
+from evtorque.vehicle import DriverParams, DriverParamsError, RouteProfile, simulate_drive
+from evtorque.vehicle.synthetic import synthetic_route, synthetic_speed_trace
 
 KMH = 1 / 3.6
 
@@ -137,7 +137,7 @@ def test_a_foot_that_holds_ignores_wobbles_within_its_band(leaf):
     the pedal that re-aims every step (band 0) follows each wobble, two turning points a second;
     the default foot (1.2 % band, 0.4 s creep) rides through them, a foot without creep is still,
     and the car keeps the speed."""
-    from pipeline.realism.pedal import count_reversals
+    from evtorque.pipeline.realism.pedal import count_reversals
 
     t = np.arange(0.0, 120.0, 0.1)
     v_target = 15.0 + 0.01 * np.sin(2 * np.pi * t / 1.0)

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 from tests.vehicle.vehicle_hand_calc import G, aero_n, equivalent_mass_kg, wheel_radius_m
 
-import vehicle
-from vehicle.simulate import ENERGY_TERMS, simulate_drive_energy
-from vehicle.synthetic import synthetic_route, synthetic_speed_trace
+from evtorque import vehicle
+from evtorque.vehicle.simulate import ENERGY_TERMS, simulate_drive_energy
+from evtorque.vehicle.synthetic import synthetic_route, synthetic_speed_trace
 
 DT = 0.1
 

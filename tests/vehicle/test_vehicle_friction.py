@@ -6,7 +6,7 @@ import pytest
 
 from tests.vehicle.vehicle_hand_calc import (G, driven_axle_load_n, equivalent_mass_kg, launch_accel_limit_mps2,
                                              road_load_n, tyre_slip_for_force)
-from vehicle import DriveStream, RouteProfile, TraceError, simulate_drive, simulate_pedal
+from evtorque.vehicle import DriveStream, RouteProfile, TraceError, simulate_drive, simulate_pedal
 
 
 @pytest.mark.parametrize("surface, mu", [("ice", 0.1), ("snow", 0.25)])

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-import vehicle
-from vehicle import COLUMNS, RouteProfile, TraceError, simulate_drive, simulate_pedal
+from evtorque import vehicle
+from evtorque.vehicle import COLUMNS, RouteProfile, TraceError, simulate_drive, simulate_pedal
 
 
 def _trace(n=50, dt=0.1, v=10.0):

@@ -15,8 +15,8 @@ from tests.vehicle.vehicle_hand_calc import (
     wheel_radius_m,
 )
 
-import vehicle
-from vehicle import RouteProfile, simulate_drive, simulate_pedal, top_speed_mps
+from evtorque import vehicle
+from evtorque.vehicle import RouteProfile, simulate_drive, simulate_pedal, top_speed_mps
 
 KMH = 1 / 3.6
 PUBLISHED_LEAF_0_100_S = 11.9  # Nissan Europe, 2011 Leaf, 0-100 km/h (measured with a 75 kg driver)
@@ -124,7 +124,7 @@ def test_stronger_car_accelerates_faster(leaf, compact):
 
 
 def _hilly_drive(p):
-    from vehicle.synthetic import synthetic_route, synthetic_speed_trace
+    from evtorque.vehicle.synthetic import synthetic_route, synthetic_speed_trace
 
     t, v_target = synthetic_speed_trace(900.0, seed=4, accel_scale=1.5)
     return simulate_drive(t, v_target, synthetic_route(40000.0, seed=4), vehicle=p)

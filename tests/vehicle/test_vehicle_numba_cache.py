@@ -6,11 +6,11 @@ import subprocess
 import sys
 from pathlib import Path
 
-import vehicle
+from evtorque import vehicle
 
 _PROBE = """
 import json, numpy as np, vehicle
-import vehicle._kernel as _kernel
+import evtorque.vehicle._kernel as _kernel
 p = vehicle.load_vehicle_params()
 t = np.arange(20) * 0.1
 vehicle.simulate_drive(t, np.full(20, 5.0), vehicle=p)

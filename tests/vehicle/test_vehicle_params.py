@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-import vehicle
-from vehicle import VehicleParamsError, load_vehicle_params, vehicle_params_dict, vehicle_params_from_dict
+from evtorque import vehicle
+from evtorque.vehicle import VehicleParamsError, load_vehicle_params, vehicle_params_dict, vehicle_params_from_dict
 
 PARAMS_DIR = Path(vehicle.__file__).parent / "params"
 
@@ -133,7 +133,7 @@ def test_from_dict_checks_like_the_file_loader(leaf):
 
 
 def test_every_field_has_a_validation_rule():
-    from vehicle import bounds, parameters
+    from evtorque.vehicle import bounds, parameters
 
     checked = (set(bounds.BOUNDS) | parameters._STR_FIELDS | parameters._INT_FIELDS | parameters._TUPLE_FIELDS
                | parameters._MAP_AXES | {parameters._MAP_TABLE})
@@ -203,7 +203,7 @@ def test_unphysical_values_are_refused_with_the_field_and_the_reason(leaf, chang
 
 def test_the_built_in_cars_are_within_the_bounds_and_their_edges_hold():
     """Every shipped file loads; the bounds' own ends are accepted (they are real vehicles)."""
-    from vehicle.bounds import BOUNDS
+    from evtorque.vehicle.bounds import BOUNDS
 
     cars = [load_vehicle_params(name) for name in vehicle.available_vehicles()]
     assert len(cars) == 4

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from tests.vehicle.vehicle_hand_calc import G, aero_n, envelope_nm, road_load_n, wheel_radius_m
 
-import vehicle
-from vehicle import pedal_torque_request_nm, top_speed_mps, torque_envelope_nm
+from evtorque import vehicle
+from evtorque.vehicle import pedal_torque_request_nm, top_speed_mps, torque_envelope_nm
 
 
 def test_envelope_is_min_of_peak_torque_and_power_over_speed(leaf):
@@ -118,7 +118,7 @@ def test_compact_is_faster_but_limited_at_160_kmh(compact, leaf):
 
 
 def test_aero_helper_matches_kernel_coefficient(leaf):
-    from vehicle.physics import kernel_vehicle
+    from evtorque.vehicle.physics import kernel_vehicle
 
     assert kernel_vehicle(leaf).aero_n_per_mps2 * 900.0 == pytest.approx(float(aero_n(leaf, 30.0)))
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from vehicle import DriveStream, RouteProfile, TraceError, simulate_drive
+from evtorque.vehicle import DriveStream, RouteProfile, TraceError, simulate_drive
 
 
 def _lap(n: int = 4000, seed: int = 1):

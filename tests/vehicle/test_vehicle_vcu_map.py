@@ -10,7 +10,7 @@ import re
 import numpy as np
 import pytest
 
-from vehicle import (VehicleParamsError, load_vehicle_params, pedal_torque_request_nm, replay_vcu, simulate_pedal,
+from evtorque.vehicle import (VehicleParamsError, load_vehicle_params, pedal_torque_request_nm, replay_vcu, simulate_pedal,
                      vehicle_params_dict, vehicle_params_from_dict)
 
 PEDAL = (0.0, 20.0, 100.0)

@@ -8,6 +8,6 @@ auxiliary load from the measured battery power. Each returns the fitted values w
 uncertainty (jackknife over the logs) and the figures that show the fit.
 """
 
-from vehicle.calibration.segments import LogSegment
+from evtorque.vehicle.calibration.segments import LogSegment
 
 __all__ = ["LogSegment"]

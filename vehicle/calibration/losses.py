@@ -18,7 +18,7 @@ from itertools import combinations
 
 import numpy as np
 
-from vehicle.calibration.segments import LogSegment
+from evtorque.vehicle.calibration.segments import LogSegment
 
 NAMES = ("motor_loss_torque2_w_per_nm2", "motor_loss_speed_w_per_radps", "motor_loss_speed2_w_per_radps2",
          "aux_power_w")

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vehicle.calibration.segments import LogSegment
+from evtorque.vehicle.calibration.segments import LogSegment
 
 SPEED_MIN_MPS = 4.0
 ACCEL_MAX_MPS2 = 2.5

@@ -39,10 +39,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.errors import InputError
-from pipeline.scenario.grades import grade_limit_pct
-from pipeline.scenario.osm.source import ROAD_TYPES, OsmScan, road_class
-from vehicle.constants import MPS_PER_KMH, MPS_PER_MPH
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.scenario.grades import grade_limit_pct
+from evtorque.pipeline.scenario.osm.source import ROAD_TYPES, OsmScan, road_class
+from evtorque.vehicle.constants import MPS_PER_KMH, MPS_PER_MPH
 
 SMOOTHING_WAVELENGTH_M = 200.0  # the wavelength the smoother halves
 LAMBDA_M4 = (SMOOTHING_WAVELENGTH_M / (2.0 * math.pi)) ** 4

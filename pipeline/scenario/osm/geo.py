@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 # WGS84 ellipsoid (NIMA TR8350.2) and the UTM scale on the central meridian
 WGS84_A_M = 6378137.0

@@ -38,21 +38,21 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Sequence
 
-from pipeline.errors import InputError, check_input_file
-from pipeline.scenario.grades import check_override, grade_limit_pct
-from pipeline.scenario.osm.elevation import clean_elevation
-from pipeline.scenario.osm.geo import NetProjection, load_heightmap_csv, load_heightmap_geotiff, network_z_range
-from pipeline.scenario.osm.levels import separate_levels
-from pipeline.scenario.osm.net_elevation import apply_way_elevation, lane_place, way_profiles
-from pipeline.scenario.osm.route import plan_lap, waypoint_label
-from pipeline.scenario.osm.source import (SPEED_LIMIT_NONE_MPS, fill_elevation, road_class, scan_osm,
+from evtorque.pipeline.errors import InputError, check_input_file
+from evtorque.pipeline.scenario.grades import check_override, grade_limit_pct
+from evtorque.pipeline.scenario.osm.elevation import clean_elevation
+from evtorque.pipeline.scenario.osm.geo import NetProjection, load_heightmap_csv, load_heightmap_geotiff, network_z_range
+from evtorque.pipeline.scenario.osm.levels import separate_levels
+from evtorque.pipeline.scenario.osm.net_elevation import apply_way_elevation, lane_place, way_profiles
+from evtorque.pipeline.scenario.osm.route import plan_lap, waypoint_label
+from evtorque.pipeline.scenario.osm.source import (SPEED_LIMIT_NONE_MPS, fill_elevation, road_class, scan_osm,
                                           type_file_text, write_with_elevation)
-from pipeline.limits import check_seed
-from pipeline.outputs import check_output_dir, evtorque_version, file_sha256, staged_output, write_json
-from pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
-from pipeline.scenario.procedural import VTYPES_XML, ego_table
-from vehicle.tomlfile import toml_document
-from pipeline.sumo.env import sumo_binary, sumo_env
+from evtorque.pipeline.limits import check_seed
+from evtorque.pipeline.outputs import check_output_dir, evtorque_version, file_sha256, staged_output, write_json
+from evtorque.pipeline.scenario.model import EgoStyle, TrafficParams, build_scenario, load_scenario
+from evtorque.pipeline.scenario.procedural import VTYPES_XML, ego_table
+from evtorque.vehicle.tomlfile import toml_document
+from evtorque.pipeline.sumo.env import sumo_binary, sumo_env
 
 _log = logging.getLogger(__name__)
 
@@ -176,7 +176,7 @@ def _shift_signals(root: ET.Element, seed: int) -> int:
 
 def _scenario_toml(name: str, description: str, provenance: dict, depart_pos_m: float, density: float,
                    max_duration_s: float, flat: bool, max_grade_pct: float | None = None, surface=None) -> str:
-    from pipeline.scenario.surface import DRY_PLAN, surface_table
+    from evtorque.pipeline.scenario.surface import DRY_PLAN, surface_table
 
     base = TrafficParams()
     traffic = {f.name: float(getattr(base, f.name)) for f in dataclasses.fields(TrafficParams)}
@@ -277,7 +277,7 @@ def import_osm(osm_path: str | os.PathLike, waypoints: Sequence, out_dir: str | 
             raise InputError(f"{heightmap}: not a TIFF file; expected a GeoTIFF in WGS84 lat/lon")
     max_grade_pct = check_override(max_grade_pct, "max_grade_pct")
     seed = check_seed(seed)
-    from pipeline.scenario.surface import DRY_PLAN, surface_option
+    from evtorque.pipeline.scenario.surface import DRY_PLAN, surface_option
 
     surface = DRY_PLAN if surface is None else surface_option(surface)
     inputs = [osm_path] + ([heightmap] if heightmap is not None else []) \

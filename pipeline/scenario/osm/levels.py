@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from pipeline.scenario.osm.source import OsmScan
+from evtorque.pipeline.scenario.osm.source import OsmScan
 
 LEVEL_GAP_M = 2.5  # nodes at one position this far apart in height are on different levels
 NUDGE_M = 0.25  # netconvert's positions are equal within POSITION_EPS = 0.1 m: move well beyond it

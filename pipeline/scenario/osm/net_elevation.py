@@ -21,8 +21,8 @@ import re
 
 import numpy as np
 
-from pipeline.scenario.grades import grade_limit_pct
-from pipeline.scenario.osm.source import OsmScan
+from evtorque.pipeline.scenario.grades import grade_limit_pct
+from evtorque.pipeline.scenario.osm.source import OsmScan
 
 SEGMENT_MIN_M = 0.5  # shorter lane segments are left out of the grades (as the lap's check does)
 EXAMPLES_MAX = 20

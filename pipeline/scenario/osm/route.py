@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.errors import InputError
+from evtorque.pipeline.errors import InputError
 
 PASSENGER = "passenger"
 SNAP_TIE_M = 12.0  # lanes this much farther than the nearest still compete (the other direction)

@@ -15,8 +15,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from pipeline.errors import InputError
-from vehicle.constants import KMH_PER_MPS
+from evtorque.pipeline.errors import InputError
+from evtorque.vehicle.constants import KMH_PER_MPS
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,1 @@
+"""The built-in scenarios: package data (evtorque.sumo_scenarios), one folder each."""
