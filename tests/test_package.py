@@ -102,3 +102,12 @@ def test_the_api_runs_a_stage_and_returns_its_summary(tmp_path):
     assert realism["realism"]["artemis-urban/seed=0"]["pedal"]["reversals_per_min"] > 0
     with pytest.raises(evtorque.InputError, match="no such"):
         evtorque.coverage([tmp_path / "missing"], tmp_path / "cov")
+
+
+def test_the_readme_s_api_example_runs(tmp_path):
+    done = subprocess.run([sys.executable, str(REPO / "examples" / "api_example.py"), str(tmp_path / "out")],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    lines = done.stdout.splitlines()
+    assert [line.split(":")[0] for line in lines] == ["cycle", "coverage", "realism", "dataset"]
+    assert lines[0].startswith("cycle: 9931 samples") and "reachable bins" in lines[1]

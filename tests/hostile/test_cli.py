@@ -116,15 +116,16 @@ def test_no_writable_checkout_nor_home(tmp_path):
     from evtorque import vehicle
 
     root = Path(vehicle.__file__).resolve().parents[1]
-    src = tmp_path / "src"
-    for package in ("vehicle", "ident"):
-        shutil.copytree(root / package, src / package, ignore=shutil.ignore_patterns("__pycache__"))
+    src = tmp_path / "src"  # a source tree of its own (evtorque/ finds its subpackages beside itself)
+    for package in ("evtorque", "vehicle", "ident", "pipeline", "sumo_scenarios"):
+        shutil.copytree(root / package, src / package, ignore=shutil.ignore_patterns("__pycache__", "build"))
         (src / package / "__pycache__").write_text("not a folder")
+    shutil.copy(root / "pyproject.toml", src / "pyproject.toml")
     (tmp_path / "home").write_text("not a folder either")
     (tmp_path / "tmp").mkdir()
     env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_") and k != "XDG_CACHE_HOME"}
     env.update(HOME=str(tmp_path / "home" / "user"), TMPDIR=str(tmp_path / "tmp"), PYTHONDONTWRITEBYTECODE="1",
-               PYTHONPATH=os.pathsep.join([str(src), str(root)]))
+               PYTHONPATH=str(src))
     proc = subprocess.run([sys.executable, "-c", _NO_CACHE_PROBE], capture_output=True, text=True, cwd=tmp_path,
                           env=env, timeout=300)
     assert proc.returncode == 0, proc.stderr

@@ -106,6 +106,7 @@ def builtin(small_scenario, tmp_path, monkeypatch) -> Path:
     root = tmp_path / "sumo_scenarios"
     for name in ("rwd_loop", "winter_loop"):
         shutil.copytree(small_scenario, root / name, ignore=shutil.ignore_patterns("build", ".*"))
+    (tmp_path / "pyproject.toml").write_text("# a source tree: its scenarios keep their builds beside them\n")
     monkeypatch.setattr("evtorque.pipeline.scenario.model.SCENARIO_ROOT", root)
     return root / "rwd_loop"
 
@@ -133,6 +134,21 @@ def test_export_and_batch_into_a_built_in_scenario(cli, builtin, tiny_model, tmp
     batch.write_text('[[job]]\nkind = "cycle"\nname = "c"\ncycles = ["artemis-urban"]\n')
     cli.refused(r"jobs: lies inside the built-in scenario winter_loop", "batch", batch, "--out", winter / "jobs",
                 watch=[tmp_path])
+
+
+def test_an_installed_package_builds_in_the_cache_and_refuses_outputs_there(cli, builtin, tmp_path, monkeypatch):
+    """Installed (no source tree around the scenarios), a built-in scenario is built in its working
+    copy in the cache; the package's folder is never written, the copy is no output folder."""
+    (tmp_path / "pyproject.toml").unlink()
+    monkeypatch.setenv("EVTORQUE_CACHE_DIR", str(tmp_path / "cache"))
+    before = sorted(p.relative_to(builtin) for p in builtin.rglob("*"))
+    status, out, err = cli("scenario", "build", "rwd_loop")
+    copy = tmp_path / "cache" / "scenarios" / "rwd_loop"
+    assert status == 0 and f"built {copy / 'build'}" in out and (copy / "build" / "build.json").is_file(), err
+    assert sorted(p.relative_to(builtin) for p in builtin.rglob("*")) == before
+    assert (copy / "scenario.toml").read_bytes() == (builtin / "scenario.toml").read_bytes()
+    status, out, err = cli("cycle", "artemis-urban", "--out", copy / "urban")
+    assert status == 2 and "the built-in scenario rwd_loop" in err and not (copy / "urban").exists()
 
 
 def test_the_build_of_a_built_in_scenario_is_still_written(cli, builtin):

@@ -15,6 +15,7 @@ import pytest
 
 from evtorque.pipeline.outputs import check_output_dir, replacing_output, staged_output
 from tests.hostile.conftest import snapshot
+from tests.stderr import error_lines
 
 
 class _Unhandled(Exception):
@@ -68,7 +69,8 @@ def test_sigterm_during_run_puts_the_earlier_run_back(tmp_path):
         _, err = proc.communicate(timeout=60)
     finally:
         proc.kill()
-    assert proc.returncode == 143 and err.strip() == "evtorque: terminated (SIGTERM)", err
+    assert proc.returncode == 143 and error_lines(err) == ["evtorque: terminated (SIGTERM)"], err
+    assert err.strip().splitlines()[-1] == "evtorque: terminated (SIGTERM)"  # progress before it, nothing after
     assert snapshot(tmp_path) == before
 
 
