@@ -38,7 +38,8 @@ DT_S = 0.1
 INTERNAL_STEP_S = 0.01
 
 _COLD_PROBE = """
-import time, numpy as np, vehicle
+import time, numpy as np
+from evtorque import vehicle
 p = vehicle.load_vehicle_params()
 t = np.arange(50) * 0.1
 start = time.perf_counter()

@@ -106,7 +106,7 @@ def test_the_worker_loads_libsumo_without_its_heavy_package_init():
 
     from evtorque.pipeline.sumo.env import sumo_env
 
-    probe = ("import sys, json; from pipeline.sumo.worker import load_libsumo; sim = load_libsumo(); "
+    probe = ("import sys, json; from evtorque.pipeline.sumo.worker import load_libsumo; sim = load_libsumo(); "
              "print(json.dumps([sorted({'numpy', 'traci', 'sumolib', 'pyarrow'} & set(sys.modules)), "
              "sim.vehicle._legacyGetLeader, callable(sim.simulation.start), sim.TraCIException.__name__]))")
     done = subprocess.run([sys.executable, "-c", probe], env=sumo_env(), capture_output=True, text=True,

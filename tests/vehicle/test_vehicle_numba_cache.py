@@ -9,7 +9,8 @@ from pathlib import Path
 from evtorque import vehicle
 
 _PROBE = """
-import json, numpy as np, vehicle
+import json, numpy as np
+from evtorque import vehicle
 import evtorque.vehicle._kernel as _kernel
 p = vehicle.load_vehicle_params()
 t = np.arange(20) * 0.1
