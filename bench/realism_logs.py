@@ -19,25 +19,16 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+from commands import evtorque as run  # bench/commands.py
+
 ROOT = Path(__file__).resolve().parents[1]
-EVTORQUE = Path(sys.executable).parent / "evtorque"
 MEDIAN_TARGETS = ("dynamics.urban.rpa_mps2", "dynamics.urban.va_pos95_m2ps3", "human.steady_share_pct",
                   "pedal.reversals_per_min")
-
-
-def run(*args) -> float:
-    started = time.perf_counter()
-    done = subprocess.run([str(EVTORQUE), *map(str, args)], capture_output=True, text=True)
-    if done.returncode:
-        sys.exit(f"bench/realism_logs.py: evtorque {' '.join(map(str, args))} failed:\n{done.stdout[-3000:]}\n"
-                 f"{done.stderr[-3000:]}")
-    return time.perf_counter() - started
 
 
 def main() -> None:

@@ -32,14 +32,14 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+from commands import evtorque  # bench/commands.py
+
 ROOT = Path(__file__).resolve().parents[1]
-EVTORQUE = Path(sys.executable).parent / "evtorque"
 CYCLES = ("artemis-urban", "artemis-rural", "artemis-motorway130")
 
 
@@ -53,12 +53,7 @@ def run(*args) -> float:
         if any((out / name).is_file() for name in ("summary.json", "metrics.json", "coverage.json", "logs.json",
                                                    "calibration.json", "rounds.json")):
             return float("nan")
-    started = time.perf_counter()
-    done = subprocess.run([str(EVTORQUE), *map(str, args)], capture_output=True, text=True)
-    if done.returncode:
-        sys.exit(f"bench/sim_to_real.py: evtorque {' '.join(map(str, args))} failed:\n{done.stdout[-3000:]}\n"
-                 f"{done.stderr[-3000:]}")
-    return time.perf_counter() - started
+    return evtorque(*args)
 
 
 def rows_of(paths) -> int:

@@ -12,14 +12,13 @@ of the model (bench/sim_to_real.py holds trips out).
 from __future__ import annotations
 
 import json
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
+from commands import evtorque  # bench/commands.py
+
 ROOT = Path(__file__).resolve().parents[1]
-EVTORQUE = Path(sys.executable).parent / "evtorque"
 
 
 def main() -> None:
@@ -29,15 +28,11 @@ def main() -> None:
         sys.exit(f"bench/train_logs.py: no TripA*.csv.gz in {measured}")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        subprocess.run([str(EVTORQUE), "--quiet", "log", "import", *map(str, files), "--vehicle", "bmw_i3_60ah",
-                        "--out", str(tmp / "logs")], check=True, stdout=subprocess.DEVNULL)
+        evtorque("--quiet", "log", "import", *files, "--vehicle", "bmw_i3_60ah", "--out", tmp / "logs")
         import pyarrow.parquet as pq
 
         rows = sum(pq.read_metadata(p).num_rows for p in (tmp / "logs").glob("*/dataset.parquet"))
-        started = time.perf_counter()
-        subprocess.run([str(EVTORQUE), "--quiet", "train", "--data", str(tmp / "logs"), "--no-figures",
-                        "--out", str(tmp / "model")], check=True, stdout=subprocess.DEVNULL)
-        wall_s = time.perf_counter() - started
+        wall_s = evtorque("--quiet", "train", "--data", tmp / "logs", "--no-figures", "--out", tmp / "model")
         metrics = json.loads((tmp / "model" / "metrics.json").read_text())
     fit = metrics["narx"].get("train", {}).get("fit_sim_pct")
     print(f"training on {len(files)} trips, {rows:,} rows: {wall_s:.0f} s (target < 300 s); NARX free-run fit on "

@@ -369,13 +369,8 @@ def compare_visited(data: list[CoverageData], visited: list[np.ndarray], reach: 
         pairs = [(data[i].name, data[j].name, reached[i], reached[j])
                  for i in range(len(data)) for j in range(i + 1, len(data))]
     else:
-        pairs = []
-        for i in range(len(data)):
-            others = np.zeros_like(reached[i])
-            for j in range(len(data)):
-                if j != i:
-                    others |= reached[j]
-            pairs.append((data[i].name, f"the other {len(data) - 1}", reached[i], others))
+        count = np.sum(reached, axis=0)  # how many datasets reached each bin
+        pairs = [(d.name, f"the other {len(data) - 1}", r, count - r > 0) for d, r in zip(data, reached)]
     return [{"a": name_a, "b": name_b, "only_a_bins": int((a & ~b).sum()), "only_b_bins": int((b & ~a).sum()),
              "both_bins": int((a & b).sum())} for name_a, name_b, a, b in pairs]
 

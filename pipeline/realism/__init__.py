@@ -20,6 +20,7 @@ from evtorque.pipeline.realism.grid import (
     check_trace,
     resample_1hz,
     speed_bin_masks,
+    stretches,
 )
 from evtorque.pipeline.realism.human import human_figures
 from evtorque.pipeline.realism.pedal import pedal_figures
@@ -69,7 +70,7 @@ def realism_figures(t_s, speed_mps, *, elevation_m=None, speed_limit_mps=None, s
         Shapes that do not match, NaN speeds, time not strictly increasing.
     """
     t_s, speed_mps = check_trace(t_s, speed_mps)
-    pieces = _pieces(segment, t_s.shape)
+    pieces = stretches(segment, t_s.size, min_samples=2)
     v = np.concatenate([resample_1hz(t_s[p], speed_mps[p])[1] for p in pieces])
     z = _joined(t_s, elevation_m, "elevation_m", pieces)
     limit = _joined(t_s, speed_limit_mps, "speed_limit_mps", pieces)
@@ -82,16 +83,6 @@ def realism_figures(t_s, speed_mps, *, elevation_m=None, speed_limit_mps=None, s
             "dynamics": dynamics_figures(v, a, masks),
             "human": human_figures(v, a, limit),
             "pedal": pedal}
-
-
-def _pieces(segment, shape) -> list[slice]:
-    if segment is None:
-        return [slice(0, shape[0])]
-    seg = np.asarray(segment)
-    if seg.shape != shape:
-        raise ValueError(f"segment: shape {seg.shape}; expected {shape} like t_s")
-    cuts = np.flatnonzero(np.diff(seg) != 0) + 1
-    return [slice(a, b) for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(seg)]) if b - a >= 2]
 
 
 def _joined(t_s, values, name, pieces):

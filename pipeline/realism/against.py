@@ -24,7 +24,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evtorque.pipeline.realism.grid import BINS, KMH_PER_MPS, acceleration_mps2, json_number, resample_1hz, speed_bin_masks
+from evtorque.pipeline.realism.grid import (
+    BINS,
+    KMH_PER_MPS,
+    acceleration_mps2,
+    json_number,
+    resample_1hz,
+    speed_bin_masks,
+    stretches,
+)
 from evtorque.pipeline.realism.human import MOVING_MIN_MPS
 from evtorque.pipeline.realism.rde import N_POS_MIN
 
@@ -143,12 +151,11 @@ class MovingSeconds:
         """Resampled and differentiated stretch by stretch (nothing across a cut)."""
         t = np.asarray(t_s, dtype=float)
         v = np.asarray(speed_mps, dtype=float)
-        bounds = [0, t.size] if segment is None else np.r_[0, np.flatnonzero(np.diff(np.asarray(segment)) != 0) + 1, t.size]
         vs, accs = [], []
-        for a, b in zip(bounds[:-1], bounds[1:]):
-            if b - a < 3 or t[b - 1] - t[a] < 2.0:
+        for piece in stretches(segment, t.size, min_samples=3):
+            if t[piece.stop - 1] - t[piece.start] < 2.0:  # fewer than three 1 Hz points
                 continue
-            v1 = resample_1hz(t[a:b], v[a:b])[1]
+            v1 = resample_1hz(t[piece], v[piece])[1]
             vs.append(v1)
             accs.append(acceleration_mps2(v1))
         v1 = np.concatenate(vs) if vs else np.zeros(0)

@@ -262,9 +262,10 @@ def _check(trace: SpeedTrace) -> None:
     if trace.segment is None:  # the one rule for time: a hole is refused, never interpolated
         check_time_line(t, f"{path}: t_s")
     else:
-        cuts = np.flatnonzero(np.diff(trace.segment) != 0) + 1
-        for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(t)]):
-            check_time_line(t[a:b], f"{path}: t_s (segment {int(trace.segment[a])})")
+        from evtorque.pipeline.realism.grid import stretches
+
+        for piece in stretches(trace.segment, len(t)):
+            check_time_line(t[piece], f"{path}: t_s (segment {int(trace.segment[piece.start])})")
     bad = ~np.isfinite(v)
     if bad.any():
         raise InputError(f"{path}: speed: {int(bad.sum())} values are NaN (first at "

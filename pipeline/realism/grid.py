@@ -97,6 +97,24 @@ def speed_bin_masks(speed_1hz_mps: np.ndarray) -> dict[str, np.ndarray]:
             "motorway": v_kmh > RURAL_MAX_KMH}
 
 
+def stretches(segment, n_samples: int, *, min_samples: int = 1) -> list[slice]:
+    """The stretches of a trace between its cuts (the ``segment`` column of a measured log), as
+    slices; without a segment the whole trace. Stretches shorter than `min_samples` are left out.
+
+    Raises
+    ------
+    ValueError
+        A segment whose shape is not (n_samples,).
+    """
+    if segment is None:
+        return [slice(0, n_samples)] if n_samples >= min_samples else []
+    seg = np.asarray(segment)
+    if seg.shape != (n_samples,):
+        raise ValueError(f"segment: shape {seg.shape}; expected {(n_samples,)} like t_s")
+    cuts = np.flatnonzero(np.diff(seg) != 0) + 1
+    return [slice(int(a), int(b)) for a, b in zip(np.r_[0, cuts], np.r_[cuts, n_samples]) if b - a >= min_samples]
+
+
 def json_number(value, ndigits: int):
     """A finite float rounded to ``ndigits``, or None (never NaN or inf in JSON)."""
     if value is None:

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from evtorque.pipeline.realism.grid import json_number
+from evtorque.pipeline.realism.grid import json_number, stretches
 from evtorque.pipeline.realism.human import MOVING_MIN_MPS
 
 REVERSAL_HYSTERESIS_PCT = 0.5
@@ -97,8 +97,7 @@ def pedal_figures(t_s, speed_mps, pedal_pct, *, torque_nm=None, segment=None) ->
     same, step, dt = _moving_steps(t, v, segment)
     moving = v > MOVING_MIN_MPS
     moving_s = float(np.sum(dt[step]))
-    cuts = np.flatnonzero(~same) + 1
-    reversals = sum(count_reversals(p[a:b]) for a, b in zip(np.r_[0, cuts], np.r_[cuts, t.size]))
+    reversals = sum(count_reversals(p[piece]) for piece in stretches(segment, t.size))
     rate = pedal_rates(t, v, p, segment)
     zero = p <= ZERO_PEDAL_MAX_PCT
     liftoffs = int(np.sum(step & zero[1:] & ~zero[:-1]))
@@ -150,14 +149,10 @@ def pedal_rates(t_s, speed_mps, pedal_pct, segment=None) -> np.ndarray:
 def _held_s(p, dt, same, step) -> float:
     """Moving time in holds: runs of moving steps with |delta p| <= 0.05 % lasting >= 0.5 s."""
     still = step & (np.abs(np.diff(p)) <= HELD_STEP_MAX_PCT)
-    total, run = 0.0, 0.0
-    for is_still, d in zip(still, dt):
-        if is_still:
-            run += d
-        else:
-            total += run if run >= HOLD_MIN_S - 1e-9 else 0.0
-            run = 0.0
-    return total + (run if run >= HOLD_MIN_S - 1e-9 else 0.0)
+    edges = np.diff(np.r_[0, still.astype(np.int8), 0])  # +1 where a run starts, -1 after it ends
+    elapsed = np.r_[0.0, np.cumsum(np.where(still, dt, 0.0))]
+    runs_s = elapsed[np.flatnonzero(edges == -1)] - elapsed[np.flatnonzero(edges == 1)]
+    return float(runs_s[runs_s >= HOLD_MIN_S - 1e-9].sum())
 
 
 def _moving_steps(t, v, segment):
