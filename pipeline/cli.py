@@ -444,7 +444,8 @@ def cmd_calibrate(args) -> int:
           f"+- {rl['rolling_resist_se']:.4f}, C_d A {rl['cda_m2']:.3f} +- {rl['cda_se_m2']:.3f} m2")
     f = doc["vcu"]["filters"]
     print(f"  VCU: pedal delay {f['delay_s']:g} s, anti-jerk {f['antijerk_s']:g} s, slow share {f['slow_share']:g} "
-          f"({f['slow_s']:g} s)")
+          f"(regenerating {f.get('slow_share_regen', f['slow_share']):g}; {f['slow_s']:g} s), "
+          f"speed signal lag {f.get('speed_s', 0.0):g} s")
     _print_replay(doc["replay"])
     return 0
 

@@ -140,8 +140,10 @@ class KVehicle(NamedTuple):
     brake_regen_share: float
     tcs_friction_use: float
     vcu_delay_s: float  # pedal to VCU transport delay (CAN, processing)
-    slow_share: float  # share of the torque demand that follows the slow path
+    slow_share: float  # share of the drive torque demand (> 0) that follows the slow path
+    slow_share_regen: float  # and of the regenerative demand (< 0)
     slow_time_constant_s: float
+    speed_time_constant_s: float  # the lag of the speed signal the pedal map reads (0: the motor speed itself)
 
 
 class KMap(NamedTuple):
@@ -695,6 +697,7 @@ class KStep(NamedTuple):
     alpha_motor: float  # first-order gain of the motor response per step
     alpha_aj: float  # gain of each anti-jerk filter stage per step
     alpha_slow: float  # gain of the slow path per step
+    alpha_speed: float  # gain of the map's speed signal per step (1: none)
 
 
 class Road(NamedTuple):
@@ -731,7 +734,9 @@ class VcuState(NamedTuple):
     t_rl_nm: float  # rate-limited torque request
     aj1_nm: float  # anti-jerk filter states
     aj2_nm: float
-    slow_nm: float  # the slow path's state
+    slow_nm: float  # the slow path's state: the drive part of the demand (>= 0)
+    slow_regen_nm: float  # and the regenerative part (<= 0)
+    omega_map_radps: float  # the motor speed the pedal map reads (lagged by speed_time_constant_s)
 
 
 class TargetView(NamedTuple):
@@ -786,7 +791,9 @@ ST_RI_FRONT = 15  # route segment index of the front axle (friction lookup)
 ST_RI_REAR = 16  # and of the rear axle
 ST_SLIP = 17  # driven-axle slip, fraction
 ST_SLOW = 18  # the VCU's slow path, Nm
-ST_DELAY = 19  # the driver's perception delay line starts here, then the VCU's pedal delay line
+ST_OMEGA_MAP = 19  # the motor speed the VCU's pedal map reads, rad/s
+ST_SLOW_REGEN = 20  # the VCU's slow path, regenerative part, Nm
+ST_DELAY = 21  # the driver's perception delay line starts here, then the VCU's pedal delay line
 N_STATE_FIXED = ST_DELAY
 
 
@@ -814,7 +821,8 @@ def load_state(state):
     car = CarState(state[ST_V], state[ST_S], state[ST_SOC], state[ST_A_PREV], state[ST_OMEGA], state[ST_TORQUE],
                    state[ST_SLIP])
     drv = DriverState(int(state[ST_MODE]), state[ST_PEDAL], state[ST_BRAKE], state[ST_GAP])
-    vcu = VcuState(state[ST_T_RL], state[ST_AJ1], state[ST_AJ2], state[ST_SLOW])
+    vcu = VcuState(state[ST_T_RL], state[ST_AJ1], state[ST_AJ2], state[ST_SLOW], state[ST_SLOW_REGEN],
+                   state[ST_OMEGA_MAP])
     return car, drv, vcu, (int(state[ST_RI]), int(state[ST_RI_FRONT]), int(state[ST_RI_REAR])), int(state[ST_J])
 
 
@@ -837,6 +845,8 @@ def store_state(state, car, drv, vcu, ris, j):
     state[ST_AJ1] = vcu.aj1_nm
     state[ST_AJ2] = vcu.aj2_nm
     state[ST_SLOW] = vcu.slow_nm
+    state[ST_SLOW_REGEN] = vcu.slow_regen_nm
+    state[ST_OMEGA_MAP] = vcu.omega_map_radps
     state[ST_TORQUE] = car.torque_nm
     state[ST_GAP] = drv.gap_m
     state[ST_J] = j
@@ -853,7 +863,8 @@ def step_constants(kv, cfg):
     else:
         alpha_aj = 1.0
     alpha_slow = 1.0 - math.exp(-h / kv.slow_time_constant_s)
-    return KStep(h, k_inertia, alpha_motor, alpha_aj, alpha_slow)
+    alpha_speed = 1.0 - math.exp(-h / kv.speed_time_constant_s) if kv.speed_time_constant_s > 0.0 else 1.0
+    return KStep(h, k_inertia, alpha_motor, alpha_aj, alpha_slow, alpha_speed)
 
 
 @njit(cache=_CACHE, inline="always")
@@ -1008,23 +1019,33 @@ def pedals_from_trace(dt_out, pedal_pct, brake_pct, t, drv):
 
 @njit(cache=_CACHE, inline="always")
 def vcu_step(kv, km, regen, step, drv, v, omega, vcu):
-    """Pedal map, limiter, gradient limits, anti-jerk, brake blending.
+    """Pedal map (read at the VCU's lagged speed signal), limiter, gradient limits, anti-jerk,
+    brake blending.
 
     Returns (new VcuState, motor torque demand in Nm, brake force demand in N).
     """
-    request = pedal_request_nm(drv.pedal_pct, omega, kv, km, regen)
+    if step.alpha_speed < 1.0:
+        omega_map = flush(vcu.omega_map_radps + step.alpha_speed * (omega - vcu.omega_map_radps))
+    else:
+        omega_map = omega  # exactly: no lag
+    request = pedal_request_nm(drv.pedal_pct, omega_map, kv, km, regen)
     if request > 0.0:
         request = min(request, limiter_cap_nm(v, kv))
     t_rl = rate_limit(request, vcu.t_rl_nm, step.h, kv)
     aj1 = flush(vcu.aj1_nm + step.alpha_aj * (t_rl - vcu.aj1_nm))
     aj2 = flush(vcu.aj2_nm + step.alpha_aj * (aj1 - vcu.aj2_nm))
-    slow = flush(vcu.slow_nm + step.alpha_slow * (aj2 - vcu.slow_nm))
-    torque_cmd = aj2 + kv.slow_share * (slow - aj2)
+    # the slow path, apart for the drive and the regenerative part of the demand (the sum of the
+    # two is the demand: with equal shares, one slow path of the whole demand)
+    drive = max(aj2, 0.0)
+    regen_part = aj2 - drive
+    slow = flush(vcu.slow_nm + step.alpha_slow * (drive - vcu.slow_nm))
+    slow_regen = flush(vcu.slow_regen_nm + step.alpha_slow * (regen_part - vcu.slow_regen_nm))
+    torque_cmd = aj2 + kv.slow_share * (slow - drive) + kv.slow_share_regen * (slow_regen - regen_part)
     brake_demand_n = drv.brake_pct * 0.01 * kv.mass_kg * kv.brake_decel_max_mps2
     if regen and brake_demand_n > 0.0:
         torque_cmd -= (kv.brake_regen_share * brake_demand_n * regen_fade(v, kv)
                        * kv.wheel_radius_m * kv.gear_efficiency / kv.gear_ratio)
-    return VcuState(t_rl, aj1, aj2, slow), torque_cmd, brake_demand_n
+    return VcuState(t_rl, aj1, aj2, slow, slow_regen, omega_map), torque_cmd, brake_demand_n
 
 
 # ---- stage: motor, brakes, traction control ----------------------------------------------------
@@ -1269,7 +1290,8 @@ def init_state(kv, km, kd, cfg, trace, route, table, state):
     for i in range(ST_DELAY + n_driver, state.shape[0]):
         state[i] = pedal
     store_state(state, CarState(v, 0.0, cfg.initial_soc, 0.0, omega, torque0, slip),
-                DriverState(mode, pedal, brake, 0.0), VcuState(torque0, torque0, torque0, torque0), ris, 0)
+                DriverState(mode, pedal, brake, 0.0), VcuState(torque0, torque0, torque0, max(torque0, 0.0),
+                                                            min(torque0, 0.0), omega), ris, 0)
 
 
 @njit(cache=_CACHE)
@@ -1385,7 +1407,7 @@ N_REPLAY = 3
 
 
 @njit(cache=_CACHE)
-def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_power_w, out):
+def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_power_w, initial_torque_nm, out):
     """Feed measured pedals and speeds (arrays of shape (n_samples,)) to the VCU and the motor.
 
     The same stage functions as ``run_steps`` (pedal delay, ``vcu_step``, ``motor_step``) at the
@@ -1393,7 +1415,9 @@ def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_
     samples; the car's speed is the measured one instead of the simulated one. ``out`` (n_samples,
     N_REPLAY) gets, per sample, the motor torque, the VCU's demand and the battery terminal power
     (mechanical + motor losses + auxiliaries + ``extra_power_w``, e.g. the heater). The run starts
-    in steady state for the first sample's pedal.
+    in steady state for the first sample's pedal, or, where ``initial_torque_nm`` is finite, with
+    the torque path's states at that torque (a log's own first torque: the state the pedal alone
+    does not tell, e.g. after a cut).
     """
     n = pedal_pct.shape[0]
     dt = cfg.sample_time_s
@@ -1409,7 +1433,9 @@ def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_
         torque0 = min(torque0, limiter_cap_nm(speed_mps[0], kv))
     p_dis, p_chg = nominal_power_limits_w(kv)  # a replay keeps no state of charge
     torque0 = limit_torque_nm(torque0, omega_radps[0], p_dis, p_chg, kv)
-    vcu = VcuState(torque0, torque0, torque0, torque0)
+    if np.isfinite(initial_torque_nm):
+        torque0 = limit_torque_nm(initial_torque_nm, omega_radps[0], p_dis, p_chg, kv)
+    vcu = VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega_radps[0])
     torque = torque0
     n_steps = (n - 1) * n_sub + 1
     for j in range(n_steps):

@@ -164,8 +164,10 @@ BOUNDS: dict[str, Bound] = {
     "vcu_delay_s": Bound(0.0, 1.0, "CAN and VCU take 10-200 ms from the pedal to the request"),
     "vcu_slow_share": Bound(0.0, 1.0, "a share of the torque request (the rest follows the anti-jerk filter)",
                             open_hi=True),
-    # a slow torque path of 0.3-2 s (the calibrated i3: 0.7 s)
+    "vcu_slow_share_regen": Bound(0.0, 1.0, "a share of the regenerative torque request", open_hi=True),
+    # a slow torque path of 0.3-2 s (the calibrated i3: 0.4 s)
     "vcu_slow_time_constant_s": Bound(0.01, 10.0, "a slow torque path of 0.3-2 s"),
+    "vcu_speed_time_constant_s": Bound(0.0, 5.0, "a VCU filters its wheel-speed signal over 0-1 s"),
 }
 
 INT_BOUNDS: dict[str, Bound] = {

@@ -109,7 +109,10 @@ class VehicleParams:
     # the exponent law, the dead band, creep and the lift-off regen fields
     vcu_delay_s: float = 0.0
     vcu_slow_share: float = 0.0
+    vcu_slow_share_regen: float = 0.0  # of the regenerative demand; a file without it: vcu_slow_share
     vcu_slow_time_constant_s: float = 1.0
+    # the lag of the speed signal the pedal map reads (a VCU's filtered wheel speed; 0: none)
+    vcu_speed_time_constant_s: float = 0.0
     vcu_map_pedal_pct: tuple[float, ...] = ()
     vcu_map_speed_mps: tuple[float, ...] = ()
     vcu_map_torque_nm: tuple[tuple[float, ...], ...] = ()
@@ -192,8 +195,8 @@ _INT_FIELDS = set(INT_BOUNDS)
 _TUPLE_FIELDS = {"battery_ocv_soc_pct", "battery_ocv_cell_v"}
 _MAP_AXES = {"vcu_map_pedal_pct", "vcu_map_speed_mps"}
 _MAP_TABLE = "vcu_map_torque_nm"
-_OPTIONAL = {"battery_cell_voltage_min_v", "vcu_delay_s", "vcu_slow_share", "vcu_slow_time_constant_s", *_MAP_AXES,
-             _MAP_TABLE}
+_OPTIONAL = {"battery_cell_voltage_min_v", "vcu_delay_s", "vcu_slow_share", "vcu_slow_share_regen",
+             "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES, _MAP_TABLE}
 
 
 def _check_value(source: str, field: str, value: Any) -> Any:
@@ -319,6 +322,8 @@ def vehicle_params_from_dict(data: dict[str, Any], source: str = "<dict>") -> Ve
     if missing:
         raise VehicleParamsError(f"{source}: field {missing[0]!r} is missing; expected a value for every field")
     values = {name: _check_value(source, name, data[name]) for name in _FIELD_NAMES if name in data}
+    if "vcu_slow_share_regen" not in values:  # files from before the split: one slow path for all
+        values["vcu_slow_share_regen"] = values.get("vcu_slow_share", 0.0)
     params = VehicleParams(**values)
     _check_consistency(source, params)
     return params

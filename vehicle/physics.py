@@ -87,7 +87,9 @@ def kernel_vehicle(params: VehicleParams) -> KVehicle:
         tcs_friction_use=params.vcu_tcs_friction_use,
         vcu_delay_s=params.vcu_delay_s,
         slow_share=params.vcu_slow_share,
+        slow_share_regen=params.vcu_slow_share_regen,
         slow_time_constant_s=params.vcu_slow_time_constant_s,
+        speed_time_constant_s=params.vcu_speed_time_constant_s,
     )
 
 

@@ -401,7 +401,8 @@ class DriveStream:
 
 def replay_vcu(t_s: object, pedal_pct: object, speed_mps: object, *, vehicle: VehicleParams,
                brake_pct: object = None, omega_radps: object = None, extra_power_w: object = None,
-               regen: bool = False, internal_step_s: float = 0.01) -> dict[str, np.ndarray]:
+               initial_torque_nm: float | None = None, regen: bool = False,
+               internal_step_s: float = 0.01) -> dict[str, np.ndarray]:
     """The VCU and motor of `vehicle` fed a log's own pedal and speed (no driver, no car dynamics).
 
     Parameters
@@ -419,6 +420,10 @@ def replay_vcu(t_s: object, pedal_pct: object, speed_mps: object, *, vehicle: Ve
         Measured motor speed; by default the speed through the reduction and the rolling radius.
     extra_power_w : array of shape (n_samples,), W, optional
         Battery loads beside the drive and ``aux_power_w`` (the log's heater and air conditioning).
+    initial_torque_nm : float, optional
+        The motor torque at the first sample (a log's own): the torque path starts there instead of
+        in steady state for the first pedal, which a log that starts mid-manoeuvre (after a cut)
+        is not in.
     regen, internal_step_s
         As for :func:`simulate_drive`.
 
@@ -442,7 +447,11 @@ def replay_vcu(t_s: object, pedal_pct: object, speed_mps: object, *, vehicle: Ve
     cfg = _kernel.KRun(regen=bool(regen), closed_loop=False, sample_time_s=float(dt_out), n_sub=int(n_sub),
                        initial_speed_mps=float(speed[0]), initial_soc=0.9)
     out = np.empty((t.size, _kernel.N_REPLAY))
-    _kernel.replay_vcu(kernel_vehicle(vehicle), kernel_map(vehicle), cfg, pedal, brake, speed, omega, extra, out)
+    torque0 = np.nan if initial_torque_nm is None else float(initial_torque_nm)
+    if not (initial_torque_nm is None or np.isfinite(torque0)):
+        raise ValueError(f"initial_torque_nm: {initial_torque_nm!r}; expected a finite torque in Nm or None")
+    _kernel.replay_vcu(kernel_vehicle(vehicle), kernel_map(vehicle), cfg, pedal, brake, speed, omega, extra, torque0,
+                       out)
     return {"torque_nm": out[:, _kernel.RP_TORQUE].copy(),
             "torque_demand_nm": out[:, _kernel.RP_TORQUE_DEMAND].copy(),
             "battery_power_w": out[:, _kernel.RP_BATTERY_POWER].copy()}

@@ -52,7 +52,8 @@ def toml_document(doc: Mapping, *, comments: Mapping[str, Sequence[str]] | None 
 
 def _compact_arrays(lines: list[str]) -> list[str]:
     """tomli-w's arrays of plain values (numbers, strings, booleans: one per line) on one line where
-    it is at most `LINE_MAX` long: ``lanes = [1, 2]``, a pedal map one row per line. Each element
+    it is at most `LINE_MAX` long (``lanes = [1, 2]``), else on filled lines of at most
+    `LINE_MAX` (a pedal map's row over a few lines, not one number per line). Each element
     line is a whole literal and a comma (tomli-w escapes line breaks in strings), so joining them
     changes no value."""
     out: list[str] = []
@@ -70,11 +71,26 @@ def _compact_arrays(lines: list[str]) -> list[str]:
                 joined = f"{line}{', '.join(items)}{close.strip()}"
                 if len(joined) <= LINE_MAX:
                     out.append(joined)
-                    i = j + 1
-                    continue
+                else:  # filled lines of elements, not one element per line
+                    pad = lines[i + 1][:len(lines[i + 1]) - len(lines[i + 1].lstrip())]
+                    out += [line, *_filled(items, pad), close]
+                i = j + 1
+                continue
         out.append(line)
         i += 1
     return out
+
+
+def _filled(items: list[str], pad: str) -> list[str]:
+    """Array elements on lines of at most `LINE_MAX` (each line ends with a comma, as TOML allows)."""
+    rows: list[str] = []
+    row = pad
+    for item in items:
+        if row != pad and len(row) + len(item) + 1 > LINE_MAX:
+            rows.append(row.rstrip())
+            row = pad
+        row += f"{item}, "
+    return [*rows, row.rstrip()]
 
 
 def _comment(text: str) -> str:

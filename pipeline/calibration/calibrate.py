@@ -107,7 +107,9 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                "vcu_map_speed_mps": tuple(round(float(v), 4) for v in vcu.speed_knots_mps),
                "vcu_map_torque_nm": table,
                "vcu_delay_s": vcu.filters.delay_s, "vcu_antijerk_time_constant_s": vcu.filters.antijerk_s,
-               "vcu_slow_share": vcu.filters.slow_share, "vcu_slow_time_constant_s": vcu.filters.slow_s,
+               "vcu_slow_share": vcu.filters.slow_share, "vcu_slow_share_regen": vcu.filters.slow_share_regen,
+               "vcu_slow_time_constant_s": vcu.filters.slow_s,
+               "vcu_speed_time_constant_s": vcu.filters.speed_s,
                "vcu_tip_in_rate_nm_per_s": round(rate), "vcu_tip_out_rate_nm_per_s": round(rate),
                "vcu_lash_torque_nm": 0.0}
     if losses is not None:
@@ -145,7 +147,8 @@ def _notes(fitted: dict, logs: list[str]) -> dict[str, str]:
         for k, v in fitted["losses"]["values"].items():
             notes[k] = f"{src}: +- {fitted['losses']['se'][k]:.3g} (battery power)"
     for k in ("vcu_map_pedal_pct", "vcu_map_speed_mps", "vcu_map_torque_nm", "vcu_delay_s",
-              "vcu_antijerk_time_constant_s", "vcu_slow_share", "vcu_slow_time_constant_s"):
+              "vcu_antijerk_time_constant_s", "vcu_slow_share", "vcu_slow_share_regen", "vcu_slow_time_constant_s",
+              "vcu_speed_time_constant_s"):
         notes[k] = f"{src}: pedal, speed and torque of the logs"
     for k in ("vcu_tip_in_rate_nm_per_s", "vcu_tip_out_rate_nm_per_s"):
         notes[k] = f"{RATE_MARGIN:g} x the logs' 99.9th percentile of |dT/dt| (never reached)"

@@ -22,6 +22,7 @@ def replay_log(log: MeasuredLog, vehicle: VehicleParams) -> dict[str, np.ndarray
     for k, seg in enumerate(log.segments):
         res = replay_vcu(seg.t_s, np.clip(seg.pedal_pct, 0.0, 100.0), np.maximum(seg.speed_mps, 0.0), vehicle=vehicle,
                          omega_radps=seg.omega_radps, extra_power_w=seg.extra_power_w,
+                         initial_torque_nm=float(seg.torque_nm[0]),
                          brake_pct=None if seg.brake_pct is None else np.clip(np.nan_to_num(seg.brake_pct), 0, 100))
         out["t_s"].append(seg.t_s)
         out["torque_nm"].append(seg.torque_nm)

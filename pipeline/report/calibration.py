@@ -58,7 +58,9 @@ def calibration_sections(folder: Path) -> list:
                f"<p>Road load: mass {rl['mass_kg']:.0f} ± {rl['mass_se_kg']:.0f} kg, C_rr "
                f"{rl['rolling_resist_coef']:.4f} ± {rl['rolling_resist_se']:.4f}, C_d A {rl['cda_m2']:.3f} ± "
                f"{rl['cda_se_m2']:.3f} m² (jackknife over the fitted logs). VCU: pedal delay {f['delay_s']:g} s, "
-               f"anti-jerk {f['antijerk_s']:g} s, slow share {f['slow_share']:g} over {f['slow_s']:g} s. Vehicle file: "
+               f"anti-jerk {f['antijerk_s']:g} s, slow share {f['slow_share']:g} "
+               f"(regenerating {f.get('slow_share_regen', f['slow_share']):g}) over {f['slow_s']:g} s, "
+               f"speed signal lag {f.get('speed_s', 0.0):g} s. Vehicle file: "
                f"{file_link(folder, str(doc['vehicle_file']))}.</p>")
     replay = (f"{target}{pooled}<table><tr><th>log</th><th>role</th><th>torque fit</th><th>r</th><th>max |err|</th>"
               f"<th>battery power fit</th><th>r</th></tr>{''.join(rows)}</table>")

@@ -95,7 +95,7 @@ def test_losses_give_back_the_loss_model(car, logs):
     assert fit.rms_residual_w < 0.02 * np.std(np.concatenate([s.battery_power_w for s in logs]))
 
 
-def _replay_segments(car, seeds):
+def _replay_segments(car, seeds, speed_knot_s=20.0, top_mps=38.0):
     """Pedal and speed a person might make, replayed through the VCU (speed given)."""
     out = []
     for seed in seeds:
@@ -103,7 +103,8 @@ def _replay_segments(car, seeds):
         t = np.arange(0.0, 600.0, 0.1)
         k = np.arange(0.0, 610.0, 2.0)
         pedal = np.clip(np.interp(t, k, rng.uniform(-20.0, 90.0, k.size)), 0.0, 100.0)
-        speed = np.clip(np.interp(t, np.arange(0.0, 620.0, 20.0), rng.uniform(0.0, 38.0, 31)), 0.0, None)
+        kv = np.arange(0.0, 600.0 + speed_knot_s, speed_knot_s)
+        speed = np.clip(np.interp(t, kv, rng.uniform(0.0, top_mps, kv.size)), 0.0, None)
         out.append(LogSegment(f"r{seed}", t, pedal, speed, replay_vcu(t, pedal, speed, vehicle=car)["torque_nm"]))
     return out
 
@@ -115,6 +116,7 @@ def test_the_pedal_map_and_its_filters_come_back(car):
     assert fit.filters.delay_s == pytest.approx(0.1)
     assert fit.filters.antijerk_s == pytest.approx(0.05)
     assert fit.filters.slow_share == pytest.approx(0.3)
+    assert fit.filters.slow_share_regen == pytest.approx(0.0)  # the car's regenerative demand: no slow path
     fitted = dataclasses.replace(car, vcu_map_pedal_pct=fit.pedal_knots_pct, vcu_map_speed_mps=fit.speed_knots_mps,
                                  vcu_map_torque_nm=tuple(tuple(r) for r in fit.torque_nm),
                                  vcu_delay_s=fit.filters.delay_s, vcu_slow_share=fit.filters.slow_share,
@@ -123,6 +125,20 @@ def test_the_pedal_map_and_its_filters_come_back(car):
     got = replay_vcu(test.t_s, test.pedal_pct, test.speed_mps, vehicle=fitted)["torque_nm"]
     err = got - test.torque_nm
     assert np.sqrt(np.mean(err ** 2)) < 0.03 * np.std(test.torque_nm)
+
+
+def test_a_lagged_speed_signal_comes_back(car):
+    """A VCU whose map reads the speed through a 0.5 s lag: the search finds it, and the map
+    fitted without the lag leaves twice the residual (the speed here changes by up to 3 m/s2 in
+    town, 0 to 18 m/s, so the lag is up to 1.5 m/s where the map changes by 16 Nm per m/s)."""
+    lagged = dataclasses.replace(car, vcu_speed_time_constant_s=0.5)
+    segs = _replay_segments(lagged, range(3), speed_knot_s=6.0, top_mps=18.0)
+    fit = fit_pedal_map(segs, torque_peak_nm=lagged.motor_torque_peak_nm,
+                        motor_time_constant_s=lagged.motor_time_constant_s, top_speed_mps=41.7)
+    assert fit.filters.speed_s == pytest.approx(0.5)
+    plain = fit_pedal_map(segs, torque_peak_nm=250.0, motor_time_constant_s=lagged.motor_time_constant_s,
+                          top_speed_mps=41.7, filters=dataclasses.replace(fit.filters, speed_s=0.0))
+    assert fit.rms_residual_nm < 0.5 * plain.rms_residual_nm
 
 
 def test_given_filters_fit_only_the_map(car):

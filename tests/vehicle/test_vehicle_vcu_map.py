@@ -80,11 +80,75 @@ def test_the_slow_path_keeps_the_steady_torque_and_lags_a_share_of_a_step(car):
     assert torque[-1] == pytest.approx(step, rel=1e-3)
 
 
+def test_the_slow_path_of_a_regenerative_demand_has_a_share_of_its_own(car):
+    """Slow share 0.4 (1 s) for a drive demand, 0 for a regenerative one: 20 -> 0 % pedal at
+    10 m/s asks -60 Nm and gets it at once; 20 -> 60 % asks 100 Nm and gets
+    100 (1 - 0.4 exp(-1)) = 85.3 Nm after 1 s. With the regenerative share 0.4 too the lift-off
+    lags the same way: -60 (1 - 0.4 exp(-1)) = -51.2 Nm after 1 s."""
+    split = dataclasses.replace(car, vcu_slow_share=0.4, vcu_slow_share_regen=0.0, vcu_slow_time_constant_s=1.0)
+    same = dataclasses.replace(split, vcu_slow_share_regen=0.4)
+    t = np.arange(0.0, 12.0, 0.1)
+    speed = np.full(t.size, 10.0)
+    lift = np.where(t >= 1.0, 0.0, 20.0)
+    press = np.where(t >= 1.0, 60.0, 20.0)
+    assert replay_vcu(t, lift, speed, vehicle=split)["torque_nm"][20] == pytest.approx(-60.0, abs=0.01)
+    assert replay_vcu(t, press, speed, vehicle=split)["torque_nm"][20] == pytest.approx(
+        100.0 * (1.0 - 0.4 * math.exp(-1.0)), rel=0.01)
+    assert replay_vcu(t, lift, speed, vehicle=same)["torque_nm"][20] == pytest.approx(
+        -60.0 * (1.0 - 0.4 * math.exp(-1.0)), rel=0.01)
+
+
+def test_a_file_without_the_regenerative_share_keeps_one_slow_path(car):
+    """Vehicle files written before the split: the regenerative share is the slow share."""
+    data = vehicle_params_dict(dataclasses.replace(car, vcu_slow_share=0.3, vcu_slow_share_regen=0.1))
+    assert vehicle_params_from_dict(data).vcu_slow_share_regen == pytest.approx(0.1)
+    del data["vcu_slow_share_regen"]
+    assert vehicle_params_from_dict(data).vcu_slow_share_regen == pytest.approx(0.3)
+
+
+def test_the_map_reads_a_lagged_speed_signal(car):
+    """vcu_speed_time_constant_s = 0.5 s: at 60 % pedal the map gives 100 - 50 (v - 10) / 30 Nm
+    between 10 and 40 m/s; a speed step from 10 to 40 m/s at t = 1 s reaches the map through
+    v_map = 40 - 30 exp(-(t - 1) / 0.5), i.e. 29.0 m/s (68.3 Nm) 0.5 s after the step and
+    38.0 m/s (53.4 Nm) after 1.5 s; without the lag the torque is 50 Nm at once."""
+    lagged = dataclasses.replace(car, vcu_speed_time_constant_s=0.5)
+    t = np.arange(0.0, 6.0, 0.1)
+    pedal = np.full(t.size, 60.0)
+    speed = np.where(t >= 1.0, 40.0, 10.0)
+    speed[10] = 10.0  # the step between 1.0 and 1.1 s, as the replay interpolates inside a sample
+    omega = _omega(car, speed)
+    now = replay_vcu(t, pedal, speed, vehicle=car, omega_radps=omega)["torque_nm"]
+    late = replay_vcu(t, pedal, speed, vehicle=lagged, omega_radps=omega)["torque_nm"]
+    assert now[5] == pytest.approx(100.0, abs=0.01) and late[5] == pytest.approx(100.0, abs=0.01)
+    assert now[12] == pytest.approx(50.0, abs=0.01)
+    for k in (16, 26):  # 0.5 and 1.5 s after the step's end at 1.1 s (the ramp inside it: +-0.05 s)
+        v_map = 40.0 - 30.0 * math.exp(-(t[k] - 1.05) / 0.5)
+        assert late[k] == pytest.approx(100.0 - 50.0 * (v_map - 10.0) / 30.0, abs=0.5)
+    assert late[-1] == pytest.approx(50.0, abs=0.1)
+
+
+def test_a_replay_can_start_from_a_logs_own_torque(car):
+    """A segment that starts mid-manoeuvre: with initial_torque_nm = 150 at 20 % pedal (0 Nm in
+    the map) the torque decays from 150 Nm through the torque path (the anti-jerk filter, 0.1 s,
+    and the motor, 1 ms: about 150 exp(-1) = 55 Nm after 0.1 s); without it, 0 Nm from the start."""
+    path = dataclasses.replace(car, vcu_antijerk_time_constant_s=0.05)
+    t = np.arange(0.0, 3.0, 0.1)
+    pedal = np.full(t.size, 20.0)
+    speed = np.full(t.size, 10.0)
+    cold = replay_vcu(t, pedal, speed, vehicle=path)["torque_nm"]
+    warm = replay_vcu(t, pedal, speed, vehicle=path, initial_torque_nm=150.0)["torque_nm"]
+    assert np.allclose(cold, 0.0, atol=1e-9)
+    assert 140.0 < warm[0] <= 150.0  # one internal step (10 ms) after the start
+    assert 40.0 < warm[1] < 80.0 and abs(warm[-1]) < 0.1
+    with pytest.raises(ValueError, match="initial_torque_nm"):
+        replay_vcu(t, pedal, speed, vehicle=path, initial_torque_nm=float("nan"))
+
+
 def test_replay_gives_the_simulations_torque_for_its_own_pedal_and_speed(car):
     """The replay runs the same stage functions: fed a simulated run's pedal and speed it gives
     that run's torque (within the interpolation of the speed inside a sample) and battery power."""
     real = dataclasses.replace(car, vcu_antijerk_time_constant_s=0.05, motor_time_constant_s=0.02, vcu_delay_s=0.1,
-                               vcu_slow_share=0.3, vcu_slow_time_constant_s=0.7)
+                               vcu_slow_share=0.3, vcu_slow_time_constant_s=0.7, vcu_speed_time_constant_s=0.5)
     t = np.arange(0.0, 40.0, 0.1)
     pedal = np.clip(40.0 + 30.0 * np.sin(t / 3.0), 0.0, 100.0)
     sim = simulate_pedal(t, pedal, vehicle=real, initial_speed_mps=5.0)

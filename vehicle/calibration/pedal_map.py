@@ -2,8 +2,10 @@
 
 The model is the kernel's VCU (:mod:`vehicle._kernel`): the pedal, delayed by ``vcu_delay_s``,
 reads a map over pedal and speed (``vcu_map_*``: bilinear between knots; its row at zero pedal
-is the one-pedal lift-off regeneration), the request passes the two anti-jerk stages, a share
-``vcu_slow_share`` of it a further first-order lag (``vcu_slow_time_constant_s``), then the
+is the one-pedal lift-off regeneration; the speed it reads lags the car's by
+``vcu_speed_time_constant_s``, a VCU's filtered wheel speed), the request passes the two anti-jerk stages, a share
+``vcu_slow_share`` of it (``vcu_slow_share_regen`` of a regenerative one) a further first-order
+lag (``vcu_slow_time_constant_s``), then the
 motor's own lag. Rate limits are set where the logs never reach them.
 
 For given filters the torque is linear in the map's values (a linear filter of bilinear
@@ -36,13 +38,21 @@ PEDAL_KNOTS_PCT = (0.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0
 SPEED_KNOTS_KMH = (0.0, 1.0, 3.0, 6.0, 10.0, 15.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 100.0, 120.0, 150.0)
 SMOOTHING = 1e-2  # the difference penalty relative to the data's weight per knot (mean diagonal)
 FULL_PEDAL_PRIOR = 10.0  # the pull of the full-pedal row towards the envelope, in units of SMOOTHING
-# the grid the filters are searched on (s; share); the starting point is the first of each
+# the grid the filters are searched on (s; share), one coordinate after the other; the slow
+# path's share and time constant trade off against each other, so they are one coordinate (every
+# pair). The starting point is the first of each.
+_SLOW_SHARES = (0.3, 0.0, 0.15, 0.45)
+_SLOW_S = (0.7, 0.4, 0.55, 1.0)
 SEARCH = {
-    "delay_s": (0.1, 0.0, 0.05, 0.15, 0.2, 0.25),
-    "antijerk_s": (0.05, 0.03, 0.08, 0.12),
-    "slow_share": (0.3, 0.0, 0.15, 0.45),
-    "slow_s": (0.7, 0.4, 1.2),
+    ("speed_s",): [(v,) for v in (0.0, 0.3, 0.5, 0.8)],
+    ("slow_share_regen",): [(v,) for v in _SLOW_SHARES],
+    ("slow_share", "slow_s"): [(a, b) for a in _SLOW_SHARES for b in _SLOW_S],
+    ("delay_s",): [(v,) for v in (0.1, 0.0, 0.05, 0.15, 0.2, 0.25)],
+    ("antijerk_s",): [(v,) for v in (0.05, 0.03, 0.08, 0.12)],
 }
+SEARCH_ROWS = 120_000  # rows the filters are searched on at most (every k-th segment of the fitted logs)
+REFINE = 2  # refits of the map with the slow path split where the map before said (after the search)
+SEARCH_MOVES = 6  # at most this many moves of the search (each after trying every value of every filter)
 SEARCH_STRIDE = 3  # rows used while searching the filters (every third; the map is then refitted on all)
 
 
@@ -52,9 +62,11 @@ class VcuFilters:
 
     delay_s: float
     antijerk_s: float
-    slow_share: float
+    slow_share: float  # of the drive demand
     slow_s: float
     motor_s: float
+    slow_share_regen: float = 0.0  # of the regenerative demand
+    speed_s: float = 0.0  # the lag of the speed signal the map reads
 
 
 @dataclass(frozen=True)
@@ -91,18 +103,26 @@ def _hat_rows(x, knots, idx, frac):
 
 
 @njit(cache=_CACHE)
-def _filtered_design(ip, fp, iv, fv, n_v, a_aj, tau_aj, a_slow, tau_slow, share, a_m, tau_m, dt, out):
+def _filtered_design(ip, fp, iv, fv, drive, n_v, a_aj, tau_aj, a_slow, tau_slow, share, share_regen, a_m, tau_m, dt,
+                     out):
     """Bilinear weights of (pedal, speed) on the knots, through the filter chain, per column.
 
     Each stage is a first-order lag with its input linear between samples (exact for that
     input): y1 = a y0 + x1 - a x0 - tau (x1 - x0) / dt (1 - a). Columns start in steady state.
+    The slow path takes the demand apart where ``drive`` (per row, 1 or 0) says it is a drive or
+    a regenerative demand: the kernel splits it at zero, which is not linear in the map, so the
+    caller gives the sign (the measured torque's, then the model's own).
     """
     n = ip.shape[0]
     K = out.shape[1]
+    c_aj = tau_aj / dt * (1.0 - a_aj)
+    c_slow = tau_slow / dt * (1.0 - a_slow)
+    c_m = tau_m / dt * (1.0 - a_m)
     x_prev = np.zeros(K)
     s1 = np.zeros(K)
     s2 = np.zeros(K)
     sl = np.zeros(K)
+    sr = np.zeros(K)
     m = np.zeros(K)
     x = np.zeros(K)
     for r in range(n):
@@ -114,34 +134,57 @@ def _filtered_design(ip, fp, iv, fv, n_v, a_aj, tau_aj, a_slow, tau_slow, share,
         x[i * n_v + k + 1] += (1.0 - f) * g
         x[(i + 1) * n_v + k] += f * (1.0 - g)
         x[(i + 1) * n_v + k + 1] += f * g
+        if r == 0:
+            for c in range(K):
+                x_prev[c] = s1[c] = s2[c] = m[c] = x[c]
+                sl[c] = drive[0] * x[c]
+                sr[c] = x[c] - sl[c]
+                out[r, c] = m[c]
+            continue
+        p0, p1 = drive[r - 1], drive[r]
         for c in range(K):
-            if r == 0:
-                x_prev[c] = x[c]
-                s1[c] = x[c]
-                s2[c] = x[c]
-                sl[c] = x[c]
-                m[c] = x[c]
-            else:
-                x0 = x_prev[c]
-                y0 = s1[c]
-                s1[c] = a_aj * y0 + x[c] - a_aj * x0 - tau_aj * (x[c] - x0) / dt * (1.0 - a_aj)
-                z0 = s2[c]
-                s2[c] = a_aj * z0 + s1[c] - a_aj * y0 - tau_aj * (s1[c] - y0) / dt * (1.0 - a_aj)
-                q0 = sl[c]
-                sl[c] = a_slow * q0 + s2[c] - a_slow * z0 - tau_slow * (s2[c] - z0) / dt * (1.0 - a_slow)
-                mix0 = z0 + share * (q0 - z0)
-                mix1 = s2[c] + share * (sl[c] - s2[c])
-                w0 = m[c]
-                m[c] = a_m * w0 + mix1 - a_m * mix0 - tau_m * (mix1 - mix0) / dt * (1.0 - a_m)
-                x_prev[c] = x[c]
+            x0 = x_prev[c]
+            y0 = s1[c]
+            s1[c] = a_aj * y0 + x[c] - a_aj * x0 - c_aj * (x[c] - x0)
+            z0 = s2[c]
+            s2[c] = a_aj * z0 + s1[c] - a_aj * y0 - c_aj * (s1[c] - y0)
+            d0, d1 = p0 * z0, p1 * s2[c]  # the drive part, before and now
+            g0, g1 = z0 - d0, s2[c] - d1  # the regenerative part
+            q0 = sl[c]
+            sl[c] = a_slow * q0 + d1 - a_slow * d0 - c_slow * (d1 - d0)
+            u0 = sr[c]
+            sr[c] = a_slow * u0 + g1 - a_slow * g0 - c_slow * (g1 - g0)
+            mix0 = z0 + share * (q0 - d0) + share_regen * (u0 - g0)
+            mix1 = s2[c] + share * (sl[c] - d1) + share_regen * (sr[c] - g1)
+            w0 = m[c]
+            m[c] = a_m * w0 + mix1 - a_m * mix0 - c_m * (mix1 - mix0)
+            x_prev[c] = x[c]
             out[r, c] = m[c]
+
+
+@njit(cache=_CACHE)
+def _lag(x, g, out):
+    out[0] = x[0]
+    for i in range(1, x.shape[0]):
+        out[i] = out[i - 1] + (1.0 - g) * (x[i] - out[i - 1])
+
+
+def lagged(x: np.ndarray, tau_s: float, dt: float) -> np.ndarray:
+    """`x` through a first-order lag of `tau_s` (sampled every `dt`; starting at x[0]); 0: `x` itself."""
+    if tau_s <= 0.0:
+        return x
+    out = np.empty(len(x))
+    _lag(np.asarray(x, float), _gain(tau_s, dt), out)
+    return out
 
 
 def _gain(tau: float, dt: float) -> float:
     return math.exp(-dt / tau) if tau > 0.0 else 0.0
 
 
-def _segment_design(seg: LogSegment, filters: VcuFilters, pedal_knots, speed_knots) -> np.ndarray:
+def _segment_design(seg: LogSegment, filters: VcuFilters, pedal_knots, speed_knots, drive=None) -> np.ndarray:
+    """The segment's design matrix (rows: samples, columns: knots); `drive` (per sample, bool):
+    where the demand is a drive one (by default where the measured torque is positive)."""
     dt = seg.sample_time_s
     t = seg.t_s - seg.t_s[0]
     pedal = np.interp(t - filters.delay_s, t, seg.pedal_pct)  # the pedal the VCU reads
@@ -149,11 +192,12 @@ def _segment_design(seg: LogSegment, filters: VcuFilters, pedal_knots, speed_kno
     ip, iv = np.empty(n, np.int64), np.empty(n, np.int64)
     fp, fv = np.empty(n), np.empty(n)
     _hat_rows(np.clip(pedal, 0.0, 100.0), pedal_knots, ip, fp)
-    _hat_rows(np.maximum(seg.speed_mps, 0.0), speed_knots, iv, fv)
+    _hat_rows(lagged(np.maximum(seg.speed_mps, 0.0), filters.speed_s, dt), speed_knots, iv, fv)
     out = np.empty((n, len(pedal_knots) * len(speed_knots)))
     tau_aj = max(filters.antijerk_s, 1e-9)
-    _filtered_design(ip, fp, iv, fv, len(speed_knots), _gain(filters.antijerk_s, dt), tau_aj,
-                     _gain(filters.slow_s, dt), filters.slow_s, filters.slow_share,
+    drive = seg.torque_nm > 0.0 if drive is None else drive
+    _filtered_design(ip, fp, iv, fv, np.asarray(drive, np.float64), len(speed_knots), _gain(filters.antijerk_s, dt),
+                     tau_aj, _gain(filters.slow_s, dt), filters.slow_s, filters.slow_share, filters.slow_share_regen,
                      _gain(filters.motor_s, dt), max(filters.motor_s, 1e-9), dt, out)
     return out
 
@@ -172,14 +216,25 @@ def _difference_penalty(n_p: int, n_v: int) -> np.ndarray:
     return d.T @ d
 
 
-def _normal_equations(segments, filters, pedal_knots, speed_knots, stride):
+def _drives(segments, filters, pedal_knots, speed_knots, theta, drives=None) -> list[np.ndarray]:
+    """Per segment, where the torque of the map `theta` through `filters` is positive (a drive
+    demand; `drives`: the split the design takes, by default the measured torque's sign)."""
+    drives = drives or [None] * len(segments)
+    return [_segment_design(seg, filters, pedal_knots, speed_knots, drive) @ theta > 0.0
+            for seg, drive in zip(segments, drives)]
+
+
+def _normal_equations(segments, filters, pedal_knots, speed_knots, stride, drives=None):
+    """A'A, A'y, y'y and the rows; the slow path splits the demand where `drives` (per segment)
+    says it is a drive one (by default where the measured torque is positive)."""
     K = len(pedal_knots) * len(speed_knots)
     ata = np.zeros((K, K))
     atb = np.zeros(K)
     yy = 0.0
     n = 0
-    for seg in segments:
-        a = _segment_design(seg, filters, pedal_knots, speed_knots)[::stride]
+    for k, seg in enumerate(segments):
+        a = _segment_design(seg, filters, pedal_knots, speed_knots, None if drives is None else drives[k])
+        a = a[::stride]
         y = seg.torque_nm[::stride]
         if stride > 1:  # the search ranks filters: single precision halves the cost of the products
             a32 = a.astype(np.float32)
@@ -263,35 +318,45 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
 
     seen: dict[tuple, float] = {}
 
-    def score(f: VcuFilters, stride: int):
-        ata, atb, yy, n = _normal_equations(segments, f, pk, vk, stride)
+    def score(f: VcuFilters, stride: int, drives=None, segs=segments):
+        ata, atb, yy, n = _normal_equations(segs, f, pk, vk, stride, drives)
         theta = _solve(ata, atb, penalty, prior_idx, prior_nm)
         sse = yy - 2.0 * float(theta @ atb) + float(theta @ ata @ theta)
         return sse / max(n, 1), theta, ata, n
 
+    drives = None
     if filters is None:
-        current = {k: v[0] for k, v in SEARCH.items()}
-        best = score(VcuFilters(**current, motor_s=motor_time_constant_s), SEARCH_STRIDE)[0]
+        current = {name: v for names, grid in SEARCH.items() for name, v in zip(names, grid[0])}
+        start = VcuFilters(**current, motor_s=motor_time_constant_s)
+        # every k-th segment, about SEARCH_ROWS rows: the search's cost does not grow with the logs
+        total = sum(len(seg.t_s) for seg in segments)
+        sub = segments[::max(1, math.ceil(total / SEARCH_ROWS))]
+        # the search splits the slow path where a first fit's torque is positive (the measured
+        # torque flickers about zero): the split the kernel makes, near enough to rank filters
+        sub_drives = _drives(sub, start, pk, vk, score(start, SEARCH_STRIDE, segs=sub)[1])
+        best = score(start, SEARCH_STRIDE, sub_drives, sub)[0]
         search.append({**current, "mse_nm2": best})
-        for _ in range(2):
-            changed = False
-            for key, grid in SEARCH.items():
-                if key == "slow_s" and current["slow_share"] == 0.0:
-                    continue
-                for value in grid:
-                    trial = {**current, key: value}
+        for _ in range(SEARCH_MOVES):  # steepest descent: every move from here, then the best one
+            here, moved = current, False
+            for names, grid in SEARCH.items():
+                for values in grid:
+                    trial = {**here, **dict(zip(names, values))}
+                    if trial["slow_share"] == 0.0 and trial["slow_share_regen"] == 0.0:
+                        trial["slow_s"] = here["slow_s"]  # no slow path: its time constant is moot
                     key_t = tuple(trial.values())
-                    if value == current[key] or key_t in seen:
-                        continue
-                    mse = score(VcuFilters(**trial, motor_s=motor_time_constant_s), SEARCH_STRIDE)[0]
-                    seen[key_t] = mse
-                    search.append({**trial, "mse_nm2": mse})
-                    if mse < best - 1e-9:
-                        best, current, changed = mse, trial, True
-            if not changed:
+                    if key_t not in seen:
+                        seen[key_t] = score(VcuFilters(**trial, motor_s=motor_time_constant_s), SEARCH_STRIDE,
+                                            sub_drives, sub)[0]
+                        search.append({**trial, "mse_nm2": seen[key_t]})
+                    if seen[key_t] < best - 1e-9:
+                        best, current, moved = seen[key_t], trial, True
+            if not moved:
                 break
         filters = VcuFilters(**current, motor_s=motor_time_constant_s)
-    mse, theta, ata, n = score(filters, 1)
+    mse, theta, ata, n = score(filters, 1, drives)
+    for _ in range(REFINE):  # the demand's sign from the map just fitted
+        drives = _drives(segments, filters, pk, vk, theta, drives)
+        mse, theta, ata, n = score(filters, 1, drives)
     weight = np.diag(ata).reshape(len(pk), len(vk))
     table = np.clip(theta.reshape(len(pk), len(vk)), -torque_peak_nm, torque_peak_nm)
     table = _monotone_in_pedal(table, weight)
