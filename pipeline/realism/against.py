@@ -56,6 +56,9 @@ JUDGED = (
     ("pedal", "zero_pedal_share_pct", "zero pedal", "% moving", False),
     ("pedal", "liftoffs_per_km", "lift-offs", "1/km", False),
     ("pedal", "torque_rate_p95_nm_per_s", "torque rate p95", "Nm/s", False),
+    ("pedal", "torque_rate_urban_p95_nm_per_s", "torque rate p95, urban", "Nm/s", False),
+    ("pedal", "torque_rate_held_p95_nm_per_s", "torque rate p95, pedal held", "Nm/s", False),
+    ("pedal", "slow_share_pct", "below 15 km/h", "% moving", False),
     ("pedal", "torque_p01_nm", "torque p1", "Nm", False),
 )
 SAFD_SPEED_BIN_KMH = 5.0

@@ -20,7 +20,12 @@ alike):
 - *held*: the share of moving time in holds, runs of steps with |delta pedal| <= 0.05 % that
   last at least 0.5 s (shorter runs are mostly those repeated samples);
 - *zero pedal*: pedal <= 0.5 %; a *lift-off* is a moving step from above to zero pedal;
-- *torque rate*: 95th percentile of |delta torque| / delta t over moving steps, Nm/s.
+- *torque rate*: 95th percentile of |delta torque| / delta t over moving steps, Nm/s; the same
+  over the moving steps below 60 km/h (*urban*: the route's mix apart) and over those where the
+  pedal is held (|delta pedal| <= 0.05 %: what the torque does that the foot does not, e.g. the
+  map's change with the speed at a held pedal);
+- *slow share*: the share of the moving samples below 15 km/h (where a one-pedal car's map
+  changes most with the speed).
 """
 
 from __future__ import annotations
@@ -35,6 +40,8 @@ ZERO_PEDAL_MAX_PCT = 0.5
 HELD_STEP_MAX_PCT = 0.05
 RATE_WINDOW_S = 0.5
 HOLD_MIN_S = 0.5
+URBAN_MAX_MPS = 60.0 / 3.6  # the RDE's urban speed bin
+SLOW_MAX_MPS = 15.0 / 3.6
 
 
 def count_reversals(pedal_pct: np.ndarray, hysteresis_pct: float = REVERSAL_HYSTERESIS_PCT) -> int:
@@ -84,8 +91,10 @@ def pedal_figures(t_s, speed_mps, pedal_pct, *, torque_nm=None, segment=None) ->
         ``reversals_per_min`` (per minute of moving time), ``rate_median_pct_per_s``,
         ``rate_p90_pct_per_s``, ``held_share_pct`` (of the moving time),
         ``zero_pedal_share_pct`` (of the moving samples), ``liftoffs_per_km``, and with a
-        torque ``torque_rate_p95_nm_per_s`` and ``torque_p01_nm`` / ``torque_p99_nm`` (moving
-        samples). JSON-ready, None where undefined.
+        torque ``torque_rate_p95_nm_per_s``, ``torque_rate_urban_p95_nm_per_s``,
+        ``torque_rate_held_p95_nm_per_s`` and ``torque_p01_nm`` / ``torque_p99_nm`` (moving
+        samples); ``slow_share_pct`` (moving samples below 15 km/h). JSON-ready, None where
+        undefined.
     """
     t = np.asarray(t_s, dtype=float)
     v = np.asarray(speed_mps, dtype=float)
@@ -114,10 +123,15 @@ def pedal_figures(t_s, speed_mps, pedal_pct, *, torque_nm=None, segment=None) ->
         "held_share_pct": json_number(100.0 * _held_s(p, dt, same, step) / moving_s, 2) if moving_s > 0 else None,
         "zero_pedal_share_pct": json_number(100.0 * np.mean(zero[moving]), 2) if n_moving else None,
         "liftoffs_per_km": json_number(liftoffs / distance_km, 3) if distance_km > 0 else None,
+        "slow_share_pct": json_number(100.0 * np.mean(v[moving] < SLOW_MAX_MPS), 2) if n_moving else None,
     }
     if tq is not None:
-        torque_rate = np.abs(np.diff(tq))[step] / dt[step]
-        out["torque_rate_p95_nm_per_s"] = pct(torque_rate, 95, 1)
+        rate_all = np.abs(np.diff(tq)) / np.where(dt > 0, dt, np.inf)
+        urban = step & (v[1:] < URBAN_MAX_MPS) & (v[:-1] < URBAN_MAX_MPS)
+        held = step & (np.abs(np.diff(p)) <= HELD_STEP_MAX_PCT)
+        out["torque_rate_p95_nm_per_s"] = pct(rate_all[step], 95, 1)
+        out["torque_rate_urban_p95_nm_per_s"] = pct(rate_all[urban], 95, 1)
+        out["torque_rate_held_p95_nm_per_s"] = pct(rate_all[held], 95, 1)
         out["torque_p01_nm"] = pct(tq[moving], 1, 1)
         out["torque_p99_nm"] = pct(tq[moving], 99, 1)
     return out

@@ -70,10 +70,31 @@ def test_lift_offs_zero_pedal_holds_and_torque_by_hand():
     assert fig["zero_pedal_share_pct"] == pytest.approx(10.0, abs=0.05)
     assert fig["held_share_pct"] == pytest.approx(100.0 * (1 - 9 * 0.1 / (t[-1] - t[0])), abs=0.01)  # 9 steps move
     assert fig["torque_p01_nm"] == -80.0 and fig["torque_p99_nm"] == 50.0
+    # the torque jumps by 130 Nm in 10 of the 4,999 steps (0.2 %): its 95th percentile rate is 0,
+    # the same below 60 km/h (all of it) and at a held pedal (the jumps come with the pedal's)
+    assert fig["torque_rate_p95_nm_per_s"] == 0.0 and fig["torque_rate_urban_p95_nm_per_s"] == 0.0
+    assert fig["torque_rate_held_p95_nm_per_s"] == 0.0 and fig["slow_share_pct"] == 0.0
     ramp = np.round(np.arange(0.0, 100.0, 0.1), 6)
     pr = 0.2 * ramp * 10.0 % 60.0
     pr[5::10] = pr[4::10]  # one repeated sample a second
     assert pedal_figures(ramp, np.full(ramp.size, 10.0), pr)["held_share_pct"] == 0.0
+
+
+def test_torque_rate_at_a_held_pedal_and_below_15_kmh_by_hand():
+    """A held pedal at 20 % while the torque ramps 2 Nm a step (20 Nm/s) for the first half and
+    the pedal ramps 1 % a step with the torque 10 Nm a step (100 Nm/s) for the second: the held
+    steps' rate is 20 Nm/s; the first half at 3 m/s (10.8 km/h: slow), the second at 25 m/s (90
+    km/h: not urban), so the urban rate is 20 Nm/s and the slow share 50 %."""
+    t = np.round(np.arange(0.0, 200.0, 0.1), 6)
+    first = t < 100.0
+    v = np.where(first, 3.0, 25.0)
+    p = np.where(first, 20.0, 20.0 + (np.arange(t.size) - 1000) % 50)
+    torque = np.where(first, (2.0 * np.arange(t.size)) % 100.0, (10.0 * np.arange(t.size)) % 500.0)
+    fig = pedal_figures(t, v, p, torque_nm=torque)
+    assert fig["torque_rate_held_p95_nm_per_s"] == pytest.approx(20.0)
+    assert fig["torque_rate_urban_p95_nm_per_s"] == pytest.approx(20.0)
+    assert fig["slow_share_pct"] == pytest.approx(50.0, abs=0.1)
+    assert fig["torque_rate_p95_nm_per_s"] == pytest.approx(100.0)
 
 
 def test_nothing_counts_across_a_cut_or_at_standstill():
