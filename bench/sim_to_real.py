@@ -10,11 +10,15 @@ DataPort 2020, doi:10.21227/6jr9-5235, CC BY 4.0):
    seeds as given, and the Artemis-style cycles (`evtorque cycle`); gap filling in rounds on
    rwd_loop: planned from the coverage of the laps (for the simulation) and from the coverage of
    the odd trips (what the test drives missed, for logs + simulation), their manoeuvre stretches;
-4. `evtorque train` of three NARX models (the default options and inputs):
+4. `evtorque dyno` of the laps and their filled stretches (the car on a simulated dynamometer:
+   their pedal at their speed shifted in time), and `evtorque train` of five NARX models (the
+   default options and inputs):
    - *simulation*: the laps and their filled stretches (validation: the simulated Artemis cycles);
+   - *simulation + dyno*: the same and their dynamometer runs (simulation only, no log);
    - *logs*: the odd trips only;
    - *logs + simulation*: the odd trips and the stretches filled for their gaps (validation: the
      simulated Artemis cycles);
+   - *logs + simulation + dyno*: the same and the filled stretches' dynamometer runs;
 5. `evtorque evaluate` of each on the even trips (held out from the calibration and from every
    training) and on the simulated Artemis cycles.
 
@@ -51,7 +55,7 @@ def run(*args) -> float:
     if RESUME and "--out" in args:
         out = Path(args[list(args).index("--out") + 1])
         if any((out / name).is_file() for name in ("summary.json", "metrics.json", "coverage.json", "logs.json",
-                                                   "calibration.json", "rounds.json")):
+                                                   "calibration.json", "rounds.json", "dyno.json")):
             return float("nan")
     return evtorque(*args)
 
@@ -132,14 +136,24 @@ def main() -> None:
             work / f"coverage_{label}" / "coverage.json", "--rounds", args.rounds, "--out", out, "--overwrite")
         filled[label] = [out / "manoeuvres.parquet"] if (out / "manoeuvres.parquet").is_file() else []
     times["fill_s"] = time.perf_counter() - started - times["generate_s"]
+    # the car on a simulated dynamometer: the laps' pedal at their speed shifted in time
+    times["dyno_s"] = run("dyno", *laps, *filled["laps"], "--vehicle", car, "--out", work / "dyno", "--overwrite")
+    dyno_sets = sorted((work / "dyno").glob("*/dataset.parquet"))
+    dyno_fill = []
+    if filled["logs"]:
+        run("dyno", *filled["logs"], "--vehicle", car, "--out", work / "dyno_fill_logs", "--overwrite")
+        dyno_fill = sorted((work / "dyno_fill_logs").glob("*/dataset.parquet"))
     cycles = []
     for cycle in CYCLES:
         run("cycle", cycle, "--vehicle", car, "--regen", "--out", work / "cycles" / cycle, "--overwrite")
         cycles.append(work / "cycles" / cycle / "dataset.parquet")
     trainings = {
         "simulation": {"data": laps + filled["laps"], "val": cycles},
+        "simulation + dyno": {"data": laps + filled["laps"] + dyno_sets, "val": cycles},
         "logs": {"data": [p / "dataset.parquet" for p in fitted], "val": []},
         "logs + simulation": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"], "val": cycles},
+        "logs + simulation + dyno": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"] + dyno_fill,
+                                     "val": cycles},
     }
     table = {}
     for label, spec in trainings.items():

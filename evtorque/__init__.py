@@ -39,6 +39,7 @@ _API = {
     "import_logs": ("evtorque.pipeline.logs.importer", "import_logs"),
     "calibrate": ("evtorque.pipeline.calibration.calibrate", "calibrate"),
     "replay": ("evtorque.pipeline.calibration.replay", "replay"),
+    "dyno": ("evtorque.pipeline.jobs.dyno", "dyno"),
     "coverage": ("evtorque.pipeline.coverage.analysis", "coverage"),
     "train": ("evtorque.pipeline.jobs.identify", "train"),
     "evaluate": ("evtorque.pipeline.jobs.identify", "evaluate"),

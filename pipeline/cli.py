@@ -470,6 +470,14 @@ def _print_replay(result: dict) -> None:
               f"median r {m['median_pearson_r']:.4f} (min {m['min_pearson_r']:.4f})")
 
 
+def cmd_dyno(args) -> int:
+    from evtorque.pipeline.jobs.dyno import dyno
+
+    doc = dyno(args.data, args.vehicle, args.out, shift_s=args.shift_s, overwrite=args.overwrite)
+    print(f"wrote {Path(args.out) / 'dyno.json'} and {doc['dyno_runs']} datasets ({doc['wall_s']:.1f} s)")
+    return 0
+
+
 def cmd_report(args) -> int:
     from evtorque.pipeline.report.html import build_report
 
@@ -740,6 +748,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output folder")
     _overwrite_option(p)
     p.set_defaults(func=cmd_replay)
+
+    p = sub.add_parser("dyno", help="the car on a simulated dynamometer: a dataset's pedal at its speed shifted in "
+                       "time -> <dataset>/dataset.parquet, dyno.json")
+    p.add_argument("data", nargs="+", metavar="DATASET", help="datasets (files, folders, quoted globs), e.g. laps")
+    p.add_argument("--vehicle", required=True, help="NAME in vehicle/params or a TOML file (a calibrate output)")
+    p.add_argument("--shift-s", type=float, default=None,
+                   help="how far the speed is rolled in time, s (default: a third of each trace; at least 60 s)")
+    p.add_argument("--out", required=True, help="output folder")
+    _overwrite_option(p)
+    p.set_defaults(func=cmd_dyno)
 
     p = sub.add_parser("report", help="write report.html of any evtorque output folder (run, generate, cycle, "
                        "coverage, train, evaluate, realism, log import, calibrate, replay, batch)")

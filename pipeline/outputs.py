@@ -63,6 +63,7 @@ OUTPUT_MARKERS: dict[str, tuple[str, str]] = {
     "logs": ("logs.json", "logs_imported"),
     "calibrate": ("calibration.json", "calibration"),
     "replay": ("metrics.json", "replay"),
+    "dyno": ("dyno.json", "dyno_runs"),
     "batch": ("manifest.json", "batch_sha256"),
 }
 _NO_OVERWRITE = {"batch"}  # kinds whose command has no --overwrite

@@ -19,10 +19,11 @@ from evtorque.pipeline.report.reading import load_json, reading
 
 # the order a folder's kind is looked for in: a run before the stages it holds, rounds before datasets
 KINDS = ("run", "batch", "calibrate", "replay", "train", "evaluate", "rounds", "dataset", "coverage", "realism",
-         "logs", "import", "new")
+         "logs", "dyno", "import", "new")
 TITLES = {"run": "run", "batch": "batch", "calibrate": "calibration", "replay": "replay", "train": "training",
           "evaluate": "evaluation", "rounds": "gap-filling rounds", "dataset": "dataset", "coverage": "coverage",
-          "realism": "realism", "logs": "log import", "import": "OSM scenario import", "new": "procedural scenario"}
+          "realism": "realism", "logs": "log import", "dyno": "dynamometer runs", "import": "OSM scenario import",
+          "new": "procedural scenario"}
 LOGS_PLOTTED_MAX = 4  # time series of the first logs of a log import; the others are linked
 
 
@@ -55,7 +56,8 @@ def kind_page(folder: Path, kind: str) -> str:
 
 _COMMAND = {"batch": "batch", "replay": "replay", "train": "train", "evaluate": "evaluate",
             "rounds": "generate --rounds", "dataset": "generate or cycle", "coverage": "coverage",
-            "realism": "realism", "logs": "log import", "import": "scenario import", "new": "scenario new"}
+            "realism": "realism", "logs": "log import", "dyno": "dyno", "import": "scenario import",
+            "new": "scenario new"}
 
 
 def _kpis(pairs) -> str:
@@ -268,6 +270,26 @@ def _logs_sections(folder: Path) -> list[Section]:
     return out
 
 
+def _dyno_sections(folder: Path) -> list[Section]:
+    from evtorque.pipeline.report.html import dataset_body
+
+    path = folder / "dyno.json"
+    doc = load_json(path)
+    with reading(path):
+        runs = doc["runs"]
+        rows = "".join(f"<tr><td>{file_link(folder, str(r['dataset']))}</td><td>{html.escape(str(r['from']))}</td>"
+                       f"<td>{r['rows']}</td><td>{float(r['shift_s']):.0f} s</td></tr>" for r in runs)
+        first = str(runs[0]["dataset"]) if runs else None
+    out = [section("Dynamometer runs", _kpis([("runs", str(doc.get("dyno_runs", len(runs)))),
+                                              ("vehicle", str(doc.get("vehicle", "–")))])
+                   + "<p>Each run is its source's pedal with the source's speed imposed and shifted in time: the "
+                     "torque follows the pedal, not the acceleration.</p><table><tr><th>dataset</th><th>from</th>"
+                     "<th>rows</th><th>speed shifted by</th></tr>" + rows + "</table>")]
+    if first and (folder / first).exists():
+        out.append(section("First run", dataset_body(folder, (folder / first).parent, "dynamometer run")))
+    return out
+
+
 def _batch_sections(folder: Path) -> list[Section]:
     path = folder / "manifest.json"
     doc = load_json(path)
@@ -316,7 +338,7 @@ def _scenario_sections(folder: Path, marker: str) -> list[Section]:
 _SECTIONS = {
     "batch": _batch_sections, "replay": _replay_sections, "train": _model_sections, "evaluate": _model_sections,
     "rounds": _rounds_sections, "dataset": _dataset_sections, "coverage": _coverage_sections,
-    "realism": _realism_sections, "logs": _logs_sections,
+    "realism": _realism_sections, "logs": _logs_sections, "dyno": _dyno_sections,
     "import": lambda folder: _scenario_sections(folder, "import.json"),
     "new": lambda folder: _scenario_sections(folder, "scenario.toml"),
 }

@@ -1,0 +1,136 @@
+"""`evtorque dyno`: the car's VCU and motor on a simulated speed-controlled dynamometer.
+
+A lap's pedal drives the vehicle model while its speed is imposed and decoupled from the torque:
+the lap's own speed trace, rolled in time by `shift_s` (by default a third of the trace), so that
+the speed keeps its distribution and the pedal its histories, but the acceleration no longer
+follows from the torque. The torque and the battery power come from the kernel's replay
+(:func:`vehicle.simulate.replay_vcu`, the stage functions of a simulated lap).
+
+Why: on a road the acceleration is the torque's image through the car's road load, so a torque
+model trained on simulated laps can read the torque off the speed's history. Measured speed is
+not that image (friction brakes, grades, wind, a signal's own filters), and such a model fails on
+a real car (`bench/sim_to_real.py`: 13.5 % on the i3's trips). Mixed with the laps, dynamometer
+data leave the pedal and the speed as the only way to the torque, as on a test bench where the
+speed is the dynamometer's. Each output is a dataset (``source`` ``dyno/<the lap's source>``,
+``dyno`` in its metadata); its rows are no road drive (no distance, grade or brake).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from evtorque.pipeline.errors import InputError
+
+_log = logging.getLogger(__name__)
+
+DEFAULT_SHIFT_SHARE = 1.0 / 3.0  # of the trace: far longer than any of the torque path's lags
+MIN_SHIFT_S = 60.0  # a shift shorter than this leaves the speed tied to the pedal's last minute
+_UNITS = {"t_s": "s", "vx_mps": "m/s", "pedal_pct": "%", "omega_radps": "rad/s", "torque_nm": "Nm",
+          "torque_demand_nm": "Nm", "battery_power_w": "W", "segment": "1"}
+
+
+def dyno_frame(t_s: np.ndarray, pedal_pct: np.ndarray, speed_mps: np.ndarray, vehicle, shift: int) -> pd.DataFrame:
+    """One trace on the dynamometer: the speed rolled by `shift` samples, the VCU's torque for it."""
+    from evtorque.vehicle import replay_vcu
+
+    t = np.asarray(t_s, dtype=float) - float(t_s[0])
+    speed = np.roll(np.maximum(np.asarray(speed_mps, dtype=float), 0.0), shift)
+    omega = speed * vehicle.gear_ratio / vehicle.wheel_radius_m
+    pedal = np.clip(np.asarray(pedal_pct, dtype=float), 0.0, 100.0)
+    res = replay_vcu(t, pedal, speed, vehicle=vehicle, omega_radps=omega)
+    return pd.DataFrame({"t_s": np.asarray(t_s, dtype=float), "vx_mps": speed, "pedal_pct": pedal,
+                         "omega_radps": omega, "torque_nm": res["torque_nm"],
+                         "torque_demand_nm": res["torque_demand_nm"], "battery_power_w": res["battery_power_w"]})
+
+
+def _shift_samples(n: int, dt: float, shift_s: float | None, path: Path) -> int:
+    shift = int(round((DEFAULT_SHIFT_SHARE * n * dt if shift_s is None else shift_s) / dt))
+    if shift * dt < MIN_SHIFT_S - 1e-9 or shift >= n:
+        raise InputError(f"{path}: a speed shift of {shift * dt:.1f} s on a trace of {n * dt:.1f} s; expected a shift of "
+                         f"at least {MIN_SHIFT_S:g} s and shorter than the trace (--shift-s, or a longer dataset)")
+    return shift
+
+
+def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: bool = False) -> dict:
+    """Dynamometer runs of `vehicle` with the pedal of each dataset in `data`.
+
+    Parameters
+    ----------
+    data : sequence of str or Path
+        Datasets (files, folders, globs, as `train --data`): their ``t_s``, ``pedal_pct`` and
+        ``vx_mps``, stretch by stretch where they have a ``segment`` column.
+    vehicle : str or Path or VehicleParams
+        The car on the dynamometer (a calibrated file for a real car).
+    out_dir : str or Path
+        New, empty or an earlier ``dyno`` output: ``<dataset>/dataset.parquet`` each and
+        ``dyno.json``.
+    shift_s : float, optional
+        How far the speed is rolled in time, s (default: a third of each trace; at least 60 s).
+
+    Returns
+    -------
+    dict
+        dyno.json: ``vehicle``, ``shift_s`` (as given), per dataset its source, rows, shift and
+        content hash.
+    """
+    from evtorque.pipeline.dataset.io import dataset_paths, read_dataset, vehicle_metadata
+    from evtorque.pipeline.dataset.schema import field_metadata
+    from evtorque.pipeline.outputs import check_output_dir, slug, staged_output, write_json, write_table
+    from evtorque.vehicle import VehicleParams, load_vehicle_params
+
+    started = time.perf_counter()
+    if shift_s is not None and not (isinstance(shift_s, (int, float)) and math.isfinite(shift_s) and shift_s > 0):
+        raise InputError(f"--shift-s: {shift_s!r}; expected a time in seconds > 0")
+    car = vehicle if isinstance(vehicle, VehicleParams) else load_vehicle_params(vehicle)
+    paths = dataset_paths(data)
+    check_output_dir(out_dir, "dyno", overwrite=overwrite, inputs=paths)
+    runs = []
+    for path in paths:
+        ds = read_dataset(path, ["t_s", "pedal_pct", "vx_mps"], optional=["segment"],
+                          numeric=["t_s", "pedal_pct", "vx_mps"])
+        frame = ds.frame
+        t = frame["t_s"].to_numpy(dtype=float)
+        dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+        if len(t) < 3 or not dt > 0:
+            raise InputError(f"{path}: column 't_s': {len(t)} rows; expected an evenly spaced trace of more rows")
+        shift = _shift_samples(len(t), dt, shift_s, path)
+        seg = frame["segment"].to_numpy() if "segment" in frame else np.zeros(len(t), dtype=np.int64)
+        parts = []
+        for value in pd.unique(seg):
+            rows = np.flatnonzero(seg == value)
+            part = dyno_frame(t[rows], frame["pedal_pct"].to_numpy()[rows], frame["vx_mps"].to_numpy()[rows], car,
+                              shift % len(rows))
+            if "segment" in frame:
+                part["segment"] = value
+            parts.append(part)
+        runs.append((path, ds, pd.concat(parts, ignore_index=True), shift * dt, dt))
+        _log.info("%s: %d rows, speed shifted by %.0f s", ds.name, len(t), shift * dt)
+    with staged_output(out_dir, "dyno", overwrite=overwrite, inputs=paths) as stage:
+        done, names = [], set()
+        for path, ds, frame, shifted_s, dt in runs:
+            name = slug(ds.name)
+            while name in names:
+                name += "_"
+            names.add(name)
+            (stage / name).mkdir()
+            meta = {"kind": "dataset", "source": f"dyno/{ds.meta.get('source') or ds.name}",
+                    "sample_time_s": dt, "vehicle": vehicle_metadata(car),
+                    "dyno": {"from": str(path), "from_content_hash": ds.content_hash, "shift_s": shifted_s,
+                             "speed": "the source's speed rolled in time by shift_s: imposed, not driven"},
+                    "columns": {c: _UNITS.get(c, "") for c in frame.columns}}
+            if ds.meta.get("seed") not in (None, ""):
+                meta["seed"] = ds.meta["seed"]
+            content_hash = write_table(frame, stage / name / "dataset.parquet", meta,
+                                       fields=field_metadata(frame.columns))
+            done.append({"dataset": f"{name}/dataset.parquet", "from": str(path), "rows": len(frame),
+                         "shift_s": shifted_s, "content_hash": content_hash})
+        summary = {"dyno_runs": len(done), "vehicle": car.name, "shift_s": shift_s, "runs": done,
+                   "wall_s": time.perf_counter() - started}
+        write_json(stage / "dyno.json", summary)
+    return summary
