@@ -308,7 +308,7 @@ def cmd_run(args) -> int:
     out = check_output_dir(args.out, "run", overwrite=args.overwrite)  # before the long work
     summary = run_main_job(out, **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
                            vehicle=args.vehicle, regen=args.regen, logs=args.logs or (), holdout_logs=args.holdout,
-                           overwrite=args.overwrite)
+                           dyno=args.dyno, overwrite=args.overwrite)
     lap = summary["lap"]
     print(f"main job -> {out} ({summary['wall_s']:.0f} s)")
     print(f"  lap dataset: {out / 'lap' / 'dataset.parquet'} ({lap['samples']} samples, "
@@ -567,6 +567,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "with --vehicle); training on them plus simulated gap filling for what they missed")
     p.add_argument("--holdout", nargs="+", metavar="LOGS", default=None,
                    help="logs of --logs to hold out and report (default every fourth in name order)")
+    p.add_argument("--dyno", action="store_true",
+                   help="train on the simulated data's dynamometer runs too (evtorque dyno): the models learn the "
+                   "torque from the pedal, not from the acceleration, and carry over to the real car")
     _overwrite_option(p)
     p.set_defaults(func=cmd_run)
 

@@ -36,14 +36,17 @@ HOLDOUT_EVERY = 4  # without holdout_logs, every fourth log (in name order) is h
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
                  cycles=CYCLE_NAMES, duration_s: float | None = None, train_options: dict | None = None,
                  fill_rounds: int = FILL_ROUNDS, vehicle: str | Path | None = None, regen: bool = False,
-                 logs=(), holdout_logs=None, overwrite: bool = False) -> dict:
+                 logs=(), holdout_logs=None, dyno: bool = False, overwrite: bool = False) -> dict:
     """Run every stage into `out_dir`; returns the run summary (also written to run.json).
 
     ``fill_rounds``: rounds of gap filling whose manoeuvre stretches join the training data (0:
     train on the lap alone). ``vehicle``: NAME in vehicle/params or a TOML file (default the
     paper's car); ``regen``: regenerative braking (a one-pedal car such as the calibrated i3
     needs it). ``logs``: the car's measured logs, ``holdout_logs``: those to hold out (default
-    every fourth of ``logs`` in name order); see the module's description. Each stage is logged
+    every fourth of ``logs`` in name order); ``dyno``: the simulated training data's dynamometer
+    runs (`pipeline.jobs.dyno`, in dyno/) join the training data, so that the models learn the
+    torque from the pedal and not from the acceleration (what carries them over to the real
+    car); see the module's description. Each stage is logged
     as it starts (INFO, this module's logger).
     `out_dir` is new, empty or an earlier run (replaced as a whole; on failure it is put back);
     any other folder only with `overwrite` (`pipeline.outputs.replacing_output`).
@@ -57,7 +60,7 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     with replacing_output(out_dir, "run", overwrite=overwrite) as out:
         return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
                            train_options=train_options, fill_rounds=fill_rounds, vehicle=vehicle, regen=regen,
-                           logs=list(logs or ()), holdout_logs=holdout_logs)
+                           logs=list(logs or ()), holdout_logs=holdout_logs, dyno=bool(dyno))
 
 
 def _split_logs(out: Path, vehicle, logs, holdout_logs) -> tuple[list[Path], list[Path]]:
@@ -108,7 +111,7 @@ def _logs_summary(metrics: dict, model_dir: Path, log_train, log_test) -> dict:
 
 
 def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds, vehicle, regen, logs,
-                holdout_logs) -> dict:
+                holdout_logs, dyno=False) -> dict:
     wall0 = time.perf_counter()
     say = _log.info
     car = {"vehicle": vehicle, "regen": regen}
@@ -149,6 +152,16 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         train_cov = coverage(list(log_train or [out / "lap" / "dataset.parquet"])
                              + [out / "gapfill" / e["dataset"] for e in fill["rounds"][1:]], out / "coverage_train",
                              **reference)
+    dyno_runs = None
+    if dyno:
+        from evtorque.pipeline.jobs.dyno import dyno as dyno_job
+        from evtorque.vehicle.parameters import DEFAULT_VEHICLE
+
+        simulated = [p for p in train_paths if p not in log_train]
+        if simulated:
+            say(f"dynamometer runs of {len(simulated)} simulated training datasets")
+            dyno_runs = dyno_job(simulated, DEFAULT_VEHICLE if vehicle is None else vehicle, out / "dyno")
+            train_paths += [out / "dyno" / r["dataset"] for r in dyno_runs["runs"]]
     say("identification: linear ARX and NARX")
     from evtorque.pipeline.jobs.identify import train
 
@@ -186,6 +199,8 @@ def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options,
         "metrics": {model: metrics.get(model) for model in ("linear", "narx")},
         "train_wall_s": metrics.get("train_wall_s"),
         "vehicle": lap.get("vehicle"),
+        "dyno": None if dyno_runs is None else {"runs": dyno_runs["dyno_runs"],
+                                                "rows": sum(r["rows"] for r in dyno_runs["runs"])},
         "logs": None if not logs else _logs_summary(metrics, out / "model", log_train, log_test),
         "fmu": {k: fmu[k] for k in ("guid", "fmi_version", "platforms", "source_only")} | {"path": fmu["files"][0]},
         "wall_s": round(time.perf_counter() - wall0, 3),  # without the report's few seconds

@@ -194,3 +194,20 @@ def test_the_main_job_refuses_held_out_logs_that_are_not_logs(tmp_path, small_sc
     with pytest.raises(InputError, match="holdout_logs: given without logs"):
         run_main_job(tmp_path / "run", scenario=small_scenario, holdout_logs=[tmp_path])
     assert not (tmp_path / "run").exists()
+
+
+def test_the_main_job_with_dynamometer_runs(tmp_path, small_scenario):
+    """`evtorque run --dyno`: the lap's dynamometer run (its pedal, its speed shifted in time, the
+    car's torque for them) joins the training data and run.json counts it."""
+    out = tmp_path / "run"
+    summary = run_main_job(out, scenario=small_scenario, cycles=("artemis-urban",), fill_rounds=0, dyno=True,
+                           train_options={"units": 3, "one_step_iters": 20, "horizons": (20,),
+                                          "free_run_iters": 4, "check_every": 2, "patience": 1, "restarts": 1})
+    lap_rows = summary["lap"]["samples"]
+    assert summary["dyno"] == {"runs": 1, "rows": lap_rows}
+    made = json.loads((out / "dyno" / "dyno.json").read_text())
+    assert made["runs"][0]["from"].endswith("lap/dataset.parquet")
+    model = json.loads((out / "model" / "narx" / "model.json").read_text())
+    trained = [d["path"] for d in model["provenance"]["datasets"] if d["role"] == "train"]
+    assert any(p.endswith("lap/dataset.parquet") for p in trained)
+    assert any("/dyno/" in p for p in trained)
