@@ -26,13 +26,13 @@ import numpy as np
 import pandas as pd
 
 from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.realism.grid import stretches
 
 _log = logging.getLogger(__name__)
 
 DEFAULT_SHIFT_SHARE = 1.0 / 3.0  # of the trace: far longer than any of the torque path's lags
 MIN_SHIFT_S = 60.0  # a shift shorter than this leaves the speed tied to the pedal's last minute
-_UNITS = {"t_s": "s", "vx_mps": "m/s", "pedal_pct": "%", "omega_radps": "rad/s", "torque_nm": "Nm",
-          "torque_demand_nm": "Nm", "battery_power_w": "W", "segment": "1"}
+SEGMENT_COLUMN = "1, the source's stretch (its segment)"
 
 
 def dyno_frame(t_s: np.ndarray, pedal_pct: np.ndarray, speed_mps: np.ndarray, vehicle, shift: int) -> pd.DataFrame:
@@ -52,8 +52,9 @@ def dyno_frame(t_s: np.ndarray, pedal_pct: np.ndarray, speed_mps: np.ndarray, ve
 def _shift_samples(n: int, dt: float, shift_s: float | None, path: Path) -> int:
     shift = int(round((DEFAULT_SHIFT_SHARE * n * dt if shift_s is None else shift_s) / dt))
     if shift * dt < MIN_SHIFT_S - 1e-9 or shift >= n:
-        raise InputError(f"{path}: a speed shift of {shift * dt:.1f} s on a trace of {n * dt:.1f} s; expected a shift of "
-                         f"at least {MIN_SHIFT_S:g} s and shorter than the trace (--shift-s, or a longer dataset)")
+        raise InputError(f"{path}: a speed shift of {shift * dt:.1f} s on a trace of {n * dt:.1f} s; expected a "
+                         f"shift of at least {MIN_SHIFT_S:g} s and shorter than the trace (--shift-s, or a longer "
+                         "dataset)")
     return shift
 
 
@@ -80,7 +81,7 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
         content hash.
     """
     from evtorque.pipeline.dataset.io import dataset_paths, read_dataset, vehicle_metadata
-    from evtorque.pipeline.dataset.schema import field_metadata
+    from evtorque.pipeline.dataset.schema import DATASET_COLUMNS, field_metadata
     from evtorque.pipeline.outputs import check_output_dir, slug, staged_output, write_json, write_table
     from evtorque.vehicle import VehicleParams, load_vehicle_params
 
@@ -100,14 +101,13 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
         if len(t) < 3 or not dt > 0:
             raise InputError(f"{path}: column 't_s': {len(t)} rows; expected an evenly spaced trace of more rows")
         shift = _shift_samples(len(t), dt, shift_s, path)
-        seg = frame["segment"].to_numpy() if "segment" in frame else np.zeros(len(t), dtype=np.int64)
+        seg = frame["segment"].to_numpy() if "segment" in frame else None
+        pedal, speed = frame["pedal_pct"].to_numpy(), frame["vx_mps"].to_numpy()
         parts = []
-        for value in pd.unique(seg):
-            rows = np.flatnonzero(seg == value)
-            part = dyno_frame(t[rows], frame["pedal_pct"].to_numpy()[rows], frame["vx_mps"].to_numpy()[rows], car,
-                              shift % len(rows))
-            if "segment" in frame:
-                part["segment"] = value
+        for rows in stretches(seg, len(t)):
+            part = dyno_frame(t[rows], pedal[rows], speed[rows], car, shift % (rows.stop - rows.start))
+            if seg is not None:
+                part["segment"] = seg[rows.start]
             parts.append(part)
         runs.append((path, ds, pd.concat(parts, ignore_index=True), shift * dt, dt))
         _log.info("%s: %d rows, speed shifted by %.0f s", ds.name, len(t), shift * dt)
@@ -123,7 +123,7 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
                     "sample_time_s": dt, "vehicle": vehicle_metadata(car),
                     "dyno": {"from": str(path), "from_content_hash": ds.content_hash, "shift_s": shifted_s,
                              "speed": "the source's speed rolled in time by shift_s: imposed, not driven"},
-                    "columns": {c: _UNITS.get(c, "") for c in frame.columns}}
+                    "columns": {c: DATASET_COLUMNS.get(c, SEGMENT_COLUMN) for c in frame.columns}}
             if ds.meta.get("seed") not in (None, ""):
                 meta["seed"] = ds.meta["seed"]
             content_hash = write_table(frame, stage / name / "dataset.parquet", meta,

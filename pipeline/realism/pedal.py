@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from evtorque.pipeline.realism.grid import json_number, stretches
+from evtorque.pipeline.realism.grid import URBAN_MAX_KMH, json_number, stretches
 from evtorque.pipeline.realism.human import MOVING_MIN_MPS
 
 REVERSAL_HYSTERESIS_PCT = 0.5
@@ -40,7 +40,7 @@ ZERO_PEDAL_MAX_PCT = 0.5
 HELD_STEP_MAX_PCT = 0.05
 RATE_WINDOW_S = 0.5
 HOLD_MIN_S = 0.5
-URBAN_MAX_MPS = 60.0 / 3.6  # the RDE's urban speed bin
+URBAN_MAX_MPS = URBAN_MAX_KMH / 3.6  # the RDE's urban speed bin
 SLOW_MAX_MPS = 15.0 / 3.6
 
 
@@ -104,6 +104,7 @@ def pedal_figures(t_s, speed_mps, pedal_pct, *, torque_nm=None, segment=None) ->
         if arr is not None and arr.shape != t.shape:
             raise ValueError(f"{name}: shape {arr.shape}; expected {t.shape} like t_s")
     same, step, dt = _moving_steps(t, v, segment)
+    held = step & (np.abs(np.diff(p)) <= HELD_STEP_MAX_PCT)  # moving steps with the pedal held
     moving = v > MOVING_MIN_MPS
     moving_s = float(np.sum(dt[step]))
     reversals = sum(count_reversals(p[piece]) for piece in stretches(segment, t.size))
@@ -120,7 +121,7 @@ def pedal_figures(t_s, speed_mps, pedal_pct, *, torque_nm=None, segment=None) ->
         "reversals_per_min": json_number(reversals / (moving_s / 60.0), 2) if moving_s > 0 else None,
         "rate_median_pct_per_s": pct(rate, 50),
         "rate_p90_pct_per_s": pct(rate, 90),
-        "held_share_pct": json_number(100.0 * _held_s(p, dt, same, step) / moving_s, 2) if moving_s > 0 else None,
+        "held_share_pct": json_number(100.0 * _held_s(held, dt) / moving_s, 2) if moving_s > 0 else None,
         "zero_pedal_share_pct": json_number(100.0 * np.mean(zero[moving]), 2) if n_moving else None,
         "liftoffs_per_km": json_number(liftoffs / distance_km, 3) if distance_km > 0 else None,
         "slow_share_pct": json_number(100.0 * np.mean(v[moving] < SLOW_MAX_MPS), 2) if n_moving else None,
@@ -128,7 +129,6 @@ def pedal_figures(t_s, speed_mps, pedal_pct, *, torque_nm=None, segment=None) ->
     if tq is not None:
         rate_all = np.abs(np.diff(tq)) / np.where(dt > 0, dt, np.inf)
         urban = step & (v[1:] < URBAN_MAX_MPS) & (v[:-1] < URBAN_MAX_MPS)
-        held = step & (np.abs(np.diff(p)) <= HELD_STEP_MAX_PCT)
         out["torque_rate_p95_nm_per_s"] = pct(rate_all[step], 95, 1)
         out["torque_rate_urban_p95_nm_per_s"] = pct(rate_all[urban], 95, 1)
         out["torque_rate_held_p95_nm_per_s"] = pct(rate_all[held], 95, 1)
@@ -160,9 +160,8 @@ def pedal_rates(t_s, speed_mps, pedal_pct, segment=None) -> np.ndarray:
     return np.abs(p[n:] - p[:-n])[ok] / window_s[ok]
 
 
-def _held_s(p, dt, same, step) -> float:
-    """Moving time in holds: runs of moving steps with |delta p| <= 0.05 % lasting >= 0.5 s."""
-    still = step & (np.abs(np.diff(p)) <= HELD_STEP_MAX_PCT)
+def _held_s(still, dt) -> float:
+    """Moving time in holds: runs of `still` steps (moving, |delta p| <= 0.05 %) lasting >= 0.5 s."""
     edges = np.diff(np.r_[0, still.astype(np.int8), 0])  # +1 where a run starts, -1 after it ends
     elapsed = np.r_[0.0, np.cumsum(np.where(still, dt, 0.0))]
     runs_s = elapsed[np.flatnonzero(edges == -1)] - elapsed[np.flatnonzero(edges == 1)]

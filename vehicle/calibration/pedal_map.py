@@ -3,10 +3,10 @@
 The model is the kernel's VCU (:mod:`vehicle._kernel`): the pedal, delayed by ``vcu_delay_s``,
 reads a map over pedal and speed (``vcu_map_*``: bilinear between knots; its row at zero pedal
 is the one-pedal lift-off regeneration; the speed it reads lags the car's by
-``vcu_speed_time_constant_s``, a VCU's filtered wheel speed), the request passes the two anti-jerk stages, a share
-``vcu_slow_share`` of it (``vcu_slow_share_regen`` of a regenerative one) a further first-order
-lag (``vcu_slow_time_constant_s``), then the
-motor's own lag. Rate limits are set where the logs never reach them.
+``vcu_speed_time_constant_s``, a VCU's filtered wheel speed), the request passes the two
+anti-jerk stages, a share ``vcu_slow_share`` of it (``vcu_slow_share_regen`` of a regenerative
+one) a further first-order lag (``vcu_slow_time_constant_s``), then the motor's own lag. Rate
+limits are set where the logs never reach them.
 
 For given filters the torque is linear in the map's values (a linear filter of bilinear
 weights), so the map is a regularised least-squares fit (a penalty on the differences between
@@ -169,7 +169,7 @@ def _lag(x, g, out):
         out[i] = out[i - 1] + (1.0 - g) * (x[i] - out[i - 1])
 
 
-def lagged(x: np.ndarray, tau_s: float, dt: float) -> np.ndarray:
+def _lagged(x: np.ndarray, tau_s: float, dt: float) -> np.ndarray:
     """`x` through a first-order lag of `tau_s` (sampled every `dt`; starting at x[0]); 0: `x` itself."""
     if tau_s <= 0.0:
         return x
@@ -192,7 +192,7 @@ def _segment_design(seg: LogSegment, filters: VcuFilters, pedal_knots, speed_kno
     ip, iv = np.empty(n, np.int64), np.empty(n, np.int64)
     fp, fv = np.empty(n), np.empty(n)
     _hat_rows(np.clip(pedal, 0.0, 100.0), pedal_knots, ip, fp)
-    _hat_rows(lagged(np.maximum(seg.speed_mps, 0.0), filters.speed_s, dt), speed_knots, iv, fv)
+    _hat_rows(_lagged(np.maximum(seg.speed_mps, 0.0), filters.speed_s, dt), speed_knots, iv, fv)
     out = np.empty((n, len(pedal_knots) * len(speed_knots)))
     tau_aj = max(filters.antijerk_s, 1e-9)
     drive = seg.torque_nm > 0.0 if drive is None else drive
