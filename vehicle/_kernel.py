@@ -116,6 +116,7 @@ class KVehicle(NamedTuple):
     battery_capacity_as: float
     battery_cells_series: float
     battery_voltage_min_v: float  # pack voltage under load at the cells' discharge cut-off
+    battery_voltage_max_v: float  # pack voltage the battery management lets a charge (regen) reach
     battery_ocv_nominal_v: float  # pack open-circuit voltage at 50 % SOC (runs without a SOC: replay, top speed)
     discharge_power_max_w: float
     charge_power_max_w: float
@@ -225,12 +226,15 @@ def battery_power_limits_w(ocv_v, i_discharge_max_a, i_charge_max_a, kv):
     stops short of it where the terminal voltage ocv - R I reaches the cells' cut-off
     (``battery_voltage_min_v``) or at i_discharge_max_a (the charge left, see `soc_current_limits_a`);
     the pack's rating caps the power. Charging at I the terminals take ocv I + R I^2, up to
-    i_charge_max_a (the room left below 100 %) and the rating.
+    i_charge_max_a (the room left below 100 %), the current at which the terminal voltage
+    ocv + R I reaches the charge limit (``battery_voltage_max_v``: a full pack takes little
+    regeneration, the battery management's constant-voltage end of charge) and the rating.
     """
     r = kv.battery_resistance_ohm
     i_dis = min(i_discharge_max_a, 0.5 * ocv_v / r, max(ocv_v - kv.battery_voltage_min_v, 0.0) / r)
     p_dis = min(kv.discharge_power_max_w, i_dis * (ocv_v - r * i_dis))
-    p_chg = min(kv.charge_power_max_w, i_charge_max_a * (ocv_v + r * i_charge_max_a))
+    i_chg = min(i_charge_max_a, max(kv.battery_voltage_max_v - ocv_v, 0.0) / r)
+    p_chg = min(kv.charge_power_max_w, i_chg * (ocv_v + r * i_chg))
     return p_dis, p_chg
 
 
@@ -1407,7 +1411,8 @@ N_REPLAY = 3
 
 
 @njit(cache=_CACHE)
-def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_power_w, initial_torque_nm, out):
+def replay_vcu(kv, km, cfg, table, pedal_pct, brake_pct, speed_mps, omega_radps, extra_power_w, soc, initial_torque_nm,
+               out):
     """Feed measured pedals and speeds (arrays of shape (n_samples,)) to the VCU and the motor.
 
     The same stage functions as ``run_steps`` (pedal delay, ``vcu_step``, ``motor_step``) at the
@@ -1417,7 +1422,9 @@ def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_
     (mechanical + motor losses + auxiliaries + ``extra_power_w``, e.g. the heater). The run starts
     in steady state for the first sample's pedal, or, where ``initial_torque_nm`` is finite, with
     the torque path's states at that torque (a log's own first torque: the state the pedal alone
-    does not tell, e.g. after a cut).
+    does not tell, e.g. after a cut). The battery's power limits follow the measured state of
+    charge ``soc`` (fraction, per sample) through the cells' open-circuit voltage ``table``; where
+    it is NaN (not recorded), those at the nominal OCV.
     """
     n = pedal_pct.shape[0]
     dt = cfg.sample_time_s
@@ -1431,7 +1438,15 @@ def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_
     torque0 = pedal_request_nm(pedal_pct[0], omega_radps[0], kv, km, regen)
     if torque0 > 0.0:
         torque0 = min(torque0, limiter_cap_nm(speed_mps[0], kv))
-    p_dis, p_chg = nominal_power_limits_w(kv)  # a replay keeps no state of charge
+    p_dis_k = np.empty(n)
+    p_chg_k = np.empty(n)
+    for k in range(n):
+        if np.isfinite(soc[k]):
+            p_dis_k[k], p_chg_k[k] = battery_power_limits_w(pack_ocv_v(soc[k], table.soc, table.cell_v, kv), np.inf,
+                                                            np.inf, kv)
+        else:
+            p_dis_k[k], p_chg_k[k] = nominal_power_limits_w(kv)
+    p_dis, p_chg = p_dis_k[0], p_chg_k[0]
     torque0 = limit_torque_nm(torque0, omega_radps[0], p_dis, p_chg, kv)
     if np.isfinite(initial_torque_nm):
         torque0 = limit_torque_nm(initial_torque_nm, omega_radps[0], p_dis, p_chg, kv)
@@ -1444,6 +1459,8 @@ def replay_vcu(kv, km, cfg, pedal_pct, brake_pct, speed_mps, omega_radps, extra_
         brake = sample_uniform(brake_pct, t, dt)
         v = sample_uniform(speed_mps, t, dt)
         omega = sample_uniform(omega_radps, t, dt)
+        k_now = j // n_sub  # the limits of the sample the step starts from
+        p_dis, p_chg = p_dis_k[k_now], p_chg_k[k_now]
         vcu, torque_cmd, _ = vcu_step(kv, km, regen, step, DriverState(MODE_ACCEL, pedal, brake, 0.0), v, omega, vcu)
         torque = motor_step(kv, step, torque, torque_cmd, omega, p_dis, p_chg)
         if j % n_sub == 0:

@@ -119,6 +119,8 @@ BOUNDS: dict[str, Bound] = {
                                                     "0.1 Ohm"),
     # discharge cut-off of lithium cells: LTO 1.5 V, LFP 2.0-2.5 V, NMC/NCA/LMO 2.5-3.0 V
     "battery_cell_voltage_min_v": Bound(1.0, 3.5, "the discharge cut-off of lithium cells: 1.5 V (LTO) to 3.0 V (NMC)"),
+    "battery_cell_voltage_max_v": Bound(0.0, 4.5, "0 (the OCV at 100 % SOC) or the end-of-charge voltage of lithium "
+                                        "cells: 2.8 V (LTO), 3.65 V (LFP) to 4.4 V (NMC)"),
     # quadricycle packs give 10-20 kW; a hypercar's or a heavy truck's 1-2 MW
     "battery_discharge_power_max_w": Bound(1e3, 3e6, "from a quadricycle's 15 kW to a hypercar's or a truck's 2 MW"),
     # regeneration of a quadricycle a few kW; megawatt truck charging
@@ -273,6 +275,12 @@ def _check_pack(source: str, p: Any) -> None:
         raise field_error(source, "battery_cell_capacity_ah", p.battery_cell_capacity_ah,
                           f"a pack of {_num(PACK_ENERGY.lo)}-{_num(PACK_ENERGY.hi)} kWh (here {energy:.3g} kWh; "
                           f"{PACK_ENERGY.reason})")
+    v_max = p.battery_cell_voltage_max_v
+    if v_max != 0.0 and not ocv[0] < v_max <= CELL_OCV.hi:
+        raise field_error(source, "battery_cell_voltage_max_v", v_max,
+                          f"0 (the open-circuit voltage at 100 % SOC) or a cell voltage above the one at 0 % SOC, "
+                          f"{ocv[0]:g} V, and at most {CELL_OCV.hi:g} V (lithium cells end their charge at 3.6 V "
+                          "(LFP) to 4.4 V)")
     if p.battery_cell_voltage_min_v > ocv[0]:
         raise field_error(source, "battery_cell_voltage_min_v", p.battery_cell_voltage_min_v,
                           f"at most the cell's open-circuit voltage at 0 % SOC, {ocv[0]:g} V (an empty cell "

@@ -104,6 +104,9 @@ class VehicleParams:
     # the cells' discharge cut-off under load (optional: 2.5 V, the cut-off of NMC, NCA and LMO
     # cells in their data sheets, e.g. Panasonic NCR18650B; LFP cells 2.0-2.5 V, LTO 1.5 V)
     battery_cell_voltage_min_v: float = 2.5
+    # the cell voltage under charge the battery management holds regeneration to (optional; 0:
+    # the cell's open-circuit voltage at 100 % SOC, the end voltage of a constant-voltage charge)
+    battery_cell_voltage_max_v: float = 0.0
     # measured VCU structure (optional; the defaults leave a car as it was): a pedal delay, a slow
     # path beside the anti-jerk filter, and a measured pedal map over pedal and speed that replaces
     # the exponent law, the dead band, creep and the lift-off regen fields
@@ -169,6 +172,23 @@ class VehicleParams:
         return self.battery_cell_voltage_min_v * self.battery_cells_series
 
     @property
+    def battery_voltage_max_v(self) -> float:
+        """Pack voltage under charge that regeneration may reach, V (``battery_cell_voltage_max_v``,
+        or the open-circuit voltage at 100 % SOC where it is 0)."""
+        cell = self.battery_cell_voltage_max_v or self.battery_ocv_cell_v[-1]
+        return cell * self.battery_cells_series
+
+    @property
+    def battery_full_soc_pct(self) -> float:
+        """The state of charge a charge ends at, %: where the open-circuit voltage reaches the charge
+        ceiling (``battery_cell_voltage_max_v``; a charger stops there), 100 without one."""
+        cell = self.battery_cell_voltage_max_v
+        ocv = self.battery_ocv_cell_v
+        if cell == 0.0 or cell >= ocv[-1]:
+            return 100.0
+        return _interp_inverse(cell, self.battery_ocv_soc_pct, ocv)
+
+    @property
     def battery_nominal_voltage_v(self) -> float:
         """Pack open-circuit voltage at 50 % SOC, V."""
         return _interp(50.0, self.battery_ocv_soc_pct, self.battery_ocv_cell_v) * self.battery_cells_series
@@ -188,6 +208,16 @@ def _interp(x: float, xp: tuple[float, ...], fp: tuple[float, ...]) -> float:
     return fp[-1]
 
 
+def _interp_inverse(y: float, xp: tuple[float, ...], fp: tuple[float, ...]) -> float:
+    """The first x at which the non-decreasing piecewise-linear fp(xp) reaches y (xp[0] below fp[0])."""
+    if y <= fp[0]:
+        return xp[0]
+    for i in range(len(xp) - 1):
+        if y <= fp[i + 1]:
+            return xp[i] + (xp[i + 1] - xp[i]) * (y - fp[i]) / (fp[i + 1] - fp[i])
+    return xp[-1]
+
+
 # ---- validation -----------------------------------------------------------------------------
 # types here, physical bounds (with their reasons) in vehicle.bounds
 _STR_FIELDS = {"name", "description", "driven_axle"}
@@ -195,7 +225,7 @@ _INT_FIELDS = set(INT_BOUNDS)
 _TUPLE_FIELDS = {"battery_ocv_soc_pct", "battery_ocv_cell_v"}
 _MAP_AXES = {"vcu_map_pedal_pct", "vcu_map_speed_mps"}
 _MAP_TABLE = "vcu_map_torque_nm"
-_OPTIONAL = {"battery_cell_voltage_min_v", "vcu_delay_s", "vcu_slow_share", "vcu_slow_share_regen",
+_OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", "vcu_delay_s", "vcu_slow_share", "vcu_slow_share_regen",
              "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES, _MAP_TABLE}
 
 
@@ -291,9 +321,11 @@ _FIELD_NAMES = tuple(f.name for f in dataclasses.fields(VehicleParams))
 
 
 def _file_order() -> tuple[str, ...]:
-    """The fields in the order of a written file: the optional battery field in the battery table."""
-    names = [name for name in _FIELD_NAMES if name != "battery_cell_voltage_min_v"]
-    names.insert(names.index("aux_power_w") + 1, "battery_cell_voltage_min_v")
+    """The fields in the order of a written file: the optional battery fields in the battery table."""
+    battery = ["battery_cell_voltage_min_v", "battery_cell_voltage_max_v"]
+    names = [name for name in _FIELD_NAMES if name not in battery]
+    at = names.index("aux_power_w") + 1
+    names[at:at] = battery
     return tuple(names)
 
 

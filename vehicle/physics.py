@@ -62,6 +62,7 @@ def kernel_vehicle(params: VehicleParams) -> KVehicle:
         battery_capacity_as=params.battery_capacity_ah * 3600.0,
         battery_cells_series=float(params.battery_cells_series),
         battery_voltage_min_v=params.battery_voltage_min_v,
+        battery_voltage_max_v=params.battery_voltage_max_v,
         battery_ocv_nominal_v=params.battery_nominal_voltage_v,
         discharge_power_max_w=params.battery_discharge_power_max_w,
         charge_power_max_w=params.battery_charge_power_max_w,

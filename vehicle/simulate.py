@@ -401,7 +401,7 @@ class DriveStream:
 
 def replay_vcu(t_s: object, pedal_pct: object, speed_mps: object, *, vehicle: VehicleParams,
                brake_pct: object = None, omega_radps: object = None, extra_power_w: object = None,
-               initial_torque_nm: float | None = None, regen: bool = False,
+               soc_pct: object = None, initial_torque_nm: float | None = None, regen: bool = False,
                internal_step_s: float = 0.01) -> dict[str, np.ndarray]:
     """The VCU and motor of `vehicle` fed a log's own pedal and speed (no driver, no car dynamics).
 
@@ -420,6 +420,10 @@ def replay_vcu(t_s: object, pedal_pct: object, speed_mps: object, *, vehicle: Ve
         Measured motor speed; by default the speed through the reduction and the rolling radius.
     extra_power_w : array of shape (n_samples,), W, optional
         Battery loads beside the drive and ``aux_power_w`` (the log's heater and air conditioning).
+    soc_pct : array of shape (n_samples,), %, optional
+        Measured state of charge (NaN where not recorded): the battery's power limits follow it
+        (a full pack takes little regeneration, ``battery_cell_voltage_max_v``); by default, and
+        where NaN, the limits at the nominal open-circuit voltage.
     initial_torque_nm : float, optional
         The motor torque at the first sample (a log's own): the torque path starts there instead of
         in steady state for the first pedal, which a log that starts mid-manoeuvre (after a cut)
@@ -443,6 +447,8 @@ def replay_vcu(t_s: object, pedal_pct: object, speed_mps: object, *, vehicle: Ve
         omega = _check_trace("omega_radps", omega_radps, t, 0.0, None)
     extra = np.zeros(t.size) if extra_power_w is None else _check_trace("extra_power_w", extra_power_w, t,
                                                                         -1e9, None)
+    soc = (np.full(t.size, np.nan) if soc_pct is None
+           else _check_trace("soc_pct", soc_pct, t, 0.0, 100.0, allow_nan=True) / 100.0)
     n_sub = _sub_steps(internal_step_s, dt_out)
     cfg = _kernel.KRun(regen=bool(regen), closed_loop=False, sample_time_s=float(dt_out), n_sub=int(n_sub),
                        initial_speed_mps=float(speed[0]), initial_soc=0.9)
@@ -450,8 +456,8 @@ def replay_vcu(t_s: object, pedal_pct: object, speed_mps: object, *, vehicle: Ve
     torque0 = np.nan if initial_torque_nm is None else float(initial_torque_nm)
     if not (initial_torque_nm is None or np.isfinite(torque0)):
         raise ValueError(f"initial_torque_nm: {initial_torque_nm!r}; expected a finite torque in Nm or None")
-    _kernel.replay_vcu(kernel_vehicle(vehicle), kernel_map(vehicle), cfg, pedal, brake, speed, omega, extra, torque0,
-                       out)
+    _kernel.replay_vcu(kernel_vehicle(vehicle), kernel_map(vehicle), cfg, kernel_cell_table(vehicle), pedal, brake,
+                       speed, omega, extra, soc, torque0, out)
     return {"torque_nm": out[:, _kernel.RP_TORQUE].copy(),
             "torque_demand_nm": out[:, _kernel.RP_TORQUE_DEMAND].copy(),
             "battery_power_w": out[:, _kernel.RP_BATTERY_POWER].copy()}

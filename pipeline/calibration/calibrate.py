@@ -6,9 +6,14 @@ What is fitted, from the fitted logs only (held-out logs are replayed and report
    their jackknife uncertainty; the drag coefficient keeps the file's frontal area;
 2. the motor and inverter losses and the auxiliary load from the battery power, where the logs
    have one (:mod:`vehicle.calibration.losses`);
-3. the VCU (:mod:`vehicle.calibration.pedal_map`): the pedal map over pedal and speed with its
-   one-pedal lift-off regeneration, the pedal delay and the torque path's filters; rate limits
-   are set above anything the logs show, the gear-lash band is removed (the logs show none).
+3. the battery, where the logs have its voltage, power and state of charge
+   (:mod:`vehicle.calibration.battery`): the cells' open-circuit voltage and resistance, and the
+   ceiling of the voltage while charging that holds back the regeneration of a full pack (kept
+   where the fitted logs replay ``CEILING_MIN_GAIN_PCT`` better with it);
+4. the VCU (:mod:`vehicle.calibration.pedal_map`): the pedal map over pedal and speed with its
+   one-pedal lift-off regeneration, the pedal delay and the torque path's filters (fitted to the
+   samples where the battery's charge limit does not hold the torque); rate limits are set above
+   anything the logs show, the gear-lash band is removed (the logs show none).
 
 Before anything is written every fitted log is checked to be of this car: its torque within the
 car's peak, its road load's mass within ``MASS_TOLERANCE`` of the pooled mass, its replay with
@@ -28,8 +33,9 @@ import numpy as np
 from evtorque.pipeline.calibration.logs import MeasuredLog, read_measured_logs
 from evtorque.pipeline.calibration.replay import metrics_csv, replay_logs
 from evtorque.pipeline.errors import InputError
-from evtorque.vehicle import (VehicleParams, load_vehicle_params, top_speed_mps, torque_envelope_nm, vehicle_params_dict,
-                     vehicle_params_from_dict)
+from evtorque.vehicle import (VehicleParams, battery_state, load_vehicle_params, top_speed_mps, torque_envelope_nm,
+                              vehicle_params_dict, vehicle_params_from_dict)
+from evtorque.vehicle.calibration.battery import CEILING_QUANTILE, fit_battery
 from evtorque.vehicle.calibration.losses import fit_losses
 from evtorque.vehicle.calibration.pedal_map import fit_pedal_map
 from evtorque.vehicle.calibration.road_load import fit_road_load
@@ -41,6 +47,8 @@ _log = logging.getLogger(__name__)
 MASS_TOLERANCE = 0.25  # a log's own mass this far from the pooled one is another car (or a load)
 FIT_GAP_PCT = 25.0  # a log this far below the median replay fit is driven by another pedal map
 RATE_MARGIN = 3.0  # rate limits this many times above the logs' 99.9th percentile of |dT/dt|
+CEILING_MIN_GAIN_PCT = 0.05  # the charge ceiling is kept where the fitted logs replay this much better with it
+LIMIT_MARGIN_NM = 5.0  # a regenerative torque this near the battery's charge limit is the limit's
 TARGET_FIT_PCT = 90.0  # issue 25: held-out replay targets (the paper's vehicle model: r 0.994)
 TARGET_R = 0.99
 
@@ -73,6 +81,30 @@ def _full_pedal_nm(car: VehicleParams, speed_mps: np.ndarray) -> np.ndarray:
     return np.minimum(torque_envelope_nm(omega, car), cap)
 
 
+def _battery_fields(fit) -> dict:
+    """The vehicle file's battery fields from the fit (the charge ceiling where it is known)."""
+    out = {"battery_ocv_cell_v": fit.ocv_cell_v, "battery_cell_resistance_ohm": round(fit.cell_resistance_ohm, 7)}
+    if np.isfinite(fit.cell_voltage_max_v):
+        out["battery_cell_voltage_max_v"] = round(fit.cell_voltage_max_v, 4)
+    return out
+
+
+def _map_rows(segs, car: VehicleParams) -> list:
+    """Per segment, the samples the pedal map is fitted to: not those where the battery's charge
+    limit (at the log's state of charge) is within ``LIMIT_MARGIN_NM`` of the measured torque,
+    where the battery, not the map, says what the motor gives."""
+    out = []
+    for seg in segs:
+        if seg.soc_pct is None:
+            out.append(None)
+            continue
+        soc = np.nan_to_num(np.clip(seg.soc_pct, 0.0, 100.0), nan=50.0)
+        t_min = battery_state(soc, seg.omega(car.gear_ratio, car.wheel_radius_m), 0.0, car)["torque_min_nm"]
+        at_limit = (seg.torque_nm < 0.0) & (seg.torque_nm <= t_min + LIMIT_MARGIN_NM) & np.isfinite(seg.soc_pct)
+        out.append(~at_limit)
+    return out
+
+
 def _rate_limit(logs: list[MeasuredLog], base: float) -> float:
     rates = np.concatenate([np.abs(np.diff(s.torque_nm)) / s.sample_time_s for s in _segments(logs)])
     return float(max(base, RATE_MARGIN * np.percentile(rates, 99.9)))
@@ -95,11 +127,18 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                              f"expected logs of {base.name}")
     say("losses from the battery power")
     losses = fit_losses(segs, gear_ratio=base.gear_ratio, wheel_radius_m=base.wheel_radius_m)
+    say("battery from its voltage, power and state of charge")
+    battery = fit_battery(segs, cells_series=base.battery_cells_series, cells_parallel=base.battery_cells_parallel,
+                          ocv_soc_pct=base.battery_ocv_soc_pct, ocv_cell_v=base.battery_ocv_cell_v)
+    pack = {} if battery is None else _battery_fields(battery)
+    if losses is not None:
+        pack.update({k: round(v, 6) for k, v in losses.values.items()})
     say("pedal map and filters")
     top = min(top_speed_mps(base), base.vcu_speed_limiter_mps)
+    keep = _map_rows(segs, dataclasses.replace(base, **pack)) if battery is not None else None
     vcu = fit_pedal_map(segs, torque_peak_nm=base.motor_torque_peak_nm,
                         motor_time_constant_s=base.motor_time_constant_s, top_speed_mps=top,
-                        full_pedal_nm=lambda v: _full_pedal_nm(base, v))
+                        full_pedal_nm=lambda v: _full_pedal_nm(base, v), keep=keep)
     rate = _rate_limit(logs, max(base.vcu_tip_in_rate_nm_per_s, base.vcu_tip_out_rate_nm_per_s))
     table = tuple(tuple(round(float(v), 3) for v in row) for row in vcu.torque_nm)
     changes = {**_road_load_fields(base, road),
@@ -112,11 +151,20 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                "vcu_speed_time_constant_s": vcu.filters.speed_s,
                "vcu_tip_in_rate_nm_per_s": round(rate), "vcu_tip_out_rate_nm_per_s": round(rate),
                "vcu_lash_torque_nm": 0.0}
-    if losses is not None:
-        changes.update({k: round(v, 6) for k, v in losses.values.items()})
+    changes.update(pack)
     name = base.name if base.name.endswith("_calibrated") else f"{base.name}_calibrated"
     car = dataclasses.replace(base, name=name, description=f"{base.description}; calibrated to {len(logs)} logs "
                               "by evtorque calibrate", **changes)
+    ceiling = None
+    if battery is not None and np.isfinite(battery.cell_voltage_max_v):
+        say("the charge ceiling: replay with and without it")
+        without = dataclasses.replace(car, battery_cell_voltage_max_v=0.0)
+        fit_with = replay_logs(logs, car)["pooled"]["replayed"]["fit_pct"]
+        fit_without = replay_logs(logs, without)["pooled"]["replayed"]["fit_pct"]
+        ceiling = {"cell_voltage_max_v": battery.cell_voltage_max_v, "fit_pct_with": fit_with,
+                   "fit_pct_without": fit_without, "kept": bool(fit_with >= fit_without + CEILING_MIN_GAIN_PCT)}
+        if not ceiling["kept"]:  # the logs never charge the pack against a ceiling
+            car = without
     # a fitted value beyond the physical bounds (vehicle.bounds) says the logs are not of this car
     vehicle_params_from_dict(vehicle_params_dict(car), source=f"{name} as fitted to {len(logs)} logs")
     fitted = {
@@ -129,6 +177,12 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                       "per_log_mass_kg": road.per_log_mass_kg},
         "losses": None if losses is None else {"values": losses.values, "se": losses.se, "rows": losses.rows,
                                                "logs": losses.logs, "rms_residual_w": losses.rms_residual_w},
+        "battery": None if battery is None else {
+            "ocv_soc_pct": list(battery.ocv_soc_pct), "ocv_cell_v": list(battery.ocv_cell_v),
+            "cell_resistance_ohm": battery.cell_resistance_ohm, "cell_resistance_se_ohm": battery.cell_resistance_se_ohm,
+            "soc_range_pct": list(battery.soc_range_pct), "rows": battery.rows, "logs": battery.logs,
+            "rms_residual_v": battery.rms_residual_v, "charge_ceiling": ceiling,
+            "map_rows_at_the_limit": int(sum(int(np.sum(~k)) for k in keep if k is not None)) if keep else 0},
         "vcu": {"filters": dataclasses.asdict(vcu.filters), "pedal_knots_pct": list(vcu.pedal_knots_pct),
                 "speed_knots_mps": [round(v, 4) for v in vcu.speed_knots_mps], "samples": vcu.samples,
                 "rms_residual_nm": vcu.rms_residual_nm, "search": vcu.search,
@@ -146,6 +200,17 @@ def _notes(fitted: dict, logs: list[str]) -> dict[str, str]:
     if fitted["losses"]:
         for k, v in fitted["losses"]["values"].items():
             notes[k] = f"{src}: +- {fitted['losses']['se'][k]:.3g} (battery power)"
+    bat = fitted.get("battery")
+    if bat:
+        lo, hi = bat["soc_range_pct"]
+        notes["battery_ocv_cell_v"] = (f"{src}: terminal voltage, current and SOC over {lo:.0f}-{hi:.0f} % (the base "
+                                       "file's shape beyond)")
+        notes["battery_cell_resistance_ohm"] = (f"{src}: {1e3 * bat['cell_resistance_ohm']:.3f} +- "
+                                                f"{1e3 * bat['cell_resistance_se_ohm']:.3f} mOhm per cell")
+        ceiling = bat["charge_ceiling"]
+        if ceiling and ceiling["kept"]:
+            notes["battery_cell_voltage_max_v"] = (f"{src}: the {CEILING_QUANTILE:g}th percentile of the voltage while "
+                                                   "charging (regeneration is held to it)")
     for k in ("vcu_map_pedal_pct", "vcu_map_speed_mps", "vcu_map_torque_nm", "vcu_delay_s",
               "vcu_antijerk_time_constant_s", "vcu_slow_share", "vcu_slow_share_regen", "vcu_slow_time_constant_s",
               "vcu_speed_time_constant_s"):

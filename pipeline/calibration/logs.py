@@ -21,7 +21,8 @@ from evtorque.pipeline.logs.importer import is_log_name, log_name, log_paths, re
 from evtorque.vehicle.calibration import LogSegment
 
 _NEEDED = ["t_s", "vx_mps", "pedal_pct", "torque_nm"]
-_OPTIONAL = ["omega_radps", "grade_pct", "battery_power_w", "hvac_power_w", "brake_pct", SEGMENT_COLUMN]
+_OPTIONAL = ["omega_radps", "grade_pct", "battery_power_w", "hvac_power_w", "brake_pct", "soc_pct", "battery_voltage_v",
+             SEGMENT_COLUMN]
 
 
 @dataclass
@@ -50,7 +51,8 @@ def _frame_segments(name: str, frame: pd.DataFrame, omega_derived: bool) -> list
         out.append(LogSegment(name, col("t_s"), col("pedal_pct"), col("vx_mps"), col("torque_nm"),
                               omega_radps=None if omega_derived else col("omega_radps"), grade_pct=col("grade_pct"),
                               battery_power_w=col("battery_power_w"), extra_power_w=col("hvac_power_w"),
-                              brake_pct=col("brake_pct")))
+                              brake_pct=col("brake_pct"), soc_pct=col("soc_pct"),
+                              battery_voltage_v=col("battery_voltage_v")))
     return out
 
 

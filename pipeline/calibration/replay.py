@@ -21,7 +21,7 @@ def replay_log(log: MeasuredLog, vehicle: VehicleParams) -> dict[str, np.ndarray
     out = {k: [] for k in ("t_s", "torque_nm", "torque_model_nm", "battery_power_w", "battery_model_w", "segment")}
     for k, seg in enumerate(log.segments):
         res = replay_vcu(seg.t_s, np.clip(seg.pedal_pct, 0.0, 100.0), np.maximum(seg.speed_mps, 0.0), vehicle=vehicle,
-                         omega_radps=seg.omega_radps, extra_power_w=seg.extra_power_w,
+                         omega_radps=seg.omega_radps, extra_power_w=seg.extra_power_w, soc_pct=seg.soc_pct,
                          initial_torque_nm=float(seg.torque_nm[0]),
                          brake_pct=None if seg.brake_pct is None else np.clip(np.nan_to_num(seg.brake_pct), 0, 100))
         out["t_s"].append(seg.t_s)

@@ -35,15 +35,17 @@ MIN_SHIFT_S = 60.0  # a shift shorter than this leaves the speed tied to the ped
 SEGMENT_COLUMN = "1, the source's stretch (its segment)"
 
 
-def dyno_frame(t_s: np.ndarray, pedal_pct: np.ndarray, speed_mps: np.ndarray, vehicle, shift: int) -> pd.DataFrame:
-    """One trace on the dynamometer: the speed rolled by `shift` samples, the VCU's torque for it."""
+def dyno_frame(t_s: np.ndarray, pedal_pct: np.ndarray, speed_mps: np.ndarray, vehicle, shift: int,
+               soc_pct: np.ndarray | None = None) -> pd.DataFrame:
+    """One trace on the dynamometer: the speed rolled by `shift` samples, the VCU's torque for it
+    (the battery's limits at the trace's own state of charge, `soc_pct`, where given)."""
     from evtorque.vehicle import replay_vcu
 
     t = np.asarray(t_s, dtype=float) - float(t_s[0])
     speed = np.roll(np.maximum(np.asarray(speed_mps, dtype=float), 0.0), shift)
     omega = speed * vehicle.gear_ratio / vehicle.wheel_radius_m
     pedal = np.clip(np.asarray(pedal_pct, dtype=float), 0.0, 100.0)
-    res = replay_vcu(t, pedal, speed, vehicle=vehicle, omega_radps=omega)
+    res = replay_vcu(t, pedal, speed, vehicle=vehicle, omega_radps=omega, soc_pct=soc_pct)
     return pd.DataFrame({"t_s": np.asarray(t_s, dtype=float), "vx_mps": speed, "pedal_pct": pedal,
                          "omega_radps": omega, "torque_nm": res["torque_nm"],
                          "torque_demand_nm": res["torque_demand_nm"], "battery_power_w": res["battery_power_w"]})
@@ -93,7 +95,7 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
     check_output_dir(out_dir, "dyno", overwrite=overwrite, inputs=paths)
     runs = []
     for path in paths:
-        ds = read_dataset(path, ["t_s", "pedal_pct", "vx_mps"], optional=["segment"],
+        ds = read_dataset(path, ["t_s", "pedal_pct", "vx_mps"], optional=["segment", "soc_pct"],
                           numeric=["t_s", "pedal_pct", "vx_mps"])
         frame = ds.frame
         t = frame["t_s"].to_numpy(dtype=float)
@@ -103,9 +105,11 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
         shift = _shift_samples(len(t), dt, shift_s, path)
         seg = frame["segment"].to_numpy() if "segment" in frame else None
         pedal, speed = frame["pedal_pct"].to_numpy(), frame["vx_mps"].to_numpy()
+        soc = np.clip(frame["soc_pct"].to_numpy(dtype=float), 0.0, 100.0) if "soc_pct" in frame else None
         parts = []
         for rows in stretches(seg, len(t)):
-            part = dyno_frame(t[rows], pedal[rows], speed[rows], car, shift % (rows.stop - rows.start))
+            part = dyno_frame(t[rows], pedal[rows], speed[rows], car, shift % (rows.stop - rows.start),
+                              None if soc is None else soc[rows])
             if seg is not None:
                 part["segment"] = seg[rows.start]
             parts.append(part)

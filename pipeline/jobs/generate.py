@@ -161,7 +161,9 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
 # The state of charge a lap starts at: 90 % (a car charged the usual way), a lap with gap-filling
 # manoeuvres 100 %, a test drive of its own started full. The Leaf's 24 kWh hold the default lap
 # (it ends at 18 %) but not the lap with three rounds' manoeuvres too: at 90 % that one ran empty
-# 0.9 km before its end (rwd_loop seed 0, issue 27's battery limits).
+# 0.9 km before its end (rwd_loop seed 0, issue 27's battery limits). Full is where the car's
+# charger stops (its charge ceiling, ``VehicleParams.battery_full_soc_pct``): a calibrated i3
+# charges to 91.3 % of its cells' gross charge (its logs reach 88.5 %).
 LAP_SOC_PCT = 90.0
 FILLED_LAP_SOC_PCT = 100.0
 
@@ -181,7 +183,8 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     # it arrives (SUMO runs on in its own process): the lap's BEV run is done when SUMO is
     warm = threading.Thread(target=_warm_vehicle, args=(params,), daemon=True)
     warm.start()
-    soc_pct = FILLED_LAP_SOC_PCT if plan is not None and plan.events else LAP_SOC_PCT
+    soc_pct = min(FILLED_LAP_SOC_PCT if plan is not None and plan.events else LAP_SOC_PCT,
+                  params.battery_full_soc_pct)
     drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen, initial_soc_pct=soc_pct,
                        ready=lambda: overlap and not warm.is_alive())
     trace, stats, built = run_scenario_trace(built, seed, duration_s=duration_s, progress=progress,

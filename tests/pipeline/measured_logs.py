@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from evtorque.pipeline.cycles import artemis_cycle
-from evtorque.vehicle import RouteProfile, load_vehicle_params, simulate_drive
+from evtorque.vehicle import RouteProfile, battery_state, load_vehicle_params, simulate_drive
 
 PEDAL_KNOTS = (0.0, 10.0, 25.0, 35.0, 50.0, 70.0, 100.0)
 SPEED_KNOTS_MPS = (0.0, 5.0, 15.0, 30.0, 42.0)
@@ -24,7 +24,8 @@ SPEED_KNOTS_MPS = (0.0, 5.0, 15.0, 30.0, 42.0)
 
 def synthetic_car(**changes):
     """The i3 file with a known measured map (torque rising with the pedal, falling with speed;
-    -80 Nm lift-off regeneration at speed), a 0.1 s pedal delay and a 25 % slow path."""
+    -80 Nm lift-off regeneration at speed), a 0.1 s pedal delay, a 25 % slow path and a charge
+    ceiling of 4.1 V a cell (at 90 % SOC it holds regeneration to about 9 kW)."""
     base = load_vehicle_params("bmw_i3_60ah")
     rows = []
     for p in PEDAL_KNOTS:
@@ -37,7 +38,7 @@ def synthetic_car(**changes):
     kw = dict(vcu_map_pedal_pct=PEDAL_KNOTS, vcu_map_speed_mps=SPEED_KNOTS_MPS, vcu_map_torque_nm=tuple(rows),
               vcu_delay_s=0.1, vcu_slow_share=0.25, vcu_slow_time_constant_s=0.7, vcu_antijerk_time_constant_s=0.05,
               vcu_tip_in_rate_nm_per_s=20000.0, vcu_tip_out_rate_nm_per_s=20000.0, vcu_lash_torque_nm=0.0,
-              mass_kg=1400.0, rolling_resist_coef=0.012, drag_coef=0.25)
+              mass_kg=1400.0, rolling_resist_coef=0.012, drag_coef=0.25, battery_cell_voltage_max_v=4.1)
     kw.update(changes)
     return dataclasses.replace(base, name="synthetic_i3", **kw)
 
@@ -57,7 +58,7 @@ def drive_log(car, *, cycle: str = "artemis-urban", seed: int = 0, duration_s: f
     out = simulate_drive(t, v, RouteProfile(s, grade, elev), vehicle=car)
     rng = np.random.default_rng(seed)
     accel = np.gradient(out["vx_mps"], 0.1) + 9.81 * np.sin(np.arctan(out["grade_pct"] / 100.0))
-    voltage = 380.0 - 0.08 * out["battery_power_w"] / 380.0
+    voltage = battery_state(out["soc_pct"], out["omega_radps"], out["battery_power_w"], car)["terminal_voltage_v"]
     return {"t": out["t_s"], "v_kmh": np.round(out["vx_mps"] * 3.6, 2), "pedal": np.round(out["pedal_pct"], 2),
             "torque": np.round(out["torque_nm"] + rng.normal(0.0, 0.3, t.size), 2),
             "elevation": np.round(out["elevation_m"], 2), "accel": np.round(accel, 2),

@@ -45,6 +45,13 @@ def test_the_known_car_comes_back(calibrated):
     assert doc["road_load"]["mass_kg"] == pytest.approx(1400.0, rel=0.05)
     # the driver model's smooth pedal hardly shows the 0.1 s delay (the fitted filters trade it)
     assert 0.0 <= doc["vcu"]["filters"]["delay_s"] <= 0.15
+    # the battery from the logged voltage, current and SOC: the cells' resistance and the charge
+    # ceiling that holds back regeneration (4.1 V), kept because the logs replay better with it
+    bat = doc["battery"]
+    assert bat["cell_resistance_ohm"] == pytest.approx(car_r := 0.001, rel=0.03), car_r
+    assert bat["charge_ceiling"]["kept"] and bat["charge_ceiling"]["cell_voltage_max_v"] == pytest.approx(4.1, abs=0.003)
+    assert bat["charge_ceiling"]["fit_pct_with"] > bat["charge_ceiling"]["fit_pct_without"] + 1.0
+    assert bat["map_rows_at_the_limit"] > 100
     held = doc["replay"]["logs"]["Trip4"]
     assert held["role"] == "held-out" and held["fit_pct"] > 93.0 and held["pearson_r"] > 0.995
     assert held["battery_power"]["pearson_r"] > 0.99
@@ -103,3 +110,17 @@ def test_a_held_out_log_may_not_be_fitted(logs, tmp_path, capsys):
                  "--out", str(tmp_path / "cal")])
     err = capsys.readouterr().err
     assert code == 2 and "also a fitted log" in err and not (tmp_path / "cal").exists()
+
+
+def test_a_pack_the_logs_never_charge_against_a_ceiling_keeps_none(tmp_path):
+    """The synthetic i3 without a ceiling of its own (its pack charges to the OCV at 100 %): the
+    logs' highest charging voltage would hold back regeneration they show, so the replay is no
+    better with it and the file keeps none (0)."""
+    car = synthetic_car(battery_cell_voltage_max_v=0.0)
+    files = [write_tum(tmp_path / f"Free{k}.csv.gz", drive_log(car, cycle=c, seed=k, duration_s=500.0))
+             for k, c in enumerate(("artemis-urban", "artemis-rural"))]
+    assert main(["calibrate", *map(str, files), "--vehicle", "bmw_i3_60ah", "--out", str(tmp_path / "cal")]) == 0
+    doc = json.loads((tmp_path / "cal" / "calibration.json").read_text())
+    ceiling = doc["battery"]["charge_ceiling"]
+    assert not ceiling["kept"] and ceiling["fit_pct_with"] < ceiling["fit_pct_without"] + 0.05
+    assert load_vehicle_params(tmp_path / "cal" / doc["vehicle_file"]).battery_cell_voltage_max_v == 0.0

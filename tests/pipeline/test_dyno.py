@@ -28,10 +28,11 @@ def drive(tmp_path_factory):
 def test_the_pedal_is_the_drives_the_speed_is_shifted_and_the_torque_is_the_cars(drive, tmp_path):
     """Shift 120 s: the speed row k is the drive's row k - 1200 (circular), the pedal is the
     drive's, the motor speed follows the speed through the reduction and the tyre, and the torque
-    is the car's VCU replayed on that pedal and speed (the kernel's replay, to the bit)."""
+    is the car's VCU replayed on that pedal and speed, its battery at the drive's own state of
+    charge (the kernel's replay, to the bit)."""
     doc = dyno([drive], CAR, tmp_path / "dyno", shift_s=120.0)
     assert doc["dyno_runs"] == 1 and doc["runs"][0]["shift_s"] == pytest.approx(120.0)
-    src = read_dataset(drive, ["t_s", "pedal_pct", "vx_mps", "torque_nm"]).frame
+    src = read_dataset(drive, ["t_s", "pedal_pct", "vx_mps", "torque_nm", "soc_pct"]).frame
     out = read_dataset(tmp_path / "dyno" / doc["runs"][0]["dataset"],
                        ["t_s", "pedal_pct", "vx_mps", "omega_radps", "torque_nm"]).frame
     car = load_vehicle_params(CAR)
@@ -39,7 +40,7 @@ def test_the_pedal_is_the_drives_the_speed_is_shifted_and_the_torque_is_the_cars
     assert np.array_equal(out["vx_mps"], np.roll(np.maximum(src["vx_mps"], 0), 1200))
     assert np.allclose(out["omega_radps"], out["vx_mps"] * car.gear_ratio / car.wheel_radius_m, rtol=1e-12)
     again = replay_vcu(out["t_s"] - out["t_s"][0], out["pedal_pct"], out["vx_mps"], vehicle=car,
-                       omega_radps=out["omega_radps"].to_numpy())["torque_nm"]
+                       omega_radps=out["omega_radps"].to_numpy(), soc_pct=src["soc_pct"].to_numpy())["torque_nm"]
     assert np.array_equal(out["torque_nm"], again)
     meta = json.loads(pq.read_schema(tmp_path / "dyno" / doc["runs"][0]["dataset"]).metadata[b"dyno"])
     assert meta["shift_s"] == pytest.approx(120.0) and meta["from"] == str(drive)
@@ -50,7 +51,7 @@ def test_the_dynamometer_unties_the_acceleration_from_the_torque(drive, tmp_path
     dynamometer (default shift: a third of the cycle) it does not (|r| < 0.3), while the torque
     still follows the pedal as much as on the road."""
     doc = dyno([drive], CAR, tmp_path / "dyno")
-    src = read_dataset(drive, ["t_s", "pedal_pct", "vx_mps", "torque_nm"]).frame
+    src = read_dataset(drive, ["t_s", "pedal_pct", "vx_mps", "torque_nm", "soc_pct"]).frame
     out = read_dataset(tmp_path / "dyno" / doc["runs"][0]["dataset"], ["t_s", "pedal_pct", "vx_mps", "torque_nm"]).frame
 
     def r(a, b):

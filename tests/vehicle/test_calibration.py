@@ -148,3 +148,34 @@ def test_given_filters_fit_only_the_map(car):
                         top_speed_mps=41.7, filters=given)
     assert fit.filters == given and fit.search == []
     assert np.all(np.diff(fit.torque_nm, axis=0) >= -1e-9)  # non-decreasing in the pedal
+
+
+def test_the_battery_fit_gives_back_a_known_pack():
+    """Logs of a pack of 96 cells (OCV 3.90 V at 60 % to 4.10 V at 90 %, 1.2 mOhm a cell: 0.1152
+    Ohm), the terminal voltage OCV - R I with 0.05 V of noise, regeneration held at 394 V: the fit
+    gives the resistance to 1 %, the OCV at the knots the logs cover to 5 mV, the ceiling to 0.1 %
+    (its percentile sits about three noise sigmas above it); logs without a voltage give nothing."""
+    from evtorque.vehicle.calibration.battery import fit_battery
+
+    knots = (0.0, 30.0, 60.0, 75.0, 90.0, 100.0)
+    ocv = (3.0, 3.6, 3.90, 4.00, 4.10, 4.20)
+    rng = np.random.default_rng(3)
+    segs = []
+    for k in range(4):
+        n = 6000
+        soc = np.linspace(88.0 - 6 * k, 62.0 - 6 * k, n)
+        amp = rng.normal(30.0, 60.0, n)
+        pack_ocv = 96 * np.interp(soc, knots, ocv)
+        amp = np.maximum(amp, -(394.0 - pack_ocv) / 0.1152)  # the ceiling holds the charge current
+        volt = pack_ocv - 0.1152 * amp + rng.normal(0.0, 0.05, n)
+        t = np.arange(n) * 0.1
+        segs.append(LogSegment(f"log{k}", t, np.zeros(n), np.zeros(n), np.zeros(n), battery_power_w=volt * amp,
+                               soc_pct=soc, battery_voltage_v=volt))
+    fit = fit_battery(segs, cells_series=96, cells_parallel=1, ocv_soc_pct=knots,
+                      ocv_cell_v=(3.0, 3.5, 3.8, 3.9, 4.0, 4.1))
+    assert fit.cell_resistance_ohm == pytest.approx(0.0012, rel=0.01) and fit.logs == 4
+    assert fit.ocv_cell_v[2:5] == pytest.approx((3.90, 4.00, 4.10), abs=0.005)
+    assert fit.cell_voltage_max_v == pytest.approx(394.0 / 96, rel=1e-3)
+    assert list(fit.ocv_cell_v) == sorted(fit.ocv_cell_v)
+    bare = [LogSegment(s.log, s.t_s, s.pedal_pct, s.speed_mps, s.torque_nm) for s in segs]
+    assert fit_battery(bare, cells_series=96, cells_parallel=1, ocv_soc_pct=knots, ocv_cell_v=ocv) is None

@@ -103,3 +103,34 @@ def test_a_full_battery_takes_no_regeneration(leaf):
     charged_full = -np.sum(np.minimum(full["battery_power_w"], 0.0)) * 0.1
     charged_part = -np.sum(np.minimum(part["battery_power_w"], 0.0)) * 0.1
     assert charged_part > 2e5 and charged_full < 0.1 * charged_part
+
+
+def test_the_charge_ceiling_holds_back_regeneration_near_full(leaf):
+    """A ceiling of 3.85 V a cell (369.6 V for 96 in series): at 50 % SOC (OCV 364.8 V) the current
+    may reach (369.6 - 364.8) / 0.096 = 50 A, where the terminals take 369.6 V x 50 A = 18,480 W
+    (under the 30 kW rating) at exactly the ceiling; at 60 % (OCV 3.86 V a cell, above it) nothing
+    goes in. Without a ceiling of its own (0) a pack charges up to its OCV at 100 %: the rating binds."""
+    car = dataclasses.replace(leaf, battery_cell_voltage_max_v=3.85)
+    s = battery_state(50.0, 0.0, -18480.0, car)
+    assert s["charge_limit_w"] == pytest.approx(18480.0, rel=1e-12)
+    assert s["terminal_voltage_v"] == pytest.approx(369.6, rel=1e-9)
+    assert battery_state(60.0, 0.0, 0.0, car)["charge_limit_w"] == 0.0
+    assert leaf.battery_cell_voltage_max_v == 0.0 and leaf.battery_voltage_max_v == pytest.approx(96 * 4.12)
+    assert battery_state(50.0, 0.0, 0.0, leaf)["charge_limit_w"] == 30000.0
+
+
+def test_a_ceiling_below_the_empty_cell_is_refused(leaf):
+    from evtorque.vehicle import VehicleParamsError, vehicle_params_dict, vehicle_params_from_dict
+
+    raw = vehicle_params_dict(leaf) | {"battery_cell_voltage_max_v": 2.9}
+    with pytest.raises(VehicleParamsError, match="battery_cell_voltage_max_v.*3 V"):
+        vehicle_params_from_dict(raw, source="car.toml")
+
+
+def test_a_charge_ends_where_the_open_circuit_voltage_reaches_the_ceiling(leaf):
+    """The Leaf's cells: 3.92 V at 70 %, 3.99 V at 80 %; a ceiling of 3.95 V ends a charge at
+    70 + 10 x 0.03 / 0.07 = 74.29 % (a lap starts there at most); without a ceiling of its
+    own at 100 %."""
+    car = dataclasses.replace(leaf, battery_cell_voltage_max_v=3.95)
+    assert car.battery_full_soc_pct == pytest.approx(70.0 + 10.0 * 0.03 / 0.07, rel=1e-12)
+    assert leaf.battery_full_soc_pct == 100.0

@@ -10,8 +10,9 @@ import re
 import numpy as np
 import pytest
 
-from evtorque.vehicle import (VehicleParamsError, load_vehicle_params, pedal_torque_request_nm, replay_vcu, simulate_pedal,
-                     vehicle_params_dict, vehicle_params_from_dict)
+from evtorque.vehicle import (TraceError, VehicleParamsError, battery_state, load_vehicle_params,
+                              pedal_torque_request_nm, replay_vcu, simulate_pedal, vehicle_params_dict,
+                              vehicle_params_from_dict)
 
 PEDAL = (0.0, 20.0, 100.0)
 SPEED = (0.0, 10.0, 40.0)
@@ -177,3 +178,22 @@ def test_a_file_without_the_new_fields_loads_as_before():
     """The optional fields default to the car as it was: no delay, no slow path, no map."""
     leaf = load_vehicle_params("leaf_2011")
     assert (leaf.vcu_delay_s, leaf.vcu_slow_share, leaf.vcu_map_pedal_pct) == (0.0, 0.0, ())
+
+
+def test_the_replay_holds_regeneration_to_the_battery_at_the_logged_charge(car):
+    """The i3 pack (96 cells, 1 mOhm each, no ceiling of its own: the OCV at 100 %, 403.2 V) at 99 %
+    SOC: OCV 96 x 4.1872 = 401.97 V, so the charge current may reach (403.2 - 401.97) / 0.096 =
+    12.8 A, 5,161 W at the terminals. The lift-off's -60 Nm at 10 m/s (17 kW) is held to what
+    that leaves the motor; at 50 % SOC, and where the charge is not logged (NaN), it is not."""
+    t = np.arange(0.0, 6.0, 0.1)
+    pedal = np.where(t >= 1.0, 0.0, 20.0)
+    speed = np.full(t.size, 10.0)
+    omega = 10.0 * car.gear_ratio / car.wheel_radius_m
+    full = battery_state(99.0, omega, 0.0, car)
+    assert full["charge_limit_w"] == pytest.approx((403.2 - 96 * 4.1872) / 0.096 * 403.2, rel=1e-6)
+    held = replay_vcu(t, pedal, speed, vehicle=car, soc_pct=np.full(t.size, 99.0))["torque_nm"]
+    assert held[-1] == pytest.approx(float(full["torque_min_nm"]), rel=1e-9) and held[-1] > -30.0
+    for soc in (np.full(t.size, 50.0), np.full(t.size, np.nan), None):
+        assert replay_vcu(t, pedal, speed, vehicle=car, soc_pct=soc)["torque_nm"][-1] == pytest.approx(-60.0, abs=0.01)
+    with pytest.raises(TraceError, match="soc_pct"):
+        replay_vcu(t, pedal, speed, vehicle=car, soc_pct=np.full(t.size, 120.0))

@@ -224,9 +224,10 @@ def _drives(segments, filters, pedal_knots, speed_knots, theta, drives=None) -> 
             for seg, drive in zip(segments, drives)]
 
 
-def _normal_equations(segments, filters, pedal_knots, speed_knots, stride, drives=None):
+def _normal_equations(segments, filters, pedal_knots, speed_knots, stride, drives=None, keep=None):
     """A'A, A'y, y'y and the rows; the slow path splits the demand where `drives` (per segment)
-    says it is a drive one (by default where the measured torque is positive)."""
+    says it is a drive one (by default where the measured torque is positive); only the rows
+    `keep` (per segment, bool; by default all) enter."""
     K = len(pedal_knots) * len(speed_knots)
     ata = np.zeros((K, K))
     atb = np.zeros(K)
@@ -234,8 +235,11 @@ def _normal_equations(segments, filters, pedal_knots, speed_knots, stride, drive
     n = 0
     for k, seg in enumerate(segments):
         a = _segment_design(seg, filters, pedal_knots, speed_knots, None if drives is None else drives[k])
+        y = seg.torque_nm
+        if keep is not None and keep[k] is not None:
+            a, y = a[keep[k]], y[keep[k]]
         a = a[::stride]
-        y = seg.torque_nm[::stride]
+        y = y[::stride]
         if stride > 1:  # the search ranks filters: single precision halves the cost of the products
             a32 = a.astype(np.float32)
             ata += (a32.T @ a32).astype(np.float64)
@@ -280,7 +284,8 @@ def _monotone_in_pedal(table: np.ndarray, weight: np.ndarray) -> np.ndarray:
 
 
 def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_time_constant_s: float,
-                  top_speed_mps: float, full_pedal_nm=None, filters: VcuFilters | None = None) -> PedalMapFit:
+                  top_speed_mps: float, full_pedal_nm=None, filters: VcuFilters | None = None,
+                  keep=None) -> PedalMapFit:
     """Fit the pedal map (and, unless given, the filters) to measured segments.
 
     Parameters
@@ -298,6 +303,9 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
         limiter); the full-pedal row is drawn towards it where the logs are silent.
     filters : VcuFilters, optional
         Given filters (only the map is fitted); by default they are searched.
+    keep : list of bool arrays (or None), one per segment, optional
+        The samples the map is fitted to (the others still drive the filters' states): e.g.
+        without those where the battery, not the map, limits the torque.
 
     Returns
     -------
@@ -318,8 +326,11 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
 
     seen: dict[tuple, float] = {}
 
+    keep = keep or [None] * len(segments)
+    keep_of = {id(seg): k for seg, k in zip(segments, keep)}
+
     def score(f: VcuFilters, stride: int, drives=None, segs=segments):
-        ata, atb, yy, n = _normal_equations(segs, f, pk, vk, stride, drives)
+        ata, atb, yy, n = _normal_equations(segs, f, pk, vk, stride, drives, [keep_of[id(sg)] for sg in segs])
         theta = _solve(ata, atb, penalty, prior_idx, prior_nm)
         sse = yy - 2.0 * float(theta @ atb) + float(theta @ ata @ theta)
         return sse / max(n, 1), theta, ata, n

@@ -22,6 +22,8 @@ class LogSegment:
     battery_power_w : battery terminal power W (positive discharging), or None
     extra_power_w : heater and air conditioning W, or None
     brake_pct : brake pedal %, or None
+    soc_pct : battery state of charge %, or None
+    battery_voltage_v : battery terminal voltage V, or None
     """
 
     log: str
@@ -34,6 +36,8 @@ class LogSegment:
     battery_power_w: np.ndarray | None = None
     extra_power_w: np.ndarray | None = None
     brake_pct: np.ndarray | None = None
+    soc_pct: np.ndarray | None = None
+    battery_voltage_v: np.ndarray | None = None
 
     @property
     def sample_time_s(self) -> float:
