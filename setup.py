@@ -15,7 +15,8 @@ SUBPACKAGES = ("pipeline", "vehicle", "ident")
 SCENARIO_FILES = ["*.xml", "*.toml", "*.md"]  # a scenario's sources, not its build
 packages = ["evtorque", "evtorque.sumo_scenarios"]
 package_dir = {"evtorque": "evtorque", "evtorque.sumo_scenarios": "sumo_scenarios"}
-package_data = {"evtorque.vehicle.params": ["*.toml", "*.md"], "evtorque.ident.fmi2": ["*.c", "*.h"]}
+package_data = {"evtorque.vehicle.params": ["*.toml", "*.md"], "evtorque.vehicle.drivers": ["*.toml"],
+                "evtorque.ident.fmi2": ["*.c", "*.h"]}
 for folder in SUBPACKAGES:
     package_dir[f"evtorque.{folder}"] = folder
     packages += [f"evtorque.{folder}"] + [f"evtorque.{folder}.{sub}" for sub in

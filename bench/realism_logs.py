@@ -1,17 +1,18 @@
 """Benchmark: do simulated laps of the calibrated i3 drive like the i3's drivers? (issue 26, item 2)
 
 Laps of rwd_loop and rde_loop (seeds as given, default 0-3) with bmw_i3_60ah_calibrated and
-regeneration on, judged by `evtorque realism --against` the 32 summer trips of
+regeneration on, driven by the drivers of those logs (`--driver i3_drivers`, vehicle/drivers),
+judged by `evtorque realism --against` the 32 summer trips of
 ../shared/measured/bmw_i3/ (TUM, Steinstraeter et al., IEEE DataPort 2020, doi:10.21227/6jr9-5235,
 CC BY 4.0): each figure of each lap beside the trips' range, and for urban RPA, urban
 v·a_pos[95], the steady share and the pedal reversals the median of the laps against the trips'
 inter-quartile range. Prints the table (the README's) and writes bench/results/realism_logs.json.
 
-Which trips did what: the driver's foot (pedal_hold_band_pct, pedal_creep_time_s) was chosen on
-rwd_loop seed 0 against all 32 trips, and the calibrated car was fitted to all 32: a check of the
-settings, not a test on trips they never saw.
+Which trips did what: the driver (the default foot's pedal_hold_band_pct and pedal_creep_time_s,
+and the i3_drivers file) was chosen on rwd_loop seed 0 against all 32 trips, and the calibrated
+car was fitted to all 32: a check of the settings, not a test on trips they never saw.
 
-    .venv/bin/python bench/realism_logs.py [--seeds 0,1,2,3] [--measured DIR] [--work DIR]
+    .venv/bin/python bench/realism_logs.py [--seeds 0,1,2,3] [--driver NAME|FILE] [--measured DIR] [--work DIR]
 """
 
 from __future__ import annotations
@@ -36,6 +37,8 @@ def main() -> None:
     ap.add_argument("--seeds", default="0,1,2,3")
     ap.add_argument("--measured", type=Path, default=ROOT.parent / "shared" / "measured" / "bmw_i3")
     ap.add_argument("--work", type=Path, default=None, help="keep the outputs here (default: a temporary folder)")
+    ap.add_argument("--driver", default="i3_drivers",
+                    help="the laps' driver (default i3_drivers; 'default': DriverParams())")
     args = ap.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     files = sorted(args.measured.glob("TripA*.csv.gz"))
@@ -49,7 +52,7 @@ def main() -> None:
         for seed in seeds:
             out = work / "laps" / f"{loop}_s{seed}"
             run("generate", "--scenario", loop, "--seed", seed, "--vehicle", "bmw_i3_60ah_calibrated", "--regen",
-                "--out", out, "--overwrite")
+                "--driver", args.driver, "--out", out, "--overwrite")
             laps.append(out / "dataset.parquet")
     generate_s = time.perf_counter() - started
     run("realism", *laps, "--against", work / "logs", "--out", work / "realism", "--overwrite")
@@ -57,7 +60,8 @@ def main() -> None:
     against = doc["against"]
     names = list(against["judged"])
     rows, failures = [], []
-    print(f"{len(names)} laps (rwd_loop, rde_loop seeds {seeds}, bmw_i3_60ah_calibrated, regen) against "
+    print(f"{len(names)} laps (rwd_loop, rde_loop seeds {seeds}, bmw_i3_60ah_calibrated, regen, driver "
+          f"{args.driver}) against "
           f"{len(against['logs'])} trips; generate {generate_s:.0f} s")
     print("| figure | trips: min - max (IQR; median) | laps: min - max (median) | laps outside the range | "
           "median in the IQR |")
@@ -88,7 +92,7 @@ def main() -> None:
     results = ROOT / "bench" / "results"
     results.mkdir(exist_ok=True)
     (results / "realism_logs.json").write_text(json.dumps(
-        {"seeds": seeds, "generate_s": generate_s, "figures": rows, "safd_distance": distances, "noise_floor": floor,
+        {"seeds": seeds, "driver": args.driver, "generate_s": generate_s, "figures": rows, "safd_distance": distances, "noise_floor": floor,
          "targets_not_met": failures}, indent=2) + "\n")
     if tmp:
         tmp.cleanup()

@@ -7,7 +7,10 @@ DataPort 2020, doi:10.21227/6jr9-5235, CC BY 4.0):
 2. `evtorque calibrate` of bmw_i3_60ah on the odd-numbered trips, the even ones held out: the
    simulated car has never seen the test trips;
 3. `evtorque generate` laps of that calibrated car (regeneration on) on rwd_loop and rde_loop,
-   seeds as given, and the Artemis-style cycles (`evtorque cycle`); gap filling in rounds on
+   seeds as given, and the Artemis-style cycles (`evtorque cycle`), all starting at the state of
+   charge the odd trips start at (their median: a full i3 takes little regeneration, which the
+   torque models do not see; `--soc`) and driven by the i3's drivers (`--driver i3_drivers`); gap
+   filling in rounds on
    rwd_loop: planned from the coverage of the laps (for the simulation) and from the coverage of
    the odd trips (what the test drives missed, for logs + simulation), their manoeuvre stretches;
 4. `evtorque dyno` of the laps and their filled stretches (the car on a simulated dynamometer:
@@ -60,6 +63,13 @@ def run(*args) -> float:
     return evtorque(*args)
 
 
+def _start_soc(path) -> float:
+    """A log's state of charge at its first sample, %."""
+    import pyarrow.parquet as pq
+
+    return float(pq.read_table(path, columns=["soc_pct"]).column(0)[0].as_py())
+
+
 def rows_of(paths) -> int:
     import pyarrow.parquet as pq
 
@@ -97,6 +107,7 @@ def main() -> None:
     ap.add_argument("--measured", type=Path, default=ROOT.parent / "shared" / "measured" / "bmw_i3")
     ap.add_argument("--work", type=Path, default=None, help="keep the outputs here (default: a temporary folder)")
     ap.add_argument("--resume", action="store_true", help="keep the steps already done in --work")
+    ap.add_argument("--driver", default="i3_drivers", help="the laps' and cycles' driver (default i3_drivers)")
     ap.add_argument("--train-option", action="append", default=[], metavar="OPTION",
                     help="an option for every evtorque train, e.g. --train-option=--nb=8,1,1,1 (repeatable)")
     args = ap.parse_args()
@@ -117,12 +128,13 @@ def main() -> None:
     times["calibrate_s"] = run("calibrate", *fitted, "--vehicle", "bmw_i3_60ah", "--holdout", *held,
                                "--out", work / "cal", "--overwrite")
     car = work / "cal" / "bmw_i3_60ah_calibrated.toml"
+    soc = round(statistics.median(_start_soc(p / "dataset.parquet") for p in fitted), 1)
     laps, started = [], time.perf_counter()
     for loop in ("rwd_loop", "rde_loop"):
         for seed in seeds:
             out = work / "laps" / f"{loop}_s{seed}"
-            run("generate", "--scenario", loop, "--seed", seed, "--vehicle", car, "--regen", "--out", out,
-                "--overwrite")
+            run("generate", "--scenario", loop, "--seed", seed, "--vehicle", car, "--regen", "--soc", soc,
+                "--driver", args.driver, "--out", out, "--overwrite")
             laps.append(out / "dataset.parquet")
     times["generate_s"] = time.perf_counter() - started
     filled = {}
@@ -132,8 +144,9 @@ def main() -> None:
             continue
         run("coverage", *data, "--vehicle", car, "--out", work / f"coverage_{label}", "--overwrite")
         out = work / f"fill_{label}"
-        run("generate", "--scenario", "rwd_loop", "--seed", 100, "--vehicle", car, "--regen", "--fill-gaps",
-            work / f"coverage_{label}" / "coverage.json", "--rounds", args.rounds, "--out", out, "--overwrite")
+        run("generate", "--scenario", "rwd_loop", "--seed", 100, "--vehicle", car, "--regen", "--soc", soc,
+            "--driver", args.driver, "--fill-gaps", work / f"coverage_{label}" / "coverage.json",
+            "--rounds", args.rounds, "--out", out, "--overwrite")
         filled[label] = [out / "manoeuvres.parquet"] if (out / "manoeuvres.parquet").is_file() else []
     times["fill_s"] = time.perf_counter() - started - times["generate_s"]
     # the car on a simulated dynamometer: the laps' pedal at their speed shifted in time
@@ -145,7 +158,8 @@ def main() -> None:
         dyno_fill = sorted((work / "dyno_fill_logs").glob("*/dataset.parquet"))
     cycles = []
     for cycle in CYCLES:
-        run("cycle", cycle, "--vehicle", car, "--regen", "--out", work / "cycles" / cycle, "--overwrite")
+        run("cycle", cycle, "--vehicle", car, "--regen", "--soc", soc, "--driver", args.driver,
+            "--out", work / "cycles" / cycle, "--overwrite")
         cycles.append(work / "cycles" / cycle / "dataset.parquet")
     trainings = {
         "simulation": {"data": laps + filled["laps"], "val": cycles},
@@ -165,7 +179,8 @@ def main() -> None:
         arts = per_dataset(evaluation(out, cycles, work / "eval" / f"{out.name}_cycles"))
         table[label] = {"train_rows": rows_of(spec["data"]), "train_s": wall, "held_out_trips": summary(trips),
                         "cycles": summary(arts), "per_trip": trips, "per_cycle": arts}
-    print(f"car: bmw_i3_60ah calibrated on {len(fitted)} odd trips; laps: rwd_loop and rde_loop seeds {seeds}, "
+    print(f"car: bmw_i3_60ah calibrated on {len(fitted)} odd trips; driver {args.driver}; from {soc} % SOC "
+          f"laps of rwd_loop and rde_loop seeds {seeds}, "
           f"{args.rounds} gap-filling rounds (for the laps' gaps, for the odd trips' gaps); held out: the "
           f"{len(held)} even trips")
     print("| trained on | rows | training | held-out trips: median fit (min) | r median (min) | diverged | "
@@ -181,8 +196,9 @@ def main() -> None:
     results = ROOT / "bench" / "results"
     results.mkdir(exist_ok=True)
     (results / "sim_to_real.json").write_text(json.dumps(
-        {"seeds": seeds, "rounds": args.rounds, "fitted_trips": [p.name for p in fitted],
-         "held_out_trips": [p.name for p in held], "times": times, "table": table}, indent=2) + "\n")
+        {"seeds": seeds, "rounds": args.rounds, "initial_soc_pct": soc, "driver": args.driver,
+         "fitted_trips": [p.name for p in fitted], "held_out_trips": [p.name for p in held], "times": times,
+         "table": table}, indent=2) + "\n")
     if tmp:
         tmp.cleanup()
 

@@ -129,7 +129,7 @@ def cmd_generate(args) -> int:
     if args.rounds is not None or args.target_pct is not None:
         summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
                            regen=args.regen, plots=args.plots, fill_gaps=args.fill_gaps, rounds=args.rounds,
-                           target_pct=args.target_pct,
+                           target_pct=args.target_pct, soc_pct=args.soc, driver=args.driver,
                            accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, surface=args.surface)
         print(f"wrote {Path(args.out) / 'summary.json'}")
         for e in summary["rounds"]:
@@ -139,9 +139,11 @@ def cmd_generate(args) -> int:
                   f"S_D-omega {e['coverage_2d_pct']:.1f} %{done}")
         return 0
     check_generate_args(args.scenario, args.seed, args.out, duration_s=args.duration_s, fill_gaps=args.fill_gaps,
-                        vehicle=args.vehicle, overwrite=args.overwrite, surface=args.surface)  # before the build
+                        vehicle=args.vehicle, overwrite=args.overwrite, surface=args.surface,
+                        soc_pct=args.soc, driver=args.driver)  # before the build
     summary = generate(args.scenario, args.seed, args.out, vehicle=args.vehicle, duration_s=args.duration_s,
-                       regen=args.regen, plots=args.plots, fill_gaps=args.fill_gaps,
+                       regen=args.regen, plots=args.plots, fill_gaps=args.fill_gaps, soc_pct=args.soc,
+                       driver=args.driver,
                        accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, surface=args.surface)
     _print_physics(summary["physics"])
     road = summary["surface"]
@@ -161,7 +163,8 @@ def cmd_cycle(args) -> int:
     csv = {k: v for k, v in (("time_column", args.time_column), ("speed_column", args.speed_column),
                              ("unit", args.unit), ("grade_column", args.grade_column)) if v is not None}
     summary = cycle(args.cycle, args.out, vehicle=args.vehicle, seed=args.seed, regen=args.regen,
-                    plots=args.plots, accept_infeasible=args.accept_infeasible, overwrite=args.overwrite, **csv)
+                    plots=args.plots, accept_infeasible=args.accept_infeasible, overwrite=args.overwrite,
+                    soc_pct=args.soc, driver=args.driver, **csv)
     for note in (summary.get("cycle_metadata") or {}).get("notes", []):
         _note(note)
     _print_physics(summary["physics"])
@@ -641,6 +644,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "is visited, %%")
     _surface_option(p, "the whole lap's surface instead of the scenario's [surface]")
     _vehicle_options(p)
+    _soc_option(p)
     _physics_option(p)
     _overwrite_option(p)
     p.set_defaults(func=cmd_generate)
@@ -657,6 +661,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "header, e.g. 'v [km/h]')")
     p.add_argument("--grade-column", help="CSV: a road grade column in %% (default: flat)")
     _vehicle_options(p)
+    _soc_option(p)
     _physics_option(p)
     _overwrite_option(p)
     p.set_defaults(func=cmd_cycle)
@@ -805,6 +810,14 @@ def _surface_option(p, what: str) -> None:
 def _physics_option(p) -> None:
     p.add_argument("--accept-infeasible", action="store_true", help="write the outputs even if the physics "
                    "check fails (the summary says so); without it such a run exits 1 and writes nothing")
+
+
+def _soc_option(p) -> None:
+    p.add_argument("--soc", type=float, default=None, metavar="PCT", help="the state of charge the run starts at, "
+                   "%% (default 90, a lap with gap-filling manoeuvres 100; at most where the car's charge ends)")
+    p.add_argument("--driver", default=None, metavar="NAME|FILE", help="the BEV's driver: a name in vehicle/drivers "
+                   "(e.g. i3_drivers, the drivers of the i3 logs) or a TOML file with a [driver] table of "
+                   "DriverParams fields (default: DriverParams())")
 
 
 def _vehicle_options(p) -> None:

@@ -183,6 +183,8 @@ class KDriver(NamedTuple):
     start_speed_mps: float
     pedal_hold_band_pct: float
     pedal_creep_time_s: float
+    pedal_liftoff_regen_nm: float
+    pedal_liftoff_min_s: float
 
 
 # ---- small physics ---------------------------------------------------------------------------
@@ -732,6 +734,7 @@ class DriverState(NamedTuple):
     pedal_pct: float
     brake_pct: float
     gap_m: float  # distance behind the target
+    off_s: float  # how long the foot has been off the accelerator by choice, s (< 0: LIFT_ARMED or LIFT_SPENT)
 
 
 class VcuState(NamedTuple):
@@ -797,7 +800,8 @@ ST_SLIP = 17  # driven-axle slip, fraction
 ST_SLOW = 18  # the VCU's slow path, Nm
 ST_OMEGA_MAP = 19  # the motor speed the VCU's pedal map reads, rad/s
 ST_SLOW_REGEN = 20  # the VCU's slow path, regenerative part, Nm
-ST_DELAY = 21  # the driver's perception delay line starts here, then the VCU's pedal delay line
+ST_OFF = 21  # the driver's lift-off: DriverState.off_s
+ST_DELAY = 22  # the driver's perception delay line starts here, then the VCU's pedal delay line
 N_STATE_FIXED = ST_DELAY
 
 
@@ -824,7 +828,7 @@ def load_state(state):
     """(car, driver, vcu, route segment indexes (centre, front axle, rear axle), next step)."""
     car = CarState(state[ST_V], state[ST_S], state[ST_SOC], state[ST_A_PREV], state[ST_OMEGA], state[ST_TORQUE],
                    state[ST_SLIP])
-    drv = DriverState(int(state[ST_MODE]), state[ST_PEDAL], state[ST_BRAKE], state[ST_GAP])
+    drv = DriverState(int(state[ST_MODE]), state[ST_PEDAL], state[ST_BRAKE], state[ST_GAP], state[ST_OFF])
     vcu = VcuState(state[ST_T_RL], state[ST_AJ1], state[ST_AJ2], state[ST_SLOW], state[ST_SLOW_REGEN],
                    state[ST_OMEGA_MAP])
     return car, drv, vcu, (int(state[ST_RI]), int(state[ST_RI_FRONT]), int(state[ST_RI_REAR])), int(state[ST_J])
@@ -853,6 +857,7 @@ def store_state(state, car, drv, vcu, ris, j):
     state[ST_OMEGA_MAP] = vcu.omega_map_radps
     state[ST_TORQUE] = car.torque_nm
     state[ST_GAP] = drv.gap_m
+    state[ST_OFF] = drv.off_s
     state[ST_J] = j
 
 
@@ -971,9 +976,14 @@ def pedal_commands(kv, km, kd, regen, mode, force_req, d_force, omega):
     return pedal_cmd, 0.0
 
 
+LIFT_ARMED = -1.0  # DriverState.off_s: not lifted, a wish for regeneration lifts the foot
+LIFT_SPENT = -2.0  # not lifted, the last lift-off's wish has not ended yet
+
+
 @njit(cache=_CACHE, inline="always")
-def move_feet(kd, h, drv, pedal_cmd, brake_cmd):
-    """(accelerator, brake) after one step of the pedal rates, one foot at a time, %."""
+def move_feet(kd, h, drv, pedal_cmd, brake_cmd, lift_wanted):
+    """(accelerator, brake, lift-off time) after one step of the pedal rates, one foot at a time
+    (%, %, s; see ``DriverParams.pedal_liftoff_regen_nm``)."""
     pedal = drv.pedal_pct
     brake = drv.brake_pct
     # one foot: a pedal is only pressed once the other one is fully released
@@ -982,7 +992,24 @@ def move_feet(kd, h, drv, pedal_cmd, brake_cmd):
     if brake_cmd > 0.0 and pedal > 0.0:
         brake_cmd = 0.0
     band = kd.pedal_hold_band_pct
-    if band > 0.0 and pedal > 0.0 and brake_cmd == 0.0 and pedal_cmd < 100.0:
+    off = LIFT_ARMED
+    lifting = False
+    if kd.pedal_liftoff_min_s > 0.0:
+        # a wish for regeneration takes the foot off the accelerator for pedal_liftoff_min_s, then
+        # it goes back to its aim; the next lift-off waits for the wish to end first
+        if drv.off_s >= 0.0:
+            off = drv.off_s + h
+            lifting = off < kd.pedal_liftoff_min_s and brake_cmd == 0.0
+            if not lifting:
+                off = LIFT_SPENT
+        elif drv.off_s == LIFT_SPENT:
+            off = LIFT_SPENT if lift_wanted else LIFT_ARMED
+        elif lift_wanted and pedal > 0.0 and brake_cmd == 0.0:
+            off = 0.0
+            lifting = True
+    if lifting:
+        pedal_cmd = 0.0
+    elif band > 0.0 and pedal > 0.0 and brake_cmd == 0.0 and pedal_cmd < 100.0:
         # the foot on the pedal holds while its aim is near (coasting is an aim of 0 too); the
         # brake and the full-pedal stop are no aim to hold at
         near = clip(pedal, pedal_cmd - band, pedal_cmd + band)
@@ -991,7 +1018,7 @@ def move_feet(kd, h, drv, pedal_cmd, brake_cmd):
         pedal_cmd = 0.0 if pedal_cmd <= 0.0 and near <= 0.5 * band else near  # resting that lightly: off
     pedal += clip(pedal_cmd - pedal, -kd.pedal_rate_down_pct_per_s * h, kd.pedal_rate_up_pct_per_s * h)
     brake += clip(brake_cmd - brake, -kd.brake_rate_down_pct_per_s * h, kd.brake_rate_up_pct_per_s * h)
-    return pedal, brake
+    return pedal, brake, off
 
 
 @njit(cache=_CACHE, inline="always")
@@ -1002,12 +1029,15 @@ def driver_step(kv, km, kd, regen, step, view, v_seen, omega, road, drv):
     v_ref = reference_speed(kd, view, gap)
     a_des = clip(view.accel_ff_mps2 + kd.speed_gain_per_s * (v_ref - v_seen), -kd.decel_max_mps2, kd.accel_max_mps2)
     force_req = meq * a_des + road_load_n(v_seen, road.sin_t, road.cos_t, kv)
-    force_coast = wheel_force_n(pedal_request_nm(0.0, omega, kv, km, regen), kv)
+    torque_coast = pedal_request_nm(0.0, omega, kv, km, regen)  # at lift-off: coasting or one-pedal regen
+    force_coast = wheel_force_n(torque_coast, kv)
     d_force = force_req - force_coast
     mode = driver_mode(kd, drv.mode, view, v_seen, d_force, meq)
     pedal_cmd, brake_cmd = pedal_commands(kv, km, kd, regen, mode, force_req, d_force, omega)
-    pedal, brake = move_feet(kd, step.h, drv, pedal_cmd, brake_cmd)
-    return DriverState(mode, pedal, brake, gap)
+    lift_wanted = (mode == MODE_ACCEL and torque_coast < -kd.pedal_liftoff_regen_nm
+                   and motor_torque_for_force(force_req, kv) < -kd.pedal_liftoff_regen_nm)
+    pedal, brake, off = move_feet(kd, step.h, drv, pedal_cmd, brake_cmd, lift_wanted)
+    return DriverState(mode, pedal, brake, gap, off)
 
 
 @njit(cache=_CACHE, inline="always")
@@ -1015,7 +1045,7 @@ def pedals_from_trace(dt_out, pedal_pct, brake_pct, t, drv):
     """Open loop: the pedal traces (%, at the sample times) at time t."""
     pedal = sample_uniform(pedal_pct, t, dt_out)
     brake = sample_uniform(brake_pct, t, dt_out)
-    return DriverState(drv.mode, pedal, brake, drv.gap_m)
+    return DriverState(drv.mode, pedal, brake, drv.gap_m, drv.off_s)
 
 
 # ---- stage: VCU --------------------------------------------------------------------------------
@@ -1294,8 +1324,8 @@ def init_state(kv, km, kd, cfg, trace, route, table, state):
     for i in range(ST_DELAY + n_driver, state.shape[0]):
         state[i] = pedal
     store_state(state, CarState(v, 0.0, cfg.initial_soc, 0.0, omega, torque0, slip),
-                DriverState(mode, pedal, brake, 0.0), VcuState(torque0, torque0, torque0, max(torque0, 0.0),
-                                                            min(torque0, 0.0), omega), ris, 0)
+                DriverState(mode, pedal, brake, 0.0, LIFT_ARMED),
+                VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega), ris, 0)
 
 
 @njit(cache=_CACHE)
@@ -1373,7 +1403,8 @@ def run_steps(kv, km, kd, cfg, trace, route, table, final, state, out, ledger):
             v_target_now = np.nan
         pedal_vcu = delayed(pedal_line, j, drv.pedal_pct)
         vcu, torque_cmd, brake_demand_n = vcu_step(kv, km, regen, step,
-                                                   DriverState(drv.mode, pedal_vcu, drv.brake_pct, drv.gap_m),
+                                                   DriverState(drv.mode, pedal_vcu, drv.brake_pct, drv.gap_m,
+                                                               drv.off_s),
                                                    car.v_mps, car.omega_radps, vcu)
         ocv = pack_ocv_v(car.soc, ocv_soc, ocv_cell_v, kv)
         p_dis, p_chg = battery_limits_now(kv, ocv, car.soc, h)
@@ -1395,7 +1426,7 @@ def run_steps(kv, km, kd, cfg, trace, route, table, final, state, out, ledger):
         add_to_ledger(ledger, kv, h, torque, force_drive, res, pw, v_mid, a_eff)
         if closed_loop:
             gap = clip(drv.gap_m + (v_target_now - v_mid) * h, -kd.gap_max_m, kd.gap_max_m)
-            drv = DriverState(drv.mode, drv.pedal_pct, drv.brake_pct, gap)
+            drv = DriverState(drv.mode, drv.pedal_pct, drv.brake_pct, gap, drv.off_s)
         car = CarState(v1, car.s_m + v_mid * h, pw.soc_after, a_eff, omega1, torque, slip1)
         j += 1
     store_state(state, car, drv, vcu, ris, j)
@@ -1461,7 +1492,8 @@ def replay_vcu(kv, km, cfg, table, pedal_pct, brake_pct, speed_mps, omega_radps,
         omega = sample_uniform(omega_radps, t, dt)
         k_now = j // n_sub  # the limits of the sample the step starts from
         p_dis, p_chg = p_dis_k[k_now], p_chg_k[k_now]
-        vcu, torque_cmd, _ = vcu_step(kv, km, regen, step, DriverState(MODE_ACCEL, pedal, brake, 0.0), v, omega, vcu)
+        feet = DriverState(MODE_ACCEL, pedal, brake, 0.0, LIFT_ARMED)
+        vcu, torque_cmd, _ = vcu_step(kv, km, regen, step, feet, v, omega, vcu)
         torque = motor_step(kv, step, torque, torque_cmd, omega, p_dis, p_chg)
         if j % n_sub == 0:
             k = j // n_sub

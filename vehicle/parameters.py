@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -21,6 +20,7 @@ from evtorque.vehicle.bounds import INT_BOUNDS, SPEED_MAX_MPS, SPEED_REASON, che
 from evtorque.vehicle.bounds import field_error as _fail
 from evtorque.vehicle.constants import RADPS_PER_RPM
 from evtorque.vehicle.errors import VehicleParamsError
+from evtorque.vehicle.tomlfile import read_toml
 
 DEFAULT_VEHICLE = "leaf_2011"
 
@@ -412,23 +412,7 @@ def load_vehicle_params(name_or_path: str | Path = DEFAULT_VEHICLE) -> VehiclePa
             raise VehicleParamsError(
                 f"vehicle {text!r}: no file {path.name} in vehicle/params; expected one of {available_vehicles()}"
             )
-    try:
-        with open(path, "rb") as fh:
-            doc = tomllib.load(fh)
-    except FileNotFoundError:
-        raise VehicleParamsError(f"{path}: file not found; expected a vehicle parameter TOML file") from None
-    except IsADirectoryError:
-        raise VehicleParamsError(f"{path}: is a directory; expected a vehicle parameter TOML file") from None
-    except OSError as exc:
-        raise VehicleParamsError(f"{path}: cannot be read ({exc.strerror}); expected a vehicle parameter "
-                                 "TOML file") from None
-    except UnicodeDecodeError:
-        raise VehicleParamsError(f"{path}: not UTF-8 text; expected a vehicle parameter TOML file") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise VehicleParamsError(f"{path}: not valid TOML ({exc}); expected a vehicle parameter file") from None
-    except RecursionError:  # tomllib's parser recurses into nested arrays and tables
-        raise VehicleParamsError(f"{path}: not readable TOML (nested too deeply); expected a vehicle parameter "
-                                 "file") from None
+    doc = read_toml(path, "a vehicle parameter TOML file", VehicleParamsError)
     return vehicle_params_from_dict(_flatten(str(path), doc), source=str(path))
 
 

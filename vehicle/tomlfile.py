@@ -95,3 +95,26 @@ def _filled(items: list[str], pad: str) -> list[str]:
 
 def _comment(text: str) -> str:
     return ("# " + " ".join(str(text).splitlines())).rstrip()  # one line: a line break would end the comment
+
+
+def read_toml(path: Path, what: str, error: type[Exception]) -> dict:
+    """The TOML document at `path`; a file that is missing or unreadable raises `error` with one
+    line naming the file and what was expected (`what`, e.g. "a vehicle parameter file")."""
+    import tomllib
+
+    try:
+        with open(path, "rb") as fh:
+            return tomllib.load(fh)
+    except FileNotFoundError:
+        raise error(f"{path}: file not found; expected {what}") from None
+    except IsADirectoryError:
+        raise error(f"{path}: is a directory; expected {what}") from None
+    except OSError as exc:
+        raise error(f"{path}: cannot be read ({exc.strerror}); expected {what}") from None
+    except UnicodeDecodeError:
+        raise error(f"{path}: not UTF-8 text; expected {what}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise error(f"{path}: not valid TOML ({exc}); expected {what}") from None
+    except RecursionError:  # tomllib's parser recurses into nested arrays and tables
+        raise error(f"{path}: not readable TOML (nested too deeply); expected {what}") from None
+

@@ -179,7 +179,8 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                                                "logs": losses.logs, "rms_residual_w": losses.rms_residual_w},
         "battery": None if battery is None else {
             "ocv_soc_pct": list(battery.ocv_soc_pct), "ocv_cell_v": list(battery.ocv_cell_v),
-            "cell_resistance_ohm": battery.cell_resistance_ohm, "cell_resistance_se_ohm": battery.cell_resistance_se_ohm,
+            "cell_resistance_ohm": battery.cell_resistance_ohm,
+            "cell_resistance_se_ohm": battery.cell_resistance_se_ohm,
             "soc_range_pct": list(battery.soc_range_pct), "rows": battery.rows, "logs": battery.logs,
             "rms_residual_v": battery.rms_residual_v, "charge_ceiling": ceiling,
             "map_rows_at_the_limit": int(sum(int(np.sum(~k)) for k in keep if k is not None)) if keep else 0},

@@ -36,10 +36,11 @@ class TraceDrive:
     """
 
     def __init__(self, vehicle, *, sample_time_s: float, regen: bool = False, initial_soc_pct: float = 90.0,
-                 ready=None):
-        from evtorque.vehicle import DriveStream
+                 driver=None, ready=None):
+        from evtorque.vehicle import DriveStream, DriverParams
 
-        self._stream = DriveStream(sample_time_s, vehicle=vehicle, regen=regen, initial_soc_pct=initial_soc_pct)
+        self._stream = DriveStream(sample_time_s, vehicle=vehicle, driver=driver or DriverParams(), regen=regen,
+                                   initial_soc_pct=initial_soc_pct)
         self._ready = ready
         self._pending: list[dict] = []
         self._last_m: float | None = None
@@ -82,9 +83,10 @@ def dataset_from_trace(trace: pd.DataFrame, vehicle, *, regen: bool = False) -> 
     return drive.finish(trace)
 
 
-def dataset_from_cycle(cycle, vehicle, *, regen: bool = False) -> pd.DataFrame:
+def dataset_from_cycle(cycle, vehicle, *, regen: bool = False, initial_soc_pct: float = 90.0,
+                       driver=None) -> pd.DataFrame:
     """Drive the BEV on a drive cycle: flat road unless the cycle carries a grade."""
-    from evtorque.vehicle import RouteProfile, simulate_drive
+    from evtorque.vehicle import DriverParams, RouteProfile, simulate_drive
 
     route = None
     if cycle.grade_pct is not None:
@@ -97,7 +99,7 @@ def dataset_from_cycle(cycle, vehicle, *, regen: bool = False) -> pd.DataFrame:
         elevation = np.concatenate([[0.0], np.cumsum(np.diff(d) * 0.5 * (grade[1:] + grade[:-1]) / 100.0)])
         route = RouteProfile(distance_m=d, grade_pct=grade, elevation_m=elevation)
     cols = simulate_drive(np.asarray(cycle.t_s), np.asarray(cycle.speed_mps), route, vehicle=vehicle,
-                          regen=regen)
+                          regen=regen, initial_soc_pct=initial_soc_pct, driver=driver or DriverParams())
     n = len(cols["t_s"])
     return drive_to_frame(cols, speed_limit_mps=np.full(n, np.nan), road_class=np.full(n, "cycle", dtype=object))
 

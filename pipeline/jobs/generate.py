@@ -26,6 +26,7 @@ from evtorque.pipeline.outputs import check_output_dir, relative_path, staged_ou
 from evtorque.pipeline.scenario.model import build_scenario, resolve_scenario
 from evtorque.pipeline.sumo.replay import LAP_FOLDER, write_lap_files
 from evtorque.pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
+from evtorque.vehicle.driver import DEFAULT_DRIVER, load_driver_params
 from evtorque.vehicle.parameters import DEFAULT_VEHICLE
 
 _log = logging.getLogger(__name__)
@@ -55,6 +56,11 @@ def _lap_place(trace, df):
         return f"edge {edges[j]!r} ({classes[j]}, {d / 1000:.2f} km into the lap)"
 
     return place
+
+
+def _driver_name(driver) -> str:
+    """summary.json's driver: a built-in name, a file's stem, or the default."""
+    return DEFAULT_DRIVER if driver is None else (Path(driver).stem if str(driver).endswith(".toml") else str(driver))
 
 
 def _vehicle_keys(vehicle, params, out_dir) -> dict:
@@ -90,15 +96,32 @@ def _warm_vehicle(params) -> None:
     stream.finish()
 
 
+def check_soc(soc_pct) -> float | None:
+    """The state of charge a run starts at, % (None: the default of the job)."""
+    if soc_pct is None:
+        return None
+    try:
+        value = float(soc_pct)
+    except (TypeError, ValueError):
+        raise InputError(f"--soc: got {soc_pct!r}; expected a state of charge in (0, 100] %") from None
+    if not 0.0 < value <= 100.0:
+        raise InputError(f"--soc: got {soc_pct!r}; expected a state of charge in (0, 100] %")
+    return value
+
+
 def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=None, vehicle=None,
-                        overwrite: bool = False, surface=None) -> tuple[int, float | None, list[Path]]:
-    """The cheap checks of `generate` (seed, duration, the surface option, output folder), before
-    anything is built: (seed, duration_s, the input paths the output folder may not hold)."""
+                        overwrite: bool = False, surface=None, soc_pct=None,
+                        driver=None) -> tuple[int, float | None, list[Path]]:
+    """The cheap checks of `generate` (seed, duration, the surface option, the state of charge, the
+    driver, output folder), before anything is built: (seed, duration_s, the input paths the output folder
+    may not hold)."""
     from evtorque.pipeline.scenario.surface import surface_option
 
     surface_file = surface if isinstance(surface, (str, Path)) and Path(surface).is_file() else None
     inputs = _input_paths(fill_gaps, scenario, vehicle, surface_file)
     seed, duration_s = check_seed(seed), check_duration(duration_s)
+    check_soc(soc_pct)
+    load_driver_params(driver)
     if surface is not None:
         surface_option(surface)
     check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
@@ -109,8 +132,15 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
              duration_s: float | None = None, regen: bool = False, progress=None,
              plots: bool = False, fill_gaps: str | Path | None = None, rounds: int | None = None,
              target_pct: float | None = None, overlap: bool = True,
-             accept_infeasible: bool = False, overwrite: bool = False, surface=None) -> dict:
+             accept_infeasible: bool = False, overwrite: bool = False, surface=None,
+             soc_pct: float | None = None, driver: str | Path | None = None) -> dict:
     """Run the scenario with `seed`, drive the BEV after the ego, write the outputs.
+
+    driver: the BEV's driver, a name in vehicle/drivers or a TOML file (default: DriverParams();
+    `vehicle.driver.load_driver_params`).
+
+    soc_pct: the state of charge the lap starts at, % (default: ``LAP_SOC_PCT``, a lap with
+    gap-filling manoeuvres ``FILLED_LAP_SOC_PCT``, at most where the car's charge ends).
 
     surface: the whole lap's road surface instead of the scenario's own [surface]: dry, wet, snow,
     ice, a peak friction or a surface file (`pipeline.scenario.surface.surface_option`); drivers
@@ -135,12 +165,13 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         return generate_rounds(scenario, seed, out_dir, fill_gaps, rounds=1 if rounds is None else rounds,
                                target_pct=target_pct, vehicle=vehicle, duration_s=duration_s, regen=regen,
                                plots=plots, overlap=overlap, accept_infeasible=accept_infeasible,
-                               overwrite=overwrite, surface=surface)
+                               overwrite=overwrite, surface=surface, soc_pct=soc_pct, driver=driver)
     wall0 = time.perf_counter()
     seed, duration_s, inputs = check_generate_args(scenario, seed, out_dir, duration_s=duration_s,
                                                    fill_gaps=fill_gaps, vehicle=vehicle, overwrite=overwrite,
-                                                   surface=surface)
+                                                   surface=surface, soc_pct=soc_pct, driver=driver)
     params = _vehicle(vehicle)
+    people = load_driver_params(driver)
     plan = None
     if fill_gaps is not None:
         from evtorque.pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
@@ -148,7 +179,8 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         plan = plan_manoeuvres(load_coverage_doc(fill_gaps, vehicle_name=params.name), params, seed=seed)
     built = build_scenario(resolve_scenario(scenario))
     lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
-                     progress=progress, overlap=overlap, out_dir=out_dir,
+                     progress=progress, overlap=overlap, out_dir=out_dir, soc_pct=check_soc(soc_pct),
+                     driver=people, driver_name=_driver_name(driver),
                      plan_source=relative_path(fill_gaps, out_dir) if fill_gaps else None,
                      accept_infeasible=accept_infeasible, surface=surface)
     with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
@@ -169,7 +201,8 @@ FILLED_LAP_SOC_PCT = 100.0
 
 
 def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progress, overlap, plan_source, out_dir,
-               accept_infeasible: bool = False, surface=None) -> dict:
+               accept_infeasible: bool = False, surface=None, soc_pct: float | None = None, driver=None,
+               driver_name: str = DEFAULT_DRIVER) -> dict:
     """One SUMO lap with the BEV after it: the trace and dataset tables and the summary."""
     from evtorque.pipeline.scenario.manoeuvres import scenario_plan
     from evtorque.pipeline.scenario.surface import surface_option
@@ -183,10 +216,11 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     # it arrives (SUMO runs on in its own process): the lap's BEV run is done when SUMO is
     warm = threading.Thread(target=_warm_vehicle, args=(params,), daemon=True)
     warm.start()
-    soc_pct = min(FILLED_LAP_SOC_PCT if plan is not None and plan.events else LAP_SOC_PCT,
-                  params.battery_full_soc_pct)
+    if soc_pct is None:
+        soc_pct = min(FILLED_LAP_SOC_PCT if plan is not None and plan.events else LAP_SOC_PCT,
+                      params.battery_full_soc_pct)
     drive = TraceDrive(params, sample_time_s=built.scenario.step_length_s, regen=regen, initial_soc_pct=soc_pct,
-                       ready=lambda: overlap and not warm.is_alive())
+                       driver=driver, ready=lambda: overlap and not warm.is_alive())
     trace, stats, built = run_scenario_trace(built, seed, duration_s=duration_s, progress=progress,
                                              on_rows=drive, gap_plan=plan, record_replay=True, surface=road,
                                              ego_max_speed_mps=round(float(top_speed_mps(params)), 3))
@@ -204,7 +238,8 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     summary["surface"] = surface_summary(df, road, built.scenario.surface if surface is None else
                                          surface_option(surface), ego_decel_mps2=stats.get("ego_decel_mps2"))
     summary.update(scenario=sc.name, seed=int(seed), **_vehicle_keys(vehicle, params, out_dir),
-                   regen=bool(regen), initial_soc_pct=soc_pct, lap_completed=tsum["lap_completed"],
+                   regen=bool(regen), initial_soc_pct=soc_pct, driver=driver_name,
+                   lap_completed=tsum["lap_completed"],
                    sumo_wall_s=tsum["sumo_wall_s"])
     sumo_m = float(trace["distance_m"].iloc[-1] - trace["distance_m"].iloc[0]) if len(trace) else 0.0
     summary["physics"] = enforce(physics_check(df, target_distance_m=sumo_m, place=_lap_place(trace, df),
@@ -331,7 +366,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                     rounds: int, target_pct: float | None = None, vehicle: str | Path | None = None,
                     duration_s: float | None = None, regen: bool = False, plots: bool = False,
                     overlap: bool = True, accept_infeasible: bool = False, overwrite: bool = False,
-                    surface=None) -> dict:
+                    surface=None, soc_pct: float | None = None, driver: str | Path | None = None) -> dict:
     """Gap filling in rounds: coverage -> plan -> lap -> coverage, until ``target_pct`` or ``rounds``.
 
     The coverage.json (of `evtorque coverage`) names the datasets it is of; every round plans
@@ -358,6 +393,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
         if not 0.0 < target_pct <= 100.0:
             raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %")
     seed, duration_s = check_seed(seed), check_duration(duration_s)
+    soc_pct = check_soc(soc_pct)
     if surface is not None:
         from evtorque.pipeline.scenario.surface import surface_option
 
@@ -365,6 +401,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     inputs = _input_paths(fill_gaps, scenario, vehicle)
     check_output_dir(out_dir, "rounds", overwrite=overwrite, inputs=inputs)
     params = _vehicle(vehicle)
+    people = load_driver_params(driver)
     fill_gaps = Path(fill_gaps)
     doc = load_coverage_doc(fill_gaps, vehicle_name=params.name, rounds=True)
     widths = doc["bin_width"]
@@ -385,7 +422,8 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
                              progress=None, overlap=overlap, out_dir=Path(out_dir) / f"round_{r}",
                              plan_source=relative_path(fill_gaps, Path(out_dir) / f"round_{r}") if r == 1
                              else f"round {r - 1}",
-                             accept_infeasible=accept_infeasible, surface=surface)
+                             accept_infeasible=accept_infeasible, surface=surface, soc_pct=soc_pct,
+                             driver=people, driver_name=_driver_name(driver))
             rdir = stage / f"round_{r}"
             rdir.mkdir()
             lap_summary = _write_lap(rdir, lap, plots=plots)
@@ -472,8 +510,11 @@ def _round_entry(r: int, doc: dict) -> dict:
 
 def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None = None, seed: int | None = None,
           regen: bool = False, plots: bool = False, accept_infeasible: bool = False, overwrite: bool = False,
-          **csv_options) -> dict:
+          soc_pct: float | None = None, driver: str | Path | None = None, **csv_options) -> dict:
     """Drive a drive cycle with the driver + BEV and write dataset.parquet and summary.json.
+
+    soc_pct: the state of charge it starts at, % (default ``LAP_SOC_PCT``, at most where the car's
+    charge ends).
 
     Checked against physics and written as `generate` is (accept_infeasible, overwrite). `seed`
     (default 0) is the Artemis-style generator's; a CSV cycle refuses one (it would change nothing).
@@ -483,13 +524,17 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
     wall0 = time.perf_counter()
     if seed is not None:
         check_seed(seed)
+    soc_pct = check_soc(soc_pct)
     inputs = _input_paths(None if str(name_or_path) in CYCLE_NAMES else name_or_path, vehicle)
     check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
     trace = resolve_cycle(name_or_path, seed=seed, **csv_options)
     seed = 0 if seed is None else seed
     params = _vehicle(vehicle)
+    people = load_driver_params(driver)
     _log.info("cycle %s: %d samples through the driver and %s", trace.name, len(trace.t_s), params.name)
-    df = dataset_from_cycle(trace, params, regen=regen)
+    if soc_pct is None:
+        soc_pct = min(LAP_SOC_PCT, params.battery_full_soc_pct)
+    df = dataset_from_cycle(trace, params, regen=regen, initial_soc_pct=soc_pct, driver=people)
     _log.debug("cycle %s: driven in %.2f s (regen %s)", trace.name, time.perf_counter() - wall0, regen)
     summary = dataset_summary(df)
     bev_m = df["distance_m"].to_numpy(dtype=float)
@@ -502,8 +547,8 @@ def cycle(name_or_path: str, out_dir: str | Path, *, vehicle: str | Path | None 
 
     summary["surface"] = surface_summary(df, None, dataclasses.replace(DRY_PLAN, source="cycle"))
     summary.update(traffic_light_stops=0, teleports=0, collisions=0, cycle=trace.name, seed=int(seed),
-                   **_vehicle_keys(vehicle, params, out_dir), regen=bool(regen),
-                   cycle_metadata=trace.metadata)
+                   **_vehicle_keys(vehicle, params, out_dir), regen=bool(regen), initial_soc_pct=soc_pct,
+                   driver=_driver_name(driver), cycle_metadata=trace.metadata)
     with staged_output(out_dir, "dataset", overwrite=overwrite, inputs=inputs) as stage:
         summary["dataset_hash"] = write_dataset(df, stage / "dataset.parquet", {
             "source": trace.name, "seed": str(int(seed)), "sample_time_s": str(trace.sample_time_s),

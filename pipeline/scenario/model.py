@@ -18,7 +18,6 @@ import math
 import os
 import re
 import shutil
-import tomllib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from importlib import resources
@@ -27,6 +26,7 @@ from pathlib import Path
 from evtorque.ident.files import make_temp_dir
 from evtorque.pipeline.errors import InputError, check_input_file
 from evtorque.pipeline.scenario.surface import DRY_PLAN, SurfacePlan
+from evtorque.vehicle.tomlfile import read_toml
 from evtorque.pipeline.sumo.env import sumo_version
 from evtorque.pipeline.sumo.netconvert import DRY_NET_STEM, NETCONVERT_OPTIONS, build_net, patch_friction
 from evtorque.pipeline.sumo.replay import write_scenario_files
@@ -233,14 +233,7 @@ def load_scenario(directory: Path) -> Scenario:
     directory = Path(directory).resolve()
     toml_path = directory / "scenario.toml"
     check_input_file(toml_path, "a scenario folder with scenario.toml")
-    try:
-        config = tomllib.loads(toml_path.read_text())
-    except UnicodeDecodeError:
-        raise InputError(f"{toml_path}: not UTF-8 text; expected a TOML file") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{toml_path}: not valid TOML ({exc})") from None
-    except RecursionError:  # tomllib's parser recurses into nested arrays and tables
-        raise InputError(f"{toml_path}: not readable TOML (nested too deeply); expected a scenario.toml") from None
+    config = read_toml(toml_path, "a scenario.toml", InputError)
     where = str(toml_path)
     unknown = sorted(set(config) - set(_TABLES) - set(_TOP_STRINGS))
     if unknown:

@@ -24,7 +24,7 @@ def test_scenario_and_surface_toml(cli, scenario_copy, tmp_path):
 
 def test_vehicle_and_batch_toml(cli, tmp_path):
     (tmp_path / "car.toml").write_text(DEEP_TOML)
-    cli.refused(r"car\.toml: not readable TOML \(nested too deeply\); expected a vehicle parameter file", "cycle",
+    cli.refused(r"car\.toml: not readable TOML \(nested too deeply\); expected a vehicle parameter TOML file", "cycle",
                 "artemis-urban", "--vehicle", tmp_path / "car.toml", "--out", tmp_path / "out", watch=[tmp_path])
     (tmp_path / "b.toml").write_text(DEEP_TOML)
     cli.refused(r"b\.toml: not readable TOML \(nested too deeply\); expected a batch file", "batch",

@@ -408,3 +408,57 @@ def test_csv_auto_detection_ignores_other_units(tmp_path):
     assert trace.metadata["grade_column"] == "slope [%]"
     assert trace.name == "obd"
     assert trace.speed_mps[-1] == pytest.approx(5.0)
+
+
+def test_a_cycle_starts_at_the_state_of_charge_asked_for(tmp_path, capsys):
+    """--soc 60: the dataset's charge starts there and the summary says so; by default 90 % (at most
+    where the car's charge ends: the calibrated i3's ceiling ends it at 91.3 %); 0 or 120 are
+    refused in one line naming --soc, nothing written, and so is a lap's before it is built."""
+    import pandas as pd
+
+    from evtorque.pipeline.cli import main
+
+    out = tmp_path / "c60"
+    assert main(["cycle", "artemis-urban", "--soc", "60", "--vehicle", "bmw_i3_60ah_calibrated", "--regen",
+                 "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    soc = pd.read_parquet(out / "dataset.parquet")["soc_pct"]
+    assert summary["initial_soc_pct"] == 60.0 and soc.iloc[0] == pytest.approx(60.0, abs=0.01)
+    assert soc.iloc[-1] < 60.0
+    assert main(["cycle", "artemis-urban", "--vehicle", "bmw_i3_60ah_calibrated", "--out", str(tmp_path / "c")]) == 0
+    assert json.loads((tmp_path / "c" / "summary.json").read_text())["initial_soc_pct"] == 90.0
+    capsys.readouterr()
+    assert main(["generate", "--scenario", "rwd_loop", "--seed", "0", "--soc", "-5", "--out",
+                 str(tmp_path / "lap")]) == 2  # refused before the scenario is built
+    assert "--soc" in capsys.readouterr().err and not (tmp_path / "lap").exists()
+    for bad in ("0", "120"):
+        capsys.readouterr()
+        assert main(["cycle", "artemis-urban", "--soc", bad, "--out", str(tmp_path / f"bad{bad}")]) == 2
+        err = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+        assert len(err) == 1 and "--soc" in err[0] and "(0, 100]" in err[0]
+        assert not (tmp_path / f"bad{bad}").exists()
+
+
+def test_a_cycle_is_driven_by_the_driver_asked_for(tmp_path, capsys):
+    """--driver i3_drivers: the i3's one-pedal drivers lift off where the default driver eases (the
+    summary names the driver); a driver file with a field that is no driver parameter is refused
+    in one line naming the file and the field, nothing written."""
+    import pandas as pd
+
+    from evtorque.pipeline.cli import main
+
+    runs = {}
+    for name in ("default", "i3_drivers"):
+        out = tmp_path / name
+        assert main(["cycle", "artemis-urban", "--vehicle", "bmw_i3_60ah_calibrated", "--regen", "--soc", "70",
+                     "--driver", name, "--out", str(out)]) == 0
+        assert json.loads((out / "summary.json").read_text())["driver"] == name
+        runs[name] = pd.read_parquet(out / "dataset.parquet")
+    zero = {k: float(((d["pedal_pct"] == 0.0) & (d["vx_mps"] > 3.0)).mean()) for k, d in runs.items()}
+    assert zero["i3_drivers"] > 1.5 * zero["default"]
+    bad = tmp_path / "me.toml"
+    bad.write_text("[driver]\nfoot = 1\n")
+    capsys.readouterr()
+    assert main(["cycle", "artemis-urban", "--driver", str(bad), "--out", str(tmp_path / "x")]) == 2
+    err = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+    assert len(err) == 1 and "me.toml" in err[0] and "'foot'" in err[0] and not (tmp_path / "x").exists()

@@ -169,3 +169,66 @@ def test_the_held_foot_still_floors_it_and_lifts_for_the_brake(leaf):
 def test_bad_foot_parameters_are_refused(field, value):
     with pytest.raises(DriverParamsError, match=field):
         DriverParams(**{field: value})
+
+
+def _slowing(t):
+    """80 km/h, then down to 50 km/h at 1.0 m/s^2 (about 45 Nm of regeneration: within the i3's
+    lift-off, which alone gives about 1.5 m/s^2), then holding 50."""
+    return np.clip(80.0 * KMH - 1.0 * (t - 20.0), 50.0 * KMH, 80.0 * KMH)
+
+
+def test_a_one_pedal_driver_lifts_off_for_a_moment_and_then_eases():
+    """pedal_liftoff_min_s 0.9 s, pedal_liftoff_regen_nm 25 Nm: once the force the driver wants asks
+    for more than 25 Nm of regeneration the foot leaves the accelerator for exactly 0.9 s (nine
+    samples at zero) and comes back to its aim; it lifts off again only once that wish has ended
+    (the full lift-off overdoes the slowing) and come back: a pulse every 2 s or so while it slows,
+    none once it holds 50 km/h. The default driver eases to its aim and never rests at zero."""
+    from evtorque.vehicle import load_vehicle_params
+
+    car = load_vehicle_params("bmw_i3_60ah_calibrated")
+    t = np.arange(0.0, 90.0, 0.1)
+    v_target = _slowing(t)
+    lifter = dataclasses.replace(DriverParams(), pedal_liftoff_regen_nm=25.0, pedal_liftoff_min_s=0.9)
+    lifted = simulate_drive(t, v_target, vehicle=car, regen=True, driver=lifter, initial_soc_pct=60.0)
+    eased = simulate_drive(t, v_target, vehicle=car, regen=True, initial_soc_pct=60.0)
+    zero = (lifted["pedal_pct"] == 0.0).astype(int)
+    starts = np.flatnonzero(np.diff(zero) == 1) + 1
+    ends = np.flatnonzero(np.diff(zero) == -1) + 1
+    assert 3 <= len(starts) <= 15 and len(ends) == len(starts)
+    assert np.all((ends - starts >= 8) & (ends - starts <= 10))  # 0.9 s off each time
+    assert 19.0 < t[starts[0]] < 21.0 and t[starts[-1]] < 52.0  # while slowing, not at 50 km/h
+    assert np.all(starts[1:] - ends[:-1] >= 5)  # back on the pedal in between
+    assert not (eased["pedal_pct"][(t > 19.0) & (t < 60.0)] == 0.0).any()
+    assert _rmse(lifted, v_target) < 0.5
+
+
+def test_no_lift_off_where_lifting_off_gives_no_regeneration(leaf):
+    """The Leaf without regeneration only coasts at lift-off: the lift-off parameters change nothing."""
+    t, v_target = synthetic_speed_trace(300.0, seed=4)
+    lifter = dataclasses.replace(DriverParams(), pedal_liftoff_regen_nm=5.0, pedal_liftoff_min_s=0.9)
+    a = simulate_drive(t, v_target, vehicle=leaf, driver=lifter)
+    b = simulate_drive(t, v_target, vehicle=leaf)
+    for name in a:
+        np.testing.assert_array_equal(a[name], b[name])
+
+
+def test_driver_files_name_the_file_and_the_field(tmp_path):
+    from evtorque.vehicle.driver import available_drivers, load_driver_params
+
+    assert "i3_drivers" in available_drivers() and load_driver_params("default") == DriverParams()
+    i3 = load_driver_params("i3_drivers")
+    assert i3.pedal_liftoff_min_s > 0.0 and i3.speed_gain_per_s > DriverParams().speed_gain_per_s
+    good = tmp_path / "me.toml"
+    good.write_text('name = "me"\n[driver]\nreaction_delay_s = 0.5\n')
+    assert load_driver_params(good) == dataclasses.replace(DriverParams(), reaction_delay_s=0.5)
+    cases = {"[driver]\nspeed_gain = 2\n": "field 'speed_gain' is not a driver parameter",
+             "[driver]\nspeed_gain_per_s = -1\n": "field 'speed_gain_per_s' = -1; expected a number > 0",
+             "speed_gain_per_s = 2\n": "no \\[driver\\] table",
+             "[driver\n": "not valid TOML"}
+    for text, message in cases.items():
+        bad = tmp_path / "bad.toml"
+        bad.write_text(text)
+        with pytest.raises(DriverParamsError, match=f"bad.toml: .*{message}"):
+            load_driver_params(bad)
+    with pytest.raises(DriverParamsError, match="driver 'nobody': no file nobody.toml in vehicle/drivers"):
+        load_driver_params("nobody")
