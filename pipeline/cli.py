@@ -311,7 +311,7 @@ def cmd_run(args) -> int:
     out = check_output_dir(args.out, "run", overwrite=args.overwrite)  # before the long work
     summary = run_main_job(out, **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
                            vehicle=args.vehicle, regen=args.regen, logs=args.logs or (), holdout_logs=args.holdout,
-                           dyno=args.dyno, overwrite=args.overwrite)
+                           dyno=args.dyno, driver=args.driver, soc_pct=args.soc, overwrite=args.overwrite)
     lap = summary["lap"]
     print(f"main job -> {out} ({summary['wall_s']:.0f} s)")
     print(f"  lap dataset: {out / 'lap' / 'dataset.parquet'} ({lap['samples']} samples, "
@@ -573,6 +573,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dyno", action="store_true",
                    help="train on the simulated data's dynamometer runs too (evtorque dyno): the models learn the "
                    "torque from the pedal, not from the acceleration, and carry over to the real car")
+    p.add_argument("--driver", default=None, metavar="NAME|FILE", help="the BEV's driver of the lap, the cycles and "
+                   "the rounds: a name in vehicle/drivers (e.g. i3_drivers) or a TOML file (default: DriverParams())")
+    p.add_argument("--soc", type=float, default=None, metavar="PCT", help="the state of charge the lap, the cycles "
+                   "and the rounds start at, %% (default as generate's and cycle's)")
     _overwrite_option(p)
     p.set_defaults(func=cmd_run)
 

@@ -36,7 +36,8 @@ HOLDOUT_EVERY = 4  # without holdout_logs, every fourth log (in name order) is h
 def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO, seed: int = 0,
                  cycles=CYCLE_NAMES, duration_s: float | None = None, train_options: dict | None = None,
                  fill_rounds: int = FILL_ROUNDS, vehicle: str | Path | None = None, regen: bool = False,
-                 logs=(), holdout_logs=None, dyno: bool = False, overwrite: bool = False) -> dict:
+                 logs=(), holdout_logs=None, dyno: bool = False, driver: str | Path | None = None,
+                 soc_pct: float | None = None, overwrite: bool = False) -> dict:
     """Run every stage into `out_dir`; returns the run summary (also written to run.json).
 
     ``fill_rounds``: rounds of gap filling whose manoeuvre stretches join the training data (0:
@@ -46,8 +47,10 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     every fourth of ``logs`` in name order); ``dyno``: the simulated training data's dynamometer
     runs (`pipeline.jobs.dyno`, in dyno/) join the training data, so that the models learn the
     torque from the pedal and not from the acceleration (what carries them over to the real
-    car); see the module's description. Each stage is logged
-    as it starts (INFO, this module's logger).
+    car); ``driver``: the BEV's driver of the lap, the cycles and the rounds (a name in
+    vehicle/drivers or a TOML file; default DriverParams()), ``soc_pct`` the state of charge they
+    start at (default: generate's and cycle's); see the module's description. Each
+    stage is logged as it starts (INFO, this module's logger).
     `out_dir` is new, empty or an earlier run (replaced as a whole; on failure it is put back);
     any other folder only with `overwrite` (`pipeline.outputs.replacing_output`).
     """
@@ -60,7 +63,8 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
     with replacing_output(out_dir, "run", overwrite=overwrite) as out:
         return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
                            train_options=train_options, fill_rounds=fill_rounds, vehicle=vehicle, regen=regen,
-                           logs=list(logs or ()), holdout_logs=holdout_logs, dyno=bool(dyno))
+                           logs=list(logs or ()), holdout_logs=holdout_logs, dyno=bool(dyno), driver=driver,
+                           soc_pct=soc_pct)
 
 
 def _split_logs(out: Path, vehicle, logs, holdout_logs) -> tuple[list[Path], list[Path]]:
@@ -111,10 +115,10 @@ def _logs_summary(metrics: dict, model_dir: Path, log_train, log_test) -> dict:
 
 
 def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds, vehicle, regen, logs,
-                holdout_logs, dyno=False) -> dict:
+                holdout_logs, dyno=False, driver=None, soc_pct=None) -> dict:
     wall0 = time.perf_counter()
     say = _log.info
-    car = {"vehicle": vehicle, "regen": regen}
+    car = {"vehicle": vehicle, "regen": regen, "driver": driver, "soc_pct": soc_pct}
     log_train, log_test = _split_logs(out, vehicle, logs, holdout_logs) if logs else ([], [])
     say("SUMO lap -> driver + BEV dataset")
     lap = generate(scenario, seed, out / "lap", duration_s=duration_s, plots=True, **car)

@@ -158,9 +158,9 @@ def test_report_of_a_folder_without_stages(tmp_path):
 
 
 def test_the_main_job_with_a_car_and_its_logs(tmp_path, small_scenario):
-    """`evtorque run --vehicle --logs`: the car's laps, every fourth log held out, the gaps of the
-    others filled by manoeuvres on the car's lap, the models trained on the logs plus those
-    stretches and the held-out log reported, never trained on."""
+    """`evtorque run --vehicle --logs --driver`: the car's laps (by the drivers asked for), every
+    fourth log held out, the gaps of the others filled by manoeuvres on the car's lap, the models
+    trained on the logs plus those stretches and the held-out log reported, never trained on."""
     from tests.pipeline.measured_logs import drive_log, synthetic_car, write_tum
 
     car = synthetic_car()
@@ -169,7 +169,7 @@ def test_the_main_job_with_a_car_and_its_logs(tmp_path, small_scenario):
             for k in range(4)]
     out = tmp_path / "run"
     summary = run_main_job(out, scenario=small_scenario, cycles=("artemis-urban",), vehicle="bmw_i3_60ah",
-                           regen=True, logs=logs, fill_rounds=1,
+                           regen=True, logs=logs, fill_rounds=1, driver="i3_drivers",
                            train_options={"units": 3, "one_step_iters": 20, "horizons": (20,),
                                           "free_run_iters": 4, "check_every": 2, "patience": 1, "restarts": 1})
     block = summary["logs"]
@@ -188,6 +188,9 @@ def test_the_main_job_with_a_car_and_its_logs(tmp_path, small_scenario):
     assert any(p.endswith("gapfill/manoeuvres.parquet") for p in trained_paths)
     assert not any(p.endswith("lap/dataset.parquet") for p in trained_paths)  # the logs stand in for the lap
     assert json.loads((out / "lap" / "summary.json").read_text())["vehicle"] == "bmw_i3_60ah"
+    # the driver asked for drives the lap, the cycles and the rounds
+    for part in ("lap", "cycles/artemis-urban", "gapfill/round_1"):
+        assert json.loads((out / part / "summary.json").read_text())["driver"] == "i3_drivers", part
 
 
 def test_the_main_job_refuses_held_out_logs_that_are_not_logs(tmp_path, small_scenario):
