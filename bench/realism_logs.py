@@ -92,7 +92,8 @@ def main() -> None:
     results = ROOT / "bench" / "results"
     results.mkdir(exist_ok=True)
     (results / "realism_logs.json").write_text(json.dumps(
-        {"seeds": seeds, "driver": args.driver, "generate_s": generate_s, "figures": rows, "safd_distance": distances, "noise_floor": floor,
+        {"seeds": seeds, "driver": args.driver, "generate_s": generate_s, "figures": rows, "safd_distance": distances,
+         "noise_floor": floor,
          "targets_not_met": failures}, indent=2) + "\n")
     if tmp:
         tmp.cleanup()

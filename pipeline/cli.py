@@ -573,10 +573,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dyno", action="store_true",
                    help="train on the simulated data's dynamometer runs too (evtorque dyno): the models learn the "
                    "torque from the pedal, not from the acceleration, and carry over to the real car")
-    p.add_argument("--driver", default=None, metavar="NAME|FILE", help="the BEV's driver of the lap, the cycles and "
-                   "the rounds: a name in vehicle/drivers (e.g. i3_drivers) or a TOML file (default: DriverParams())")
-    p.add_argument("--soc", type=float, default=None, metavar="PCT", help="the state of charge the lap, the cycles "
-                   "and the rounds start at, %% (default as generate's and cycle's)")
+    _driver_options(p)
     _overwrite_option(p)
     p.set_defaults(func=cmd_run)
 
@@ -648,7 +645,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "is visited, %%")
     _surface_option(p, "the whole lap's surface instead of the scenario's [surface]")
     _vehicle_options(p)
-    _soc_option(p)
+    _driver_options(p)
     _physics_option(p)
     _overwrite_option(p)
     p.set_defaults(func=cmd_generate)
@@ -665,7 +662,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "header, e.g. 'v [km/h]')")
     p.add_argument("--grade-column", help="CSV: a road grade column in %% (default: flat)")
     _vehicle_options(p)
-    _soc_option(p)
+    _driver_options(p)
     _physics_option(p)
     _overwrite_option(p)
     p.set_defaults(func=cmd_cycle)
@@ -816,8 +813,8 @@ def _physics_option(p) -> None:
                    "check fails (the summary says so); without it such a run exits 1 and writes nothing")
 
 
-def _soc_option(p) -> None:
-    p.add_argument("--soc", type=float, default=None, metavar="PCT", help="the state of charge the run starts at, "
+def _driver_options(p) -> None:
+    p.add_argument("--soc", type=float, default=None, metavar="PCT", help="the state of charge the car starts at, "
                    "%% (default 90, a lap with gap-filling manoeuvres 100; at most where the car's charge ends)")
     p.add_argument("--driver", default=None, metavar="NAME|FILE", help="the BEV's driver: a name in vehicle/drivers "
                    "(e.g. i3_drivers, the drivers of the i3 logs) or a TOML file with a [driver] table of "

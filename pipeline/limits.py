@@ -38,6 +38,19 @@ def check_duration(value, name: str = "duration_s") -> float | None:
     return float(value)
 
 
+def check_percent(value, name: str, what: str) -> float | None:
+    """None (the job's default) or a share in (0, 100] %: `what` names it in the error line."""
+    if value is None:
+        return None
+    try:
+        share = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: got {value!r}; expected {what} in (0, 100] %") from None
+    if not 0.0 < share <= 100.0:
+        raise InputError(f"{name}: got {value!r}; expected {what} in (0, 100] %")
+    return share
+
+
 # Posted speeds the roads of each class have, km/h (the ego asks for up to 1.12 times the limit,
 # pipeline.scenario.model.EgoStyle). No road is posted below walking pace (living streets,
 # "Schrittgeschwindigkeit", 4-7 km/h; the OSM import's living_street 10 km/h). Urban streets are

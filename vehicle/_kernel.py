@@ -1034,7 +1034,7 @@ def driver_step(kv, km, kd, regen, step, view, v_seen, omega, road, drv):
     d_force = force_req - force_coast
     mode = driver_mode(kd, drv.mode, view, v_seen, d_force, meq)
     pedal_cmd, brake_cmd = pedal_commands(kv, km, kd, regen, mode, force_req, d_force, omega)
-    lift_wanted = (mode == MODE_ACCEL and torque_coast < -kd.pedal_liftoff_regen_nm
+    lift_wanted = (kd.pedal_liftoff_min_s > 0.0 and mode == MODE_ACCEL and torque_coast < -kd.pedal_liftoff_regen_nm
                    and motor_torque_for_force(force_req, kv) < -kd.pedal_liftoff_regen_nm)
     pedal, brake, off = move_feet(kd, step.h, drv, pedal_cmd, brake_cmd, lift_wanted)
     return DriverState(mode, pedal, brake, gap, off)
@@ -1473,8 +1473,8 @@ def replay_vcu(kv, km, cfg, table, pedal_pct, brake_pct, speed_mps, omega_radps,
     p_chg_k = np.empty(n)
     for k in range(n):
         if np.isfinite(soc[k]):
-            p_dis_k[k], p_chg_k[k] = battery_power_limits_w(pack_ocv_v(soc[k], table.soc, table.cell_v, kv), np.inf,
-                                                            np.inf, kv)
+            p_dis_k[k], p_chg_k[k] = battery_state_limits_w(soc[k], pack_ocv_v(soc[k], table.soc, table.cell_v, kv),
+                                                            kv)
         else:
             p_dis_k[k], p_chg_k[k] = nominal_power_limits_w(kv)
     p_dis, p_chg = p_dis_k[0], p_chg_k[0]

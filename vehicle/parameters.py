@@ -225,8 +225,8 @@ _INT_FIELDS = set(INT_BOUNDS)
 _TUPLE_FIELDS = {"battery_ocv_soc_pct", "battery_ocv_cell_v"}
 _MAP_AXES = {"vcu_map_pedal_pct", "vcu_map_speed_mps"}
 _MAP_TABLE = "vcu_map_torque_nm"
-_OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", "vcu_delay_s", "vcu_slow_share", "vcu_slow_share_regen",
-             "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES, _MAP_TABLE}
+_OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", "vcu_delay_s", "vcu_slow_share",
+             "vcu_slow_share_regen", "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES, _MAP_TABLE}
 
 
 def _check_value(source: str, field: str, value: Any) -> Any:

@@ -4,7 +4,8 @@ The one TOML writer of the project: vehicle files (`vehicle.parameters.vehicle_p
 the scenario.toml of ``scenario new`` and ``scenario import`` (pipeline/, which may import from
 vehicle/, not the other way). A hand-made writer before it wrote invalid TOML for characters
 outside the Basic Multilingual Plane (JSON's surrogate-pair escapes): ``scenario new
-"emoji_😀loop"`` could not read its own file back.
+"emoji_😀loop"`` could not read its own file back. `read_toml` is the one reader: vehicle,
+driver and scenario files, each unreadable one refused in one line naming it.
 """
 
 from __future__ import annotations

@@ -21,7 +21,7 @@ from evtorque.pipeline.dataset.checks import enforce, physics_check
 from evtorque.pipeline.dataset.drive import TraceDrive, dataset_from_cycle, dataset_summary
 from evtorque.pipeline.dataset.io import SEGMENT_COLUMN, write_dataset
 from evtorque.pipeline.errors import InputError
-from evtorque.pipeline.limits import check_duration, check_seed
+from evtorque.pipeline.limits import check_duration, check_percent, check_seed
 from evtorque.pipeline.outputs import check_output_dir, relative_path, staged_output, write_json, write_table
 from evtorque.pipeline.scenario.model import build_scenario, resolve_scenario
 from evtorque.pipeline.sumo.replay import LAP_FOLDER, write_lap_files
@@ -98,15 +98,7 @@ def _warm_vehicle(params) -> None:
 
 def check_soc(soc_pct) -> float | None:
     """The state of charge a run starts at, % (None: the default of the job)."""
-    if soc_pct is None:
-        return None
-    try:
-        value = float(soc_pct)
-    except (TypeError, ValueError):
-        raise InputError(f"--soc: got {soc_pct!r}; expected a state of charge in (0, 100] %") from None
-    if not 0.0 < value <= 100.0:
-        raise InputError(f"--soc: got {soc_pct!r}; expected a state of charge in (0, 100] %")
-    return value
+    return check_percent(soc_pct, "--soc", "a state of charge")
 
 
 def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=None, vehicle=None,
@@ -385,13 +377,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     wall0 = time.perf_counter()
     if isinstance(rounds, bool) or not isinstance(rounds, int) or not 1 <= rounds <= MAX_ROUNDS:
         raise InputError(f"rounds: got {rounds!r}; expected a whole number of rounds, 1..{MAX_ROUNDS}")
-    if target_pct is not None:
-        try:
-            target_pct = float(target_pct)
-        except (TypeError, ValueError):
-            raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %") from None
-        if not 0.0 < target_pct <= 100.0:
-            raise InputError(f"target_pct: got {target_pct!r}; expected a coverage in (0, 100] %")
+    target_pct = check_percent(target_pct, "target_pct", "a coverage")
     seed, duration_s = check_seed(seed), check_duration(duration_s)
     soc_pct = check_soc(soc_pct)
     if surface is not None:

@@ -48,8 +48,9 @@ def test_the_known_car_comes_back(calibrated):
     # the battery from the logged voltage, current and SOC: the cells' resistance and the charge
     # ceiling that holds back regeneration (4.1 V), kept because the logs replay better with it
     bat = doc["battery"]
-    assert bat["cell_resistance_ohm"] == pytest.approx(car_r := 0.001, rel=0.03), car_r
-    assert bat["charge_ceiling"]["kept"] and bat["charge_ceiling"]["cell_voltage_max_v"] == pytest.approx(4.1, abs=0.003)
+    assert bat["cell_resistance_ohm"] == pytest.approx(0.001, rel=0.03)  # the file's 1 mOhm a cell
+    ceiling = bat["charge_ceiling"]
+    assert ceiling["kept"] and ceiling["cell_voltage_max_v"] == pytest.approx(4.1, abs=0.003)
     assert bat["charge_ceiling"]["fit_pct_with"] > bat["charge_ceiling"]["fit_pct_without"] + 1.0
     assert bat["map_rows_at_the_limit"] > 100
     held = doc["replay"]["logs"]["Trip4"]

@@ -28,10 +28,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evtorque.vehicle.calibration.segments import LogSegment
+from evtorque.vehicle.calibration.segments import LogSegment, jackknife_se
 
 CHARGE_CURRENT_A = 10.0  # charging samples: current below minus this
 CEILING_QUANTILE = 99.9  # % of the charging samples' voltage
+CEILING_MIN_SAMPLES = 100  # charging samples a ceiling is taken from (fewer: none)
 SMOOTHING = 1e-3  # the difference penalty relative to the data's weight per knot (mean diagonal)
 MIN_ROWS = 2000  # samples with voltage, power and state of charge a fit needs
 
@@ -121,10 +122,9 @@ def fit_battery(segments: list[LogSegment], *, cells_series: int, cells_parallel
     per_cell = cells_parallel / cells_series
     # the jackknife over the logs
     r_logs = [_solve(ata - e[0], aty - e[1], n)[1] for e in normal.values()] if len(normal) > 2 else []
-    k = len(r_logs)
-    se = float(np.sqrt((k - 1) / k * np.sum((np.array(r_logs) - np.mean(r_logs)) ** 2))) if k else float("nan")
+    se = float(jackknife_se(r_logs, 1)[0])
     charging = amp < -CHARGE_CURRENT_A
-    ceiling = float(np.percentile(volt[charging], CEILING_QUANTILE)) if charging.sum() >= 100 else float("nan")
+    ceiling = float(np.percentile(volt[charging], CEILING_QUANTILE)) if charging.sum() >= CEILING_MIN_SAMPLES else float("nan")
     return BatteryFit(tuple(float(k) for k in knots), tuple(round(float(v) / cells_series, 4) for v in pack_ocv),
                       r_pack * per_cell, se * per_cell, ceiling / cells_series,
                       (float(soc.min()), float(soc.max())), int(len(soc)), len(joined),

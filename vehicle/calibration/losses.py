@@ -18,7 +18,7 @@ from itertools import combinations
 
 import numpy as np
 
-from evtorque.vehicle.calibration.segments import LogSegment
+from evtorque.vehicle.calibration.segments import LogSegment, jackknife_se
 
 NAMES = ("motor_loss_torque2_w_per_nm2", "motor_loss_speed_w_per_radps", "motor_loss_speed2_w_per_radps2",
          "aux_power_w")
@@ -85,10 +85,7 @@ def fit_losses(segments: list[LogSegment], *, gear_ratio: float, wheel_radius_m:
             xs = np.concatenate([s[0] for j, s in stacked.items() if j != k])
             ys = np.concatenate([s[1] for j, s in stacked.items() if j != k])
             jack.append(_nnls(xs / scale, ys) / scale)
-    jack = np.asarray(jack)
-    n = len(jack)
-    se = (np.sqrt((n - 1) / n * np.sum((jack - jack.mean(axis=0)) ** 2, axis=0)) if n >= 3
-          else np.full(4, np.nan))
+    se = jackknife_se(jack, len(NAMES))
     resid = y - x @ coef
     return LossFit(dict(zip(NAMES, map(float, coef))), dict(zip(NAMES, map(float, se))), int(len(y)), len(stacked),
                    float(np.sqrt(np.mean(resid ** 2))))

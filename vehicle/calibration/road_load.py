@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evtorque.vehicle.calibration.segments import LogSegment
+from evtorque.vehicle.calibration.segments import LogSegment, jackknife_se
 
 SPEED_MIN_MPS = 4.0
 ACCEL_MAX_MPS2 = 2.5
@@ -132,10 +132,7 @@ def fit_road_load(segments: list[LogSegment], *, gear_ratio: float, gear_efficie
             ys = np.concatenate([s[1] for j, s in stacked.items() if j != k])
             b = _huber(xs, ys, air_density_kg_per_m3)
             jack.append([b[0], b[1] / b[0], b[2]])
-    jack = np.asarray(jack)
-    n_j = len(jack)
-    se = (np.sqrt((n_j - 1) / n_j * np.sum((jack - jack.mean(axis=0)) ** 2, axis=0)) if n_j >= 3
-          else np.full(3, np.nan))
+    se = jackknife_se(jack, 3)
     xx = x.copy()
     xx[:, 2] *= air_density_kg_per_m3
     resid = y - xx @ beta

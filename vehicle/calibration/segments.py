@@ -1,4 +1,4 @@
-"""The record one stretch of a measured log is given as."""
+"""The record one stretch of a measured log is given as, and the jackknife over logs."""
 
 from __future__ import annotations
 
@@ -48,4 +48,15 @@ class LogSegment:
         if self.omega_radps is not None:
             return self.omega_radps
         return np.maximum(self.speed_mps, 0.0) * gear_ratio / wheel_radius_m
+
+
+def jackknife_se(estimates, width: int) -> np.ndarray:
+    """The jackknife standard error of `width` fitted values from their leave-one-log-out
+    estimates (shape (n_logs, width)): sqrt((n - 1) / n * sum((e - mean)^2)); NaN with fewer than
+    three logs."""
+    jack = np.asarray(estimates, dtype=float).reshape(-1, width)
+    n = len(jack)
+    if n < 3:
+        return np.full(width, np.nan)
+    return np.sqrt((n - 1) / n * np.sum((jack - jack.mean(axis=0)) ** 2, axis=0))
 
