@@ -6,7 +6,9 @@ judged by `evtorque realism --against` the 32 summer trips of
 ../shared/measured/bmw_i3/ (TUM, Steinstraeter et al., IEEE DataPort 2020, doi:10.21227/6jr9-5235,
 CC BY 4.0): each figure of each lap beside the trips' range, and for urban RPA, urban
 v·a_pos[95], the steady share and the pedal reversals the median of the laps against the trips'
-inter-quartile range. Prints the table (the README's) and writes bench/results/realism_logs.json.
+inter-quartile range; and each lap's own checks (RDE dynamics validity per speed bin, the physics
+checks, EIDM crawls the run ended). Prints the table (the README's) and writes
+bench/results/realism_logs.json.
 
 Which trips did what: the driver (the default foot's pedal_hold_band_pct and pedal_creep_time_s,
 and the i3_drivers file) was chosen on rwd_loop seed 0 against all 32 trips, and the calibrated
@@ -55,6 +57,12 @@ def main() -> None:
                 "--driver", args.driver, "--out", out, "--overwrite")
             laps.append(out / "dataset.parquet")
     generate_s = time.perf_counter() - started
+    runs = {}  # each lap's own checks: RDE dynamics validity per speed bin, EIDM crawls ended (summary.json)
+    for lap in laps:
+        summary = json.loads((lap.parent / "summary.json").read_text())
+        runs[f"{summary['scenario']}/seed={summary['seed']}"] = {
+            "dynamics_valid": {b: v.get("valid") for b, v in summary["realism"]["dynamics"].items()},
+            "ego_crawl_nudges": summary["ego_crawl_nudges"], "physics_ok": summary["physics"]["ok"]}
     run("realism", *laps, "--against", work / "logs", "--out", work / "realism", "--overwrite")
     doc = json.loads((work / "realism" / "realism.json").read_text())
     against = doc["against"]
@@ -88,12 +96,17 @@ def main() -> None:
     print(f"SAFD distance to the pooled trips: {min(distances.values()):.3f} - {max(distances.values()):.3f}; the trips' "
           f"noise floor: halves {floor['halves']['all']:.3f}, one trip to the rest median "
           f"{floor['log_to_rest']['all']['median']:.3f} (max {floor['log_to_rest']['all']['max']:.3f})")
+    invalid = [f"{n} {b}" for n, r in runs.items() for b, ok in r["dynamics_valid"].items() if ok is False]
+    print(f"RDE dynamics (v·a_pos[95], RPA) invalid: {', '.join(invalid) or 'none'}; physics checks failed: "
+          f"{[n for n, r in runs.items() if not r['physics_ok']] or 'none'}; EIDM crawls ended: "
+          f"{sum(r['ego_crawl_nudges'] for r in runs.values())}")
+    failures += [f"RDE dynamics invalid: {x}" for x in invalid]
     print("targets not met: " + ("none" if not failures else "; ".join(failures)))
     results = ROOT / "bench" / "results"
     results.mkdir(exist_ok=True)
     (results / "realism_logs.json").write_text(json.dumps(
         {"seeds": seeds, "driver": args.driver, "generate_s": generate_s, "figures": rows, "safd_distance": distances,
-         "noise_floor": floor,
+         "noise_floor": floor, "laps": runs,
          "targets_not_met": failures}, indent=2) + "\n")
     if tmp:
         tmp.cleanup()

@@ -14,10 +14,14 @@ DataPort 2020, doi:10.21227/6jr9-5235, CC BY 4.0):
    rwd_loop: planned from the coverage of the laps (for the simulation) and from the coverage of
    the odd trips (what the test drives missed, for logs + simulation), their manoeuvre stretches;
 4. `evtorque dyno` of the laps and their filled stretches (the car on a simulated dynamometer:
-   their pedal at their speed shifted in time), and `evtorque train` of five NARX models (the
-   default options and inputs):
+   their pedal at their speed shifted in time) and of the odd trips (the car model on their
+   pedal: no measured torque), and `evtorque train` of seven NARX models (the default options and
+   inputs):
    - *simulation*: the laps and their filled stretches (validation: the simulated Artemis cycles);
    - *simulation + dyno*: the same and their dynamometer runs (simulation only, no log);
+   - *dyno of the fitted trips' pedal*: the odd trips' dynamometer runs (no measured torque: how
+     much of the gap to the trips is the laps' pedal and how much the car model);
+   - *simulation + dyno + dyno of the fitted trips' pedal*: both;
    - *logs*: the odd trips only;
    - *logs + simulation*: the odd trips and the stretches filled for their gaps (validation: the
      simulated Artemis cycles);
@@ -156,6 +160,10 @@ def main() -> None:
     if filled["logs"]:
         run("dyno", *filled["logs"], "--vehicle", car, "--out", work / "dyno_fill_logs", "--overwrite")
         dyno_fill = sorted((work / "dyno_fill_logs").glob("*/dataset.parquet"))
+    # the car model on the fitted trips' own pedal, at their speed shifted in time: simulation that
+    # has seen the trips' feet, never their torque (how much of the gap is the laps' pedal)
+    run("dyno", *[p / "dataset.parquet" for p in fitted], "--vehicle", car, "--out", work / "dyno_logs", "--overwrite")
+    dyno_logs = sorted((work / "dyno_logs").glob("*/dataset.parquet"))
     cycles = []
     for cycle in CYCLES:
         run("cycle", cycle, "--vehicle", car, "--regen", "--soc", soc, "--driver", args.driver,
@@ -164,6 +172,9 @@ def main() -> None:
     trainings = {
         "simulation": {"data": laps + filled["laps"], "val": cycles},
         "simulation + dyno": {"data": laps + filled["laps"] + dyno_sets, "val": cycles},
+        "dyno of the fitted trips' pedal": {"data": dyno_logs, "val": cycles},
+        "simulation + dyno + dyno of the fitted trips' pedal": {"data": laps + filled["laps"] + dyno_sets + dyno_logs,
+                                                               "val": cycles},
         "logs": {"data": [p / "dataset.parquet" for p in fitted], "val": []},
         "logs + simulation": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"], "val": cycles},
         "logs + simulation + dyno": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"] + dyno_fill,

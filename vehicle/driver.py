@@ -132,30 +132,55 @@ def available_drivers() -> list[str]:
     return [DEFAULT_DRIVER] + sorted(p.stem for p in _drivers_dir().glob("*.toml"))
 
 
+DRIVER_FILE_KEYS = ("name", "description", "driver", "ego")  # what a driver file may hold
+
+
+def _driver_file(name_or_path: str | Path) -> Path:
+    text = str(name_or_path)
+    if isinstance(name_or_path, Path) or text.endswith(".toml") or "/" in text or "\\" in text:
+        return Path(name_or_path)
+    path = _drivers_dir() / f"{text}.toml"
+    if not path.is_file():
+        raise DriverParamsError(f"driver {text!r}: no file {path.name} in vehicle/drivers; expected one of "
+                                f"{available_drivers()} or a TOML file")
+    return path
+
+
+def load_driver_ego(name_or_path: str | Path | None = None) -> tuple[dict, str]:
+    """A driver file's ``[ego]`` table (how that person drives the SUMO ego: fields of
+    ``pipeline.scenario.model.EgoStyle`` over the scenario's [ego], checked there) and where it is
+    from; ({}, "") for the default driver or a file without one."""
+    if name_or_path is None or str(name_or_path) == DEFAULT_DRIVER:
+        return {}, ""
+    path = _driver_file(name_or_path)
+    doc = read_toml(path, "a driver TOML file ([driver] with DriverParams fields)", DriverParamsError)
+    table = doc.get("ego", {})
+    if not isinstance(table, dict):
+        raise DriverParamsError(f"{path}: ego = {table!r}; expected a table [ego] of the ego's style")
+    return table, f"{path} [ego]"
+
+
 def load_driver_params(name_or_path: str | Path | None = None) -> DriverParams:
     """A driver: ``default`` (or None) is ``DriverParams()``; another bare name is looked up as
     ``vehicle/drivers/NAME.toml``; anything with a directory part or a ``.toml`` suffix is read as
     is. The file's ``[driver]`` table sets fields of DriverParams (the others keep their
-    defaults); ``name`` and ``description`` at the top say whose driving it is.
+    defaults); ``name`` and ``description`` at the top say whose driving it is; an ``[ego]`` table
+    says how the same person drives the SUMO ego (`load_driver_ego`).
 
     Raises DriverParamsError naming the file and the field: no such file, not TOML, a field that
     is not a driver parameter, a value out of its range.
     """
     if name_or_path is None or str(name_or_path) == DEFAULT_DRIVER:
         return DriverParams()
-    text = str(name_or_path)
-    if isinstance(name_or_path, Path) or text.endswith(".toml") or "/" in text or "\\" in text:
-        path = Path(name_or_path)
-    else:
-        path = _drivers_dir() / f"{text}.toml"
-        if not path.is_file():
-            raise DriverParamsError(f"driver {text!r}: no file {path.name} in vehicle/drivers; expected one of "
-                                    f"{available_drivers()} or a TOML file")
+    path = _driver_file(name_or_path)
     doc = read_toml(path, "a driver TOML file ([driver] with DriverParams fields)", DriverParamsError)
     table = doc.get("driver")
     if not isinstance(table, dict):
         raise DriverParamsError(f"{path}: no [driver] table; expected a driver TOML file ([driver] with DriverParams "
                                 "fields)")
+    unknown = sorted(set(doc) - set(DRIVER_FILE_KEYS))
+    if unknown:
+        raise DriverParamsError(f"{path}: unknown key {unknown[0]!r}; expected {', '.join(DRIVER_FILE_KEYS)}")
     names = [f.name for f in dataclasses.fields(DriverParams)]
     for key in table:
         if key not in names:

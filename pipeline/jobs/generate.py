@@ -26,7 +26,7 @@ from evtorque.pipeline.outputs import check_output_dir, relative_path, staged_ou
 from evtorque.pipeline.scenario.model import build_scenario, resolve_scenario
 from evtorque.pipeline.sumo.replay import LAP_FOLDER, write_lap_files
 from evtorque.pipeline.sumo.trace import TRACE_COLUMNS, run_scenario_trace, trace_summary
-from evtorque.vehicle.driver import DEFAULT_DRIVER, load_driver_params
+from evtorque.vehicle.driver import DEFAULT_DRIVER, load_driver_ego, load_driver_params
 from evtorque.vehicle.parameters import DEFAULT_VEHICLE
 
 _log = logging.getLogger(__name__)
@@ -56,6 +56,28 @@ def _lap_place(trace, df):
         return f"edge {edges[j]!r} ({classes[j]}, {d / 1000:.2f} km into the lap)"
 
     return place
+
+
+def check_driver(driver) -> None:
+    """A driver's file, both its [driver] and its [ego] table, before anything runs."""
+    from evtorque.pipeline.scenario.model import EgoStyle, ego_style_with
+
+    load_driver_params(driver)
+    table, where = load_driver_ego(driver)
+    if table:
+        ego_style_with(EgoStyle(), table, where)
+
+
+def _driven_by(built, driver):
+    """The scenario as `driver` drives its ego: the driver file's [ego] over the scenario's
+    (`pipeline.scenario.model.ego_style_with`); unchanged for a driver without one."""
+    from evtorque.pipeline.scenario.model import ego_style_with
+
+    table, where = load_driver_ego(driver)
+    if not table:
+        return built
+    style = ego_style_with(built.scenario.ego_style, table, where)
+    return dataclasses.replace(built, scenario=dataclasses.replace(built.scenario, ego_style=style))
 
 
 def _driver_name(driver) -> str:
@@ -113,7 +135,7 @@ def check_generate_args(scenario, seed, out_dir, *, duration_s=None, fill_gaps=N
     inputs = _input_paths(fill_gaps, scenario, vehicle, surface_file)
     seed, duration_s = check_seed(seed), check_duration(duration_s)
     check_soc(soc_pct)
-    load_driver_params(driver)
+    check_driver(driver)
     if surface is not None:
         surface_option(surface)
     check_output_dir(out_dir, "dataset", overwrite=overwrite, inputs=inputs)
@@ -169,7 +191,7 @@ def generate(scenario: str | Path, seed: int, out_dir: str | Path, *, vehicle: s
         from evtorque.pipeline.coverage.gapfill import load_coverage_doc, plan_manoeuvres
 
         plan = plan_manoeuvres(load_coverage_doc(fill_gaps, vehicle_name=params.name), params, seed=seed)
-    built = build_scenario(resolve_scenario(scenario))
+    built = _driven_by(build_scenario(resolve_scenario(scenario)), driver)
     lap = _drive_lap(built, seed, params, plan, vehicle=vehicle, duration_s=duration_s, regen=regen,
                      progress=progress, overlap=overlap, out_dir=out_dir, soc_pct=check_soc(soc_pct),
                      driver=people, driver_name=_driver_name(driver),
@@ -222,7 +244,7 @@ def _drive_lap(built, seed, params, plan, *, vehicle, duration_s, regen, progres
     summary = dataset_summary(df)
     summary["realism"] = _realism(df)
     tsum = trace_summary(trace, stats)
-    for key in ("traffic_light_stops", "teleports", "collisions"):
+    for key in ("traffic_light_stops", "teleports", "collisions", "ego_crawl_nudges"):
         summary[key] = tsum[key]
     summary["road_class_share"] = tsum["road_class_share"]
     if plan is not None:
@@ -380,6 +402,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     target_pct = check_percent(target_pct, "target_pct", "a coverage")
     seed, duration_s = check_seed(seed), check_duration(duration_s)
     soc_pct = check_soc(soc_pct)
+    check_driver(driver)
     if surface is not None:
         from evtorque.pipeline.scenario.surface import surface_option
 
@@ -392,7 +415,7 @@ def generate_rounds(scenario: str | Path, seed: int, out_dir: str | Path, fill_g
     doc = load_coverage_doc(fill_gaps, vehicle_name=params.name, rounds=True)
     widths = doc["bin_width"]
     base = [_dataset_path(d["path"], fill_gaps) for d in doc["datasets"]]
-    built = build_scenario(resolve_scenario(scenario))
+    built = _driven_by(build_scenario(resolve_scenario(scenario)), driver)
     history = [_round_entry(0, doc)]
     base_s = _base_lap_s(base, built.scenario.name, seed)
     paths, final_paths = list(base), list(base)

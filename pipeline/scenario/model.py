@@ -79,7 +79,10 @@ class EgoStyle:
       passenger cars lie at 1.5-2.5 m/s²), capped by a specific power of 8-16 m²/s³, a brisk
       tenth 16-26 m²/s³ (the motorway RDE limit of v·a_pos[95] is about 28 m²/s³);
     - kick-downs: 12 % of starts and higher limits, and every on-ramp merge, ask for 5 m/s², more
-      than a compact BEV gives at low speed, so the pedal reaches 100 % there.
+      than a compact BEV gives at low speed, so the pedal reaches 100 % there;
+    - driving error (`driving_error_factor`): the ego vType's EIDM driving error (sigmaerror, an
+      acceleration noise) times this factor (1: the vType's own); a driver file's [ego] table
+      may set it, as any of these fields (`vehicle/drivers/`, `ego_style_with`).
     """
 
     sporty_share: float = 0.12
@@ -92,6 +95,7 @@ class EgoStyle:
     speed_factor_driver_sd: float = 0.04
     speed_factor_road_sd: float = 0.03
     speed_factor_max: float = 1.12
+    driving_error_factor: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -328,8 +332,18 @@ def load_scenario(directory: Path) -> Scenario:
     )
 
 
-def _ego_style(cfg: dict, where: str) -> EgoStyle:
-    """[ego]: numbers, [low, high] ranges for the tuple fields; shares in 0..1."""
+def ego_style_with(style: EgoStyle, cfg: dict, where: str) -> EgoStyle:
+    """`style` with the fields a driver file's [ego] table sets (`vehicle.driver.load_driver_ego`),
+    checked as a scenario's [ego] is (InputError naming `where` and the field)."""
+    if "vtype" in cfg:
+        raise InputError(f"{where}: field vtype: a driver sets how the ego drives, not its vType; expected one of "
+                         f"{', '.join(EgoStyle.__dataclass_fields__)}")
+    return _ego_style(cfg, where, base=style)
+
+
+def _ego_style(cfg: dict, where: str, base: EgoStyle = EgoStyle()) -> EgoStyle:
+    """[ego]: numbers, [low, high] ranges for the tuple fields; shares in 0..1 (fields not given keep
+    `base`'s)."""
     if not isinstance(cfg, dict):
         raise InputError(f"{where}: expected a table")
     fields = EgoStyle.__dataclass_fields__
@@ -338,15 +352,16 @@ def _ego_style(cfg: dict, where: str) -> EgoStyle:
         raise InputError(f"{where}: unknown field {unknown[0]}; expected one of vtype, {', '.join(fields)}")
     values = {}
     for name, fld in fields.items():
+        default = getattr(base, name)
         if isinstance(fld.default, tuple):
-            rng = cfg.get(name, list(fld.default))
+            rng = cfg.get(name, list(default))
             if (not isinstance(rng, list) or len(rng) != 2
                     or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in rng)
                     or not 0 < rng[0] <= rng[1]):
                 raise InputError(f"{where}: field {name} = {rng!r}; expected [low, high] with 0 < low <= high")
             values[name] = (float(rng[0]), float(rng[1]))
         else:
-            values[name] = _number(cfg, name, fld.default, where, strictly=name.endswith(("_mps2", "_max")),
+            values[name] = _number(cfg, name, default, where, strictly=name.endswith(("_mps2", "_max")),
                                    hi=_EGO_MAX.get(name.rsplit("_", 1)[-1], math.inf))
             if name.endswith("_share") and values[name] > 1.0:
                 raise InputError(f"{where}: field {name} = {values[name]}; expected 0..1")
@@ -354,7 +369,8 @@ def _ego_style(cfg: dict, where: str) -> EgoStyle:
 
 
 # upper bounds of [ego] numbers by unit: 1.1 g (what tyres give), a factor of 2 on the limit
-_EGO_MAX = {"mps2": 10.8, "m2ps3": 200.0, "mean": 2.0, "sd": 1.0, "max": 2.0}
+# and a driver's error at most 5 times the vType's
+_EGO_MAX = {"mps2": 10.8, "m2ps3": 200.0, "mean": 2.0, "sd": 1.0, "max": 2.0, "factor": 5.0}
 # vType attributes SUMO reads as numbers (the ones our files and users set); a value that is not
 # one makes SUMO stop at start with "Process Error"
 _VTYPE_NUMBERS = ("accel", "decel", "emergencyDecel", "apparentDecel", "sigma", "tau", "length", "minGap",

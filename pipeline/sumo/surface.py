@@ -55,8 +55,34 @@ def ego_type_id(ego_vtype: str, profile: dict) -> str:
     return f"{ego_vtype}@{surface_key(min(profile['friction']), profile)}"
 
 
+def ego_vtype_line(vtypes_path: Path, ego_vtype: str, new_id: str, error_factor: float) -> str:
+    """The ego's vType of `vtypes_path` as `new_id`, its EIDM driving error ``sigmaerror`` (an
+    acceleration noise, m/s², SUMO's default 0.1 where the type gives none) times `error_factor`."""
+    root = ET.parse(vtypes_path).getroot()
+    ego = next(t for t in root.iter("vType") if t.get("id") == ego_vtype)
+    attrs = dict(ego.attrib)
+    attrs["id"] = new_id
+    if "sigmaerror" in attrs or error_factor != 1.0:
+        attrs["sigmaerror"] = f"{float(attrs.get('sigmaerror', EIDM_SIGMAERROR_DEFAULT)) * error_factor:.4g}"
+    return "    <vType " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>"
+
+
+EIDM_SIGMAERROR_DEFAULT = 0.1  # SUMO's EIDM without a sigmaerror attribute (MSCFModel_EIDM)
+
+
+def driver_additional_xml(vtypes_path: Path, ego_vtype: str, error_factor: float) -> tuple[str, str]:
+    """(additional file, ego type id) of a dry lap whose driver errs `error_factor` times the
+    scenario ego's (`EgoStyle.driving_error_factor`)."""
+    new_id = f"{ego_vtype}@error{error_factor:g}"
+    return ("\n".join(['<?xml version="1.0" encoding="UTF-8"?>',
+                       "<!-- the lap's driver: the ego's type with its driving error scaled "
+                       "(pipeline.scenario.model.EgoStyle); written by evtorque -->", "<additional>",
+                       ego_vtype_line(vtypes_path, ego_vtype, new_id, error_factor), "</additional>"]) + "\n", new_id)
+
+
 def surface_additional_xml(vtypes_path: Path, profile: dict, by_edge: dict[str, float], default: float,
-                           lanes: list[tuple[str, str, float]], ego_vtype: str = "ego") -> str:
+                           lanes: list[tuple[str, str, float]], ego_vtype: str = "ego",
+                           error_factor: float = 1.0) -> str:
     """SUMO additional file of a lap with a surface: the background's vehicle types adapted to each
     slippery surface of the lap (``<type>@<surface>`` in a distribution ``background@<surface>``:
     acceleration and deceleration scaled), the ego's type for the lap and the lane speeds (a
@@ -66,20 +92,15 @@ def surface_additional_xml(vtypes_path: Path, profile: dict, by_edge: dict[str, 
     The ego's type (`ego_type_id`) is its own with EIDM's driving error ``sigmaerror`` (an
     acceleration noise, m/s²) scaled like the accelerations of the lap's slipperiest surface: a
     driver who accelerates gently errs in proportion, and EIDM with the dry error of 0.2 m/s² on
-    an acceleration of 0.4 m/s² (ice) creeps at walking pace for minutes (measured on rwd_loop).
+    an acceleration of 0.4 m/s² (ice) creeps at walking pace for minutes (measured on rwd_loop);
+    a driver's own factor (`error_factor`, `EgoStyle.driving_error_factor`) multiplies it.
     Its acceleration and deceleration stay the dry type's: the run sets them for each road it
     is on (`pipeline.sumo.worker._HumanEgo.keep_accel`, from the dry values)."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              "<!-- the lap's road surface: background vehicle types adapted to it, lane speeds of its "
              "slippery stretches (pipeline.scenario.surface); written by evtorque -->", "<additional>"]
-    root = ET.parse(vtypes_path).getroot()
-    ego = next(t for t in root.iter("vType") if t.get("id") == ego_vtype)
     fa = adaptation(min(profile["friction"]))[2]
-    attrs = dict(ego.attrib)
-    attrs["id"] = ego_type_id(ego_vtype, profile)
-    if "sigmaerror" in attrs:
-        attrs["sigmaerror"] = f"{float(attrs['sigmaerror']) * fa:.4g}"
-    lines.append("    <vType " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>")
+    lines.append(ego_vtype_line(vtypes_path, ego_vtype, ego_type_id(ego_vtype, profile), fa * error_factor))
     members = _background_types(vtypes_path)
     for mu in sorted({m for m in profile["friction"] if m != DRY}):
         key = surface_key(mu, profile)
@@ -162,7 +183,8 @@ def lap_surface(built, vehicle, plan: SurfacePlan | None = None) -> LapSurface |
     net_text = _friction_net_text(built, by_edge, plan.lap_friction)
     distributions = {mu: f"background@{surface_key(mu, profile)}" for mu in set(profile["friction"]) if mu != DRY}
     additional = surface_additional_xml(scenario.sources["vtypes"], profile, by_edge, plan.lap_friction,
-                                        net_lanes(net_text), scenario.ego_vtype)
+                                        net_lanes(net_text), scenario.ego_vtype,
+                                        error_factor=scenario.ego_style.driving_error_factor)
     worker = {**worker_surface(profile, vehicle, distributions), "ego_vtype": ego_type_id(scenario.ego_vtype, profile)}
     return LapSurface(plan, profile, net_text, additional, worker)
 

@@ -66,8 +66,18 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
     req = make_request(built, seed, duration_s=duration_s, events=events, record_replay=record_replay, **ego)
     if plan and plan.sporty_share is not None:
         req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan.sporty_share})
-    if surface is None:
+    error_factor = built.scenario.ego_style.driving_error_factor
+    if surface is None and error_factor == 1.0:
         result = run_trace(req, progress=progress, on_rows=on_rows)
+    elif surface is None:  # the driver's own driving error: the ego's type with it, from a file of its own
+        from evtorque.pipeline.sumo.surface import driver_additional_xml
+
+        text, vtype = driver_additional_xml(Path(req.vtypes_path), req.ego_vtype, error_factor)
+        with tempfile.TemporaryDirectory(prefix="evtorque-driver-") as tmp:
+            extra = Path(tmp) / "driver.add.xml"
+            extra.write_text(text)
+            req = dataclasses.replace(req, additional_paths=(str(extra),), ego_vtype=vtype)
+            result = run_trace(req, progress=progress, on_rows=on_rows)
     else:
         from evtorque.pipeline.sumo.surface import ADDITIONAL_FILE
 
@@ -121,6 +131,7 @@ def trace_summary(df: pd.DataFrame, stats: dict) -> dict:
         "traffic_light_stops": int(stats["traffic_light_stops"]),
         "teleports": int(stats["teleports"]),
         "collisions": int(stats["collisions"]),
+        "ego_crawl_nudges": int(stats.get("ego_crawl_nudges", 0)),
         "road_class_share": {c: round(float(share.get(c, 0.0)), 4) for c in ("urban", "suburban", "highway")},
         "lap_completed": bool(stats["arrived"]),
         "vx_max_sumo_mps": float(df["speed_mps"].max()),

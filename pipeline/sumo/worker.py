@@ -56,6 +56,18 @@ KICK_DOWN_LIMIT_MAX_MPS = 100.0 / 3.6 + 0.5  # limits up to 100 km/h: roads wher
 # own rates decide), and when one counts as failed: the ego further than BLOCKED_MPS below the
 # commanded speed for BLOCKED_S; one not fired within TRIGGER_WINDOW_M of its point is skipped
 MANOEUVRE_ACCEL_MPS2 = 6.0
+# SUMO's EIDM updates its estimation and driving errors and its reaction only above 3 m/s
+# (EST_REAC_THRESHOLD in MSCFModel_EIDM.cpp): an ego that drops below it with an error state that
+# holds its acceleration at zero creeps on at that speed for minutes (measured on rde_loop with
+# 1.25-1.5 times the ego's sigmaerror: 1.89 m/s on a free urban road for 250 s, 1,263 s in another
+# stretch, the lap 33 % longer). The run takes such an ego past the threshold as a driver would
+# (`_Crawl`): moving below it, free (no leader within CRAWL_FREE_GAP_M, no red or yellow signal
+# within that distance), its acceleration within CRAWL_ACCEL_MPS2 of zero for CRAWL_S.
+EIDM_ESTIMATE_MIN_MPS = 3.0
+CRAWL_MIN_MPS = 0.3
+CRAWL_ACCEL_MPS2 = 0.02
+CRAWL_S = 5.0
+CRAWL_FREE_GAP_M = 30.0
 BLOCKED_MPS = 2.0
 BLOCKED_S = 4.0
 TRIGGER_WINDOW_M = 1500.0
@@ -387,7 +399,8 @@ class _HumanEgo:
       v·a_pos[95] come from that fact). A kick-down episode (`sporty_share` of starts and higher
       limits, every on-ramp merge) asks for `accel_sporty_mps2` without a power cap: full pedal.
     The fluctuation around the desired speed is EIDM's own (estimation and driving errors of the
-    vType, with their persistence times).
+    vType, with their persistence times; a driver file may scale the driving error,
+    `EgoStyle.driving_error_factor`).
     """
 
     def __init__(self, *, veh, style: dict, rng: random.Random, max_speed_mps: float | None,
@@ -441,6 +454,32 @@ class _HumanEgo:
         if abs(cap - self.cap) > 0.02:
             self.veh.setAccel("ego", cap)
             self.cap = cap
+
+
+class _Crawl:
+    """An EIDM ego creeping below `EIDM_ESTIMATE_MIN_MPS` on a free road (see there) is asked for
+    just over that speed (`setSpeed`, SUMO's safety checks on: its acceleration cap and the
+    junctions still hold) and let go once past it; `nudges` counts them."""
+
+    def __init__(self, veh, dt_s: float):
+        self.veh, self.dt, self.free_s, self.active, self.nudges = veh, dt_s, 0.0, False, 0
+
+    def step(self, speed_mps: float, accel_mps2: float, leader, next_tls) -> None:
+        """One simulation step; `leader` is the ego's (id, gap) or None, `next_tls` SUMO's getNextTLS."""
+        if self.active:
+            if speed_mps >= EIDM_ESTIMATE_MIN_MPS or speed_mps < CRAWL_MIN_MPS:
+                self.veh.setSpeed("ego", -1.0)
+                self.active = False
+            return
+        creeping = CRAWL_MIN_MPS < speed_mps < EIDM_ESTIMATE_MIN_MPS and abs(accel_mps2) < CRAWL_ACCEL_MPS2 \
+            and not (leader and leader[1] < CRAWL_FREE_GAP_M)
+        if creeping and self.free_s + self.dt >= CRAWL_S:  # a signal ahead that says stop is no crawl
+            creeping = not any(d < CRAWL_FREE_GAP_M and state in RED_STATES for _, _, d, state in next_tls("ego"))
+        self.free_s = self.free_s + self.dt if creeping else 0.0
+        if self.free_s >= CRAWL_S:
+            self.veh.setSpeed("ego", EIDM_ESTIMATE_MIN_MPS + 0.2)
+            self.active, self.free_s = True, 0.0
+            self.nudges += 1
 
 
 class _Programme:
@@ -549,6 +588,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
     surface = _Surface(req.surface) if req.surface else None
     human = _HumanEgo(veh=sim.vehicle, style=style, rng=style_rng, max_speed_mps=req.ego_max_speed_mps,
                       surface=surface) if style else None
+    crawl = _Crawl(sim.vehicle, req.step_length_s)
 
     stopped_steps = 0
     last_ramp = False
@@ -649,8 +689,10 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
                                merging=on_ramp or last_ramp)
                 last_k = k
             last_ramp = on_ramp
-            if programme is None and step % human_every == 0:
-                human.keep_accel(speed, mu, ev[R_SLOPE])
+            if programme is None:
+                crawl.step(speed, ev[R_ACCEL], leader, next_tls)
+                if step % human_every == 0:
+                    human.keep_accel(speed, mu, ev[R_SLOPE])
         at_red = False
         if speed < 0.1:
             if stop_tls is None:  # a stop begins: which signal is ahead (one route walk a stop)
@@ -732,6 +774,7 @@ def _drive(sim, req: RunRequest, channel, wall0: float) -> tuple[dict, dict]:
         "replay": log.as_dict() if log is not None else None,
         # the ego's comfortable deceleration on each friction it met (m/s², SUMO's own value)
         "ego_decel_mps2": {f"{k:g}": v for k, v in sorted(human.decel_by_friction.items())} if human else {},
+        "ego_crawl_nudges": crawl.nudges,  # EIDM's creep below its error threshold, ended (_Crawl)
         # the worker stays lean: none of these may be loaded (tests check it)
         "worker_heavy_modules": sorted({"numpy", "pandas", "pyarrow", "traci", "sumolib"} & set(sys.modules)),
     }

@@ -5,13 +5,12 @@ import json
 import numpy as np
 import pandas as pd
 import pyarrow.parquet as pq
-
-from evtorque.pipeline.scenario.model import EgoStyle
 import pytest
 
 from evtorque.pipeline.cli import main
-from evtorque.pipeline.jobs.generate import generate
-from evtorque.pipeline.scenario.model import build_scenario, load_scenario
+from evtorque.pipeline.errors import InputError
+from evtorque.pipeline.jobs.generate import check_driver, generate
+from evtorque.pipeline.scenario.model import EgoStyle, build_scenario, load_scenario
 from evtorque.pipeline.sumo.run import run_trace
 from evtorque.pipeline.sumo.trace import TRACE_COLUMNS, make_request
 
@@ -118,3 +117,73 @@ def test_the_worker_loads_libsumo_without_its_heavy_package_init():
                           timeout=120, check=True)
     heavy, legacy, start, exc = json.loads(done.stdout.strip().splitlines()[-1])
     assert "traci" in heavy and [legacy, start, exc] == [True, True, "TraCIException"]
+
+
+def test_a_driver_who_errs_more_drives_the_ego_less_steadily(tmp_path, small_scenario):
+    """A driver file's [ego] driving_error_factor runs the ego on its vType with EIDM's driving error
+    (sigmaerror) scaled: twice the error, a less steady lap (more of its 1 Hz accelerations away
+    from zero), the same bytes for the same seed; a bad [ego] field is one line and exit 2."""
+    from evtorque.pipeline.sumo.surface import driver_additional_xml
+
+    me = tmp_path / "erring.toml"
+    me.write_text('name = "erring"\n[driver]\n[ego]\ndriving_error_factor = 2.0\n')
+    text, vtype = driver_additional_xml(small_scenario / "vtypes.add.xml", "ego", 2.0)
+    assert vtype == "ego@error2" and 'id="ego@error2"' in text and 'sigmaerror="0.4"' in text  # 0.2 x 2
+    base = generate(small_scenario, 0, tmp_path / "base")
+    runs = [generate(small_scenario, 0, tmp_path / f"err{k}", driver=me) for k in (0, 1)]
+    assert runs[0]["dataset_hash"] == runs[1]["dataset_hash"] and runs[0]["trace_hash"] != base["trace_hash"]
+    assert runs[0]["driver"] == "erring" and isinstance(runs[0]["ego_crawl_nudges"], int)
+
+    def unsteady(path):
+        v = pd.read_parquet(path / "trace.parquet")["speed_mps"].to_numpy()[::10]
+        a = np.diff(v)[v[1:] > 2.0]
+        return float(np.mean(np.abs(a) >= 0.05)), float(a.std())
+
+    (share0, std0), (share1, std1) = unsteady(tmp_path / "base"), unsteady(tmp_path / "err0")
+    # measured: 87.5 -> 91.3 % of the moving seconds, 0.65 -> 0.82 m/s²
+    assert share1 > share0 + 0.02 and std1 > 1.1 * std0, (share0, share1, std0, std1)
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[driver]\n[ego]\ndriving_error_factor = -1\n')
+    assert main(["generate", "--scenario", str(small_scenario), "--seed", "0", "--driver", str(bad),
+                 "--out", str(tmp_path / "x")]) == 2
+    assert not (tmp_path / "x").exists()
+    bad.write_text('[driver]\n[ego]\nvtype = "truck"\n')
+    with pytest.raises(InputError, match=r"bad.toml \[ego\]: field vtype: a driver sets how the ego drives"):
+        check_driver(bad)
+    bad.write_text('[driver]\n[ego]\naccel_calm_mps2 = [2.0, 1.0]\n')
+    with pytest.raises(InputError, match=r"bad.toml \[ego\]: field accel_calm_mps2 = \[2.0, 1.0\]; expected \[low, high\]"):
+        check_driver(bad)
+
+
+class _Recorder:
+    """What the crawl guard asks of SUMO's vehicle domain (setSpeed), kept."""
+
+    def __init__(self):
+        self.calls = []
+
+    def setSpeed(self, vid, speed):  # noqa: N802 (SUMO's name)
+        self.calls.append((vid, speed))
+
+
+def test_an_ego_creeping_below_eidms_error_threshold_is_taken_past_it():
+    """EIDM holds its errors below 3 m/s: an ego creeping there on a free road for 5 s is asked for
+    3.2 m/s once and let go once past 3 m/s; behind a leader within 30 m, before a red light within
+    30 m, or accelerating, nothing happens."""
+    from evtorque.pipeline.sumo.worker import CRAWL_S, EIDM_ESTIMATE_MIN_MPS, _Crawl
+
+    def run(steps, leader=None, tls=(), accel=0.0):
+        veh = _Recorder()
+        crawl = _Crawl(veh, 0.1)
+        for speed in steps:
+            crawl.step(speed, accel, leader, lambda _id: list(tls))
+        return veh.calls, crawl.nudges
+
+    creep = [1.89] * int(CRAWL_S / 0.1 + 5)
+    calls, nudges = run(creep + [2.5, 3.05])
+    assert nudges == 1 and calls == [("ego", EIDM_ESTIMATE_MIN_MPS + 0.2), ("ego", -1.0)]
+    assert run(creep[:-10])[1] == 0  # 4.5 s: not yet
+    assert run(creep, leader=("car1", 12.0))[1] == 0
+    assert run(creep, leader=("car1", 80.0))[1] == 1
+    assert run(creep, tls=[("tl0", 3, 18.0, "r")])[1] == 0
+    assert run(creep, tls=[("tl0", 3, 18.0, "G")])[1] == 1
+    assert run(creep, accel=0.3)[1] == 0

@@ -232,3 +232,23 @@ def test_driver_files_name_the_file_and_the_field(tmp_path):
             load_driver_params(bad)
     with pytest.raises(DriverParamsError, match="driver 'nobody': no file nobody.toml in vehicle/drivers"):
         load_driver_params("nobody")
+
+
+def test_a_driver_file_says_how_its_driver_drives_the_sumo_ego(tmp_path):
+    """A driver file's [ego] table (EgoStyle fields over the scenario's [ego]) comes back as it is
+    written with the file it came from; the default driver and a file without one have none; a
+    key a driver file does not hold, or an [ego] that is not a table, is named."""
+    from evtorque.vehicle.driver import load_driver_ego, load_driver_params
+
+    assert load_driver_ego(None) == ({}, "") and load_driver_ego("default") == ({}, "")
+    assert load_driver_ego("i3_drivers")[0] == {}
+    me = tmp_path / "me.toml"
+    me.write_text('name = "me"\n[driver]\nreaction_delay_s = 0.5\n[ego]\ndriving_error_factor = 1.5\n')
+    assert load_driver_ego(me) == ({"driving_error_factor": 1.5}, f"{me} [ego]")
+    assert load_driver_params(me).reaction_delay_s == 0.5
+    for text, message in {"[driver]\n[egoo]\na = 1\n": "unknown key 'egoo'; expected name, description, driver, ego",
+                          "ego = 3\n[driver]\n": "ego = 3; expected a table"}.items():
+        bad = tmp_path / "bad.toml"
+        bad.write_text(text)
+        with pytest.raises(DriverParamsError, match=f"bad.toml: {message}"):
+            load_driver_params(bad) if "egoo" in text else load_driver_ego(bad)
