@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from evtorque.pipeline.errors import InputError
 from evtorque.pipeline.scenario.surface import (DRY, SurfacePlan, adaptation, check_climbs, edge_friction, grip_coefficients,
                                        profile_is_dry, surface_key, surface_profile)
 
@@ -55,15 +56,24 @@ def ego_type_id(ego_vtype: str, profile: dict) -> str:
     return f"{ego_vtype}@{surface_key(min(profile['friction']), profile)}"
 
 
-def ego_vtype_line(vtypes_path: Path, ego_vtype: str, new_id: str, error_factor: float) -> str:
+def ego_vtype_line(vtypes_path: Path, ego_vtype: str, new_id: str, error_factor: float, *,
+                   driver_factor: float = 1.0) -> str:
     """The ego's vType of `vtypes_path` as `new_id`, its EIDM driving error ``sigmaerror`` (an
-    acceleration noise, m/s², SUMO's default 0.1 where the type gives none) times `error_factor`."""
+    acceleration noise, m/s²) times `error_factor`. A type without one keeps SUMO's own unless a
+    driver asks for another (`driver_factor` != 1): then it is EIDM's default 0.1 times the factor,
+    and a type of another car-following model is refused (InputError: only EIDM has the error)."""
     root = ET.parse(vtypes_path).getroot()
     ego = next(t for t in root.iter("vType") if t.get("id") == ego_vtype)
     attrs = dict(ego.attrib)
     attrs["id"] = new_id
-    if "sigmaerror" in attrs or error_factor != 1.0:
-        attrs["sigmaerror"] = f"{float(attrs.get('sigmaerror', EIDM_SIGMAERROR_DEFAULT)) * error_factor:.4g}"
+    if "sigmaerror" not in attrs and driver_factor != 1.0:
+        if attrs.get("carFollowModel") != "EIDM":
+            raise InputError(f"{vtypes_path}: vType {ego_vtype!r} has carFollowModel="
+                             f"{attrs.get('carFollowModel', 'Krauss')!r}; expected EIDM for a driver's "
+                             "driving_error_factor (EIDM's sigmaerror)")
+        attrs["sigmaerror"] = str(EIDM_SIGMAERROR_DEFAULT)
+    if "sigmaerror" in attrs:
+        attrs["sigmaerror"] = f"{float(attrs['sigmaerror']) * error_factor:.4g}"
     return "    <vType " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>"
 
 
@@ -77,7 +87,8 @@ def driver_additional_xml(vtypes_path: Path, ego_vtype: str, error_factor: float
     return ("\n".join(['<?xml version="1.0" encoding="UTF-8"?>',
                        "<!-- the lap's driver: the ego's type with its driving error scaled "
                        "(pipeline.scenario.model.EgoStyle); written by evtorque -->", "<additional>",
-                       ego_vtype_line(vtypes_path, ego_vtype, new_id, error_factor), "</additional>"]) + "\n", new_id)
+                       ego_vtype_line(vtypes_path, ego_vtype, new_id, error_factor, driver_factor=error_factor),
+                       "</additional>"]) + "\n", new_id)
 
 
 def surface_additional_xml(vtypes_path: Path, profile: dict, by_edge: dict[str, float], default: float,
@@ -100,7 +111,8 @@ def surface_additional_xml(vtypes_path: Path, profile: dict, by_edge: dict[str, 
              "<!-- the lap's road surface: background vehicle types adapted to it, lane speeds of its "
              "slippery stretches (pipeline.scenario.surface); written by evtorque -->", "<additional>"]
     fa = adaptation(min(profile["friction"]))[2]
-    lines.append(ego_vtype_line(vtypes_path, ego_vtype, ego_type_id(ego_vtype, profile), fa * error_factor))
+    lines.append(ego_vtype_line(vtypes_path, ego_vtype, ego_type_id(ego_vtype, profile), fa * error_factor,
+                                driver_factor=error_factor))
     members = _background_types(vtypes_path)
     for mu in sorted({m for m in profile["friction"] if m != DRY}):
         key = surface_key(mu, profile)

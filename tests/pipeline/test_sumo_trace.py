@@ -129,6 +129,11 @@ def test_a_driver_who_errs_more_drives_the_ego_less_steadily(tmp_path, small_sce
     me.write_text('name = "erring"\n[driver]\n[ego]\ndriving_error_factor = 2.0\n')
     text, vtype = driver_additional_xml(small_scenario / "vtypes.add.xml", "ego", 2.0)
     assert vtype == "ego@error2" and 'id="ego@error2"' in text and 'sigmaerror="0.4"' in text  # 0.2 x 2
+    krauss = tmp_path / "krauss.add.xml"
+    krauss.write_text('<additional><vType id="ego" carFollowModel="Krauss" sigma="0.5"/></additional>')
+    assert "sigmaerror" not in driver_additional_xml(krauss, "ego", 1.0)[0]
+    with pytest.raises(InputError, match=r"krauss.add.xml: vType 'ego' has carFollowModel='Krauss'; expected EIDM"):
+        driver_additional_xml(krauss, "ego", 2.0)
     base = generate(small_scenario, 0, tmp_path / "base")
     runs = [generate(small_scenario, 0, tmp_path / f"err{k}", driver=me) for k in (0, 1)]
     assert runs[0]["dataset_hash"] == runs[1]["dataset_hash"] and runs[0]["trace_hash"] != base["trace_hash"]
