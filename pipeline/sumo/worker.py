@@ -62,12 +62,14 @@ MANOEUVRE_ACCEL_MPS2 = 6.0
 # 1.25-1.5 times the ego's sigmaerror: 1.89 m/s on a free urban road for 250 s, 1,263 s in another
 # stretch, the lap 33 % longer). The run takes such an ego past the threshold as a driver would
 # (`_Crawl`): moving below it, free (no leader within CRAWL_FREE_GAP_M, no red or yellow signal
-# within that distance), its acceleration within CRAWL_ACCEL_MPS2 of zero for CRAWL_S.
+# within that distance), its acceleration within CRAWL_ACCEL_MPS2 of zero for CRAWL_S; let go
+# CRAWL_RELEASE_S after it is past the threshold.
 EIDM_ESTIMATE_MIN_MPS = 3.0
 CRAWL_MIN_MPS = 0.3
 CRAWL_ACCEL_MPS2 = 0.02
 CRAWL_S = 5.0
 CRAWL_FREE_GAP_M = 30.0
+CRAWL_RELEASE_S = 2.0
 BLOCKED_MPS = 2.0
 BLOCKED_S = 4.0
 TRIGGER_WINDOW_M = 1500.0
@@ -459,17 +461,21 @@ class _HumanEgo:
 class _Crawl:
     """An EIDM ego creeping below `EIDM_ESTIMATE_MIN_MPS` on a free road (see there) is asked for
     just over that speed (`setSpeed`, SUMO's safety checks on: its acceleration cap and the
-    junctions still hold) and let go once past it; `nudges` counts them."""
+    junctions still hold) and let go once it has been past it for `CRAWL_RELEASE_S` (time for
+    EIDM's errors to move on; let go at once it fell back into the creep, measured on a filled lap
+    of rwd_loop); `nudges` counts them."""
 
     def __init__(self, veh, dt_s: float):
         self.veh, self.dt, self.free_s, self.active, self.nudges = veh, dt_s, 0.0, False, 0
+        self.past_s = 0.0  # time past the threshold while asked for it
 
     def step(self, speed_mps: float, accel_mps2: float, leader, next_tls) -> None:
         """One simulation step; `leader` is the ego's (id, gap) or None, `next_tls` SUMO's getNextTLS."""
         if self.active:
-            if speed_mps >= EIDM_ESTIMATE_MIN_MPS or speed_mps < CRAWL_MIN_MPS:
+            self.past_s = self.past_s + self.dt if speed_mps >= EIDM_ESTIMATE_MIN_MPS else 0.0
+            if self.past_s >= CRAWL_RELEASE_S - 1e-9 or speed_mps < CRAWL_MIN_MPS:
                 self.veh.setSpeed("ego", -1.0)
-                self.active = False
+                self.active, self.past_s = False, 0.0
             return
         creeping = CRAWL_MIN_MPS < speed_mps < EIDM_ESTIMATE_MIN_MPS and abs(accel_mps2) < CRAWL_ACCEL_MPS2 \
             and not (leader and leader[1] < CRAWL_FREE_GAP_M)

@@ -121,14 +121,15 @@ def test_the_worker_loads_libsumo_without_its_heavy_package_init():
 
 def test_a_driver_who_errs_more_drives_the_ego_less_steadily(tmp_path, small_scenario):
     """A driver file's [ego] driving_error_factor runs the ego on its vType with EIDM's driving error
-    (sigmaerror) scaled: twice the error, a less steady lap (more of its 1 Hz accelerations away
-    from zero), the same bytes for the same seed; a bad [ego] field is one line and exit 2."""
+    (sigmaerror) scaled: three times the error, a less steady lap (more of its 1 Hz accelerations
+    away from zero) on which EIDM's creeps below 3 m/s are ended (the lap completes), the same bytes
+    for the same seed; a bad [ego] field is one line and exit 2."""
     from evtorque.pipeline.sumo.surface import driver_additional_xml
 
     me = tmp_path / "erring.toml"
-    me.write_text('name = "erring"\n[driver]\n[ego]\ndriving_error_factor = 2.0\n')
-    text, vtype = driver_additional_xml(small_scenario / "vtypes.add.xml", "ego", 2.0)
-    assert vtype == "ego@error2" and 'id="ego@error2"' in text and 'sigmaerror="0.4"' in text  # 0.2 x 2
+    me.write_text('name = "erring"\n[driver]\n[ego]\ndriving_error_factor = 3.0\n')
+    text, vtype = driver_additional_xml(small_scenario / "vtypes.add.xml", "ego", 3.0)
+    assert vtype == "ego@error3" and 'id="ego@error3"' in text and 'sigmaerror="0.6"' in text  # 0.2 x 3
     krauss = tmp_path / "krauss.add.xml"
     krauss.write_text('<additional><vType id="ego" carFollowModel="Krauss" sigma="0.5"/></additional>')
     assert "sigmaerror" not in driver_additional_xml(krauss, "ego", 1.0)[0]
@@ -137,7 +138,7 @@ def test_a_driver_who_errs_more_drives_the_ego_less_steadily(tmp_path, small_sce
     base = generate(small_scenario, 0, tmp_path / "base")
     runs = [generate(small_scenario, 0, tmp_path / f"err{k}", driver=me) for k in (0, 1)]
     assert runs[0]["dataset_hash"] == runs[1]["dataset_hash"] and runs[0]["trace_hash"] != base["trace_hash"]
-    assert runs[0]["driver"] == "erring" and isinstance(runs[0]["ego_crawl_nudges"], int)
+    assert runs[0]["driver"] == "erring" and runs[0]["ego_crawl_nudges"] > 0 and runs[0]["lap_completed"]
 
     def unsteady(path):
         v = pd.read_parquet(path / "trace.parquet")["speed_mps"].to_numpy()[::10]
@@ -145,8 +146,8 @@ def test_a_driver_who_errs_more_drives_the_ego_less_steadily(tmp_path, small_sce
         return float(np.mean(np.abs(a) >= 0.05)), float(a.std())
 
     (share0, std0), (share1, std1) = unsteady(tmp_path / "base"), unsteady(tmp_path / "err0")
-    # measured: 87.5 -> 91.3 % of the moving seconds, 0.65 -> 0.82 m/s²
-    assert share1 > share0 + 0.02 and std1 > 1.1 * std0, (share0, share1, std0, std1)
+    # measured: 87.5 -> 93.2 % of the moving seconds, 0.65 -> 1.10 m/s² (26 creeps ended)
+    assert share1 > share0 + 0.03 and std1 > 1.3 * std0, (share0, share1, std0, std1)
     bad = tmp_path / "bad.toml"
     bad.write_text('[driver]\n[ego]\ndriving_error_factor = -1\n')
     assert main(["generate", "--scenario", str(small_scenario), "--seed", "0", "--driver", str(bad),
@@ -172,8 +173,8 @@ class _Recorder:
 
 def test_an_ego_creeping_below_eidms_error_threshold_is_taken_past_it():
     """EIDM holds its errors below 3 m/s: an ego creeping there on a free road for 5 s is asked for
-    3.2 m/s once and let go once past 3 m/s; behind a leader within 30 m, before a red light within
-    30 m, or accelerating, nothing happens."""
+    3.2 m/s once and let go 2 s after it is past 3 m/s; behind a leader within 30 m, before a red
+    light within 30 m, or accelerating, nothing happens."""
     from evtorque.pipeline.sumo.worker import CRAWL_S, EIDM_ESTIMATE_MIN_MPS, _Crawl
 
     def run(steps, leader=None, tls=(), accel=0.0):
@@ -184,8 +185,10 @@ def test_an_ego_creeping_below_eidms_error_threshold_is_taken_past_it():
         return veh.calls, crawl.nudges
 
     creep = [1.89] * int(CRAWL_S / 0.1 + 5)
-    calls, nudges = run(creep + [2.5, 3.05])
-    assert nudges == 1 and calls == [("ego", EIDM_ESTIMATE_MIN_MPS + 0.2), ("ego", -1.0)]
+    calls, nudges = run(creep + [2.5, 3.05] + [3.2] * 18)
+    assert nudges == 1 and calls == [("ego", EIDM_ESTIMATE_MIN_MPS + 0.2)]  # past it for 1.9 s: still asked
+    calls, nudges = run(creep + [2.5, 3.05] + [3.2] * 19)
+    assert nudges == 1 and calls == [("ego", EIDM_ESTIMATE_MIN_MPS + 0.2), ("ego", -1.0)]  # 2 s: let go
     assert run(creep[:-10])[1] == 0  # 4.5 s: not yet
     assert run(creep, leader=("car1", 12.0))[1] == 0
     assert run(creep, leader=("car1", 80.0))[1] == 1
