@@ -56,6 +56,9 @@ def ego_type_id(ego_vtype: str, profile: dict) -> str:
     return f"{ego_vtype}@{surface_key(min(profile['friction']), profile)}"
 
 
+EIDM_SIGMAERROR_DEFAULT = 0.1  # SUMO's EIDM without a sigmaerror attribute (MSCFModel_EIDM)
+
+
 def ego_vtype_line(vtypes_path: Path, ego_vtype: str, new_id: str, error_factor: float, *,
                    driver_factor: float = 1.0) -> str:
     """The ego's vType of `vtypes_path` as `new_id`, its EIDM driving error ``sigmaerror`` (an
@@ -75,9 +78,6 @@ def ego_vtype_line(vtypes_path: Path, ego_vtype: str, new_id: str, error_factor:
     if "sigmaerror" in attrs:
         attrs["sigmaerror"] = f"{float(attrs['sigmaerror']) * error_factor:.4g}"
     return "    <vType " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>"
-
-
-EIDM_SIGMAERROR_DEFAULT = 0.1  # SUMO's EIDM without a sigmaerror attribute (MSCFModel_EIDM)
 
 
 def driver_additional_xml(vtypes_path: Path, ego_vtype: str, error_factor: float) -> tuple[str, str]:

@@ -32,6 +32,9 @@ TRACE_COLUMNS = {  # name: unit / meaning (trace.parquet)
 }
 
 
+NET_FILE, DRIVER_FILE = "net.net.xml", "driver.add.xml"  # a lap's own SUMO files (run_scenario_trace)
+
+
 def make_request(built: BuiltScenario, seed: int, *, duration_s: float | None = None,
                  ego_max_speed_mps: float | None = None, ego_accel_mps2: float | None = None,
                  record_replay: bool = False, events=()) -> RunRequest:
@@ -66,27 +69,30 @@ def run_scenario_trace(scenario: str | Path | BuiltScenario, seed: int, *, durat
     req = make_request(built, seed, duration_s=duration_s, events=events, record_replay=record_replay, **ego)
     if plan and plan.sporty_share is not None:
         req = dataclasses.replace(req, ego_style={**req.ego_style, "sporty_share": plan.sporty_share})
+    # a lap on a surface runs on its own network and additional file, a driver's own driving error
+    # on an additional file with the ego's type (written to a temporary folder for the run)
+    files, changes = {}, {}
     error_factor = built.scenario.ego_style.driving_error_factor
-    if surface is None and error_factor == 1.0:
-        result = run_trace(req, progress=progress, on_rows=on_rows)
-    elif surface is None:  # the driver's own driving error: the ego's type with it, from a file of its own
+    if surface is not None:
+        from evtorque.pipeline.sumo.surface import ADDITIONAL_FILE
+
+        files = {NET_FILE: surface.net_text, ADDITIONAL_FILE: surface.additional_text}
+        changes = {"surface": surface.worker, "ego_vtype": surface.worker["ego_vtype"]}
+    elif error_factor != 1.0:
         from evtorque.pipeline.sumo.surface import driver_additional_xml
 
         text, vtype = driver_additional_xml(Path(req.vtypes_path), req.ego_vtype, error_factor)
-        with tempfile.TemporaryDirectory(prefix="evtorque-driver-") as tmp:
-            extra = Path(tmp) / "driver.add.xml"
-            extra.write_text(text)
-            req = dataclasses.replace(req, additional_paths=(str(extra),), ego_vtype=vtype)
-            result = run_trace(req, progress=progress, on_rows=on_rows)
+        files, changes = {DRIVER_FILE: text}, {"ego_vtype": vtype}
+    if not files:
+        result = run_trace(req, progress=progress, on_rows=on_rows)
     else:
-        from evtorque.pipeline.sumo.surface import ADDITIONAL_FILE
-
-        with tempfile.TemporaryDirectory(prefix="evtorque-surface-") as tmp:
-            net, extra = Path(tmp) / "net.net.xml", Path(tmp) / ADDITIONAL_FILE
-            net.write_text(surface.net_text)
-            extra.write_text(surface.additional_text)
-            req = dataclasses.replace(req, net_path=str(net), additional_paths=(str(extra),), surface=surface.worker,
-                                      ego_vtype=surface.worker["ego_vtype"])
+        with tempfile.TemporaryDirectory(prefix="evtorque-lap-") as tmp:
+            for name, text in files.items():
+                (Path(tmp) / name).write_text(text)
+            if NET_FILE in files:
+                changes["net_path"] = str(Path(tmp) / NET_FILE)
+            changes["additional_paths"] = tuple(str(Path(tmp) / name) for name in files if name != NET_FILE)
+            req = dataclasses.replace(req, **changes)
             result = run_trace(req, progress=progress, on_rows=on_rows)
     info = req.route_info
     cols = result["columns"]

@@ -70,6 +70,7 @@ CRAWL_ACCEL_MPS2 = 0.02
 CRAWL_S = 5.0
 CRAWL_FREE_GAP_M = 30.0
 CRAWL_RELEASE_S = 2.0
+CRAWL_ASK_OVER_MPS = 0.2  # the speed asked for: just over the threshold
 BLOCKED_MPS = 2.0
 BLOCKED_S = 4.0
 TRIGGER_WINDOW_M = 1500.0
@@ -483,7 +484,7 @@ class _Crawl:
             creeping = not any(d < CRAWL_FREE_GAP_M and state in RED_STATES for _, _, d, state in next_tls("ego"))
         self.free_s = self.free_s + self.dt if creeping else 0.0
         if self.free_s >= CRAWL_S:
-            self.veh.setSpeed("ego", EIDM_ESTIMATE_MIN_MPS + 0.2)
+            self.veh.setSpeed("ego", EIDM_ESTIMATE_MIN_MPS + CRAWL_ASK_OVER_MPS)
             self.active, self.free_s = True, 0.0
             self.nudges += 1
 
