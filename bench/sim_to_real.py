@@ -36,6 +36,8 @@ clean test; the clean test is the held-back trips of other seasons, which this s
 MEASURED_DIR).
 
     .venv/bin/python bench/sim_to_real.py [--seeds 0,1,2,3] [--rounds 2] [--measured DIR] [--work DIR]
+    .venv/bin/python bench/sim_to_real.py --work DIR --resume --train-seed 1 [--only ROW ...]
+        (the same data, the models of another weight initialisation: what one training seed moves)
 """
 
 from __future__ import annotations
@@ -52,6 +54,8 @@ from commands import evtorque  # bench/commands.py
 
 ROOT = Path(__file__).resolve().parents[1]
 CYCLES = ("artemis-urban", "artemis-rural", "artemis-motorway130")
+ROWS = ("simulation", "simulation + dyno", "dyno of the fitted trips' pedal",
+        "simulation + dyno + dyno of the fitted trips' pedal", "logs", "logs + simulation", "logs + simulation + dyno")
 
 
 RESUME = False  # --resume: a step whose output folder holds its summary is not run again
@@ -114,7 +118,15 @@ def main() -> None:
     ap.add_argument("--driver", default="i3_drivers", help="the laps' and cycles' driver (default i3_drivers)")
     ap.add_argument("--train-option", action="append", default=[], metavar="OPTION",
                     help="an option for every evtorque train, e.g. --train-option=--nb=8,1,1,1 (repeatable)")
+    ap.add_argument("--train-seed", type=int, default=0,
+                    help="the trainings' weight initialisation seed (default 0; another seed trains into "
+                         "train_seed<N>/ and writes sim_to_real_seed<N>.json, so --resume keeps the data)")
+    ap.add_argument("--only", action="append", default=[], metavar="ROW",
+                    help="train only this row of the table, e.g. --only logs (repeatable; default: all)")
     args = ap.parse_args()
+    unknown = sorted(set(args.only) - set(ROWS))
+    if unknown:
+        sys.exit(f"bench/sim_to_real.py: --only {unknown[0]!r}: expected one of {', '.join(map(repr, ROWS))}")
     global RESUME
     RESUME = args.resume and args.work is not None
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -180,20 +192,26 @@ def main() -> None:
         "logs + simulation + dyno": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"] + dyno_fill,
                                      "val": cycles},
     }
+    assert tuple(trainings) == ROWS
+    suffix = f"_seed{args.train_seed}" if args.train_seed else ""
     table = {}
     for label, spec in trainings.items():
-        out = work / "train" / label.replace(" + ", "_").replace(" ", "_")
+        if args.only and label not in args.only:
+            continue
+        out = work / f"train{suffix}" / label.replace(" + ", "_").replace(" ", "_")
         val = ["--val", *spec["val"]] if spec["val"] else []
         options = [part for opt in args.train_option for part in opt.replace("=", " ").replace(",", " ").split()]
-        wall = run("train", "--data", *spec["data"], *val, *options, "--out", out, "--overwrite")
-        trips = per_dataset(evaluation(out, [p / "dataset.parquet" for p in held], work / "eval" / f"{out.name}_trips"))
-        arts = per_dataset(evaluation(out, cycles, work / "eval" / f"{out.name}_cycles"))
+        wall = run("train", "--data", *spec["data"], *val, *options, "--seed", args.train_seed, "--out", out,
+                   "--overwrite")
+        trips = per_dataset(evaluation(out, [p / "dataset.parquet" for p in held],
+                                       work / f"eval{suffix}" / f"{out.name}_trips"))
+        arts = per_dataset(evaluation(out, cycles, work / f"eval{suffix}" / f"{out.name}_cycles"))
         table[label] = {"train_rows": rows_of(spec["data"]), "train_s": wall, "held_out_trips": summary(trips),
                         "cycles": summary(arts), "per_trip": trips, "per_cycle": arts}
     print(f"car: bmw_i3_60ah calibrated on {len(fitted)} odd trips; driver {args.driver}; from {soc} % SOC "
           f"laps of rwd_loop and rde_loop seeds {seeds}, "
           f"{args.rounds} gap-filling rounds (for the laps' gaps, for the odd trips' gaps); held out: the "
-          f"{len(held)} even trips")
+          f"{len(held)} even trips; training seed {args.train_seed}")
     print("| trained on | rows | training | held-out trips: median fit (min) | r median (min) | diverged | "
           "left the envelope | Artemis cycles: median fit (min) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
@@ -206,8 +224,9 @@ def main() -> None:
     print("times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()))
     results = ROOT / "bench" / "results"
     results.mkdir(exist_ok=True)
-    (results / "sim_to_real.json").write_text(json.dumps(
-        {"seeds": seeds, "rounds": args.rounds, "initial_soc_pct": soc, "driver": args.driver,
+    (results / f"sim_to_real{suffix}.json").write_text(json.dumps(
+        {"seeds": seeds, "train_seed": args.train_seed, "rounds": args.rounds, "initial_soc_pct": soc,
+         "driver": args.driver,
          "fitted_trips": [p.name for p in fitted], "held_out_trips": [p.name for p in held], "times": times,
          "table": table}, indent=2) + "\n")
     if tmp:

@@ -158,6 +158,9 @@ class KMap(NamedTuple):
     pedal: np.ndarray  # knots, fraction 0..1, shape (n_p,)
     speed_mps: np.ndarray  # knots, shape (n_v,)
     torque_nm: np.ndarray  # shape (n_p, n_v)
+    # the part of the map's torque that takes the slow path (``vcu_map_slow_torque_nm``): shape
+    # (n_p, n_v), or (0, 0) for a map without one
+    slow_nm: np.ndarray
 
 
 class KDriver(NamedTuple):
@@ -391,13 +394,29 @@ def knot_index(knots, x):
 
 
 @njit(cache=_CACHE)
-def map_torque_nm(km, u, v):
-    """The measured pedal map: bilinear in pedal (fraction) and speed (m/s), held beyond its edges."""
+def map_table_nm(km, t, u, v):
+    """A table `t` on the measured pedal map's knots: bilinear in pedal (fraction) and speed (m/s),
+    held beyond its edges."""
     i, fi = knot_index(km.pedal, u)
     k, fk = knot_index(km.speed_mps, v)
-    t = km.torque_nm
     return ((1.0 - fi) * ((1.0 - fk) * t[i, k] + fk * t[i, k + 1])
             + fi * ((1.0 - fk) * t[i + 1, k] + fk * t[i + 1, k + 1]))
+
+
+@njit(cache=_CACHE)
+def map_torque_nm(km, u, v):
+    """The measured pedal map's torque at pedal `u` (fraction) and speed `v` (m/s)."""
+    return map_table_nm(km, km.torque_nm, u, v)
+
+
+@njit(cache=_CACHE, inline="always")
+def map_slow_nm(km, pedal_pct, omega, kv):
+    """The part of the map's torque that takes the slow path at pedal (%) and motor speed (rad/s);
+    0 for a map without it."""
+    if km.slow_nm.shape[0] == 0:
+        return 0.0
+    return map_table_nm(km, km.slow_nm, clip(pedal_pct * 0.01, 0.0, 1.0),
+                        max(omega, 0.0) * kv.wheel_radius_m / kv.gear_ratio)
 
 
 @njit(cache=_CACHE, inline="always")
@@ -744,6 +763,7 @@ class VcuState(NamedTuple):
     slow_nm: float  # the slow path's state: the drive part of the demand (>= 0)
     slow_regen_nm: float  # and the regenerative part (<= 0)
     omega_map_radps: float  # the motor speed the pedal map reads (lagged by speed_time_constant_s)
+    slow_map_nm: float  # the slow path of the map's slow part (KMap.slow_nm), Nm
 
 
 class TargetView(NamedTuple):
@@ -801,7 +821,8 @@ ST_SLOW = 18  # the VCU's slow path, Nm
 ST_OMEGA_MAP = 19  # the motor speed the VCU's pedal map reads, rad/s
 ST_SLOW_REGEN = 20  # the VCU's slow path, regenerative part, Nm
 ST_OFF = 21  # the driver's lift-off: DriverState.off_s
-ST_DELAY = 22  # the driver's perception delay line starts here, then the VCU's pedal delay line
+ST_SLOW_MAP = 22  # the slow path of the map's slow part, Nm
+ST_DELAY = 23  # the driver's perception delay line starts here, then the VCU's pedal delay line
 N_STATE_FIXED = ST_DELAY
 
 
@@ -830,7 +851,7 @@ def load_state(state):
                    state[ST_SLIP])
     drv = DriverState(int(state[ST_MODE]), state[ST_PEDAL], state[ST_BRAKE], state[ST_GAP], state[ST_OFF])
     vcu = VcuState(state[ST_T_RL], state[ST_AJ1], state[ST_AJ2], state[ST_SLOW], state[ST_SLOW_REGEN],
-                   state[ST_OMEGA_MAP])
+                   state[ST_OMEGA_MAP], state[ST_SLOW_MAP])
     return car, drv, vcu, (int(state[ST_RI]), int(state[ST_RI_FRONT]), int(state[ST_RI_REAR])), int(state[ST_J])
 
 
@@ -855,6 +876,7 @@ def store_state(state, car, drv, vcu, ris, j):
     state[ST_SLOW] = vcu.slow_nm
     state[ST_SLOW_REGEN] = vcu.slow_regen_nm
     state[ST_OMEGA_MAP] = vcu.omega_map_radps
+    state[ST_SLOW_MAP] = vcu.slow_map_nm
     state[ST_TORQUE] = car.torque_nm
     state[ST_GAP] = drv.gap_m
     state[ST_OFF] = drv.off_s
@@ -1063,6 +1085,13 @@ def vcu_step(kv, km, regen, step, drv, v, omega, vcu):
     else:
         omega_map = omega  # exactly: no lag
     request = pedal_request_nm(drv.pedal_pct, omega_map, kv, km, regen)
+    slow_map = vcu.slow_map_nm
+    if km.slow_nm.shape[0] > 0:
+        # the map's slow part reaches the request through the slow path (in steady state it adds
+        # nothing: the request is the map's)
+        slow_now = map_slow_nm(km, drv.pedal_pct, omega_map, kv)
+        slow_map = flush(slow_map + step.alpha_slow * (slow_now - slow_map))
+        request += slow_map - slow_now
     if request > 0.0:
         request = min(request, limiter_cap_nm(v, kv))
     t_rl = rate_limit(request, vcu.t_rl_nm, step.h, kv)
@@ -1079,7 +1108,7 @@ def vcu_step(kv, km, regen, step, drv, v, omega, vcu):
     if regen and brake_demand_n > 0.0:
         torque_cmd -= (kv.brake_regen_share * brake_demand_n * regen_fade(v, kv)
                        * kv.wheel_radius_m * kv.gear_efficiency / kv.gear_ratio)
-    return VcuState(t_rl, aj1, aj2, slow, slow_regen, omega_map), torque_cmd, brake_demand_n
+    return VcuState(t_rl, aj1, aj2, slow, slow_regen, omega_map, slow_map), torque_cmd, brake_demand_n
 
 
 # ---- stage: motor, brakes, traction control ----------------------------------------------------
@@ -1325,7 +1354,8 @@ def init_state(kv, km, kd, cfg, trace, route, table, state):
         state[i] = pedal
     store_state(state, CarState(v, 0.0, cfg.initial_soc, 0.0, omega, torque0, slip),
                 DriverState(mode, pedal, brake, 0.0, LIFT_ARMED),
-                VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega), ris, 0)
+                VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega,
+                         map_slow_nm(km, pedal, omega, kv)), ris, 0)
 
 
 @njit(cache=_CACHE)
@@ -1481,7 +1511,8 @@ def replay_vcu(kv, km, cfg, table, pedal_pct, brake_pct, speed_mps, omega_radps,
     torque0 = limit_torque_nm(torque0, omega_radps[0], p_dis, p_chg, kv)
     if np.isfinite(initial_torque_nm):
         torque0 = limit_torque_nm(initial_torque_nm, omega_radps[0], p_dis, p_chg, kv)
-    vcu = VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega_radps[0])
+    vcu = VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega_radps[0],
+                   map_slow_nm(km, pedal_pct[0], omega_radps[0], kv))
     torque = torque0
     n_steps = (n - 1) * n_sub + 1
     for j in range(n_steps):

@@ -119,6 +119,11 @@ class VehicleParams:
     vcu_map_pedal_pct: tuple[float, ...] = ()
     vcu_map_speed_mps: tuple[float, ...] = ()
     vcu_map_torque_nm: tuple[tuple[float, ...], ...] = ()
+    # the part of the map's torque that reaches the motor through the slow path
+    # (vcu_slow_time_constant_s), a table on the map's knots (optional; empty: none, the slow
+    # shares say it): in steady state the request is the map's; moving, how quickly it gets there
+    # changes over pedal and speed
+    vcu_map_slow_torque_nm: tuple[tuple[float, ...], ...] = ()
 
     # ---- derived values -------------------------------------------------------------------
     @property
@@ -225,8 +230,11 @@ _INT_FIELDS = set(INT_BOUNDS)
 _TUPLE_FIELDS = {"battery_ocv_soc_pct", "battery_ocv_cell_v"}
 _MAP_AXES = {"vcu_map_pedal_pct", "vcu_map_speed_mps"}
 _MAP_TABLE = "vcu_map_torque_nm"
+_MAP_SLOW = "vcu_map_slow_torque_nm"
+_MAP_TABLES = {_MAP_TABLE, _MAP_SLOW}
 _OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", "vcu_delay_s", "vcu_slow_share",
-             "vcu_slow_share_regen", "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES, _MAP_TABLE}
+             "vcu_slow_share_regen", "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES,
+             *_MAP_TABLES}
 
 
 def _check_value(source: str, field: str, value: Any) -> Any:
@@ -247,7 +255,7 @@ def _check_value(source: str, field: str, value: Any) -> Any:
         if not isinstance(value, list):
             raise _fail(source, field, value, "an array of finite numbers")
         return tuple(_numbers(source, field, value))
-    if field == _MAP_TABLE:
+    if field in _MAP_TABLES:
         if value == []:
             return ()
         if not isinstance(value, list) or not all(isinstance(row, list) for row in value):
@@ -282,6 +290,8 @@ def _check_map(source: str, p: VehicleParams) -> None:
     inverts the map)."""
     pedal, speed, table = p.vcu_map_pedal_pct, p.vcu_map_speed_mps, p.vcu_map_torque_nm
     if not (pedal or speed or table):
+        if p.vcu_map_slow_torque_nm:
+            raise _fail(source, _MAP_SLOW, "...", "no table without a measured map (vcu_map_torque_nm)")
         return
     if len(pedal) < 2 or pedal[0] != 0.0 or pedal[-1] != 100.0 or any(b <= a for a, b in zip(pedal, pedal[1:])):
         raise _fail(source, "vcu_map_pedal_pct", list(pedal), "strictly increasing pedal knots from 0 to 100 %")
@@ -302,6 +312,15 @@ def _check_map(source: str, p: VehicleParams) -> None:
             if i and value < table[i - 1][k] - 1e-9:
                 raise _fail(source, "vcu_map_torque_nm", value, f"torques non-decreasing in the pedal (row {i + 1} "
                             f"below row {i} at column {k + 1})")
+    part = p.vcu_map_slow_torque_nm
+    if part and (len(part) != len(pedal) or any(len(row) != len(speed) for row in part)):
+        raise _fail(source, _MAP_SLOW, f"{len(part)} rows", f"{len(pedal)} rows of {len(speed)} values, the shape of "
+                    "vcu_map_torque_nm")
+    for i, row in enumerate(part):
+        for k, value in enumerate(row):
+            if abs(value) > 2.0 * peak:
+                raise _fail(source, _MAP_SLOW, value, f"|torque| at most 2 x motor_torque_peak_nm = {2 * peak:g} "
+                            f"(row {i + 1}, column {k + 1}; a part of the map, either sign)")
 
 
 def _check_consistency(source: str, p: VehicleParams) -> None:
@@ -424,7 +443,7 @@ def vehicle_params_dict(params: VehicleParams) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for name in _FIELD_NAMES:
         value = getattr(params, name)
-        if name == _MAP_TABLE:
+        if name in _MAP_TABLES:
             out[name] = [list(row) for row in value]
         else:
             out[name] = list(value) if isinstance(value, tuple) else value
@@ -455,7 +474,7 @@ def vehicle_params_toml(params: VehicleParams, *, header: str = "", notes: dict[
             continue
         table_name = starts.get(name, table_name)
         value = data[name]
-        if name == _MAP_TABLE and value:
+        if name in _MAP_TABLES and value:
             value = [[round(v, 3) for v in row] for row in value]
         (doc.setdefault(table_name, {}) if table_name else doc)[name] = value
         where[name] = table_name

@@ -97,10 +97,15 @@ def kernel_vehicle(params: VehicleParams) -> KVehicle:
 @functools.lru_cache(maxsize=32)
 def kernel_map(params: VehicleParams) -> KMap:
     """The kernel's view of the measured pedal map of ``params`` (empty arrays: none)."""
+    shape = (len(params.vcu_map_pedal_pct), len(params.vcu_map_speed_mps))
+
+    def table(rows):
+        return np.asarray(rows, dtype=np.float64).reshape(shape if rows else (0, 0))
+
     return KMap(np.asarray(params.vcu_map_pedal_pct, dtype=np.float64) / 100.0,
                 np.asarray(params.vcu_map_speed_mps, dtype=np.float64),
-                np.asarray(params.vcu_map_torque_nm, dtype=np.float64).reshape(
-                    len(params.vcu_map_pedal_pct), len(params.vcu_map_speed_mps)))
+                np.asarray(params.vcu_map_torque_nm, dtype=np.float64).reshape(shape),
+                table(params.vcu_map_slow_torque_nm))
 
 
 def kernel_cell_table(vehicle: VehicleParams) -> _kernel.KCellTable:

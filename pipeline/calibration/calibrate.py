@@ -105,6 +105,11 @@ def _map_rows(segs, car: VehicleParams) -> list:
     return out
 
 
+def _table(rows) -> tuple:
+    """A table of the vehicle file (rounded to the mNm its file keeps); None: none."""
+    return () if rows is None else tuple(tuple(round(float(v), 3) for v in row) for row in rows)
+
+
 def _rate_limit(logs: list[MeasuredLog], base: float) -> float:
     rates = np.concatenate([np.abs(np.diff(s.torque_nm)) / s.sample_time_s for s in _segments(logs)])
     return float(max(base, RATE_MARGIN * np.percentile(rates, 99.9)))
@@ -140,11 +145,12 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                         motor_time_constant_s=base.motor_time_constant_s, top_speed_mps=top,
                         full_pedal_nm=lambda v: _full_pedal_nm(base, v), keep=keep)
     rate = _rate_limit(logs, max(base.vcu_tip_in_rate_nm_per_s, base.vcu_tip_out_rate_nm_per_s))
-    table = tuple(tuple(round(float(v), 3) for v in row) for row in vcu.torque_nm)
+    table = _table(vcu.torque_nm)
     changes = {**_road_load_fields(base, road),
                "vcu_map_pedal_pct": tuple(float(p) for p in vcu.pedal_knots_pct),
                "vcu_map_speed_mps": tuple(round(float(v), 4) for v in vcu.speed_knots_mps),
                "vcu_map_torque_nm": table,
+               "vcu_map_slow_torque_nm": _table(vcu.slow_torque_nm),
                "vcu_delay_s": vcu.filters.delay_s, "vcu_antijerk_time_constant_s": vcu.filters.antijerk_s,
                "vcu_slow_share": vcu.filters.slow_share, "vcu_slow_share_regen": vcu.filters.slow_share_regen,
                "vcu_slow_time_constant_s": vcu.filters.slow_s,
@@ -187,7 +193,8 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
         "vcu": {"filters": dataclasses.asdict(vcu.filters), "pedal_knots_pct": list(vcu.pedal_knots_pct),
                 "speed_knots_mps": [round(v, 4) for v in vcu.speed_knots_mps], "samples": vcu.samples,
                 "rms_residual_nm": vcu.rms_residual_nm, "search": vcu.search,
-                "knots_without_data": int(np.sum(vcu.weight < 1e-6)), "rate_limit_nm_per_s": rate},
+                "knots_without_data": int(np.sum(vcu.weight < 1e-6)), "rate_limit_nm_per_s": rate,
+                "slow_part": vcu.slow_part},
     }
     return car, fitted, road
 
@@ -212,6 +219,10 @@ def _notes(fitted: dict, logs: list[str]) -> dict[str, str]:
         if ceiling and ceiling["kept"]:
             notes["battery_cell_voltage_max_v"] = (f"{src}: the {CEILING_QUANTILE:g}th percentile of the voltage while "
                                                    "charging (regeneration is held to it)")
+    part = fitted["vcu"].get("slow_part")
+    if part:
+        notes["vcu_map_slow_torque_nm"] = (f"{src}: pedal, speed and torque of the logs (smoothing "
+                                           f"{part['smoothing']:g}, cross-validated)")
     for k in ("vcu_map_pedal_pct", "vcu_map_speed_mps", "vcu_map_torque_nm", "vcu_delay_s",
               "vcu_antijerk_time_constant_s", "vcu_slow_share", "vcu_slow_share_regen", "vcu_slow_time_constant_s",
               "vcu_speed_time_constant_s"):

@@ -26,6 +26,14 @@ def calibration_sections(folder: Path) -> list:
                          "summary of evtorque calibrate") from None
     rl = doc["road_load"]
     f = doc["vcu"]["filters"]
+    part = doc["vcu"].get("slow_part")
+    if part:  # the map's slow part (a table) instead of the slow shares
+        cv = part.get("cv_rms_nm") or {}
+        chosen = cv.get(f"{part['smoothing']:g}")
+        slow_path = (f"the map's slow part (a table on its knots, smoothing {part['smoothing']:g}"
+                     + (f", cross-validated rms {chosen:.2f} Nm" if chosen is not None else "") + ")")
+    else:
+        slow_path = f"slow share {f['slow_share']:g} (regenerating {f.get('slow_share_regen', f['slow_share']):g})"
     held = doc["replay"]["pooled"].get("held-out")
     fitted = doc["replay"]["pooled"].get("fitted")
     targets = doc.get("targets", {})
@@ -58,8 +66,7 @@ def calibration_sections(folder: Path) -> list:
                f"<p>Road load: mass {rl['mass_kg']:.0f} ± {rl['mass_se_kg']:.0f} kg, C_rr "
                f"{rl['rolling_resist_coef']:.4f} ± {rl['rolling_resist_se']:.4f}, C_d A {rl['cda_m2']:.3f} ± "
                f"{rl['cda_se_m2']:.3f} m² (jackknife over the fitted logs). VCU: pedal delay {f['delay_s']:g} s, "
-               f"anti-jerk {f['antijerk_s']:g} s, slow share {f['slow_share']:g} "
-               f"(regenerating {f.get('slow_share_regen', f['slow_share']):g}) over {f['slow_s']:g} s, "
+               f"anti-jerk {f['antijerk_s']:g} s, {slow_path} over {f['slow_s']:g} s, "
                f"speed signal lag {f.get('speed_s', 0.0):g} s. Vehicle file: "
                f"{file_link(folder, str(doc['vehicle_file']))}.</p>")
     replay = (f"{target}{pooled}<table><tr><th>log</th><th>role</th><th>torque fit</th><th>r</th><th>max |err|</th>"

@@ -112,7 +112,7 @@ def _replay_segments(car, seeds, speed_knot_s=20.0, top_mps=38.0):
 def test_the_pedal_map_and_its_filters_come_back(car):
     segs = _replay_segments(car, range(4))
     fit = fit_pedal_map(segs, torque_peak_nm=car.motor_torque_peak_nm, motor_time_constant_s=car.motor_time_constant_s,
-                        top_speed_mps=41.7)
+                        top_speed_mps=41.7, slow_part=False)
     assert fit.filters.delay_s == pytest.approx(0.1)
     assert fit.filters.antijerk_s == pytest.approx(0.05)
     assert fit.filters.slow_share == pytest.approx(0.3)
@@ -127,6 +127,51 @@ def test_the_pedal_map_and_its_filters_come_back(car):
     assert np.sqrt(np.mean(err ** 2)) < 0.03 * np.std(test.torque_nm)
 
 
+def _slow_part(share):
+    """A slow part on the test map's knots: a share of the drive torque that falls with the speed,
+    and of the lift-off regeneration half that."""
+    table = np.array(_table())
+    fall = 1.0 - 0.7 * np.minimum(np.array(SPEED) / 30.0, 1.0)
+    slow = share * fall * np.maximum(table, 0.0) + 0.5 * share * np.minimum(table, 0.0)
+    return tuple(tuple(round(float(v), 3) for v in r) for r in slow)
+
+
+def test_the_maps_slow_part_comes_back(car):
+    """A VCU whose slow share changes over pedal and speed (60 % of the drive torque at standstill,
+    18 % above 30 m/s, 30 % of the regeneration): the map fitted with its slow part replays it to
+    3 % of the torque's spread on a drive it never saw; the map alone with one slow share (the
+    filters given) leaves at least twice that. The smoothing is chosen among SLOW_PART_SMOOTHING
+    by the two folds."""
+    from evtorque.vehicle.calibration.pedal_map import SLOW_PART_SMOOTHING
+
+    real = dataclasses.replace(car, vcu_slow_share=0.0, vcu_speed_time_constant_s=0.5,
+                               vcu_map_slow_torque_nm=_slow_part(0.6))
+    segs = _replay_segments(real, range(4), speed_knot_s=8.0, top_mps=25.0)
+    given = VcuFilters(0.1, 0.05, 0.0, 0.7, car.motor_time_constant_s, 0.0, 0.5)
+    fit = fit_pedal_map(segs, torque_peak_nm=250.0, motor_time_constant_s=car.motor_time_constant_s,
+                        top_speed_mps=41.7, filters=given)
+    assert fit.slow_part["smoothing"] in SLOW_PART_SMOOTHING and len(fit.slow_part["folds"]) == 2
+    assert fit.filters.slow_share == 0.0 and fit.slow_torque_nm.shape == fit.torque_nm.shape
+    alone = fit_pedal_map(segs, torque_peak_nm=250.0, motor_time_constant_s=car.motor_time_constant_s,
+                          top_speed_mps=41.7, filters=dataclasses.replace(given, slow_share=0.3), slow_part=False)
+    assert alone.slow_torque_nm is None
+
+    def replayed(f):
+        return dataclasses.replace(
+            real, vcu_map_pedal_pct=f.pedal_knots_pct, vcu_map_speed_mps=f.speed_knots_mps,
+            vcu_map_torque_nm=tuple(tuple(r) for r in f.torque_nm), vcu_slow_share=f.filters.slow_share,
+            vcu_map_slow_torque_nm=() if f.slow_torque_nm is None else tuple(tuple(r) for r in f.slow_torque_nm))
+
+    test = _replay_segments(real, [9], speed_knot_s=8.0, top_mps=25.0)[0]
+    spread = np.std(test.torque_nm)
+    rms = {}
+    for name, f in (("slow part", fit), ("alone", alone)):
+        got = replay_vcu(test.t_s, test.pedal_pct, test.speed_mps, vehicle=replayed(f))["torque_nm"]
+        rms[name] = np.sqrt(np.mean((got - test.torque_nm) ** 2))
+    assert rms["slow part"] < 0.03 * spread
+    assert rms["alone"] > 2.0 * rms["slow part"]
+
+
 def test_a_lagged_speed_signal_comes_back(car):
     """A VCU whose map reads the speed through a 0.5 s lag: the search finds it, and the map
     fitted without the lag leaves twice the residual (the speed here changes by up to 3 m/s2 in
@@ -134,10 +179,10 @@ def test_a_lagged_speed_signal_comes_back(car):
     lagged = dataclasses.replace(car, vcu_speed_time_constant_s=0.5)
     segs = _replay_segments(lagged, range(3), speed_knot_s=6.0, top_mps=18.0)
     fit = fit_pedal_map(segs, torque_peak_nm=lagged.motor_torque_peak_nm,
-                        motor_time_constant_s=lagged.motor_time_constant_s, top_speed_mps=41.7)
+                        motor_time_constant_s=lagged.motor_time_constant_s, top_speed_mps=41.7, slow_part=False)
     assert fit.filters.speed_s == pytest.approx(0.5)
     plain = fit_pedal_map(segs, torque_peak_nm=250.0, motor_time_constant_s=lagged.motor_time_constant_s,
-                          top_speed_mps=41.7, filters=dataclasses.replace(fit.filters, speed_s=0.0))
+                          top_speed_mps=41.7, filters=dataclasses.replace(fit.filters, speed_s=0.0), slow_part=False)
     assert fit.rms_residual_nm < 0.5 * plain.rms_residual_nm
 
 
@@ -145,7 +190,7 @@ def test_given_filters_fit_only_the_map(car):
     segs = _replay_segments(car, [0, 1])
     given = VcuFilters(0.0, 0.05, 0.0, 1.0, car.motor_time_constant_s)
     fit = fit_pedal_map(segs, torque_peak_nm=250.0, motor_time_constant_s=car.motor_time_constant_s,
-                        top_speed_mps=41.7, filters=given)
+                        top_speed_mps=41.7, filters=given, slow_part=False)
     assert fit.filters == given and fit.search == []
     assert np.all(np.diff(fit.torque_nm, axis=0) >= -1e-9)  # non-decreasing in the pedal
 

@@ -158,6 +158,60 @@ def test_replay_gives_the_simulations_torque_for_its_own_pedal_and_speed(car):
     assert np.max(np.abs(rep["battery_power_w"] - sim["battery_power_w"])) < 0.01 * np.max(np.abs(sim["battery_power_w"]))
 
 
+SLOW_PART = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (100.0, 80.0, 40.0))  # 40 % of the full-pedal row
+
+
+def test_the_maps_slow_part_lags_through_the_slow_path(car):
+    """A slow part of 40 % of the full-pedal row (1 s): 20 -> 60 % pedal at 10 m/s asks 100 Nm of
+    which 0.5 x 80 = 40 Nm come through the slow path, 100 - 40 exp(-1) = 85.3 Nm after 1 s and
+    100 Nm in the end; a lift-off (no slow part at 0-20 %) gets its -60 Nm at once. Held at
+    constant pedal and speed the part adds nothing (the steady request is the map's)."""
+    slow = dataclasses.replace(car, vcu_slow_time_constant_s=1.0, vcu_map_slow_torque_nm=SLOW_PART)
+    t = np.arange(0.0, 12.0, 0.1)
+    speed = np.full(t.size, 10.0)
+    press = replay_vcu(t, np.where(t >= 1.0, 60.0, 20.0), speed, vehicle=slow)["torque_nm"]
+    assert press[20] == pytest.approx(100.0 - 40.0 * math.exp(-1.0), rel=0.01)
+    assert press[-1] == pytest.approx(100.0, abs=0.01)
+    lift = replay_vcu(t, np.where(t >= 1.0, 0.0, 20.0), speed, vehicle=slow)["torque_nm"]
+    assert lift[20] == pytest.approx(-60.0, abs=0.01)
+    held = replay_vcu(t, np.full(t.size, 60.0), speed, vehicle=slow)["torque_nm"]
+    assert np.allclose(held, 100.0, atol=1e-9)
+
+
+def test_a_simulation_runs_the_maps_slow_part_as_the_replay(car):
+    """The same stage functions in a drive and in its replay, with the map's slow part."""
+    real = dataclasses.replace(car, vcu_antijerk_time_constant_s=0.05, motor_time_constant_s=0.02, vcu_delay_s=0.1,
+                               vcu_slow_time_constant_s=0.7, vcu_speed_time_constant_s=0.5,
+                               vcu_map_slow_torque_nm=SLOW_PART)
+    t = np.arange(0.0, 40.0, 0.1)
+    pedal = np.clip(40.0 + 30.0 * np.sin(t / 3.0), 0.0, 100.0)
+    sim = simulate_pedal(t, pedal, vehicle=real, initial_speed_mps=5.0)
+    plain = simulate_pedal(t, pedal, vehicle=dataclasses.replace(real, vcu_map_slow_torque_nm=()),
+                           initial_speed_mps=5.0)
+    rep = replay_vcu(t, sim["pedal_pct"], sim["vx_mps"], vehicle=real, omega_radps=sim["omega_radps"])
+    assert np.max(np.abs(rep["torque_nm"] - sim["torque_nm"])) < 0.1
+    assert np.max(np.abs(plain["torque_nm"] - sim["torque_nm"])) > 2.0  # the parts do act
+
+
+@pytest.mark.parametrize("field, value, expected", [
+    ("vcu_map_slow_torque_nm", [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]], "3 rows of 3 values"),
+    ("vcu_map_slow_torque_nm", [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [600.0, 0.0, 0.0]], "at most 2 x"),
+    ("vcu_map_slow_torque_nm", [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, "x", 0.0]], "finite numbers"),
+])
+def test_a_bad_slow_part_is_refused_by_name(car, field, value, expected):
+    d = vehicle_params_dict(dataclasses.replace(car, vcu_map_slow_torque_nm=SLOW_PART))
+    d[field] = value
+    with pytest.raises(VehicleParamsError, match=rf"<dict>: field '{field}'.*{re.escape(expected)}"):
+        vehicle_params_from_dict(d)
+
+
+def test_a_slow_part_needs_a_map():
+    d = vehicle_params_dict(load_vehicle_params("leaf_2011"))
+    d["vcu_map_slow_torque_nm"] = [[1.0]]
+    with pytest.raises(VehicleParamsError, match="vcu_map_slow_torque_nm.*without a measured map"):
+        vehicle_params_from_dict(d)
+
+
 @pytest.mark.parametrize("field, value, expected", [
     ("vcu_map_torque_nm", [[-80.0, -60.0, -30.0], [0.0, 0.0, 0.0]], "3 rows"),
     ("vcu_map_torque_nm", [[-80.0, -60.0, -30.0], [0.0, -70.0, 0.0], [250.0, 200.0, 100.0]], "non-decreasing in the pedal"),

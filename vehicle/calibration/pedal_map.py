@@ -15,12 +15,20 @@ motor's envelope, what a BEV's VCU gives at full pedal, where the logs have no d
 non-decreasing in the pedal
 afterwards (pool-adjacent-violators along each speed column: the driver model inverts the map).
 The filters are chosen by coordinate search on a grid, each candidate scored by the residual of
-its least-squares map. The figures a calibration reports come from the kernel's own replay
+its least-squares map.
+
+Then the map's slow part (``vcu_map_slow_torque_nm``): one map with one slow share cannot say that
+the torque comes quicker at one pedal and speed than at another. So the map is fitted once more
+beside a table on its knots, still linear: the part of its torque that takes the slow path
+(replacing the slow shares), both with the same smoothing, chosen by a two-fold cross-validation
+over the logs (half the logs fit, the other half score, and back), and the pedal delay chosen again
+for it the same way. The figures a calibration reports come from the kernel's own replay
 (:func:`vehicle.simulate.replay_vcu`), not from this linearisation.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -54,6 +62,9 @@ SEARCH_ROWS = 120_000  # rows the filters are searched on at most (every k-th se
 REFINE = 2  # refits of the map with the slow path split where the map before said (after the search)
 SEARCH_MOVES = 6  # at most this many moves of the search (each after trying every value of every filter)
 SEARCH_STRIDE = 3  # rows used while searching the filters (every third; the map is then refitted on all)
+# the smoothing of the map with its slow part (relative, as SMOOTHING), chosen by two-fold
+# cross-validation over the logs among these: two tables on the same data may want less than one
+SLOW_PART_SMOOTHING = (1e-2, 3e-3, 1e-3, 3e-4)
 
 
 @dataclass(frozen=True)
@@ -81,6 +92,8 @@ class PedalMapFit:
     rms_residual_nm: float
     search: list[dict]
     weight: np.ndarray  # data weight of each knot (diagonal of the normal matrix), (n_pedal, n_speed)
+    slow_torque_nm: np.ndarray | None = None  # the map's slow part (n_pedal, n_speed); None: the slow shares
+    slow_part: dict | None = None  # how its smoothing and the delay were chosen (cross-validation)
 
 
 @njit(cache=_CACHE)
@@ -163,10 +176,11 @@ def _filtered_design(ip, fp, iv, fv, drive, n_v, a_aj, tau_aj, a_slow, tau_slow,
 
 
 @njit(cache=_CACHE)
-def _lag(x, g, out):
+def _lag(x, g, c, out):
+    """First-order lag, its input linear between samples (as the kernel's internal steps see it)."""
     out[0] = x[0]
     for i in range(1, x.shape[0]):
-        out[i] = out[i - 1] + (1.0 - g) * (x[i] - out[i - 1])
+        out[i] = g * out[i - 1] + x[i] - g * x[i - 1] - c * (x[i] - x[i - 1])
 
 
 def _lagged(x: np.ndarray, tau_s: float, dt: float) -> np.ndarray:
@@ -174,7 +188,8 @@ def _lagged(x: np.ndarray, tau_s: float, dt: float) -> np.ndarray:
     if tau_s <= 0.0:
         return x
     out = np.empty(len(x))
-    _lag(np.asarray(x, float), _gain(tau_s, dt), out)
+    g = _gain(tau_s, dt)
+    _lag(np.asarray(x, float), g, tau_s / dt * (1.0 - g), out)
     return out
 
 
@@ -251,8 +266,13 @@ def _normal_equations(segments, filters, pedal_knots, speed_knots, stride, drive
     return ata, atb, yy, n
 
 
-def _solve(ata, atb, penalty, prior_idx=None, prior_nm=None):
-    scale = SMOOTHING * float(np.trace(ata)) / ata.shape[0]
+def _solve(ata, atb, penalty, prior_idx=None, prior_nm=None, smoothing=SMOOTHING, scale_of=None):
+    """The penalised least-squares map; `scale_of`: the columns whose mean diagonal sets the
+    penalty's scale (default all)."""
+    if scale_of is None:
+        scale = smoothing * float(np.trace(ata)) / ata.shape[0]
+    else:
+        scale = smoothing * float(np.mean(np.diag(ata)[scale_of]))
     lhs = ata + scale * penalty + 1e-9 * np.eye(ata.shape[0])
     rhs = atb.copy()
     if prior_idx is not None:
@@ -283,9 +303,104 @@ def _monotone_in_pedal(table: np.ndarray, weight: np.ndarray) -> np.ndarray:
     return out
 
 
+def _slow_part_design(seg: LogSegment, filters: VcuFilters, pedal_knots, speed_knots, rows=None,
+                      dtype=np.float64) -> np.ndarray:
+    """Columns of the map (through the torque path without a slow share) and of its slow part (what
+    the slow path changes), side by side; only the samples `rows` (indexes; default all)."""
+    fast = dataclasses.replace(filters, slow_share=0.0, slow_share_regen=0.0)
+    pick = slice(None) if rows is None else rows
+    a = _segment_design(seg, fast, pedal_knots, speed_knots)[pick]
+    K = a.shape[1]
+    out = np.empty((a.shape[0], 2 * K), dtype)
+    out[:, :K] = a
+    out[:, K:] = _segment_design(seg, dataclasses.replace(fast, slow_share=1.0, slow_share_regen=1.0),
+                                 pedal_knots, speed_knots)[pick] - a
+    return out
+
+
+def _fit_slow_part(segments, filters, pk, vk, keep, penalty, prior_idx, prior_nm, stride=1):
+    """The map with its slow part (`_slow_part_design`), the smoothing chosen by two-fold
+    cross-validation over the logs (every other log, in name order; every `stride`-th row). Returns
+    (theta of the two tables, A'A of all rows, mse, rows, the choice as a dict)."""
+    K = len(pk) * len(vk)
+    logs = sorted({seg.log for seg in segments})
+    fold_of = {name: i % 2 for i, name in enumerate(logs)}
+    ata = np.zeros((2, 2 * K, 2 * K))
+    atb = np.zeros((2, 2 * K))
+    yy = np.zeros(2)
+    n = np.zeros(2, int)
+    for seg, k in zip(segments, keep):
+        rows = (np.arange(len(seg.t_s)) if k is None else np.flatnonzero(k))[::stride]
+        # the search ranks delays: single precision halves the cost of the products
+        a = _slow_part_design(seg, filters, pk, vk, rows, np.float32 if stride > 1 else np.float64)
+        y = seg.torque_nm[rows]
+        f = fold_of[seg.log]
+        ata[f] += (a.T @ a).astype(np.float64)
+        atb[f] += (a.T @ y.astype(a.dtype)).astype(np.float64)
+        yy[f] += float(y @ y)
+        n[f] += len(y)
+    pen = np.kron(np.eye(2), penalty)
+    scale_of = np.arange(K)  # the map's own columns set the penalty's scale
+
+    def solve(a, b, smoothing):
+        return _solve(a, b, pen, prior_idx, prior_nm, smoothing=smoothing, scale_of=scale_of)
+
+    cv = {}
+    if len(logs) >= 2:
+        for smoothing in SLOW_PART_SMOOTHING:
+            sse = 0.0
+            for f in (0, 1):
+                theta = solve(ata[f], atb[f], smoothing)
+                g = 1 - f
+                sse += yy[g] - 2.0 * float(theta @ atb[g]) + float(theta @ ata[g] @ theta)
+            cv[smoothing] = math.sqrt(max(sse, 0.0) / max(int(n.sum()), 1))
+        chosen = min(cv, key=cv.get)
+    else:  # one log: nothing to cross-validate on
+        chosen = SMOOTHING
+    a_all, b_all = ata.sum(axis=0), atb.sum(axis=0)
+    theta = solve(a_all, b_all, chosen)
+    sse = float(yy.sum()) - 2.0 * float(theta @ b_all) + float(theta @ a_all @ theta)
+    rows = int(n.sum())
+    choice = {"smoothing": chosen, "cv_rms_nm": {f"{k:g}": round(v, 4) for k, v in cv.items()},
+              "cv_rms_chosen_nm": cv.get(chosen),
+              "folds": [[name for name in logs if fold_of[name] == f] for f in (0, 1)] if cv else []}
+    return theta, a_all, sse / max(rows, 1), rows, choice
+
+
+# what the search of the filters for the map with its slow part moves, one after the other, each to
+# its neighbours on the first search's grid (the map alone chose the rest)
+SLOW_PART_SEARCH = {"delay_s": sorted(v for (v,) in SEARCH[("delay_s",)]),
+                    "speed_s": sorted(v for (v,) in SEARCH[("speed_s",)]), "slow_s": sorted(_SLOW_S)}
+
+
+def _refine_for_slow_part(segments, keep, filters, pk, vk, penalty, prior_idx, prior_nm):
+    """The filters moved, one coordinate after the other, to the neighbour whose map with its slow
+    part cross-validates best (every SEARCH_STRIDE-th row); returns them and what was tried."""
+    tried, seen = [], {}
+
+    def cv(f):
+        if f not in seen:
+            seen[f] = _fit_slow_part(segments, f, pk, vk, keep, penalty, prior_idx, prior_nm,
+                                     SEARCH_STRIDE)[4]["cv_rms_chosen_nm"]
+            tried.append({**dataclasses.asdict(f), "cv_rms_nm": None if seen[f] is None else round(seen[f], 4)})
+        return seen[f]
+
+    if cv(filters) is None:  # one log: nothing to cross-validate on
+        return filters, tried
+    for name, grid in SLOW_PART_SEARCH.items():
+        at = grid.index(getattr(filters, name)) if getattr(filters, name) in grid else None
+        if at is None:
+            continue
+        for value in grid[max(at - 1, 0):at + 2]:
+            trial = dataclasses.replace(filters, **{name: value})
+            if cv(trial) < cv(filters) - 1e-9:
+                filters = trial
+    return filters, tried
+
+
 def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_time_constant_s: float,
                   top_speed_mps: float, full_pedal_nm=None, filters: VcuFilters | None = None,
-                  keep=None) -> PedalMapFit:
+                  keep=None, slow_part: bool = True) -> PedalMapFit:
     """Fit the pedal map (and, unless given, the filters) to measured segments.
 
     Parameters
@@ -306,6 +421,9 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
     keep : list of bool arrays (or None), one per segment, optional
         The samples the map is fitted to (the others still drive the filters' states): e.g.
         without those where the battery, not the map, limits the torque.
+    slow_part : bool
+        Fit the map's slow part after the filters (the slow shares then 0, the pedal delay chosen
+        again); False: the map alone with the filters' slow shares.
 
     Returns
     -------
@@ -336,7 +454,8 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
         return sse / max(n, 1), theta, ata, n
 
     drives = None
-    if filters is None:
+    searched = filters is None
+    if searched:
         current = {name: v for names, grid in SEARCH.items() for name, v in zip(names, grid[0])}
         start = VcuFilters(**current, motor_s=motor_time_constant_s)
         # every k-th segment, about SEARCH_ROWS rows: the search's cost does not grow with the logs
@@ -364,6 +483,21 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
             if not moved:
                 break
         filters = VcuFilters(**current, motor_s=motor_time_constant_s)
+    if slow_part:
+        filters = dataclasses.replace(filters, slow_share=0.0, slow_share_regen=0.0)  # the slow part says it
+        tried = []
+        if searched:  # the filters once more for the map with its slow part, scored by its cross-validation
+            filters, tried = _refine_for_slow_part(sub, [keep_of[id(sg)] for sg in sub], filters, pk, vk, penalty,
+                                                   prior_idx, prior_nm)
+        theta, ata, mse, n, choice = _fit_slow_part(segments, filters, pk, vk, keep, penalty, prior_idx, prior_nm)
+        choice["search"] = tried
+        K = len(pk) * len(vk)
+        weight = np.diag(ata)[:K].reshape(len(pk), len(vk))
+        table = _monotone_in_pedal(np.clip(theta[:K].reshape(len(pk), len(vk)), -torque_peak_nm, torque_peak_nm),
+                                   weight)
+        slow = np.clip(theta[K:].reshape(len(pk), len(vk)), -2.0 * torque_peak_nm, 2.0 * torque_peak_nm)
+        return PedalMapFit(tuple(pk), tuple(vk), table, filters, n, math.sqrt(max(mse, 0.0)), search, weight,
+                           slow, choice)
     mse, theta, ata, n = score(filters, 1, drives)
     for _ in range(REFINE):  # the demand's sign from the map just fitted
         drives = _drives(segments, filters, pk, vk, theta, drives)
