@@ -58,11 +58,17 @@ def test_the_known_car_comes_back(calibrated):
     assert held["battery_power"]["pearson_r"] > 0.99
     car = load_vehicle_params(out / doc["vehicle_file"])  # a vehicle file generate and cycle take
     assert car.name == "bmw_i3_60ah_calibrated" and car.vcu_map_torque_nm
+    # the map's slow part instead of the slow shares, its smoothing chosen by the two folds of logs
+    part = doc["vcu"]["slow_part"]
+    assert car.vcu_map_slow_torque_nm and car.vcu_slow_share == 0.0 and car.vcu_slow_share_regen == 0.0
+    assert part["smoothing"] in (1e-2, 3e-3, 1e-3, 3e-4) and len(part["cv_rms_nm"]) == 4
+    assert sorted(sum(part["folds"], [])) == ["Trip1", "Trip2", "Trip3"] and part["search"]
     csv = pd.read_csv(out / "metrics.csv")
     assert set(csv["role"]) == {"fitted", "held-out"}
     assert {"pedal_map.png", "road_load.png", "replay_worst.png"} <= set(doc["figures"])
     page = (out / "report.html").read_text()
     assert "Calibration: bmw_i3_60ah_calibrated" in page and "<td>Trip4</td><td>held-out</td>" in page
+    assert f"the map's slow part (a table on its knots, smoothing {part['smoothing']:g}" in page
     assert ".staging" not in page
     check_page(out)  # contents, a link to every file, offline
     (out / "report.html").unlink()
