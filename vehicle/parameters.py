@@ -231,6 +231,9 @@ _TUPLE_FIELDS = {"battery_ocv_soc_pct", "battery_ocv_cell_v"}
 _MAP_AXES = {"vcu_map_pedal_pct", "vcu_map_speed_mps"}
 _MAP_TABLE = "vcu_map_torque_nm"
 _MAP_SLOW = "vcu_map_slow_torque_nm"
+# the slow part's bound, in motor peaks: the map lies within +-1 peak and so does the torque path
+# without the slow part (the map less its slow part), so the slow part lies within +-2 peaks
+SLOW_PART_MAX_PEAKS = 2.0
 _MAP_TABLES = {_MAP_TABLE, _MAP_SLOW}
 _OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", "vcu_delay_s", "vcu_slow_share",
              "vcu_slow_share_regen", "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES,
@@ -318,8 +321,9 @@ def _check_map(source: str, p: VehicleParams) -> None:
                     "vcu_map_torque_nm")
     for i, row in enumerate(part):
         for k, value in enumerate(row):
-            if abs(value) > 2.0 * peak:
-                raise _fail(source, _MAP_SLOW, value, f"|torque| at most 2 x motor_torque_peak_nm = {2 * peak:g} "
+            if abs(value) > SLOW_PART_MAX_PEAKS * peak:
+                raise _fail(source, _MAP_SLOW, value, f"|torque| at most {SLOW_PART_MAX_PEAKS:g} x motor_torque_peak_nm "
+                            f"= {SLOW_PART_MAX_PEAKS * peak:g} "
                             f"(row {i + 1}, column {k + 1}; a part of the map, either sign)")
 
 

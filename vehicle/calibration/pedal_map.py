@@ -21,8 +21,8 @@ Then the map's slow part (``vcu_map_slow_torque_nm``): one map with one slow sha
 the torque comes quicker at one pedal and speed than at another. So the map is fitted once more
 beside a table on its knots, still linear: the part of its torque that takes the slow path
 (replacing the slow shares), both with the same smoothing, chosen by a two-fold cross-validation
-over the logs (half the logs fit, the other half score, and back), and the pedal delay chosen again
-for it the same way. The figures a calibration reports come from the kernel's own replay
+over the logs (half the logs fit, the other half score, and back), and the pedal delay, the speed
+signal's lag and the slow path's time constant chosen again for it the same way. The figures a calibration reports come from the kernel's own replay
 (:func:`vehicle.simulate.replay_vcu`), not from this linearisation.
 """
 
@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from evtorque.vehicle.calibration.segments import LogSegment
+from evtorque.vehicle.parameters import SLOW_PART_MAX_PEAKS
 from evtorque.vehicle.numba_cache import cache_enabled
 
 _CACHE = cache_enabled(__file__)  # before numba reads its environment (vehicle.numba_cache)
@@ -93,7 +94,7 @@ class PedalMapFit:
     search: list[dict]
     weight: np.ndarray  # data weight of each knot (diagonal of the normal matrix), (n_pedal, n_speed)
     slow_torque_nm: np.ndarray | None = None  # the map's slow part (n_pedal, n_speed); None: the slow shares
-    slow_part: dict | None = None  # how its smoothing and the delay were chosen (cross-validation)
+    slow_part: dict | None = None  # how its smoothing and the filters were chosen (cross-validation)
 
 
 @njit(cache=_CACHE)
@@ -331,7 +332,7 @@ def _fit_slow_part(segments, filters, pk, vk, keep, penalty, prior_idx, prior_nm
     n = np.zeros(2, int)
     for seg, k in zip(segments, keep):
         rows = (np.arange(len(seg.t_s)) if k is None else np.flatnonzero(k))[::stride]
-        # the search ranks delays: single precision halves the cost of the products
+        # the search ranks filters: single precision halves the cost of the products
         a = _slow_part_design(seg, filters, pk, vk, rows, np.float32 if stride > 1 else np.float64)
         y = seg.torque_nm[rows]
         f = fold_of[seg.log]
@@ -388,9 +389,9 @@ def _refine_for_slow_part(segments, keep, filters, pk, vk, penalty, prior_idx, p
     if cv(filters) is None:  # one log: nothing to cross-validate on
         return filters, tried
     for name, grid in SLOW_PART_SEARCH.items():
-        at = grid.index(getattr(filters, name)) if getattr(filters, name) in grid else None
-        if at is None:
+        if getattr(filters, name) not in grid:  # given off the grid: kept
             continue
+        at = grid.index(getattr(filters, name))
         for value in grid[max(at - 1, 0):at + 2]:
             trial = dataclasses.replace(filters, **{name: value})
             if cv(trial) < cv(filters) - 1e-9:
@@ -422,8 +423,8 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
         The samples the map is fitted to (the others still drive the filters' states): e.g.
         without those where the battery, not the map, limits the torque.
     slow_part : bool
-        Fit the map's slow part after the filters (the slow shares then 0, the pedal delay chosen
-        again); False: the map alone with the filters' slow shares.
+        Fit the map's slow part after the filters (the slow shares then 0; searched filters are moved
+        once more for it); False: the map alone with the filters' slow shares.
 
     Returns
     -------
@@ -495,7 +496,8 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
         weight = np.diag(ata)[:K].reshape(len(pk), len(vk))
         table = _monotone_in_pedal(np.clip(theta[:K].reshape(len(pk), len(vk)), -torque_peak_nm, torque_peak_nm),
                                    weight)
-        slow = np.clip(theta[K:].reshape(len(pk), len(vk)), -2.0 * torque_peak_nm, 2.0 * torque_peak_nm)
+        bound = SLOW_PART_MAX_PEAKS * torque_peak_nm
+        slow = np.clip(theta[K:].reshape(len(pk), len(vk)), -bound, bound)
         return PedalMapFit(tuple(pk), tuple(vk), table, filters, n, math.sqrt(max(mse, 0.0)), search, weight,
                            slow, choice)
     mse, theta, ata, n = score(filters, 1, drives)
