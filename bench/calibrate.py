@@ -48,6 +48,10 @@ def main() -> None:
     rl = doc["road_load"]
     print(f"road load: mass {rl['mass_kg']:.0f} +- {rl['mass_se_kg']:.0f} kg, C_rr {rl['rolling_resist_coef']:.4f} "
           f"+- {rl['rolling_resist_se']:.4f}, C_d A {rl['cda_m2']:.3f} +- {rl['cda_se_m2']:.3f} m2")
+    f, sp = doc["vcu"]["filters"], doc["vcu"].get("slow_part") or {}
+    print(f"VCU filters: pedal delay {f['delay_s']} s, speed lag {f['speed_s']} s, slow parts "
+          f"{f.get('slow_parts_s') or 'one'} (smoothing {sp.get('smoothing')}); lift-off level "
+          f"{doc['vcu'].get('liftoff_level_nm')} Nm")
     print("| trip | role | kept (moving) | torque fit | r | max abs err | battery power fit | r |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     kept = {r["name"]: r["kept_moving_share_pct"] for r in summary["logs"]}

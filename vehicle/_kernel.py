@@ -27,6 +27,7 @@ from typing import NamedTuple
 import numpy as np
 
 from evtorque.vehicle.numba_cache import cache_enabled
+from evtorque.vehicle.parameters import MAX_SLOW_PARTS  # the VCU's state holds one slow path per part
 
 _CACHE = cache_enabled(__file__)  # before numba reads its environment (vehicle.numba_cache)
 
@@ -158,9 +159,10 @@ class KMap(NamedTuple):
     pedal: np.ndarray  # knots, fraction 0..1, shape (n_p,)
     speed_mps: np.ndarray  # knots, shape (n_v,)
     torque_nm: np.ndarray  # shape (n_p, n_v)
-    # the part of the map's torque that takes the slow path (``vcu_map_slow_torque_nm``): shape
-    # (n_p, n_v), or (0, 0) for a map without one
+    # the parts of the map's torque that take a slow path each (``vcu_map_slow_torque_nm``): shape
+    # (n_parts, n_p, n_v), or (0, 0, 0) for a map without one; at most MAX_SLOW_PARTS
     slow_nm: np.ndarray
+    slow_s: np.ndarray  # the time constant of each part's slow path, s, shape (n_parts,)
 
 
 class KDriver(NamedTuple):
@@ -410,13 +412,23 @@ def map_torque_nm(km, u, v):
 
 
 @njit(cache=_CACHE, inline="always")
-def map_slow_nm(km, pedal_pct, omega, kv):
-    """The part of the map's torque that takes the slow path at pedal (%) and motor speed (rad/s);
-    0 for a map without it."""
-    if km.slow_nm.shape[0] == 0:
+def map_slow_nm(km, part, pedal_pct, omega, kv):
+    """Slow part `part` of the map's torque at pedal (%) and motor speed (rad/s); 0 for a part the
+    map does not have."""
+    if part >= km.slow_nm.shape[0]:
         return 0.0
-    return map_table_nm(km, km.slow_nm, clip(pedal_pct * 0.01, 0.0, 1.0),
+    return map_table_nm(km, km.slow_nm[part], clip(pedal_pct * 0.01, 0.0, 1.0),
                         max(omega, 0.0) * kv.wheel_radius_m / kv.gear_ratio)
+
+
+@njit(cache=_CACHE, inline="always")
+def slow_part_step(km, part, now_nm, state_nm, h):
+    """One step of slow part `part`'s path towards its value now: (new state, what the path
+    still lacks, state - now); the state unchanged for a part the map does not have."""
+    if part >= km.slow_nm.shape[0]:
+        return state_nm, 0.0
+    new = flush(state_nm + (1.0 - math.exp(-h / km.slow_s[part])) * (now_nm - state_nm))
+    return new, new - now_nm
 
 
 @njit(cache=_CACHE, inline="always")
@@ -763,7 +775,10 @@ class VcuState(NamedTuple):
     slow_nm: float  # the slow path's state: the drive part of the demand (>= 0)
     slow_regen_nm: float  # and the regenerative part (<= 0)
     omega_map_radps: float  # the motor speed the pedal map reads (lagged by speed_time_constant_s)
-    slow_map_nm: float  # the slow path of the map's slow part (KMap.slow_nm), Nm
+    slow_map_nm: float  # the slow paths of the map's slow parts (KMap.slow_nm), Nm, one per part
+    slow_map2_nm: float
+    slow_map3_nm: float
+    slow_map4_nm: float
 
 
 class TargetView(NamedTuple):
@@ -821,8 +836,8 @@ ST_SLOW = 18  # the VCU's slow path, Nm
 ST_OMEGA_MAP = 19  # the motor speed the VCU's pedal map reads, rad/s
 ST_SLOW_REGEN = 20  # the VCU's slow path, regenerative part, Nm
 ST_OFF = 21  # the driver's lift-off: DriverState.off_s
-ST_SLOW_MAP = 22  # the slow path of the map's slow part, Nm
-ST_DELAY = 23  # the driver's perception delay line starts here, then the VCU's pedal delay line
+ST_SLOW_MAP = 22  # the slow paths of the map's slow parts, Nm (MAX_SLOW_PARTS entries)
+ST_DELAY = ST_SLOW_MAP + MAX_SLOW_PARTS  # the driver's perception delay line starts here, then the VCU's pedal delay line
 N_STATE_FIXED = ST_DELAY
 
 
@@ -851,7 +866,8 @@ def load_state(state):
                    state[ST_SLIP])
     drv = DriverState(int(state[ST_MODE]), state[ST_PEDAL], state[ST_BRAKE], state[ST_GAP], state[ST_OFF])
     vcu = VcuState(state[ST_T_RL], state[ST_AJ1], state[ST_AJ2], state[ST_SLOW], state[ST_SLOW_REGEN],
-                   state[ST_OMEGA_MAP], state[ST_SLOW_MAP])
+                   state[ST_OMEGA_MAP], state[ST_SLOW_MAP], state[ST_SLOW_MAP + 1], state[ST_SLOW_MAP + 2],
+                   state[ST_SLOW_MAP + 3])
     return car, drv, vcu, (int(state[ST_RI]), int(state[ST_RI_FRONT]), int(state[ST_RI_REAR])), int(state[ST_J])
 
 
@@ -877,6 +893,9 @@ def store_state(state, car, drv, vcu, ris, j):
     state[ST_SLOW_REGEN] = vcu.slow_regen_nm
     state[ST_OMEGA_MAP] = vcu.omega_map_radps
     state[ST_SLOW_MAP] = vcu.slow_map_nm
+    state[ST_SLOW_MAP + 1] = vcu.slow_map2_nm
+    state[ST_SLOW_MAP + 2] = vcu.slow_map3_nm
+    state[ST_SLOW_MAP + 3] = vcu.slow_map4_nm
     state[ST_TORQUE] = car.torque_nm
     state[ST_GAP] = drv.gap_m
     state[ST_OFF] = drv.off_s
@@ -1085,13 +1104,15 @@ def vcu_step(kv, km, regen, step, drv, v, omega, vcu):
     else:
         omega_map = omega  # exactly: no lag
     request = pedal_request_nm(drv.pedal_pct, omega_map, kv, km, regen)
-    slow_map = vcu.slow_map_nm
+    s1, s2, s3, s4 = vcu.slow_map_nm, vcu.slow_map2_nm, vcu.slow_map3_nm, vcu.slow_map4_nm
     if km.slow_nm.shape[0] > 0:
-        # the map's slow part reaches the request through the slow path (in steady state it adds
-        # nothing: the request is the map's)
-        slow_now = map_slow_nm(km, drv.pedal_pct, omega_map, kv)
-        slow_map = flush(slow_map + step.alpha_slow * (slow_now - slow_map))
-        request += slow_map - slow_now
+        # each slow part of the map reaches the request through its own slow path (in steady state
+        # they add nothing: the request is the map's)
+        s1, d1 = slow_part_step(km, 0, map_slow_nm(km, 0, drv.pedal_pct, omega_map, kv), s1, step.h)
+        s2, d2 = slow_part_step(km, 1, map_slow_nm(km, 1, drv.pedal_pct, omega_map, kv), s2, step.h)
+        s3, d3 = slow_part_step(km, 2, map_slow_nm(km, 2, drv.pedal_pct, omega_map, kv), s3, step.h)
+        s4, d4 = slow_part_step(km, 3, map_slow_nm(km, 3, drv.pedal_pct, omega_map, kv), s4, step.h)
+        request += d1 + d2 + d3 + d4
     if request > 0.0:
         request = min(request, limiter_cap_nm(v, kv))
     t_rl = rate_limit(request, vcu.t_rl_nm, step.h, kv)
@@ -1108,7 +1129,7 @@ def vcu_step(kv, km, regen, step, drv, v, omega, vcu):
     if regen and brake_demand_n > 0.0:
         torque_cmd -= (kv.brake_regen_share * brake_demand_n * regen_fade(v, kv)
                        * kv.wheel_radius_m * kv.gear_efficiency / kv.gear_ratio)
-    return VcuState(t_rl, aj1, aj2, slow, slow_regen, omega_map, slow_map), torque_cmd, brake_demand_n
+    return VcuState(t_rl, aj1, aj2, slow, slow_regen, omega_map, s1, s2, s3, s4), torque_cmd, brake_demand_n
 
 
 # ---- stage: motor, brakes, traction control ----------------------------------------------------
@@ -1355,7 +1376,8 @@ def init_state(kv, km, kd, cfg, trace, route, table, state):
     store_state(state, CarState(v, 0.0, cfg.initial_soc, 0.0, omega, torque0, slip),
                 DriverState(mode, pedal, brake, 0.0, LIFT_ARMED),
                 VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega,
-                         map_slow_nm(km, pedal, omega, kv)), ris, 0)
+                         map_slow_nm(km, 0, pedal, omega, kv), map_slow_nm(km, 1, pedal, omega, kv),
+                         map_slow_nm(km, 2, pedal, omega, kv), map_slow_nm(km, 3, pedal, omega, kv)), ris, 0)
 
 
 @njit(cache=_CACHE)
@@ -1511,8 +1533,10 @@ def replay_vcu(kv, km, cfg, table, pedal_pct, brake_pct, speed_mps, omega_radps,
     torque0 = limit_torque_nm(torque0, omega_radps[0], p_dis, p_chg, kv)
     if np.isfinite(initial_torque_nm):
         torque0 = limit_torque_nm(initial_torque_nm, omega_radps[0], p_dis, p_chg, kv)
-    vcu = VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), omega_radps[0],
-                   map_slow_nm(km, pedal_pct[0], omega_radps[0], kv))
+    p0, w0 = pedal_pct[0], omega_radps[0]
+    vcu = VcuState(torque0, torque0, torque0, max(torque0, 0.0), min(torque0, 0.0), w0,
+                   map_slow_nm(km, 0, p0, w0, kv), map_slow_nm(km, 1, p0, w0, kv), map_slow_nm(km, 2, p0, w0, kv),
+                   map_slow_nm(km, 3, p0, w0, kv))
     torque = torque0
     n_steps = (n - 1) * n_sub + 1
     for j in range(n_steps):

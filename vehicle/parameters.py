@@ -16,7 +16,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from evtorque.vehicle.bounds import INT_BOUNDS, SPEED_MAX_MPS, SPEED_REASON, check_bound, check_cross_fields, check_text
+from evtorque.vehicle.bounds import (INT_BOUNDS, SPEED_MAX_MPS, SPEED_REASON, Bound, check_bound, check_cross_fields,
+                                     check_text)
 from evtorque.vehicle.bounds import field_error as _fail
 from evtorque.vehicle.constants import RADPS_PER_RPM
 from evtorque.vehicle.errors import VehicleParamsError
@@ -122,8 +123,11 @@ class VehicleParams:
     # the part of the map's torque that reaches the motor through the slow path
     # (vcu_slow_time_constant_s), a table on the map's knots (optional; empty: none, the slow
     # shares say it): in steady state the request is the map's; moving, how quickly it gets there
-    # changes over pedal and speed
+    # changes over pedal and speed. With vcu_map_slow_time_constants_s, one such part per time
+    # constant, each through a slow path of its own: the tables one after the other (n_pedal rows
+    # each), at most MAX_SLOW_PARTS
     vcu_map_slow_torque_nm: tuple[tuple[float, ...], ...] = ()
+    vcu_map_slow_time_constants_s: tuple[float, ...] = ()
 
     # ---- derived values -------------------------------------------------------------------
     @property
@@ -229,6 +233,12 @@ _STR_FIELDS = {"name", "description", "driven_axle"}
 _INT_FIELDS = set(INT_BOUNDS)
 _TUPLE_FIELDS = {"battery_ocv_soc_pct", "battery_ocv_cell_v"}
 _MAP_AXES = {"vcu_map_pedal_pct", "vcu_map_speed_mps"}
+_SLOW_TAUS = "vcu_map_slow_time_constants_s"
+# the map's slow parts: the kernel's VCU state holds one slow path per part (vehicle._kernel takes
+# MAX_SLOW_PARTS from here); their time constants are checked by SLOW_TAU_BOUND, not vehicle.bounds
+# (that holds the scalar fields)
+MAX_SLOW_PARTS = 4
+SLOW_TAU_BOUND = Bound(0.01, 10.0, "slow torque paths of 0.01-10 s")
 _MAP_TABLE = "vcu_map_torque_nm"
 _MAP_SLOW = "vcu_map_slow_torque_nm"
 # the slow part's bound, in motor peaks: the map lies within +-1 peak and so does the torque path
@@ -236,7 +246,7 @@ _MAP_SLOW = "vcu_map_slow_torque_nm"
 SLOW_PART_MAX_PEAKS = 2.0
 _MAP_TABLES = {_MAP_TABLE, _MAP_SLOW}
 _OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", "vcu_delay_s", "vcu_slow_share",
-             "vcu_slow_share_regen", "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES,
+             "vcu_slow_share_regen", "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES, _SLOW_TAUS,
              *_MAP_TABLES}
 
 
@@ -252,7 +262,7 @@ def _check_value(source: str, field: str, value: Any) -> Any:
         if isinstance(value, bool) or not isinstance(value, int):
             raise _fail(source, field, value, INT_BOUNDS[field].expected("an integer"))
         return check_bound(source, field, value)
-    if field in _MAP_AXES:
+    if field in _MAP_AXES or field == _SLOW_TAUS:
         if value == []:
             return ()
         if not isinstance(value, list):
@@ -316,9 +326,21 @@ def _check_map(source: str, p: VehicleParams) -> None:
                 raise _fail(source, "vcu_map_torque_nm", value, f"torques non-decreasing in the pedal (row {i + 1} "
                             f"below row {i} at column {k + 1})")
     part = p.vcu_map_slow_torque_nm
-    if part and (len(part) != len(pedal) or any(len(row) != len(speed) for row in part)):
-        raise _fail(source, _MAP_SLOW, f"{len(part)} rows", f"{len(pedal)} rows of {len(speed)} values, the shape of "
-                    "vcu_map_torque_nm")
+    taus = p.vcu_map_slow_time_constants_s
+    if len(taus) > MAX_SLOW_PARTS:
+        raise _fail(source, _SLOW_TAUS, list(taus), f"at most {MAX_SLOW_PARTS} time constants (one per slow part)")
+    for tau in taus:
+        if not SLOW_TAU_BOUND.holds(tau):
+            raise _fail(source, _SLOW_TAUS, tau, f"time constants of {SLOW_TAU_BOUND.lo:g}-{SLOW_TAU_BOUND.hi:g} s "
+                        f"({SLOW_TAU_BOUND.reason})")
+    if taus and not part:
+        raise _fail(source, _SLOW_TAUS, list(taus), f"no time constants without their tables ({_MAP_SLOW})")
+    parts = max(len(taus), 1)
+    if part and (len(part) != parts * len(pedal) or any(len(row) != len(speed) for row in part)):
+        what = (f"{len(pedal)} rows of {len(speed)} values, the shape of vcu_map_torque_nm" if not taus else
+                f"{parts} x {len(pedal)} rows of {len(speed)} values: a table of the shape of vcu_map_torque_nm "
+                f"for each of the {parts} time constants of {_SLOW_TAUS}")
+        raise _fail(source, _MAP_SLOW, f"{len(part)} rows", what)
     for i, row in enumerate(part):
         for k, value in enumerate(row):
             if abs(value) > SLOW_PART_MAX_PEAKS * peak:

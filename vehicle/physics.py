@@ -99,13 +99,14 @@ def kernel_map(params: VehicleParams) -> KMap:
     """The kernel's view of the measured pedal map of ``params`` (empty arrays: none)."""
     shape = (len(params.vcu_map_pedal_pct), len(params.vcu_map_speed_mps))
 
-    def table(rows):
-        return np.asarray(rows, dtype=np.float64).reshape(shape if rows else (0, 0))
-
+    slow = params.vcu_map_slow_torque_nm
+    # one part at vcu_slow_time_constant_s, or one per entry of vcu_map_slow_time_constants_s
+    taus = (params.vcu_map_slow_time_constants_s or (params.vcu_slow_time_constant_s,)) if slow else ()
     return KMap(np.asarray(params.vcu_map_pedal_pct, dtype=np.float64) / 100.0,
                 np.asarray(params.vcu_map_speed_mps, dtype=np.float64),
                 np.asarray(params.vcu_map_torque_nm, dtype=np.float64).reshape(shape),
-                table(params.vcu_map_slow_torque_nm))
+                np.asarray(slow, dtype=np.float64).reshape((len(taus), *shape) if slow else (0, 0, 0)),
+                np.asarray(taus, dtype=np.float64))
 
 
 def kernel_cell_table(vehicle: VehicleParams) -> _kernel.KCellTable:

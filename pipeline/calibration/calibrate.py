@@ -37,7 +37,7 @@ from evtorque.vehicle import (VehicleParams, battery_state, load_vehicle_params,
                               vehicle_params_dict, vehicle_params_from_dict)
 from evtorque.vehicle.calibration.battery import CEILING_QUANTILE, fit_battery
 from evtorque.vehicle.calibration.losses import fit_losses
-from evtorque.vehicle.calibration.pedal_map import fit_pedal_map
+from evtorque.vehicle.calibration.pedal_map import fit_pedal_map, liftoff_level_nm
 from evtorque.vehicle.calibration.road_load import fit_road_load
 from evtorque.vehicle.constants import GRAVITY_MPS2
 from evtorque.vehicle.parameters import vehicle_params_toml
@@ -141,9 +141,10 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
     say("pedal map and filters")
     top = min(top_speed_mps(base), base.vcu_speed_limiter_mps)
     keep = _map_rows(segs, dataclasses.replace(base, **pack)) if battery is not None else None
+    liftoff = liftoff_level_nm(segs, keep)  # what the zero-pedal row is drawn to where the logs say little
     vcu = fit_pedal_map(segs, torque_peak_nm=base.motor_torque_peak_nm,
                         motor_time_constant_s=base.motor_time_constant_s, top_speed_mps=top,
-                        full_pedal_nm=lambda v: _full_pedal_nm(base, v), keep=keep)
+                        full_pedal_nm=lambda v: _full_pedal_nm(base, v), keep=keep, liftoff_nm=liftoff)
     rate = _rate_limit(logs, max(base.vcu_tip_in_rate_nm_per_s, base.vcu_tip_out_rate_nm_per_s))
     table = _table(vcu.torque_nm)
     changes = {**_road_load_fields(base, road),
@@ -151,6 +152,7 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                "vcu_map_speed_mps": tuple(round(float(v), 4) for v in vcu.speed_knots_mps),
                "vcu_map_torque_nm": table,
                "vcu_map_slow_torque_nm": _table(vcu.slow_torque_nm),
+               "vcu_map_slow_time_constants_s": tuple(vcu.filters.slow_parts_s),
                "vcu_delay_s": vcu.filters.delay_s, "vcu_antijerk_time_constant_s": vcu.filters.antijerk_s,
                "vcu_slow_share": vcu.filters.slow_share, "vcu_slow_share_regen": vcu.filters.slow_share_regen,
                "vcu_slow_time_constant_s": vcu.filters.slow_s,
@@ -194,7 +196,7 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                 "speed_knots_mps": [round(v, 4) for v in vcu.speed_knots_mps], "samples": vcu.samples,
                 "rms_residual_nm": vcu.rms_residual_nm, "search": vcu.search,
                 "knots_without_data": int(np.sum(vcu.weight < 1e-6)), "rate_limit_nm_per_s": rate,
-                "slow_part": vcu.slow_part},
+                "slow_part": vcu.slow_part, "liftoff_level_nm": liftoff},
     }
     return car, fitted, road
 
@@ -223,6 +225,9 @@ def _notes(fitted: dict, logs: list[str]) -> dict[str, str]:
     if part:
         notes["vcu_map_slow_torque_nm"] = (f"{src}: pedal, speed and torque of the logs (smoothing "
                                            f"{part['smoothing']:g}, cross-validated)")
+        if fitted["vcu"]["filters"]["slow_parts_s"]:
+            notes["vcu_map_slow_time_constants_s"] = (f"{src}: the basis of slow paths that cross-validates best "
+                                                      "(one table above per time constant, in order)")
     for k in ("vcu_map_pedal_pct", "vcu_map_speed_mps", "vcu_map_torque_nm", "vcu_delay_s",
               "vcu_antijerk_time_constant_s", "vcu_slow_share", "vcu_slow_share_regen", "vcu_slow_time_constant_s",
               "vcu_speed_time_constant_s"):

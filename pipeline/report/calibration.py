@@ -30,7 +30,11 @@ def calibration_sections(folder: Path) -> list:
     if part:  # the map's slow part (a table) instead of the slow shares
         cv = part.get("cv_rms_nm") or {}
         chosen = cv.get(f"{part['smoothing']:g}")
-        slow_path = (f"the map's slow part (a table on its knots, smoothing {part['smoothing']:g}"
+        taus = f.get("slow_parts_s") or [f["slow_s"]]
+        what = ("the map's slow part (a table on its knots" if len(taus) == 1 else
+                f"the map's {len(taus)} slow parts (a table on its knots for each of the slow paths of "
+                + ", ".join(f"{t:g}" for t in taus) + " s")
+        slow_path = (f"{what}, smoothing {part['smoothing']:g}"
                      + (f", cross-validated rms {chosen:.2f} Nm" if chosen is not None else "") + ")")
     else:
         slow_path = f"slow share {f['slow_share']:g} (regenerating {f.get('slow_share_regen', f['slow_share']):g})"

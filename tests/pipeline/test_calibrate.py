@@ -15,6 +15,7 @@ from tests.hostile.conftest import snapshot
 from tests.pipeline.report_checks import check_page
 from tests.pipeline.measured_logs import drive_log, synthetic_car, write_tum
 from evtorque.vehicle import load_vehicle_params
+from evtorque.vehicle.calibration.pedal_map import SLOW_PART_SMOOTHING
 from tests.stderr import error_lines
 
 
@@ -61,14 +62,20 @@ def test_the_known_car_comes_back(calibrated):
     # the map's slow part instead of the slow shares, its smoothing chosen by the two folds of logs
     part = doc["vcu"]["slow_part"]
     assert car.vcu_map_slow_torque_nm and car.vcu_slow_share == 0.0 and car.vcu_slow_share_regen == 0.0
-    assert part["smoothing"] in (1e-2, 3e-3, 1e-3, 3e-4) and len(part["cv_rms_nm"]) == 4
+    assert part["smoothing"] in SLOW_PART_SMOOTHING and len(part["cv_rms_nm"]) == len(SLOW_PART_SMOOTHING)
     assert sorted(sum(part["folds"], [])) == ["Trip1", "Trip2", "Trip3"] and part["search"]
     csv = pd.read_csv(out / "metrics.csv")
     assert set(csv["role"]) == {"fitted", "held-out"}
     assert {"pedal_map.png", "road_load.png", "replay_worst.png"} <= set(doc["figures"])
     page = (out / "report.html").read_text()
     assert "Calibration: bmw_i3_60ah_calibrated" in page and "<td>Trip4</td><td>held-out</td>" in page
-    assert f"the map's slow part (a table on its knots, smoothing {part['smoothing']:g}" in page
+    taus = doc["vcu"]["filters"]["slow_parts_s"]  # the basis the cross-validation chose (or one part)
+    assert tuple(taus) == car.vcu_map_slow_time_constants_s
+    assert len(car.vcu_map_slow_torque_nm) == max(len(taus), 1) * len(car.vcu_map_pedal_pct)
+    what = ("the map's slow part (a table on its knots" if not taus else
+            f"the map's {len(taus)} slow parts (a table on its knots for each of the slow paths of "
+            + ", ".join(f"{t:g}" for t in taus) + " s")
+    assert f"{what}, smoothing {part['smoothing']:g}" in page
     assert ".staging" not in page
     check_page(out)  # contents, a link to every file, offline
     (out / "report.html").unlink()

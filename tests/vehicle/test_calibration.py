@@ -12,7 +12,7 @@ import pytest
 from evtorque.vehicle import RouteProfile, load_vehicle_params, replay_vcu, simulate_drive
 from evtorque.vehicle.calibration import LogSegment
 from evtorque.vehicle.calibration.losses import fit_losses
-from evtorque.vehicle.calibration.pedal_map import VcuFilters, fit_pedal_map
+from evtorque.vehicle.calibration.pedal_map import VcuFilters, fit_pedal_map, liftoff_level_nm
 from evtorque.vehicle.calibration.road_load import fit_road_load
 from evtorque.vehicle.constants import GRAVITY_MPS2
 
@@ -127,6 +127,38 @@ def test_the_pedal_map_and_its_filters_come_back(car):
     assert np.sqrt(np.mean(err ** 2)) < 0.03 * np.std(test.torque_nm)
 
 
+def test_the_settled_lift_off_is_read_off_the_logs():
+    """Off the pedal from 10 to 40 s at 10 m/s: -20 Nm while it settles (1.5 s), then -80 Nm; a
+    log with too few such rows gives none."""
+    t = np.arange(0.0, 60.0, 0.1)
+    pedal = np.where((t > 10.0) & (t < 40.0), 0.0, 20.0)
+    torque = np.where(pedal == 0.0, -80.0, 5.0)
+    torque[(t > 10.0) & (t < 11.5)] = -20.0
+    seg = LogSegment("a", t, pedal, np.full(t.size, 10.0), torque)
+    assert liftoff_level_nm([seg]) == pytest.approx(-80.0)
+    short = LogSegment("b", t[:150], pedal[:150], np.full(150, 10.0), torque[:150])
+    assert liftoff_level_nm([short]) is None
+
+
+def test_the_zero_pedal_row_is_drawn_to_the_lift_off_where_the_logs_are_silent(car):
+    """The test car regenerates -80 Nm off the pedal above 5 m/s. With the rows off the pedal
+    above 20 m/s left out of the fit (as the battery's limits leave them), the zero-pedal row above
+    25 m/s is drawn towards the lift-off torque read off the logs (a soft pull, as the full-pedal
+    row's to the envelope); without it the row follows the rows above it."""
+    segs = _replay_segments(car, range(4))
+    keep = [~((sg.pedal_pct < 8.0) & (sg.speed_mps > 20.0)) for sg in segs]
+    level = liftoff_level_nm(segs, keep)
+    assert level == pytest.approx(-80.0, abs=2.0)
+    given = VcuFilters(0.1, 0.05, 0.3, 0.7, car.motor_time_constant_s, 0.0, 0.0)
+    kw = dict(torque_peak_nm=250.0, motor_time_constant_s=car.motor_time_constant_s, top_speed_mps=41.7,
+              filters=given, keep=keep, slow_part=False)
+    drawn, free = fit_pedal_map(segs, liftoff_nm=level, **kw), fit_pedal_map(segs, **kw)
+    fast = np.asarray(drawn.speed_knots_mps) > 25.0
+    err_drawn = np.abs(drawn.torque_nm[0, fast] + 80.0)
+    err_free = np.abs(free.torque_nm[0, fast] + 80.0)
+    assert err_drawn.max() < 15.0 and err_drawn.mean() < 0.5 * err_free.mean()  # 5-12 Nm against 9-30
+
+
 def _slow_part(share):
     """A slow part on the test map's knots: a share of the drive torque that falls with the speed,
     and of the lift-off regeneration half that."""
@@ -170,6 +202,44 @@ def test_the_maps_slow_part_comes_back(car):
         rms[name] = np.sqrt(np.mean((got - test.torque_nm) ** 2))
     assert rms["slow part"] < 0.03 * spread
     assert rms["alone"] > 2.0 * rms["slow part"]
+
+
+def test_slow_parts_of_their_own_speeds_come_back(car):
+    """A VCU whose torque comes quickly at low speed and slowly at high speed (two parts: 60 % of
+    the drive torque through 0.15 s at standstill, falling with the speed, and 60 % of what is left
+    of it and half the regeneration through 1 s): the map fitted beside a basis of slow parts
+    (SLOW_PARTS_BASES, 0.05, 0.15, 0.4 and 1 s) replays it to 3 % of the torque's spread on a drive
+    it never saw; one slow part (0.4 s) leaves at least 3 times that."""
+    from evtorque.vehicle.calibration.pedal_map import SLOW_PARTS_BASES
+
+    table = np.array(_table())
+    fall = 1.0 - np.minimum(np.array(SPEED) / 20.0, 1.0)
+    quick = 0.6 * fall * np.maximum(table, 0.0)
+    slow = 0.6 * (1.0 - fall) * np.maximum(table, 0.0) + 0.5 * np.minimum(table, 0.0)
+    parts = tuple(tuple(round(float(v), 3) for v in r) for r in np.vstack([quick, slow]))
+    real = dataclasses.replace(car, vcu_slow_share=0.0, vcu_speed_time_constant_s=0.5, vcu_map_slow_torque_nm=parts,
+                               vcu_map_slow_time_constants_s=(0.15, 1.0))
+    segs = _replay_segments(real, range(4), speed_knot_s=8.0, top_mps=25.0)
+    basis = next(b for b in SLOW_PARTS_BASES if len(b) == 4)
+    one = VcuFilters(0.1, 0.05, 0.0, 0.4, car.motor_time_constant_s, 0.0, 0.5)
+    fits = {name: fit_pedal_map(segs, torque_peak_nm=250.0, motor_time_constant_s=car.motor_time_constant_s,
+                                top_speed_mps=41.7, filters=f)
+            for name, f in (("basis", dataclasses.replace(one, slow_parts_s=basis)), ("one", one))}
+    got = fits["basis"]
+    assert got.slow_torque_nm.shape == (4 * len(got.pedal_knots_pct), len(got.speed_knots_mps))
+    test = _replay_segments(real, [9], speed_knot_s=8.0, top_mps=25.0)[0]
+    spread = np.std(test.torque_nm)
+    rms = {}
+    for name, f in fits.items():
+        model = dataclasses.replace(
+            real, vcu_map_pedal_pct=f.pedal_knots_pct, vcu_map_speed_mps=f.speed_knots_mps,
+            vcu_map_torque_nm=tuple(tuple(r) for r in f.torque_nm), vcu_slow_time_constant_s=f.filters.slow_s,
+            vcu_map_slow_torque_nm=tuple(tuple(r) for r in f.slow_torque_nm),
+            vcu_map_slow_time_constants_s=f.filters.slow_parts_s)
+        got = replay_vcu(test.t_s, test.pedal_pct, test.speed_mps, vehicle=model)["torque_nm"]
+        rms[name] = np.sqrt(np.mean((got - test.torque_nm) ** 2))
+    assert rms["basis"] < 0.03 * spread
+    assert rms["one"] > 3.0 * rms["basis"]
 
 
 def test_a_lagged_speed_signal_comes_back(car):

@@ -193,6 +193,67 @@ def test_a_simulation_runs_the_maps_slow_part_as_the_replay(car):
     assert np.max(np.abs(plain["torque_nm"] - sim["torque_nm"])) > 2.0  # the parts do act
 
 
+# two parts of the full-pedal row, 30 % through 0.5 s and 20 % through 2 s
+TWO_PARTS = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (75.0, 60.0, 30.0),
+             (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (50.0, 40.0, 20.0))
+
+
+def test_each_slow_part_lags_through_a_path_of_its_own(car):
+    """Two parts (30 % of the full-pedal row through 0.5 s, 20 % through 2 s): 20 -> 60 % pedal at
+    10 m/s asks 100 Nm, of which 0.5 x 60 = 30 Nm and 0.5 x 40 = 20 Nm come late. The pedal is
+    linear between samples, so the step's middle is at 0.95 s: at 2 s, 1.05 s later,
+    100 - 30 exp(-2.1) - 20 exp(-0.525) = 84.50 Nm; 100 Nm in the end; held, exactly the map. The
+    first part alone, through vcu_slow_time_constant_s, is the one-part file of the same car."""
+    two = dataclasses.replace(car, vcu_map_slow_torque_nm=TWO_PARTS, vcu_map_slow_time_constants_s=(0.5, 2.0))
+    t = np.arange(0.0, 30.0, 0.1)
+    speed = np.full(t.size, 10.0)
+    press = replay_vcu(t, np.where(t >= 1.0, 60.0, 20.0), speed, vehicle=two)["torque_nm"]
+    assert press[20] == pytest.approx(100.0 - 30.0 * math.exp(-2.1) - 20.0 * math.exp(-0.525), rel=0.002)
+    assert press[-1] == pytest.approx(100.0, abs=0.01)
+    held = replay_vcu(t, np.full(t.size, 60.0), speed, vehicle=two)["torque_nm"]
+    assert np.allclose(held, 100.0, atol=1e-9)
+    one = dataclasses.replace(car, vcu_map_slow_torque_nm=TWO_PARTS[:3], vcu_map_slow_time_constants_s=(0.5,))
+    same = dataclasses.replace(car, vcu_map_slow_torque_nm=TWO_PARTS[:3], vcu_slow_time_constant_s=0.5)
+    pedal = np.clip(40.0 + 30.0 * np.sin(t / 2.0), 0.0, 100.0)
+    assert np.array_equal(replay_vcu(t, pedal, speed, vehicle=one)["torque_nm"],
+                          replay_vcu(t, pedal, speed, vehicle=same)["torque_nm"])
+
+
+def test_a_simulation_runs_several_slow_parts_as_the_replay(car):
+    real = dataclasses.replace(car, vcu_antijerk_time_constant_s=0.05, motor_time_constant_s=0.02, vcu_delay_s=0.1,
+                               vcu_speed_time_constant_s=0.5, vcu_map_slow_torque_nm=TWO_PARTS,
+                               vcu_map_slow_time_constants_s=(0.5, 2.0))
+    t = np.arange(0.0, 40.0, 0.1)
+    pedal = np.clip(40.0 + 30.0 * np.sin(t / 3.0), 0.0, 100.0)
+    sim = simulate_pedal(t, pedal, vehicle=real, initial_speed_mps=5.0)
+    rep = replay_vcu(t, sim["pedal_pct"], sim["vx_mps"], vehicle=real, omega_radps=sim["omega_radps"])
+    assert np.max(np.abs(rep["torque_nm"] - sim["torque_nm"])) < 0.1
+
+
+@pytest.mark.parametrize("taus, table, expected", [
+    ([0.5, 2.0], SLOW_PART, "2 x 3 rows of 3 values"),
+    ([0.5, 2.0, 1.0, 3.0, 4.0], SLOW_PART * 5, "at most 4 time constants"),
+    ([0.5, 0.001], TWO_PARTS, "time constants of 0.01-10 s"),
+    ([0.5], (), "no time constants without their tables"),
+])
+def test_bad_slow_parts_are_refused_by_name(car, taus, table, expected):
+    d = vehicle_params_dict(car)
+    d["vcu_map_slow_time_constants_s"] = taus
+    d["vcu_map_slow_torque_nm"] = [list(row) for row in table]
+    with pytest.raises(VehicleParamsError, match=r"<dict>: field 'vcu_map_slow_(time_constants_s|torque_nm)'.*"
+                       + re.escape(expected)):
+        vehicle_params_from_dict(d)
+
+
+def test_several_slow_parts_survive_a_vehicle_file(car, tmp_path):
+    from evtorque.vehicle.parameters import vehicle_params_toml
+
+    two = dataclasses.replace(car, vcu_map_slow_torque_nm=TWO_PARTS, vcu_map_slow_time_constants_s=(0.5, 2.0))
+    path = tmp_path / "two.toml"
+    path.write_text(vehicle_params_toml(two))
+    assert load_vehicle_params(str(path)) == two
+
+
 @pytest.mark.parametrize("field, value, expected", [
     ("vcu_map_slow_torque_nm", [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]], "3 rows of 3 values"),
     ("vcu_map_slow_torque_nm", [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [600.0, 0.0, 0.0]], "at most 2 x"),

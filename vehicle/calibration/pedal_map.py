@@ -22,8 +22,12 @@ the torque comes quicker at one pedal and speed than at another. So the map is f
 beside a table on its knots, still linear: the part of its torque that takes the slow path
 (replacing the slow shares), both with the same smoothing, chosen by a two-fold cross-validation
 over the logs (half the logs fit, the other half score, and back), and the pedal delay, the speed
-signal's lag and the slow path's time constant chosen again for it the same way. The figures a calibration reports come from the kernel's own replay
-(:func:`vehicle.simulate.replay_vcu`), not from this linearisation.
+signal's lag and the slow path's time constant chosen again for it the same way. One part through
+one slow path still says how much of the torque comes slowly, not how quickly: the cross-validation
+also chooses between that and several parts, one per lag of a fixed basis of time constants
+(``SLOW_PARTS_BASES``, ``vcu_map_slow_time_constants_s``), each with its table. The figures a
+calibration reports come from the kernel's own replay (:func:`vehicle.simulate.replay_vcu`), not
+from this linearisation.
 """
 
 from __future__ import annotations
@@ -46,7 +50,13 @@ PEDAL_KNOTS_PCT = (0.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0
                    80.0, 90.0, 100.0)
 SPEED_KNOTS_KMH = (0.0, 1.0, 3.0, 6.0, 10.0, 15.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 100.0, 120.0, 150.0)
 SMOOTHING = 1e-2  # the difference penalty relative to the data's weight per knot (mean diagonal)
-FULL_PEDAL_PRIOR = 10.0  # the pull of the full-pedal row towards the envelope, in units of SMOOTHING
+# the pull of the full-pedal row towards the envelope, and of the zero-pedal row towards the
+# lift-off torque, in units of SMOOTHING
+FULL_PEDAL_PRIOR = 10.0
+# the zero-pedal row is drawn towards the car's settled lift-off torque from this speed up (the
+# one-pedal regeneration's request is level above its fade; at speed the battery's limits cut it,
+# and the rows they hold are not fitted, so the logs say little there)
+LIFTOFF_PRIOR_KMH = 10.0
 # the grid the filters are searched on (s; share), one coordinate after the other; the slow
 # path's share and time constant trade off against each other, so they are one coordinate (every
 # pair). The starting point is the first of each.
@@ -65,7 +75,13 @@ SEARCH_MOVES = 6  # at most this many moves of the search (each after trying eve
 SEARCH_STRIDE = 3  # rows used while searching the filters (every third; the map is then refitted on all)
 # the smoothing of the map with its slow part (relative, as SMOOTHING), chosen by two-fold
 # cross-validation over the logs among these: two tables on the same data may want less than one
-SLOW_PART_SMOOTHING = (1e-2, 3e-3, 1e-3, 3e-4)
+SLOW_PART_SMOOTHING = (1e-2, 3e-3, 1e-3, 3e-4, 1e-4)
+# the time constants of the map's slow parts (s) the cross-validation chooses among: () one part
+# through the slow path (slow_s); or one part per lag of a geometric basis from about the anti-jerk
+# filter's time to the slowest slow path the search tries, which lets how quickly the torque comes
+# change over pedal and speed, not only how much of it comes slowly (a sum of first-order lags with
+# fixed time constants and fitted gains: still linear in the tables)
+SLOW_PARTS_BASES = ((), (0.1, 0.25, 0.6), (0.05, 0.15, 0.4, 1.0))
 
 
 @dataclass(frozen=True)
@@ -79,6 +95,12 @@ class VcuFilters:
     motor_s: float
     slow_share_regen: float = 0.0  # of the regenerative demand
     speed_s: float = 0.0  # the lag of the speed signal the map reads
+    slow_parts_s: tuple[float, ...] = ()  # the map's slow parts' time constants; (): one, at slow_s
+
+    @property
+    def slow_taus_s(self) -> tuple[float, ...]:
+        """The time constant of each of the map's slow parts."""
+        return self.slow_parts_s or (self.slow_s,)
 
 
 @dataclass(frozen=True)
@@ -93,7 +115,9 @@ class PedalMapFit:
     rms_residual_nm: float
     search: list[dict]
     weight: np.ndarray  # data weight of each knot (diagonal of the normal matrix), (n_pedal, n_speed)
-    slow_torque_nm: np.ndarray | None = None  # the map's slow part (n_pedal, n_speed); None: the slow shares
+    # the map's slow parts (one table of (n_pedal, n_speed) after the other, a part per entry of
+    # filters.slow_taus_s); None: the slow shares
+    slow_torque_nm: np.ndarray | None = None
     slow_part: dict | None = None  # how its smoothing and the filters were chosen (cross-validation)
 
 
@@ -306,28 +330,32 @@ def _monotone_in_pedal(table: np.ndarray, weight: np.ndarray) -> np.ndarray:
 
 def _slow_part_design(seg: LogSegment, filters: VcuFilters, pedal_knots, speed_knots, rows=None,
                       dtype=np.float64) -> np.ndarray:
-    """Columns of the map (through the torque path without a slow share) and of its slow part (what
-    the slow path changes), side by side; only the samples `rows` (indexes; default all)."""
+    """Columns of the map (through the torque path without a slow share) and of each of its slow
+    parts (what that part's slow path changes), side by side; only the samples `rows` (indexes;
+    default all)."""
     fast = dataclasses.replace(filters, slow_share=0.0, slow_share_regen=0.0)
     pick = slice(None) if rows is None else rows
     a = _segment_design(seg, fast, pedal_knots, speed_knots)[pick]
     K = a.shape[1]
-    out = np.empty((a.shape[0], 2 * K), dtype)
+    taus = filters.slow_taus_s
+    out = np.empty((a.shape[0], (1 + len(taus)) * K), dtype)
     out[:, :K] = a
-    out[:, K:] = _segment_design(seg, dataclasses.replace(fast, slow_share=1.0, slow_share_regen=1.0),
-                                 pedal_knots, speed_knots)[pick] - a
+    for j, tau in enumerate(taus):
+        slow = dataclasses.replace(fast, slow_share=1.0, slow_share_regen=1.0, slow_s=tau)
+        out[:, (1 + j) * K:(2 + j) * K] = _segment_design(seg, slow, pedal_knots, speed_knots)[pick] - a
     return out
 
 
 def _fit_slow_part(segments, filters, pk, vk, keep, penalty, prior_idx, prior_nm, stride=1):
     """The map with its slow part (`_slow_part_design`), the smoothing chosen by two-fold
     cross-validation over the logs (every other log, in name order; every `stride`-th row). Returns
-    (theta of the two tables, A'A of all rows, mse, rows, the choice as a dict)."""
+    (theta of the tables, A'A of all rows, mse, rows, the choice as a dict)."""
     K = len(pk) * len(vk)
+    width = (1 + len(filters.slow_taus_s)) * K
     logs = sorted({seg.log for seg in segments})
     fold_of = {name: i % 2 for i, name in enumerate(logs)}
-    ata = np.zeros((2, 2 * K, 2 * K))
-    atb = np.zeros((2, 2 * K))
+    ata = np.zeros((2, width, width))
+    atb = np.zeros((2, width))
     yy = np.zeros(2)
     n = np.zeros(2, int)
     for seg, k in zip(segments, keep):
@@ -340,7 +368,7 @@ def _fit_slow_part(segments, filters, pk, vk, keep, penalty, prior_idx, prior_nm
         atb[f] += (a.T @ y.astype(a.dtype)).astype(np.float64)
         yy[f] += float(y @ y)
         n[f] += len(y)
-    pen = np.kron(np.eye(2), penalty)
+    pen = np.kron(np.eye(width // K), penalty)
     scale_of = np.arange(K)  # the map's own columns set the penalty's scale
 
     def solve(a, b, smoothing):
@@ -374,6 +402,16 @@ SLOW_PART_SEARCH = {"delay_s": sorted(v for (v,) in SEARCH[("delay_s",)]),
                     "speed_s": sorted(v for (v,) in SEARCH[("speed_s",)]), "slow_s": sorted(_SLOW_S)}
 
 
+def _best_basis(filters, cv):
+    """The basis of the slow parts (SLOW_PARTS_BASES) whose fit cross-validates best, from `filters`."""
+    best = filters
+    for basis in SLOW_PARTS_BASES:
+        trial = dataclasses.replace(filters, slow_parts_s=basis)
+        if cv(trial) < cv(best) - 1e-9:
+            best = trial
+    return best
+
+
 def _refine_for_slow_part(segments, keep, filters, pk, vk, penalty, prior_idx, prior_nm):
     """The filters moved, one coordinate after the other, to the neighbour whose map with its slow
     part cross-validates best (every SEARCH_STRIDE-th row); returns them and what was tried."""
@@ -388,8 +426,14 @@ def _refine_for_slow_part(segments, keep, filters, pk, vk, penalty, prior_idx, p
 
     if cv(filters) is None:  # one log: nothing to cross-validate on
         return filters, tried
+    # one pass: the basis, then each filter to its best neighbour. Further passes cross-validate
+    # better still by trading the speed signal's lag and the pedal delay for slow parts that lag the
+    # map's speed dependence against each other: the car's acceleration fed back (README)
+    filters = _best_basis(filters, cv)
     for name, grid in SLOW_PART_SEARCH.items():
         if getattr(filters, name) not in grid:  # given off the grid: kept
+            continue
+        if name == "slow_s" and filters.slow_parts_s:  # the basis has its own time constants
             continue
         at = grid.index(getattr(filters, name))
         for value in grid[max(at - 1, 0):at + 2]:
@@ -399,9 +443,34 @@ def _refine_for_slow_part(segments, keep, filters, pk, vk, penalty, prior_idx, p
     return filters, tried
 
 
+LIFTOFF_SETTLED_S = 1.5  # the foot off this long before a row counts as settled lift-off
+LIFTOFF_SPEEDS_KMH = (10.0, 70.0)  # where the lift-off level is read (above the fade, below the battery's limits)
+LIFTOFF_MIN_ROWS = 200  # settled lift-off rows a level needs (fewer: none)
+
+
+def liftoff_level_nm(segments: list[LogSegment], keep=None) -> float | None:
+    """The median torque of the settled lift-offs of `segments` (pedal under 0.5 % for
+    LIFTOFF_SETTLED_S, at LIFTOFF_SPEEDS_KMH, among the rows `keep`); None with fewer than
+    LIFTOFF_MIN_ROWS."""
+    keep = keep or [None] * len(segments)
+    rows = []
+    for seg, k in zip(segments, keep):
+        off = seg.pedal_pct < 0.5
+        at = np.arange(len(off))
+        run = at - np.maximum.accumulate(np.where(off, -1, at)) - 1  # samples off before this one
+        kmh = seg.speed_mps * 3.6
+        pick = (off & (run * seg.sample_time_s >= LIFTOFF_SETTLED_S - 1e-9) & (kmh >= LIFTOFF_SPEEDS_KMH[0])
+                & (kmh <= LIFTOFF_SPEEDS_KMH[1]))
+        if k is not None:
+            pick &= k
+        rows.append(seg.torque_nm[pick])
+    rows = np.concatenate(rows) if rows else np.empty(0)
+    return float(np.median(rows)) if len(rows) >= LIFTOFF_MIN_ROWS else None
+
+
 def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_time_constant_s: float,
                   top_speed_mps: float, full_pedal_nm=None, filters: VcuFilters | None = None,
-                  keep=None, slow_part: bool = True) -> PedalMapFit:
+                  keep=None, slow_part: bool = True, liftoff_nm: float | None = None) -> PedalMapFit:
     """Fit the pedal map (and, unless given, the filters) to measured segments.
 
     Parameters
@@ -425,6 +494,9 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
     slow_part : bool
         Fit the map's slow part after the filters (the slow shares then 0; searched filters are moved
         once more for it); False: the map alone with the filters' slow shares.
+    liftoff_nm : float, optional
+        The car's settled lift-off torque (Nm, e.g. `liftoff_level_nm`); the zero-pedal row is drawn
+        towards it from LIFTOFF_PRIOR_KMH up where the logs say little.
 
     Returns
     -------
@@ -441,6 +513,11 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
     if full_pedal_nm is not None:
         prior_idx = (len(pk) - 1) * len(vk) + np.arange(len(vk))
         prior_nm = np.asarray(full_pedal_nm(vk), float)
+    if liftoff_nm is not None:
+        at = np.flatnonzero(vk * 3.6 >= LIFTOFF_PRIOR_KMH - 1e-9)  # row 0: the zero-pedal knots
+        level = np.full(len(at), float(liftoff_nm))
+        prior_idx = at if prior_idx is None else np.r_[prior_idx, at]
+        prior_nm = level if prior_nm is None else np.r_[prior_nm, level]
     search: list[dict] = []
 
     seen: dict[tuple, float] = {}
@@ -497,7 +574,7 @@ def fit_pedal_map(segments: list[LogSegment], *, torque_peak_nm: float, motor_ti
         table = _monotone_in_pedal(np.clip(theta[:K].reshape(len(pk), len(vk)), -torque_peak_nm, torque_peak_nm),
                                    weight)
         bound = SLOW_PART_MAX_PEAKS * torque_peak_nm
-        slow = np.clip(theta[K:].reshape(len(pk), len(vk)), -bound, bound)
+        slow = np.clip(theta[K:].reshape(-1, len(vk)), -bound, bound)
         return PedalMapFit(tuple(pk), tuple(vk), table, filters, n, math.sqrt(max(mse, 0.0)), search, weight,
                            slow, choice)
     mse, theta, ata, n = score(filters, 1, drives)
