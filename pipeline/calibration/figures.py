@@ -58,24 +58,45 @@ def _steady(pedal: np.ndarray, dt: float) -> np.ndarray:
     return out
 
 
+def with_time_breaks(t, dt: float, *ys) -> tuple[np.ndarray, ...]:
+    """`t` and `ys` with a NaN row after every gap in time (more than 1.5 steps `dt`: a stretch cut
+    out of the log, between its segments), so a line plot breaks there instead of drawing a
+    straight line across what is not data."""
+    t = np.asarray(t, dtype=np.float64)
+    at = np.flatnonzero(np.diff(t) > 1.5 * dt) + 1
+    return tuple(np.insert(np.asarray(x, dtype=np.float64), at, np.nan) for x in (t, *ys))
+
+
+def worst_window(t: np.ndarray, err2: np.ndarray, window_s: float) -> slice:
+    """The rows of the `window_s` of time (from a row's time, not a count of rows: a log's cut
+    stretches take no room) whose squared errors `err2` sum highest (NaN counts 0)."""
+    if len(t) == 0:
+        return slice(0, 0)
+    cum = np.r_[0.0, np.cumsum(np.nan_to_num(err2))]
+    end = np.searchsorted(t, t + window_s - 1e-9)
+    start = int(np.argmax(cum[end] - cum[:len(t)]))
+    return slice(start, int(end[start]))
+
+
 def replay_figure(name: str, run: dict, path: Path, window_s: float = 120.0) -> Path:
-    """The whole replay of a log and a zoom on its worst two minutes (measured vs model)."""
-    t = run["t_s"]
-    y, y_hat = run["torque_nm"], run["torque_model_nm"]
+    """The whole replay of a log and a zoom on its worst `window_s` of time (measured vs model);
+    the lines break where the log was cut."""
+    t = np.asarray(run["t_s"], float)
+    y, y_hat = np.asarray(run["torque_nm"], float), np.asarray(run["torque_model_nm"], float)
     fig = _figure(figsize=(11, 6.5))
     axes = fig.subplots(2, 1)
-    axes[0].plot(t, y, lw=0.6, label="measured")
-    axes[0].plot(t, y_hat, lw=0.6, label="replay (calibrated VCU)")
-    axes[0].set_title(f"{name}: motor torque, the log's pedal and speed fed to the vehicle model")
-    err2 = np.nan_to_num((y - y_hat) ** 2)
     dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.1
-    w = max(min(int(window_s / dt), len(t)), 1)
-    c = np.convolve(err2, np.ones(w), "valid")
-    a = int(np.argmax(c)) if c.size else 0
-    sl = slice(a, a + w)
-    axes[1].plot(t[sl], y[sl], lw=1.0, label="measured")
-    axes[1].plot(t[sl], y_hat[sl], lw=1.0, label="replay")
-    axes[1].set_title("the worst two minutes")
+    tb, yb, ymb = with_time_breaks(t, dt, y, y_hat)
+    axes[0].plot(tb, yb, lw=0.6, label="measured")
+    axes[0].plot(tb, ymb, lw=0.6, label="replay (calibrated VCU)")
+    gaps = int(np.sum(np.diff(t) > 1.5 * dt)) if len(t) > 1 else 0
+    cut = f"; {gaps} cut stretch{'es' if gaps != 1 else ''} left blank" if gaps else ""
+    axes[0].set_title(f"{name}: motor torque, the log's pedal and speed fed to the vehicle model{cut}")
+    sl = worst_window(t, (y - y_hat) ** 2, window_s)
+    tw, yw, ymw = with_time_breaks(t[sl], dt, y[sl], y_hat[sl])
+    axes[1].plot(tw, yw, lw=1.0, label="measured")
+    axes[1].plot(tw, ymw, lw=1.0, label="replay")
+    axes[1].set_title(f"the worst {window_s / 60:g} minutes")
     for ax in axes:
         ax.set_xlabel("t (s)")
         ax.set_ylabel("torque (Nm)")

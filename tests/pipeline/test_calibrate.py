@@ -138,3 +138,21 @@ def test_a_pack_the_logs_never_charge_against_a_ceiling_keeps_none(tmp_path):
     ceiling = doc["battery"]["charge_ceiling"]
     assert not ceiling["kept"] and ceiling["fit_pct_with"] < ceiling["fit_pct_without"] + 0.05
     assert load_vehicle_params(tmp_path / "cal" / doc["vehicle_file"]).battery_cell_voltage_max_v == 0.0
+
+
+def test_the_replay_figure_breaks_at_cuts_and_zooms_on_time():
+    """A log cut from 100 to 500 s: its replay's lines break there (a NaN row after the gap), and
+    the worst two minutes are two minutes of time with the largest error (rows 50-80 s and 500-540 s
+    hold errors of 1 and 2 Nm: the window starts at 500 s, not at a count of rows across the cut)."""
+    from evtorque.pipeline.calibration.figures import with_time_breaks, worst_window
+
+    t = np.r_[np.arange(0.0, 100.0, 0.1), np.arange(500.0, 700.0, 0.1)]
+    err = np.zeros(len(t))
+    err[(t >= 50.0) & (t < 80.0)] = 1.0
+    err[(t >= 500.0) & (t < 540.0)] = 2.0
+    tb, eb = with_time_breaks(t, 0.1, err)
+    assert len(tb) == len(t) + 1 and np.isnan(tb[1000]) and np.isnan(eb[1000]) and tb[1001] == 500.0
+    sl = worst_window(t, err ** 2, 120.0)
+    assert t[sl][0] == 500.0 and t[sl][-1] - t[sl][0] <= 120.0
+    assert np.sum(err[sl] ** 2) == pytest.approx(400 * 4.0)
+    # counted in rows, 1,200 rows from 50 s reach across the cut to 570 s and sum more (1,900)
