@@ -41,6 +41,7 @@ def write_car_replays(work: Path, held: list[Path], car_file: Path) -> list[Path
     from evtorque.pipeline.calibration.replay import replay_log
     from evtorque.pipeline.dataset.io import read_dataset, vehicle_metadata
     from evtorque.pipeline.dataset.schema import DATASET_COLUMNS, field_metadata
+    from evtorque.pipeline.jobs.dyno import SEGMENT_COLUMN
     from evtorque.pipeline.outputs import write_table
     from evtorque.vehicle import load_vehicle_params
 
@@ -54,10 +55,10 @@ def write_car_replays(work: Path, held: list[Path], car_file: Path) -> list[Path
         frame["torque_nm"] = run["torque_model_nm"].astype(frame["torque_nm"].dtype)
         target = work / "car_replay" / log.name / "dataset.parquet"
         target.parent.mkdir(parents=True, exist_ok=True)
-        meta = {"kind": "dataset", "source": f"replay/{log.name}", "sample_time_s": 0.1,
+        meta = {"kind": "dataset", "source": f"replay/{log.name}", "sample_time_s": log.segments[0].sample_time_s,
                 "vehicle": vehicle_metadata(car),
                 "replay": {"from": str(path), "torque": "the car model's on the log's pedal and speed"},
-                "columns": {c: DATASET_COLUMNS.get(c, "") for c in frame.columns}}
+                "columns": {c: DATASET_COLUMNS.get(c, SEGMENT_COLUMN) for c in frame.columns}}
         write_table(frame, target, meta, fields=field_metadata(frame.columns))
         out.append(target)
     return out
@@ -79,8 +80,8 @@ def free_runs(model_dir: Path, data: list[Path]) -> list[tuple[np.ndarray, np.nd
 
 
 def figures(runs) -> dict:
-    """Per-segment-pooled fit (NRMSE of the concatenation per trip is the evaluate's; here the
-    pooled rms) and the error's split by speed band."""
+    """The free runs' rms error over all their rows, and its split by speed band (each band's
+    share of the rows and of the squared error, and its mean error)."""
     y = np.concatenate([r[0] for r in runs])
     sim = np.concatenate([r[1] for r in runs])
     v = np.concatenate([r[2] for r in runs])

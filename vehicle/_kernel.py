@@ -422,12 +422,13 @@ def map_slow_nm(km, part, pedal_pct, omega, kv):
 
 
 @njit(cache=_CACHE, inline="always")
-def slow_part_step(km, part, now_nm, state_nm, h):
-    """One step of slow part `part`'s path towards its value now: (new state, what the path
-    still lacks, state - now); the state unchanged for a part the map does not have."""
+def slow_part_step(km, part, now_nm, state_nm, alpha_map_slow):
+    """One step of slow part `part`'s path towards its value now (gain per step
+    `alpha_map_slow[part]`, KStep): (new state, new state - now: what the path still lacks); the
+    state unchanged for a part the map does not have."""
     if part >= km.slow_nm.shape[0]:
         return state_nm, 0.0
-    new = flush(state_nm + (1.0 - math.exp(-h / km.slow_s[part])) * (now_nm - state_nm))
+    new = flush(state_nm + alpha_map_slow[part] * (now_nm - state_nm))
     return new, new - now_nm
 
 
@@ -735,6 +736,7 @@ class KStep(NamedTuple):
     alpha_aj: float  # gain of each anti-jerk filter stage per step
     alpha_slow: float  # gain of the slow path per step
     alpha_speed: float  # gain of the map's speed signal per step (1: none)
+    alpha_map_slow: np.ndarray  # gain per step of each of the map's slow parts' paths (KMap.slow_s)
 
 
 class Road(NamedTuple):
@@ -903,7 +905,7 @@ def store_state(state, car, drv, vcu, ris, j):
 
 
 @njit(cache=_CACHE)
-def step_constants(kv, cfg):
+def step_constants(kv, km, cfg):
     h = cfg.sample_time_s / cfg.n_sub
     r = kv.wheel_radius_m
     k_inertia = kv.driven_inertia_kg_m2 / (r * r)
@@ -914,7 +916,10 @@ def step_constants(kv, cfg):
         alpha_aj = 1.0
     alpha_slow = 1.0 - math.exp(-h / kv.slow_time_constant_s)
     alpha_speed = 1.0 - math.exp(-h / kv.speed_time_constant_s) if kv.speed_time_constant_s > 0.0 else 1.0
-    return KStep(h, k_inertia, alpha_motor, alpha_aj, alpha_slow, alpha_speed)
+    alpha_map_slow = np.empty(km.slow_s.shape[0])
+    for i in range(km.slow_s.shape[0]):
+        alpha_map_slow[i] = 1.0 - math.exp(-h / km.slow_s[i])
+    return KStep(h, k_inertia, alpha_motor, alpha_aj, alpha_slow, alpha_speed, alpha_map_slow)
 
 
 @njit(cache=_CACHE, inline="always")
@@ -1108,10 +1113,10 @@ def vcu_step(kv, km, regen, step, drv, v, omega, vcu):
     if km.slow_nm.shape[0] > 0:
         # each slow part of the map reaches the request through its own slow path (in steady state
         # they add nothing: the request is the map's)
-        s1, d1 = slow_part_step(km, 0, map_slow_nm(km, 0, drv.pedal_pct, omega_map, kv), s1, step.h)
-        s2, d2 = slow_part_step(km, 1, map_slow_nm(km, 1, drv.pedal_pct, omega_map, kv), s2, step.h)
-        s3, d3 = slow_part_step(km, 2, map_slow_nm(km, 2, drv.pedal_pct, omega_map, kv), s3, step.h)
-        s4, d4 = slow_part_step(km, 3, map_slow_nm(km, 3, drv.pedal_pct, omega_map, kv), s4, step.h)
+        s1, d1 = slow_part_step(km, 0, map_slow_nm(km, 0, drv.pedal_pct, omega_map, kv), s1, step.alpha_map_slow)
+        s2, d2 = slow_part_step(km, 1, map_slow_nm(km, 1, drv.pedal_pct, omega_map, kv), s2, step.alpha_map_slow)
+        s3, d3 = slow_part_step(km, 2, map_slow_nm(km, 2, drv.pedal_pct, omega_map, kv), s3, step.alpha_map_slow)
+        s4, d4 = slow_part_step(km, 3, map_slow_nm(km, 3, drv.pedal_pct, omega_map, kv), s4, step.alpha_map_slow)
         request += d1 + d2 + d3 + d4
     if request > 0.0:
         request = min(request, limiter_cap_nm(v, kv))
@@ -1423,7 +1428,7 @@ def run_steps(kv, km, kd, cfg, trace, route, table, final, state, out, ledger):
     dt_out = cfg.sample_time_s
     n_sub = cfg.n_sub
     n_samples = trace.v_target_mps.shape[0] if closed_loop else trace.pedal_pct.shape[0]
-    step = step_constants(kv, cfg)
+    step = step_constants(kv, km, cfg)
     h = step.h
     n_steps = (n_samples - 1) * n_sub + 1
     delay_line = state[ST_DELAY:ST_DELAY + delay_steps(kd, cfg)]
@@ -1512,7 +1517,7 @@ def replay_vcu(kv, km, cfg, table, pedal_pct, brake_pct, speed_mps, omega_radps,
     n = pedal_pct.shape[0]
     dt = cfg.sample_time_s
     n_sub = cfg.n_sub
-    step = step_constants(kv, cfg)
+    step = step_constants(kv, km, cfg)
     h = step.h
     regen = cfg.regen
     line = np.empty(vcu_delay_steps(kv, cfg))

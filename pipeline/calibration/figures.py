@@ -89,7 +89,7 @@ def replay_figure(name: str, run: dict, path: Path, window_s: float = 120.0) -> 
     tb, yb, ymb = with_time_breaks(t, dt, y, y_hat)
     axes[0].plot(tb, yb, lw=0.6, label="measured")
     axes[0].plot(tb, ymb, lw=0.6, label="replay (calibrated VCU)")
-    gaps = int(np.sum(np.diff(t) > 1.5 * dt)) if len(t) > 1 else 0
+    gaps = len(tb) - len(t)  # one NaN row per cut
     cut = f"; {gaps} cut stretch{'es' if gaps != 1 else ''} left blank" if gaps else ""
     axes[0].set_title(f"{name}: motor torque, the log's pedal and speed fed to the vehicle model{cut}")
     sl = worst_window(t, (y - y_hat) ** 2, window_s)
