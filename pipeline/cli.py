@@ -476,7 +476,8 @@ def _print_replay(result: dict) -> None:
 def cmd_dyno(args) -> int:
     from evtorque.pipeline.jobs.dyno import dyno
 
-    doc = dyno(args.data, args.vehicle, args.out, shift_s=args.shift_s, overwrite=args.overwrite)
+    doc = dyno(args.data, args.vehicle, args.out, shift_s=args.shift_s, speed_scales=args.speed_scale,
+               overwrite=args.overwrite)
     print(f"wrote {Path(args.out) / 'dyno.json'} and {doc['dyno_runs']} datasets ({doc['wall_s']:.1f} s)")
     return 0
 
@@ -764,6 +765,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--vehicle", required=True, help="NAME in vehicle/params or a TOML file (a calibrate output)")
     p.add_argument("--shift-s", type=float, default=None,
                    help="how far the speed is rolled in time, s (default: a third of each trace; at least 60 s)")
+    p.add_argument("--speed-scale", type=float, nargs="+", default=[1.0], metavar="FACTOR",
+                   help="one run of each dataset per factor in (0, 1]: the imposed speed times it (default 1; e.g. "
+                        "1 0.3: the pedal at lower speeds too)")
     p.add_argument("--out", required=True, help="output folder")
     _overwrite_option(p)
     p.set_defaults(func=cmd_dyno)

@@ -36,13 +36,14 @@ SEGMENT_COLUMN = "1, the source's stretch (its segment)"
 
 
 def dyno_frame(t_s: np.ndarray, pedal_pct: np.ndarray, speed_mps: np.ndarray, vehicle, shift: int,
-               soc_pct: np.ndarray | None = None) -> pd.DataFrame:
-    """One trace on the dynamometer: the speed rolled by `shift` samples, the VCU's torque for it
-    (the battery's limits at the trace's own state of charge, `soc_pct`, where given)."""
+               soc_pct: np.ndarray | None = None, speed_scale: float = 1.0) -> pd.DataFrame:
+    """One trace on the dynamometer: the speed rolled by `shift` samples and multiplied by
+    `speed_scale`, the VCU's torque for it (the battery's limits at the trace's own state of
+    charge, `soc_pct`, where given)."""
     from evtorque.vehicle import replay_vcu
 
     t = np.asarray(t_s, dtype=float) - float(t_s[0])
-    speed = np.roll(np.maximum(np.asarray(speed_mps, dtype=float), 0.0), shift)
+    speed = np.roll(np.maximum(np.asarray(speed_mps, dtype=float), 0.0), shift) * float(speed_scale)
     omega = speed * vehicle.gear_ratio / vehicle.wheel_radius_m
     pedal = np.clip(np.asarray(pedal_pct, dtype=float), 0.0, 100.0)
     res = replay_vcu(t, pedal, speed, vehicle=vehicle, omega_radps=omega, soc_pct=soc_pct)
@@ -60,7 +61,8 @@ def _shift_samples(n: int, dt: float, shift_s: float | None, path: Path) -> int:
     return shift
 
 
-def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: bool = False) -> dict:
+def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, speed_scales=(1.0,),
+         overwrite: bool = False) -> dict:
     """Dynamometer runs of `vehicle` with the pedal of each dataset in `data`.
 
     Parameters
@@ -75,12 +77,19 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
         ``dyno.json``.
     shift_s : float, optional
         How far the speed is rolled in time, s (default: a third of each trace; at least 60 s).
+    speed_scales : sequence of float, optional
+        One run of each dataset per factor in (0, 1]: its imposed speed is the rolled speed times
+        the factor (default: only 1). Below 1 the pedal's histories meet lower speeds than the
+        source drove at (a lap spends 12 % of its rows below 20 km/h, the i3's trips 27 %; 0.3
+        maps a motorway onto 36 km/h and a town onto 10-15 km/h). The training jobs take only 1:
+        the 0.3 runs added to the laps' did not hold over two training seeds (README,
+        *Simulation for the real car*).
 
     Returns
     -------
     dict
-        dyno.json: ``vehicle``, ``shift_s`` (as given), per dataset its source, rows, shift and
-        content hash.
+        dyno.json: ``vehicle``, ``shift_s`` (as given), ``speed_scales``, per run its dataset,
+        source, speed scale, rows, shift and content hash.
     """
     from evtorque.pipeline.dataset.io import dataset_paths, read_dataset, vehicle_metadata
     from evtorque.pipeline.dataset.schema import DATASET_COLUMNS, field_metadata
@@ -90,6 +99,13 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
     started = time.perf_counter()
     if shift_s is not None and not (isinstance(shift_s, (int, float)) and math.isfinite(shift_s) and shift_s > 0):
         raise InputError(f"--shift-s: {shift_s!r}; expected a time in seconds > 0")
+    scales = [speed_scales] if isinstance(speed_scales, (int, float)) else list(speed_scales)
+    for k in scales:
+        if isinstance(k, bool) or not (isinstance(k, (int, float)) and math.isfinite(k) and 0 < k <= 1):
+            raise InputError(f"--speed-scale: {k!r}; expected a factor in (0, 1]")
+    if not scales or len(set(scales)) != len(scales):
+        raise InputError(f"--speed-scale: {scales!r}; expected one or more different factors in (0, 1]")
+    scales = [float(k) for k in scales]
     car = vehicle if isinstance(vehicle, VehicleParams) else load_vehicle_params(vehicle)
     paths = dataset_paths(data)
     check_output_dir(out_dir, "dyno", overwrite=overwrite, inputs=paths)
@@ -106,35 +122,40 @@ def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, overwrite: boo
         seg = frame["segment"].to_numpy() if "segment" in frame else None
         pedal, speed = frame["pedal_pct"].to_numpy(), frame["vx_mps"].to_numpy()
         soc = np.clip(frame["soc_pct"].to_numpy(dtype=float), 0.0, 100.0) if "soc_pct" in frame else None
-        parts = []
-        for rows in stretches(seg, len(t)):
-            part = dyno_frame(t[rows], pedal[rows], speed[rows], car, shift % (rows.stop - rows.start),
-                              None if soc is None else soc[rows])
-            if seg is not None:
-                part["segment"] = seg[rows.start]
-            parts.append(part)
-        runs.append((path, ds, pd.concat(parts, ignore_index=True), shift * dt, dt))
-        _log.info("%s: %d rows, speed shifted by %.0f s", ds.name, len(t), shift * dt)
+        for scale in scales:
+            parts = []
+            for rows in stretches(seg, len(t)):
+                part = dyno_frame(t[rows], pedal[rows], speed[rows], car, shift % (rows.stop - rows.start),
+                                  None if soc is None else soc[rows], scale)
+                if seg is not None:
+                    part["segment"] = seg[rows.start]
+                parts.append(part)
+            runs.append((path, ds, pd.concat(parts, ignore_index=True), shift * dt, dt, scale))
+            _log.info("%s: %d rows, speed shifted by %.0f s, times %g", ds.name, len(t), shift * dt, scale)
     with staged_output(out_dir, "dyno", overwrite=overwrite, inputs=paths) as stage:
         done, names = [], set()
-        for path, ds, frame, shifted_s, dt in runs:
-            name = slug(ds.name)
+        for path, ds, frame, shifted_s, dt, scale in runs:
+            tag = "" if scale == 1.0 else f"_speed_x{scale:g}"
+            name = slug(ds.name) + tag
             while name in names:
                 name += "_"
             names.add(name)
             (stage / name).mkdir()
-            meta = {"kind": "dataset", "source": f"dyno/{ds.meta.get('source') or ds.name}",
+            meta = {"kind": "dataset", "source": f"dyno/{ds.meta.get('source') or ds.name}{tag}",
                     "sample_time_s": dt, "vehicle": vehicle_metadata(car),
                     "dyno": {"from": str(path), "from_content_hash": ds.content_hash, "shift_s": shifted_s,
-                             "speed": "the source's speed rolled in time by shift_s: imposed, not driven"},
+                             "speed_scale": scale,
+                             "speed": "the source's speed rolled in time by shift_s, times speed_scale: imposed, "
+                                      "not driven"},
                     "columns": {c: DATASET_COLUMNS.get(c, SEGMENT_COLUMN) for c in frame.columns}}
             if ds.meta.get("seed") not in (None, ""):
                 meta["seed"] = ds.meta["seed"]
             content_hash = write_table(frame, stage / name / "dataset.parquet", meta,
                                        fields=field_metadata(frame.columns))
-            done.append({"dataset": f"{name}/dataset.parquet", "from": str(path), "rows": len(frame),
-                         "shift_s": shifted_s, "content_hash": content_hash})
-        summary = {"dyno_runs": len(done), "vehicle": car.name, "shift_s": shift_s, "runs": done,
+            done.append({"dataset": f"{name}/dataset.parquet", "from": str(path), "speed_scale": scale,
+                         "rows": len(frame), "shift_s": shifted_s, "content_hash": content_hash})
+        summary = {"dyno_runs": len(done), "vehicle": car.name, "shift_s": shift_s, "speed_scales": scales,
+                   "runs": done,
                    "wall_s": time.perf_counter() - started}
         write_json(stage / "dyno.json", summary)
     return summary

@@ -278,13 +278,14 @@ def _dyno_sections(folder: Path) -> list[Section]:
     with reading(path):
         runs = doc["runs"]
         rows = "".join(f"<tr><td>{file_link(folder, str(r['dataset']))}</td><td>{html.escape(str(r['from']))}</td>"
-                       f"<td>{r['rows']}</td><td>{float(r['shift_s']):.0f} s</td></tr>" for r in runs)
+                       f"<td>{r['rows']}</td><td>{float(r['shift_s']):.0f} s</td>"
+                       f"<td>{float(r.get('speed_scale', 1.0)):g}</td></tr>" for r in runs)
         first = str(runs[0]["dataset"]) if runs else None
     out = [section("Dynamometer runs", _kpis([("runs", str(doc.get("dyno_runs", len(runs)))),
                                               ("vehicle", str(doc.get("vehicle", "–")))])
                    + "<p>Each run is its source's pedal with the source's speed imposed and shifted in time: the "
                      "torque follows the pedal, not the acceleration.</p><table><tr><th>dataset</th><th>from</th>"
-                     "<th>rows</th><th>speed shifted by</th></tr>" + rows + "</table>")]
+                     "<th>rows</th><th>speed shifted by</th><th>speed times</th></tr>" + rows + "</table>")]
     if first and (folder / first).exists():
         out.append(section("First run", dataset_body(folder, (folder / first).parent, "dynamometer run")))
     return out

@@ -64,6 +64,28 @@ def test_the_dynamometer_unties_the_acceleration_from_the_torque(drive, tmp_path
     assert doc["runs"][0]["shift_s"] == pytest.approx(len(src) * 0.1 / 3.0, abs=0.1)
 
 
+def test_speed_scales_give_one_run_each_the_rolled_speed_times_the_factor(drive, tmp_path):
+    """Scales 1 and 0.3: two runs of the drive; the second's speed is the first's times 0.3 (to
+    the bit of a product), the pedal the same, its name and source tagged; its torque is the
+    car's VCU at that lower speed and differs from the first's where speed matters (regeneration
+    fades to zero near standstill)."""
+    doc = dyno([drive], CAR, tmp_path / "d", speed_scales=(1.0, 0.3))
+    assert doc["speed_scales"] == [1.0, 0.3] and [r["speed_scale"] for r in doc["runs"]] == [1.0, 0.3]
+    full, low = doc["runs"]
+    assert low["dataset"] == full["dataset"].replace("/", "_speed_x0.3/", 1)
+    cols = ["t_s", "pedal_pct", "vx_mps", "omega_radps", "torque_nm"]
+    a = read_dataset(tmp_path / "d" / full["dataset"], cols).frame
+    lowset = read_dataset(tmp_path / "d" / low["dataset"], cols)
+    b = lowset.frame
+    assert np.array_equal(b["vx_mps"], a["vx_mps"] * 0.3) and np.array_equal(b["pedal_pct"], a["pedal_pct"])
+    car = load_vehicle_params(CAR)
+    assert np.allclose(b["omega_radps"], b["vx_mps"] * car.gear_ratio / car.wheel_radius_m, rtol=1e-12)
+    assert (b["vx_mps"] * 3.6 < 20).mean() > (a["vx_mps"] * 3.6 < 20).mean() + 0.2
+    assert np.abs(b["torque_nm"] - a["torque_nm"]).max() > 5.0
+    meta = json.loads(pq.read_schema(tmp_path / "d" / low["dataset"]).metadata[b"dyno"])
+    assert meta["speed_scale"] == 0.3 and lowset.meta["source"].endswith("_speed_x0.3")
+
+
 def test_the_same_drive_gives_the_same_bytes(drive, tmp_path):
     a = dyno([drive], CAR, tmp_path / "a")["runs"][0]
     b = dyno([drive], CAR, tmp_path / "b")["runs"][0]
@@ -84,6 +106,9 @@ def test_train_takes_dyno_datasets(drive, tmp_path):
     (["--shift-s", "10"], "expected a shift of at least 60 s"),
     (["--shift-s", "100000"], "shorter than the trace"),
     (["--shift-s", "nan"], "--shift-s"),
+    (["--speed-scale", "0"], "--speed-scale: 0.0; expected a factor in (0, 1]"),
+    (["--speed-scale", "1", "1.5"], "--speed-scale: 1.5; expected a factor in (0, 1]"),
+    (["--speed-scale", "0.3", "0.3"], "expected one or more different factors"),
 ])
 def test_bad_shifts_get_one_line_and_exit_2(drive, tmp_path, capsys, args, expected):
     code = main(["dyno", str(drive), "--vehicle", CAR, "--out", str(tmp_path / "d"), *args])
