@@ -230,9 +230,9 @@ def test_a_lap_of_the_calibrated_i3_drives_within_the_i3_drivers_spread(tmp_path
     """Seed 0 of the short test loop with the calibrated i3 (regeneration on) and the i3's drivers
     (vehicle/drivers/i3_drivers.toml) against the 32 summer trips: the pedal's, the torque's and the
     speed's figures lie within the trips' range, the torque rate too (the default driver's is a
-    third of the trips'). This short urban loop has its one-pedal drivers lift off 3.3 times a
+    third of the trips'). This short urban loop has its one-pedal drivers lift off 3.5 times a
     km: their time at zero pedal and in holds stays within a quarter above the trips' highest
-    (8.6 % and 11.1 % against 7.6 and 10.7 %; on rwd_loop and rde_loop within, see the README)."""
+    (8.0 % and 10.4 % against 7.6 and 10.7 %; on rwd_loop and rde_loop within, see the README)."""
     from evtorque.pipeline.jobs.generate import generate
     from evtorque.pipeline.logs.importer import import_logs
 
