@@ -72,10 +72,8 @@ def free_runs(model_dir: Path, data: list[Path]) -> list[tuple[np.ndarray, np.nd
     model = load_model(model_dir / "narx")
     runs = []
     for path in data:
-        ds = read_ident_dataset(path)
-        speed = [part.u[:, list(part.input_names).index("vx_mps")] * 3.6 for part in ds.parts]
-        for part, v in zip(ds.parts, speed):
-            runs.append((part.y, model.simulate(part), v))
+        for part in read_ident_dataset(path).parts:
+            runs.append((part.y, model.simulate(part), part.u[:, list(part.input_names).index("vx_mps")] * 3.6))
     return runs
 
 
@@ -109,7 +107,8 @@ def main() -> None:
     args = ap.parse_args()
     work = args.work
     names = sorted(p.name for p in (work / "logs").iterdir() if (p / "dataset.parquet").is_file())
-    held = [work / "logs" / n / "dataset.parquet" for n in names if int(n[-2:]) % 2 == 0]
+    held_names = [n for n in names if int(n[-2:]) % 2 == 0]  # as bench/sim_to_real.py holds them out
+    held = [work / "logs" / n / "dataset.parquet" for n in held_names]
     replays = write_car_replays(work, held, work / "cal" / "bmw_i3_60ah_calibrated.toml")
     models = [p for p in sorted((work / "train").iterdir()) if (p / "narx").is_dir()
               and (not args.only or p.name in args.only)]
@@ -131,7 +130,7 @@ def main() -> None:
               f"({100 * low['row_share']:.0f} %, mean error {low['mean_error_nm']:+.2f} Nm) |")
     results = ROOT / "bench" / "results"
     results.mkdir(exist_ok=True)
-    (results / "narx_vs_car.json").write_text(json.dumps({"work": str(work), "held_out_trips": [n for n in names if int(n[-2:]) % 2 == 0],
+    (results / "narx_vs_car.json").write_text(json.dumps({"work": str(work), "held_out_trips": held_names,
                                                           "table": table}, indent=2) + "\n")
 
 

@@ -61,7 +61,7 @@ def _shift_samples(n: int, dt: float, shift_s: float | None, path: Path) -> int:
     return shift
 
 
-def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, speed_scales=(1.0,),
+def dyno(data, vehicle, out_dir, *, shift_s: float | None = None, speed_scales: float | tuple = (1.0,),
          overwrite: bool = False) -> dict:
     """Dynamometer runs of `vehicle` with the pedal of each dataset in `data`.
 
