@@ -17,8 +17,12 @@ DataPort 2020, doi:10.21227/6jr9-5235, CC BY 4.0):
    their pedal at their speed shifted in time) and of the odd trips (the car model on their
    pedal: no measured torque), and `evtorque train` of seven NARX models (the default options and
    inputs):
-   - *simulation*: the laps and their filled stretches (validation: the simulated Artemis cycles);
-   - *simulation + dyno*: the same and their dynamometer runs (simulation only, no log);
+   - *simulation*: the laps and their filled stretches (validation: the simulated Artemis cycles
+     and the dynamometer runs of the odd trips' pedal, simulated torque only: the choice among
+     restarts and checkpoints sees a person's pedal; with the cycles alone, training seed 1 chose
+     weights whose free run left the envelope by 300 Nm on 6 of the 16 held-out trips);
+   - *simulation + dyno*: the same and their dynamometer runs (simulation only, no log; the
+     same validation);
    - *dyno of the fitted trips' pedal*: the odd trips' dynamometer runs (no measured torque: how
      much of the gap to the trips is the laps' pedal and how much the car model);
    - *simulation + dyno + dyno of the fitted trips' pedal*: both;
@@ -182,8 +186,11 @@ def main() -> None:
             "--out", work / "cycles" / cycle, "--overwrite")
         cycles.append(work / "cycles" / cycle / "dataset.parquet")
     trainings = {
-        "simulation": {"data": laps + filled["laps"], "val": cycles},
-        "simulation + dyno": {"data": laps + filled["laps"] + dyno_sets, "val": cycles},
+        # the simulation's models choose among their restarts and checkpoints on the cycles and
+        # the car model's replay of the fitted trips (simulated torque on a person's pedal: a
+        # start whose free run leaves the car there is not chosen; no measured torque)
+        "simulation": {"data": laps + filled["laps"], "val": cycles + dyno_logs},
+        "simulation + dyno": {"data": laps + filled["laps"] + dyno_sets, "val": cycles + dyno_logs},
         "dyno of the fitted trips' pedal": {"data": dyno_logs, "val": cycles},
         "simulation + dyno + dyno of the fitted trips' pedal": {"data": laps + filled["laps"] + dyno_sets + dyno_logs,
                                                                "val": cycles},

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from evtorque.ident.derived import C_FUNCTION, FRICTION, SOURCES, SPEED, derived_spec, limit_spec
+from evtorque.ident.derived import C_FUNCTION, FRICTION, OMEGA, SOURCES, SPEED, derived_spec, limit_spec
 from evtorque.ident.errors import IdentError, NotFittedError
 from evtorque.ident.files import replacing_file
 from evtorque.ident.models import RegressorModel
@@ -143,6 +143,17 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
         limit_push = f"    s->vx_prev = u[{i_v}];\n"
         limit_note = (f"\n * Output held at the tyres' limit at {FRICTION}, {SPEED} and the acceleration (backward difference"
                       "\n * of vx); the uncut output is fed back.")
+    env = model.envelope_ if getattr(model, "hold_envelope", False) else None
+    if env is not None:  # held within the car's torque envelope at the motor speed (NarxModel.hold_envelope)
+        i_w = model.input_names_.index(OMEGA)
+        limit_c += ("    {  /* held within the car's torque envelope, N.m; the uncut y_n is fed back */\n"
+                    f"        double w_ = fabs(u[{i_w}]);\n"
+                    f"        double e_ = (w_ * {env.torque_peak_nm!r} <= {env.power_max_w!r}) ? {env.torque_peak_nm!r} : "
+                    f"{env.power_max_w!r} / w_;\n"
+                    "        double lo_ = (-e_ - y_mean) / y_std, hi_ = (e_ - y_mean) / y_std;\n"
+                    "        if (y_out < lo_) y_out = lo_;\n        if (y_out > hi_) y_out = hi_;\n    }\n")
+        limit_note += (f"\n * Output held within the car's torque envelope +-min({env.torque_peak_nm:g} N.m, "
+                       f"{env.power_max_w:g} W / |{OMEGA}|); the uncut output is fed back.")
     hist = max(k + b for k, b in zip(o.nk, o.nb))
     up = prefix.upper()
     guard = re.sub(r"[^A-Z0-9]", "_", header.name.upper())

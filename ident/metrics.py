@@ -117,13 +117,17 @@ def evaluate_model(model, datasets: Sequence[IdentData]) -> tuple[dict, list[np.
     block = metrics_from_outputs(
         np.concatenate(ys), np.concatenate([s[w:] for s in sims]), np.concatenate(ones)
     )
-    block.update(envelope_figures(model, datasets, sims))
+    # the envelope's figures are of the network's own output: a model that holds its output
+    # within the envelope (hold_envelope) is still reported where the network leaves it
+    held = getattr(model, "hold_envelope", False) and model.envelope_ is not None
+    own = [model.simulate(d, envelope=False) for d in datasets] if held else sims
+    block.update(envelope_figures(model, datasets, own))
     return block, sims
 
 
 def envelope_figures(model, datasets: Sequence[IdentData], sims: Sequence[np.ndarray]) -> dict:
-    """`ident.derived.TorqueEnvelope.check` of the free runs (after the initial conditions) at the
-    datasets' motor speeds; None for each figure where the model knows no car (``envelope_``) or
+    """`ident.derived.TorqueEnvelope.check` of the free runs (after the initial conditions; the
+    network's own, before any hold within the envelope) at the datasets' motor speeds; None for each figure where the model knows no car (``envelope_``) or
     has no motor-speed input."""
     env, w = model.envelope_, model.window_
     names = datasets[0].input_names if datasets else ()

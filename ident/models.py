@@ -16,7 +16,7 @@ import numpy as np
 
 from evtorque.ident import network
 from evtorque.ident.data import IdentData, as_dataset_list
-from evtorque.ident.derived import FRICTION, SOURCES, SPEED, derived_spec, limit_spec
+from evtorque.ident.derived import FRICTION, OMEGA, SOURCES, SPEED, derived_spec, limit_spec
 from evtorque.ident.errors import IdentError, NotFittedError
 from evtorque.ident.network import NetParams
 from evtorque.ident.regressors import (
@@ -130,17 +130,28 @@ class RegressorModel:
         extra = [d.values(omega, vx)[:, None] for d in spec.values()]
         return dataclasses.replace(data, u=np.concatenate([data.u, *extra], axis=1), input_names=names + tuple(spec))
 
-    def _bounds(self, data: IdentData):
-        """The normalised output limits (lo, hi) over the simulated samples, or None."""
+    def _bounds(self, data: IdentData, envelope: bool = False):
+        """The normalised output limits (lo, hi) over the simulated samples, or None: the output
+        limit (the tyres'), and with `envelope` the car's torque envelope where the model holds its
+        output within it (``hold_envelope``)."""
         spec = limit_spec(getattr(self, "output_limit", None))
-        if spec is None:
+        env = self.envelope_ if envelope and getattr(self, "hold_envelope", False) else None
+        if spec is None and env is None:
             return None
         names = tuple(data.input_names)
-        if FRICTION not in names or SPEED not in names:
-            raise IdentError(f"dataset '{data.name}': the output limit needs the channels {FRICTION} and {SPEED}; "
-                             f"got {list(names)}")
         rows = data.u[self.orders_.window - 1:]  # the sample before the first simulated one: its acceleration
-        lo, hi = spec.bounds_of(rows[:, names.index(FRICTION)], rows[:, names.index(SPEED)], self.sample_time_s_)
+        lo, hi = np.full(len(rows) - 1, -np.inf), np.full(len(rows) - 1, np.inf)
+        if spec is not None:
+            if FRICTION not in names or SPEED not in names:
+                raise IdentError(f"dataset '{data.name}': the output limit needs the channels {FRICTION} and {SPEED}; "
+                                 f"got {list(names)}")
+            lo, hi = spec.bounds_of(rows[:, names.index(FRICTION)], rows[:, names.index(SPEED)], self.sample_time_s_)
+        if env is not None:
+            if OMEGA not in names:
+                raise IdentError(f"dataset '{data.name}': holding the output within the torque envelope needs the "
+                                 f"channel {OMEGA}; got {list(names)}")
+            limit = env.limit_nm(rows[1:, names.index(OMEGA)])
+            lo, hi = np.maximum(lo, -limit), np.minimum(hi, limit)
         s = self.scaler_
         return (lo - s.y_mean) / s.y_std, (hi - s.y_mean) / s.y_std
 
@@ -186,7 +197,7 @@ class RegressorModel:
         self._check_fitted("n_params_")
         return self.params_.n_params
 
-    def simulate(self, data: IdentData) -> np.ndarray:
+    def simulate(self, data: IdentData, envelope: bool = True) -> np.ndarray:
         """Free-run simulation: the model's own past outputs are fed back.
 
         Parameters
@@ -194,6 +205,10 @@ class RegressorModel:
         data : IdentData
             Inputs to simulate with; its first ``window_`` measured outputs are the initial
             conditions.
+        envelope : bool, optional
+            Hold the output within the car's torque envelope where the model does
+            (``hold_envelope``; the network's own output is fed back either way); False: the
+            network's own output (what `ident.metrics.envelope_figures` checks).
 
         Returns
         -------
@@ -207,7 +222,7 @@ class RegressorModel:
         w = self.orders_.window
         out = np.empty(data.n_samples)
         out[:w] = data.y[:w]
-        sim = network.free_run(self.params_, xu, initial_history(y_n, self.orders_), self._bounds(data))
+        sim = network.free_run(self.params_, xu, initial_history(y_n, self.orders_), self._bounds(data, envelope))
         out[w:] = self.scaler_.y_inverse(sim)
         return out
 
@@ -223,8 +238,8 @@ class RegressorModel:
         Returns
         -------
         array of shape (n_samples,)
-            Predicted output in physical units; the first ``window_`` samples are the
-            measured initial conditions.
+            Predicted output in physical units (held as by `simulate`); the first ``window_``
+            samples are the measured initial conditions.
         """
         self._check_fitted("predict")
         if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 1:
@@ -234,7 +249,7 @@ class RegressorModel:
         w = self.orders_.window
         out = np.empty(data.n_samples)
         out[:w] = data.y[:w]
-        out[w:] = self.scaler_.y_inverse(network.k_step(self.params_, xu, y_n, int(k), self._bounds(data)))
+        out[w:] = self.scaler_.y_inverse(network.k_step(self.params_, xu, y_n, int(k), self._bounds(data, True)))
         return out
 
     def structure(self) -> dict:
@@ -245,6 +260,8 @@ class RegressorModel:
             "inputs": list(self.input_names_),
             "derived_inputs": self._derived_params(),
             "output_limit": _limit_params(getattr(self, "output_limit", None)),
+            "held_within_envelope": (self.envelope_.as_dict() if getattr(self, "hold_envelope", False)
+                                     and self.envelope_ is not None else None),
             "output": self.output_name_,
             "sample_time_s": self.sample_time_s_,
             **self.orders_.as_dict(),
@@ -418,6 +435,14 @@ class NarxModel(RegressorModel):
         at the ``road_friction`` and ``vx_mps`` inputs and the acceleration (the backward
         difference of vx) inside the recursion, in training and simulation alike, the uncut
         output fed back (`ident.derived.TyreLimit`); None: no limit.
+    hold_envelope : bool
+        Hold the simulated and predicted output within the car's torque envelope,
+        +-min(T_peak, P_max / |omega|) at the ``omega_radps`` input (``envelope_``, set by whoever
+        knows the car, as `evtorque train` does; nothing without it), the network's own output fed
+        back. The motor gives no more, and a projection onto an interval that holds the true
+        moment never moves an output away from it. Training, the choice among restarts and
+        checkpoints and the envelope figures of `ident.metrics` see the network's own output, so
+        a model that leaves the envelope is still chosen against and still reported.
     select_with_train : bool
         Choose among restarts and checkpoints by the mean free-run fit over the validation
         *and* the training experiments (each counts once; the stretches cut from one dataset,
@@ -467,6 +492,7 @@ class NarxModel(RegressorModel):
         window_samples=None,
         derived=None,
         output_limit=None,
+        hold_envelope=False,
     ):
         self.na = na
         self.nb = nb
@@ -490,6 +516,7 @@ class NarxModel(RegressorModel):
         self.window_samples = window_samples
         self.derived = derived
         self.output_limit = output_limit
+        self.hold_envelope = hold_envelope
 
     def size_for(self, n_inputs: int) -> tuple[Orders, int]:
         self._check_hyperparameters()
@@ -526,6 +553,7 @@ class NarxModel(RegressorModel):
             "window_samples": self.window_samples,
             "derived": self._derived_params(),
             "output_limit": _limit_params(self.output_limit),
+            "hold_envelope": self.hold_envelope,
         }
 
     def _check_hyperparameters(self) -> None:
@@ -560,7 +588,7 @@ class NarxModel(RegressorModel):
             v = getattr(self, name)
             if v is not None and not is_count(v, 1):
                 raise IdentError(f"{name}: got {v!r}; expected None or an integer >= 1")
-        for name in ("one_step_feedback", "select_with_train"):
+        for name in ("one_step_feedback", "select_with_train", "hold_envelope"):
             if not isinstance(getattr(self, name), (bool, np.bool_)):
                 raise IdentError(f"{name}: got {getattr(self, name)!r}; expected a bool")
         wd = self.weight_decay

@@ -242,6 +242,8 @@ TRAIN_HYPERPARAMETERS = {
                                   "experiments' free-run fit (default on; off: validation alone)"),
     "figures": ("bool", "write the fit figures (default on)"),
     "tyre_limit": ("bool", "hold a road_friction model's output at the tyres' limit (default on)"),
+    "hold_envelope": ("bool", "hold the output within the data's car's torque envelope, the network's own "
+                              "output still checked against it (default on)"),
 }
 
 

@@ -99,6 +99,9 @@ DEFAULT_OPTIONS = {
     # out of the even spread), validation 99.31-99.59 % (1.6 Nm), motorway150 99.31 % / 1.1 Nm.
     "batch_rows": 20_000,
     "window_samples": 40_000,
+    # the output held within the car's torque envelope where the data's car is known
+    # (NarxModel.hold_envelope; the envelope figures still report where the network leaves it)
+    "hold_envelope": True,
 }
 # the keyword options of NarxModel, read from its signature (one list, not retyped here); the
 # derived inputs and the output limit come from the inputs and the data's car, not from options

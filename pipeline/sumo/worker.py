@@ -391,6 +391,19 @@ class _Surface:
         return g * num / (grip["inertia"] - u * mu * t)
 
 
+# where EgoStyle.power_motorway_factor acts: from 90 km/h, where the RDE motorway bin starts (so the
+# rural bin keeps the power of every speed), in full from 100 km/h
+MOTORWAY_POWER_FROM_MPS = 90.0 / 3.6
+MOTORWAY_POWER_FULL_MPS = 100.0 / 3.6
+
+
+def ego_power_m2ps3(power_m2ps3: float, speed_mps: float, motorway_factor: float) -> float:
+    """An episode's specific power at this speed (`EgoStyle.power_motorway_factor`)."""
+    share = min(max((speed_mps - MOTORWAY_POWER_FROM_MPS) / (MOTORWAY_POWER_FULL_MPS - MOTORWAY_POWER_FROM_MPS),
+                    0.0), 1.0)
+    return power_m2ps3 * (1.0 + (motorway_factor - 1.0) * share)
+
+
 class _HumanEgo:
     """How a person drives the ego (the fields of `EgoStyle`, drawn from the worker's seeded rng).
 
@@ -445,11 +458,12 @@ class _HumanEgo:
             self.episode(kick_down=merging, may_kick_down=rural)
 
     def keep_accel(self, speed_mps: float, friction: float = 1.0, slope_deg: float = 0.0) -> None:
-        cap = min(self.accel_mps2, self.power_m2ps3 / max(speed_mps, 4.0))
+        power = ego_power_m2ps3(self.power_m2ps3, speed_mps, self.style["power_motorway_factor"])
+        cap = min(self.accel_mps2, power / max(speed_mps, 4.0))
         if self.surface is not None:  # a slippery road: gentler starts, never far beyond the grip
             _, _, accel_factor, decel_factor = self.surface.adapt[friction]
             grip = self.surface.grip["over"] * self.surface.traction_accel_mps2(friction, slope_deg)
-            cap = max(min(self.accel_mps2 * accel_factor, self.power_m2ps3 / max(speed_mps, 4.0), grip), 0.1)
+            cap = max(min(self.accel_mps2 * accel_factor, power / max(speed_mps, 4.0), grip), 0.1)
             if friction != self.friction:
                 self.veh.setDecel("ego", self.decel_mps2 * decel_factor)
                 self.decel_by_friction.setdefault(friction, self.veh.getDecel("ego"))

@@ -339,3 +339,54 @@ def test_the_cars_own_moment_stays_within_its_envelope():
     assert np.max(np.abs(cols["torque_nm"]) / env.limit_nm(cols["omega_radps"])) > 0.999
     figures = env.check(cols["torque_nm"], cols["omega_radps"])
     assert figures["samples_outside_envelope"] == 0 and figures["envelope_excess_max_nm"] <= 1e-9
+
+
+def test_a_model_holds_its_output_within_the_envelope_and_still_reports_leaving_it(tmp_path):
+    """hold_envelope: the simulated and predicted output is the network's own, cut at
+    +-min(T_peak, P / |omega|) (the uncut output fed back, so the network's run does not change);
+    the envelope figures are of the network's own output; the file and the C keep the hold."""
+    from evtorque.ident.derived import TorqueEnvelope
+    from evtorque.ident.metrics import evaluate_model
+    from tests.ident.test_export import _run_c
+
+    # an envelope well inside the data (up to 162 Nm; 100 Nm, bending at 200 rad/s to 18 Nm at
+    # 1,088 rad/s), so that the hold acts often
+    env = TorqueEnvelope(100.0, 20_000.0)
+    test = _torque_data(1)
+    models = {}
+    for hold in (False, True):
+        m = NarxModel(na=1, nb=2, nk=0, units=3, one_step_iters=20, horizons=(20,), free_run_iters=5,
+                      hold_envelope=hold).fit(_torque_data(0))
+        m.envelope_ = env
+        models[hold] = m
+    w = models[True].window_
+    own = models[False].simulate(test)
+    np.testing.assert_array_equal(models[True].simulate(test, envelope=False), own)  # the same weights, the same run
+    held = models[True].simulate(test)
+    limit = env.limit_nm(test.u[:, 1])
+    np.testing.assert_allclose(held[w:], np.clip(own[w:], -limit[w:], limit[w:]), rtol=0, atol=1e-9)
+    assert np.mean(np.abs(own[w:]) > limit[w:] + 1.0) > 0.2
+    np.testing.assert_array_equal(held[:w], test.y[:w])
+    pred = models[True].predict(test, k=3)
+    np.testing.assert_allclose(pred[w:], np.clip(models[False].predict(test, k=3)[w:], -limit[w:], limit[w:]),
+                               rtol=0, atol=1e-9)
+    # the fit is of the held output, the envelope figures of the network's own
+    figures, sims = evaluate_model(models[True], [test])
+    np.testing.assert_array_equal(sims[0], held)
+    assert figures["envelope_exceeded"] and figures["samples_outside_envelope"] > 0.2 * (test.n_samples - w)
+    assert figures["fit_sim_pct"] != evaluate_model(models[False], [test])[0]["fit_sim_pct"]
+    assert models[True].structure()["held_within_envelope"] == env.as_dict()
+    assert models[False].structure()["held_within_envelope"] is None
+    save_model(models[True], tmp_path / "m", {})
+    back = load_model(tmp_path / "m")
+    assert back.hold_envelope is True
+    np.testing.assert_array_equal(back.simulate(test), held)
+    assert np.max(np.abs(_run_c(models[True], test, tmp_path, "evt_env") - held)) < 1e-9
+    no_omega = IdentData(np.column_stack([test.u[:, 0], test.u[:, 0], test.u[:, 2]]), test.y, "renamed",
+                         input_names=("pedal_pct", "motor_speed", "vx_mps"), sample_time_s=0.1)
+    with pytest.raises(IdentError, match="needs the channel omega_radps"):
+        m = NarxModel(na=1, nb=2, nk=0, units=2, one_step_iters=2, horizons=(), hold_envelope=True).fit(no_omega)
+        m.envelope_ = env
+        m.simulate(no_omega)
+    with pytest.raises(IdentError, match="hold_envelope: got 1; expected a bool"):
+        NarxModel(hold_envelope=1).fit(test)

@@ -195,3 +195,47 @@ def test_an_ego_creeping_below_eidms_error_threshold_is_taken_past_it():
     assert run(creep, tls=[("tl0", 3, 18.0, "r")])[1] == 0
     assert run(creep, tls=[("tl0", 3, 18.0, "G")])[1] == 1
     assert run(creep, accel=0.3)[1] == 0
+
+
+class _AccelRecorder:
+    """What the human ego asks of SUMO's vehicle domain (setAccel, setSpeedFactor), kept."""
+
+    def __init__(self):
+        self.accel = []
+
+    def setAccel(self, vid, accel):  # noqa: N802 (SUMO's name)
+        self.accel.append(accel)
+
+    def setSpeedFactor(self, vid, factor):  # noqa: N802
+        pass
+
+
+def test_the_egos_power_at_motorway_speeds_takes_its_factor():
+    """An episode of 12 m²/s³ (no kick-down) caps the acceleration at P / v: 0.67 m/s² at 18 m/s
+    (below 90 km/h the factor does nothing), at 95 km/h (halfway) P x 1.25 / v, from 100 km/h
+    P x 1.5 / v; with the factor 1 the same power at every speed."""
+    import dataclasses
+    import random
+
+    from evtorque.pipeline.sumo.worker import _HumanEgo, ego_power_m2ps3
+
+    assert ego_power_m2ps3(12.0, 25.0, 1.5) == 12.0
+    assert ego_power_m2ps3(12.0, 95.0 / 3.6, 1.5) == pytest.approx(12.0 * 1.25)
+    assert ego_power_m2ps3(12.0, 40.0, 1.5) == pytest.approx(18.0)
+    for factor in (1.0, 1.5):
+        style = dataclasses.asdict(EgoStyle(sporty_share=0.0, power_brisk_share=0.0, accel_calm_mps2=(3.0, 3.0),
+                                            power_calm_m2ps3=(12.0, 12.0), power_motorway_factor=factor))
+        veh = _AccelRecorder()
+        ego = _HumanEgo(veh=veh, style=style, rng=random.Random(0), max_speed_mps=None)
+        for speed in (18.0, 95.0 / 3.6, 36.0):
+            ego.keep_accel(speed)
+        expected = [12.0 / 18.0, 12.0 / (95.0 / 3.6) * (1 + (factor - 1) / 2), 12.0 * factor / 36.0]
+        np.testing.assert_allclose(veh.accel, expected, rtol=1e-12)
+
+
+def test_a_bad_motorway_power_factor_is_refused(tmp_path):
+    from evtorque.pipeline.scenario.model import ego_style_with
+
+    assert ego_style_with(EgoStyle(), {"power_motorway_factor": 1.4}, "d.toml [ego]").power_motorway_factor == 1.4
+    with pytest.raises(InputError, match=r"d.toml \[ego\].*power_motorway_factor"):
+        ego_style_with(EgoStyle(), {"power_motorway_factor": -1.0}, "d.toml [ego]")
