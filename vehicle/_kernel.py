@@ -188,7 +188,6 @@ class KDriver(NamedTuple):
     start_speed_mps: float
     pedal_hold_band_pct: float
     pedal_creep_time_s: float
-    pedal_move_time_s: float
     pedal_liftoff_regen_nm: float
     pedal_liftoff_min_s: float
 
@@ -1025,9 +1024,6 @@ def pedal_commands(kv, km, kd, regen, mode, force_req, d_force, omega):
 
 LIFT_ARMED = -1.0  # DriverState.off_s: not lifted, a wish for regeneration lifts the foot
 LIFT_SPENT = -2.0  # not lifted, the last lift-off's wish has not ended yet
-# the least move of a lagging foot (DriverParams.pedal_move_time_s) per time constant where its hold
-# band is narrower, %
-PEDAL_MOVE_LEAST_PCT = 0.5
 
 
 @njit(cache=_CACHE, inline="always")
@@ -1066,13 +1062,7 @@ def move_feet(kd, h, drv, pedal_cmd, brake_cmd, lift_wanted):
         if kd.pedal_creep_time_s > 0.0:
             near += (pedal_cmd - near) * min(1.0, h / kd.pedal_creep_time_s)
         pedal_cmd = 0.0 if pedal_cmd <= 0.0 and near <= 0.5 * band else near  # resting that lightly: off
-    move = pedal_cmd - pedal
-    if kd.pedal_move_time_s > 0.0:
-        # a lag towards the aim, never slower than the band's width per time constant
-        least = max(band, PEDAL_MOVE_LEAST_PCT) * h / kd.pedal_move_time_s
-        lagged = move * min(1.0, h / kd.pedal_move_time_s)
-        move = lagged if abs(lagged) >= least else clip(move, -least, least)
-    pedal += clip(move, -kd.pedal_rate_down_pct_per_s * h, kd.pedal_rate_up_pct_per_s * h)
+    pedal += clip(pedal_cmd - pedal, -kd.pedal_rate_down_pct_per_s * h, kd.pedal_rate_up_pct_per_s * h)
     brake += clip(brake_cmd - brake, -kd.brake_rate_down_pct_per_s * h, kd.brake_rate_up_pct_per_s * h)
     return pedal, brake, off
 

@@ -83,11 +83,6 @@ class DriverParams:
     pedal_creep_time_s: float = 0.4
     """Within the hold band a foot on the pedal is not quite still: it creeps towards its aim as
     a first-order lag of this time constant, s (a foot off the pedal stays off). 0: held exactly."""
-    pedal_move_time_s: float = 0.0
-    """A foot that moves beyond its hold band goes towards its aim as a first-order lag of this
-    time constant, s, at most at its top rates and at least at the band's width per time
-    constant (so it arrives): a small move is slow, a large one quick, as a person's are. 0: at
-    its top rates whenever it moves."""
     pedal_liftoff_regen_nm: float = 25.0
     """A wish for more regeneration than this (the motor torque the driver's force asks for, below
     -this) takes the foot off the accelerator altogether, Nm: one-pedal drivers slow down by
@@ -106,7 +101,7 @@ class DriverParams:
                 raise DriverParamsError(f"DriverParams: field {field.name!r} = {value!r}; expected a finite number")
             allow_zero = field.name in ("gap_gain_per_s", "gap_max_m", "catch_up_speed_max_mps", "preview_s",
                                         "reaction_delay_s", "accel_threshold_mps2", "pedal_hold_band_pct",
-                                                "pedal_creep_time_s", "pedal_liftoff_regen_nm", "pedal_move_time_s",
+                                                "pedal_creep_time_s", "pedal_liftoff_regen_nm",
                                                 "pedal_liftoff_min_s")
             if value < 0.0 or (value == 0.0 and not allow_zero):
                 expected = "a number >= 0" if allow_zero else "a number > 0"

@@ -397,11 +397,13 @@ MOTORWAY_POWER_FROM_MPS = 90.0 / 3.6
 MOTORWAY_POWER_FULL_MPS = 100.0 / 3.6
 
 
-def ego_power_m2ps3(power_m2ps3: float, speed_mps: float, motorway_factor: float) -> float:
-    """An episode's specific power at this speed (`EgoStyle.power_motorway_factor`)."""
+def ego_power_m2ps3(power_m2ps3: float, speed_mps: float, motorway_factor: float, top_m2ps3: float) -> float:
+    """An episode's specific power at this speed (`EgoStyle.power_motorway_factor`), raised no
+    higher than `top_m2ps3` (the brisk episodes' highest: the tail of v·a, which the RDE motorway
+    window bounds, stays where it was)."""
     share = min(max((speed_mps - MOTORWAY_POWER_FROM_MPS) / (MOTORWAY_POWER_FULL_MPS - MOTORWAY_POWER_FROM_MPS),
                     0.0), 1.0)
-    return power_m2ps3 * (1.0 + (motorway_factor - 1.0) * share)
+    return min(power_m2ps3 * (1.0 + (motorway_factor - 1.0) * share), max(power_m2ps3, top_m2ps3))
 
 
 class _HumanEgo:
@@ -458,7 +460,8 @@ class _HumanEgo:
             self.episode(kick_down=merging, may_kick_down=rural)
 
     def keep_accel(self, speed_mps: float, friction: float = 1.0, slope_deg: float = 0.0) -> None:
-        power = ego_power_m2ps3(self.power_m2ps3, speed_mps, self.style["power_motorway_factor"])
+        power = ego_power_m2ps3(self.power_m2ps3, speed_mps, self.style["power_motorway_factor"],
+                                self.style["power_brisk_m2ps3"][1])
         cap = min(self.accel_mps2, power / max(speed_mps, 4.0))
         if self.surface is not None:  # a slippery road: gentler starts, never far beyond the grip
             _, _, accel_factor, decel_factor = self.surface.adapt[friction]

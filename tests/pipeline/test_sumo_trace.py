@@ -213,15 +213,18 @@ class _AccelRecorder:
 def test_the_egos_power_at_motorway_speeds_takes_its_factor():
     """An episode of 12 m²/s³ (no kick-down) caps the acceleration at P / v: 0.67 m/s² at 18 m/s
     (below 90 km/h the factor does nothing), at 95 km/h (halfway) P x 1.25 / v, from 100 km/h
-    P x 1.5 / v; with the factor 1 the same power at every speed."""
+    P x 1.5 / v, raised to no more than the brisk episodes' top; with the factor 1 the same power
+    at every speed."""
     import dataclasses
     import random
 
     from evtorque.pipeline.sumo.worker import _HumanEgo, ego_power_m2ps3
 
-    assert ego_power_m2ps3(12.0, 25.0, 1.5) == 12.0
-    assert ego_power_m2ps3(12.0, 95.0 / 3.6, 1.5) == pytest.approx(12.0 * 1.25)
-    assert ego_power_m2ps3(12.0, 40.0, 1.5) == pytest.approx(18.0)
+    assert ego_power_m2ps3(12.0, 25.0, 1.5, 26.0) == 12.0
+    assert ego_power_m2ps3(12.0, 95.0 / 3.6, 1.5, 26.0) == pytest.approx(12.0 * 1.25)
+    assert ego_power_m2ps3(12.0, 40.0, 1.5, 26.0) == pytest.approx(18.0)
+    assert ego_power_m2ps3(24.0, 40.0, 1.5, 26.0) == 26.0  # raised no higher than the brisk episodes' top
+    assert ego_power_m2ps3(30.0, 40.0, 1.5, 26.0) == 30.0  # and never lowered
     for factor in (1.0, 1.5):
         style = dataclasses.asdict(EgoStyle(sporty_share=0.0, power_brisk_share=0.0, accel_calm_mps2=(3.0, 3.0),
                                             power_calm_m2ps3=(12.0, 12.0), power_motorway_factor=factor))

@@ -241,7 +241,7 @@ def test_a_driver_file_says_how_its_driver_drives_the_sumo_ego(tmp_path):
     from evtorque.vehicle.driver import load_driver_ego, load_driver_params
 
     assert load_driver_ego(None) == ({}, "") and load_driver_ego("default") == ({}, "")
-    assert load_driver_ego("i3_drivers")[0] == {}
+    assert load_driver_ego("i3_drivers")[0] == {"power_motorway_factor": 1.4}
     me = tmp_path / "me.toml"
     me.write_text('name = "me"\n[driver]\nreaction_delay_s = 0.5\n[ego]\ndriving_error_factor = 1.5\n')
     assert load_driver_ego(me) == ({"driving_error_factor": 1.5}, f"{me} [ego]")
@@ -252,32 +252,3 @@ def test_a_driver_file_says_how_its_driver_drives_the_sumo_ego(tmp_path):
         bad.write_text(text)
         with pytest.raises(DriverParamsError, match=f"bad.toml: {message}"):
             load_driver_params(bad) if "egoo" in text else load_driver_ego(bad)
-
-
-def test_a_lagging_foot_moves_small_steps_slowly_and_large_ones_at_its_top_rate():
-    """pedal_move_time_s = 0.3 s (band 1.6 %, creep 0.4 s, top rates 60 / 70 %/s): the foot aims at
-    the band's near edge crept a quarter of the way on (an aim 10 % away: 8.8 %) and goes a third
-    of that in a 0.1 s step, a 40 % move at the top rate (6 %, not 12.9); the lag's tail ends at
-    the band's width per time constant (0.53 % a step), so a lift-off arrives at 0; with the time
-    constant 0 the foot moves at its top rate (the foot before)."""
-    from evtorque.vehicle._kernel import LIFT_ARMED, MODE_ACCEL, DriverState, move_feet
-    from evtorque.vehicle.physics import kernel_driver
-
-    base = dict(pedal_hold_band_pct=1.6, pedal_rate_up_pct_per_s=60.0, pedal_rate_down_pct_per_s=70.0)
-    lag = kernel_driver(DriverParams(**base, pedal_move_time_s=0.3))
-    quick = kernel_driver(DriverParams(**base))
-
-    def step(kd, pedal, aim):
-        return move_feet(kd, 0.1, DriverState(MODE_ACCEL, pedal, 0.0, 0.0, LIFT_ARMED), aim, 0.0, False)[0]
-
-    assert step(lag, 20.0, 30.0) == pytest.approx(20.0 + 8.8 / 3.0)
-    assert step(quick, 20.0, 30.0) == pytest.approx(26.0)
-    assert step(lag, 20.0, 60.0) == pytest.approx(26.0)
-    assert step(lag, 30.0, 20.0) == pytest.approx(30.0 - 8.8 / 3.0)
-    pedal, steps = 30.0, 0
-    while pedal > 0.0 and steps < 100:  # coasting: an aim of 0, the foot lifts off
-        pedal, steps = step(lag, pedal, 0.0), steps + 1
-    assert pedal == 0.0 and 8 <= steps <= 16  # about 1.2 s (the trips' last 20 % take 0.4 s or more)
-    assert step(quick, 30.0, 0.0) == pytest.approx(23.0)
-    with pytest.raises(DriverParamsError, match="pedal_move_time_s"):
-        DriverParams(pedal_move_time_s=-0.1)
