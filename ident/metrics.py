@@ -127,8 +127,8 @@ def evaluate_model(model, datasets: Sequence[IdentData]) -> tuple[dict, list[np.
 
 def envelope_figures(model, datasets: Sequence[IdentData], sims: Sequence[np.ndarray]) -> dict:
     """`ident.derived.TorqueEnvelope.check` of the free runs (after the initial conditions; the
-    network's own, before any hold within the envelope) at the datasets' motor speeds; None for each figure where the model knows no car (``envelope_``) or
-    has no motor-speed input."""
+    network's own, before any hold within the envelope) at the datasets' motor speeds; None for
+    each figure where the model knows no car (``envelope_``) or has no motor-speed input."""
     env, w = model.envelope_, model.window_
     names = datasets[0].input_names if datasets else ()
     if env is None or OMEGA not in names:

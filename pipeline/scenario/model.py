@@ -97,8 +97,8 @@ class EgoStyle:
     speed_factor_max: float = 1.12
     driving_error_factor: float = 1.0
     # the specific power of the calm and brisk episodes times this factor at motorway speeds
-    # (`pipeline.sumo.worker.ego_power_m2ps3`: from 1 at 90 km/h to the factor from 100 km/h, the
-    # RDE motorway bin); 1: the same power at every speed
+    # (`pipeline.sumo.worker.ego_power_m2ps3`: from 1 at 90 km/h, where the RDE motorway bin
+    # starts, to the factor from 100 km/h); 1: the same power at every speed
     power_motorway_factor: float = 1.0
 
 

@@ -399,8 +399,8 @@ MOTORWAY_POWER_FULL_MPS = 100.0 / 3.6
 
 def ego_power_m2ps3(power_m2ps3: float, speed_mps: float, motorway_factor: float, top_m2ps3: float) -> float:
     """An episode's specific power at this speed (`EgoStyle.power_motorway_factor`), raised no
-    higher than `top_m2ps3` (the brisk episodes' highest: the tail of v·a, which the RDE motorway
-    window bounds, stays where it was)."""
+    higher than `top_m2ps3` (the brisk episodes' highest: no episode asks for more than a brisk
+    one could; the RDE motorway window bounds the tail of v·a)."""
     share = min(max((speed_mps - MOTORWAY_POWER_FROM_MPS) / (MOTORWAY_POWER_FULL_MPS - MOTORWAY_POWER_FROM_MPS),
                     0.0), 1.0)
     return min(power_m2ps3 * (1.0 + (motorway_factor - 1.0) * share), max(power_m2ps3, top_m2ps3))
