@@ -143,7 +143,7 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
         limit_push = f"    s->vx_prev = u[{i_v}];\n"
         limit_note = (f"\n * Output held at the tyres' limit at {FRICTION}, {SPEED} and the acceleration (backward difference"
                       "\n * of vx); the uncut output is fed back.")
-    env = model.envelope_ if getattr(model, "hold_envelope", False) else None
+    env = model.held_envelope_
     if env is not None:  # held within the car's torque envelope at the motor speed (NarxModel.hold_envelope)
         i_w = model.input_names_.index(OMEGA)
         limit_c += ("    {  /* held within the car's torque envelope, N.m; the uncut y_n is fed back */\n"

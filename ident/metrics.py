@@ -119,8 +119,7 @@ def evaluate_model(model, datasets: Sequence[IdentData]) -> tuple[dict, list[np.
     )
     # the envelope's figures are of the network's own output: a model that holds its output
     # within the envelope (hold_envelope) is still reported where the network leaves it
-    held = getattr(model, "hold_envelope", False) and model.envelope_ is not None
-    own = [model.simulate(d, envelope=False) for d in datasets] if held else sims
+    own = sims if model.held_envelope_ is None else [model.simulate(d, envelope=False) for d in datasets]
     block.update(envelope_figures(model, datasets, own))
     return block, sims
 

@@ -130,12 +130,18 @@ class RegressorModel:
         extra = [d.values(omega, vx)[:, None] for d in spec.values()]
         return dataclasses.replace(data, u=np.concatenate([data.u, *extra], axis=1), input_names=names + tuple(spec))
 
+    @property
+    def held_envelope_(self):
+        """The torque envelope the output is held within: ``envelope_`` where the model holds its
+        output (``hold_envelope``, a NARX's hyperparameter), else None."""
+        return self.envelope_ if getattr(self, "hold_envelope", False) else None
+
     def _bounds(self, data: IdentData, envelope: bool = False):
         """The normalised output limits (lo, hi) over the simulated samples, or None: the output
         limit (the tyres'), and with `envelope` the car's torque envelope where the model holds its
         output within it (``hold_envelope``)."""
         spec = limit_spec(getattr(self, "output_limit", None))
-        env = self.envelope_ if envelope and getattr(self, "hold_envelope", False) else None
+        env = self.held_envelope_ if envelope else None
         if spec is None and env is None:
             return None
         names = tuple(data.input_names)
@@ -260,8 +266,7 @@ class RegressorModel:
             "inputs": list(self.input_names_),
             "derived_inputs": self._derived_params(),
             "output_limit": _limit_params(getattr(self, "output_limit", None)),
-            "held_within_envelope": (self.envelope_.as_dict() if getattr(self, "hold_envelope", False)
-                                     and self.envelope_ is not None else None),
+            "held_within_envelope": None if self.held_envelope_ is None else self.held_envelope_.as_dict(),
             "output": self.output_name_,
             "sample_time_s": self.sample_time_s_,
             **self.orders_.as_dict(),
