@@ -246,6 +246,16 @@ def battery_power_limits_w(ocv_v, i_discharge_max_a, i_charge_max_a, kv):
 
 
 @njit(cache=_CACHE)
+def soc_charge_limit_w(soc, charge_soc, charge_w):
+    """The battery management's charge power limit at the state of charge soc (fraction), W: its
+    table (``battery_charge_soc_pct``, ``battery_charge_power_soc_w``; the end values beyond the
+    knots), none (inf) without one."""
+    if charge_soc.shape[0] == 0:
+        return np.inf
+    return np.interp(soc, charge_soc, charge_w)
+
+
+@njit(cache=_CACHE)
 def soc_current_limits_a(soc, h, kv):
     """(discharge, charge) currents that take the state of charge (fraction) to 0 and to 1 in a step h, A."""
     return max(soc, 0.0) * kv.battery_capacity_as / h, max(1.0 - soc, 0.0) * kv.battery_capacity_as / h
@@ -658,21 +668,22 @@ def wheel_force_array(torque, kv):
 
 
 @njit(cache=_CACHE)
-def battery_state_limits_w(soc, ocv_v, kv):
+def battery_state_limits_w(soc, ocv_v, charge_soc, charge_w, kv):
     """The power limits at a state of charge (fraction) over no particular step: none out of an
-    empty battery, none into a full one, W."""
-    return battery_power_limits_w(ocv_v, np.inf if soc > 0.0 else 0.0, np.inf if soc < 1.0 else 0.0, kv)
+    empty battery, none into a full one, the charge within the management's limit at that charge, W."""
+    p_dis, p_chg = battery_power_limits_w(ocv_v, np.inf if soc > 0.0 else 0.0, np.inf if soc < 1.0 else 0.0, kv)
+    return p_dis, min(p_chg, soc_charge_limit_w(soc, charge_soc, charge_w))
 
 
 @njit(cache=_CACHE)
-def battery_state_array(soc, omega, power, ocv_soc, ocv_cell_v, kv):
+def battery_state_array(soc, omega, power, ocv_soc, ocv_cell_v, charge_soc, charge_w, kv):
     """Per sample (soc a fraction, omega rad/s, terminal power W): the discharge and charge power
     limits (W), the torque range they leave (Nm), the pack's OCV and its terminal voltage (V);
     shape (6, n)."""
     out = np.empty((6, soc.shape[0]))
     for i in range(soc.shape[0]):
         ocv = pack_ocv_v(soc[i], ocv_soc, ocv_cell_v, kv)
-        p_dis, p_chg = battery_state_limits_w(soc[i], ocv, kv)
+        p_dis, p_chg = battery_state_limits_w(soc[i], ocv, charge_soc, charge_w, kv)
         t_min, t_max = battery_torque_limits(omega[i], p_dis, p_chg, kv)
         v_term = ocv - kv.battery_resistance_ohm * battery_current_a(power[i], ocv, kv.battery_resistance_ohm)
         out[0, i], out[1, i], out[2, i], out[3, i], out[4, i], out[5, i] = p_dis, p_chg, t_min, t_max, ocv, v_term
@@ -721,10 +732,13 @@ class KRoute(NamedTuple):
 
 
 class KCellTable(NamedTuple):
-    """Cell open-circuit voltage over state of charge, float arrays of shape (n_ocv,)."""
+    """Cell open-circuit voltage over state of charge, float arrays of shape (n_ocv,), and the
+    battery management's charge power limit over state of charge (shape (n_charge,), maybe 0)."""
 
     soc: np.ndarray  # fraction
     cell_v: np.ndarray
+    charge_soc: np.ndarray  # fraction
+    charge_w: np.ndarray
 
 
 class KStep(NamedTuple):
@@ -1157,10 +1171,12 @@ def motor_step(kv, step, torque, torque_cmd, omega, p_dis, p_chg):
 
 
 @njit(cache=_CACHE, inline="always")
-def battery_limits_now(kv, ocv, soc, h):
-    """The battery's (discharge, charge) power limits over the next step h at this SOC and OCV, W."""
+def battery_limits_now(kv, ocv, soc, h, charge_soc, charge_w):
+    """The battery's (discharge, charge) power limits over the next step h at this SOC and OCV, W
+    (the charge within the management's limit at this SOC, `soc_charge_limit_w`)."""
     i_dis, i_chg = soc_current_limits_a(soc, h, kv)
-    return battery_power_limits_w(ocv, i_dis, i_chg, kv)
+    p_dis, p_chg = battery_power_limits_w(ocv, i_dis, i_chg, kv)
+    return p_dis, min(p_chg, soc_charge_limit_w(soc, charge_soc, charge_w))
 
 
 @njit(cache=_CACHE, inline="always")
@@ -1371,7 +1387,7 @@ def init_state(kv, km, kd, cfg, trace, route, table, state):
     if torque0 > 0.0:
         torque0 = min(torque0, max(limiter_cap_nm(v, kv), 0.0))
     p_dis, p_chg = battery_limits_now(kv, pack_ocv_v(cfg.initial_soc, table.soc, table.cell_v, kv), cfg.initial_soc,
-                                      cfg.sample_time_s / cfg.n_sub)
+                                      cfg.sample_time_s / cfg.n_sub, table.charge_soc, table.charge_w)
     torque0 = limit_torque_nm(torque0, omega, p_dis, p_chg, kv)
     fz0 = driven_axle_load_n(0.0, road.sin_t, road.cos_t, kv)
     slip = tyre_slip(wheel_force_n(torque0, kv), fz0, road.mu_driven, kv)
@@ -1438,7 +1454,7 @@ def run_steps(kv, km, kd, cfg, trace, route, table, final, state, out, ledger):
     # the arrays out of their records once: a record read in the loop would count references
     v_target, pedal_in, brake_in, speed_limit = trace
     route_s, route_grade, route_elev, route_friction = route
-    ocv_soc, ocv_cell_v = table
+    ocv_soc, ocv_cell_v, charge_soc, charge_w = table
     route_end = route_s[route_s.shape[0] - 1]
 
     car, drv, vcu, ris, j = load_state(state)
@@ -1464,7 +1480,7 @@ def run_steps(kv, km, kd, cfg, trace, route, table, final, state, out, ledger):
                                                                drv.off_s),
                                                    car.v_mps, car.omega_radps, vcu)
         ocv = pack_ocv_v(car.soc, ocv_soc, ocv_cell_v, kv)
-        p_dis, p_chg = battery_limits_now(kv, ocv, car.soc, h)
+        p_dis, p_chg = battery_limits_now(kv, ocv, car.soc, h, charge_soc, charge_w)
         torque = motor_step(kv, step, car.torque_nm, torque_cmd, car.omega_radps, p_dis, p_chg)
         force_drive = wheel_force_n(torque, kv)
         force_fric, fric_driven = anti_lock_brakes(kv, friction_brake_n(kv, regen, force_drive, vcu, brake_demand_n),
@@ -1531,7 +1547,7 @@ def replay_vcu(kv, km, cfg, table, pedal_pct, brake_pct, speed_mps, omega_radps,
     for k in range(n):
         if np.isfinite(soc[k]):
             p_dis_k[k], p_chg_k[k] = battery_state_limits_w(soc[k], pack_ocv_v(soc[k], table.soc, table.cell_v, kv),
-                                                            kv)
+                                                            table.charge_soc, table.charge_w, kv)
         else:
             p_dis_k[k], p_chg_k[k] = nominal_power_limits_w(kv)
     p_dis, p_chg = p_dis_k[0], p_chg_k[0]

@@ -108,6 +108,13 @@ class VehicleParams:
     # the cell voltage under charge the battery management holds regeneration to (optional; 0:
     # the cell's open-circuit voltage at 100 % SOC, the end voltage of a constant-voltage charge)
     battery_cell_voltage_max_v: float = 0.0
+    # the battery management's charge power limit over the state of charge (optional; empty: only
+    # battery_charge_power_max_w and the voltage ceiling): knots of SOC, %, strictly increasing, and
+    # the most charge power it takes there, W (linear between knots, the end values beyond them).
+    # A full pack takes little regeneration long before its cells reach their end-of-charge
+    # voltage (the i3: 50 kW below 75 % SOC, about 15 kW at 85 %, measured by evtorque calibrate)
+    battery_charge_soc_pct: tuple[float, ...] = ()
+    battery_charge_power_soc_w: tuple[float, ...] = ()
     # measured VCU structure (optional; the defaults leave a car as it was): a pedal delay, a slow
     # path beside the anti-jerk filter, and a measured pedal map over pedal and speed that replaces
     # the exponent law, the dead band, creep and the lift-off regen fields
@@ -245,7 +252,8 @@ _MAP_SLOW = "vcu_map_slow_torque_nm"
 # without the slow part (the map less its slow part), so the slow part lies within +-2 peaks
 SLOW_PART_MAX_PEAKS = 2.0
 _MAP_TABLES = {_MAP_TABLE, _MAP_SLOW}
-_OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", "vcu_delay_s", "vcu_slow_share",
+_CHARGE_TABLE = ("battery_charge_soc_pct", "battery_charge_power_soc_w")
+_OPTIONAL = {"battery_cell_voltage_min_v", "battery_cell_voltage_max_v", *_CHARGE_TABLE, "vcu_delay_s", "vcu_slow_share",
              "vcu_slow_share_regen", "vcu_slow_time_constant_s", "vcu_speed_time_constant_s", *_MAP_AXES, _SLOW_TAUS,
              *_MAP_TABLES}
 
@@ -262,7 +270,7 @@ def _check_value(source: str, field: str, value: Any) -> Any:
         if isinstance(value, bool) or not isinstance(value, int):
             raise _fail(source, field, value, INT_BOUNDS[field].expected("an integer"))
         return check_bound(source, field, value)
-    if field in _MAP_AXES or field == _SLOW_TAUS:
+    if field in _MAP_AXES or field == _SLOW_TAUS or field in _CHARGE_TABLE:
         if value == []:
             return ()
         if not isinstance(value, list):
@@ -359,7 +367,25 @@ def _check_consistency(source: str, p: VehicleParams) -> None:
     if any(b < a for a, b in zip(ocv, ocv[1:])):
         raise _fail(source, "battery_ocv_cell_v", list(ocv), "non-decreasing voltages")
     check_cross_fields(source, p)
+    _check_charge_table(source, p)
     _check_map(source, p)
+
+
+def _check_charge_table(source: str, p: VehicleParams) -> None:
+    """The charge limit over the state of charge: SOC knots strictly increasing within 0-100 %, one
+    power per knot, each within 0 and battery_charge_power_max_w."""
+    soc, power = p.battery_charge_soc_pct, p.battery_charge_power_soc_w
+    if not (soc or power):
+        return
+    if any(not 0.0 <= s <= 100.0 for s in soc) or any(b <= a for a, b in zip(soc, soc[1:])):
+        raise _fail(source, _CHARGE_TABLE[0], list(soc), "strictly increasing states of charge within 0-100 %")
+    if len(power) != len(soc):
+        raise _fail(source, _CHARGE_TABLE[1], list(power), f"{len(soc)} powers, one per knot of {_CHARGE_TABLE[0]}")
+    rating = p.battery_charge_power_max_w
+    for value in power:
+        if not 0.0 <= value <= rating:
+            raise _fail(source, _CHARGE_TABLE[1], value, f"charge powers of 0 to battery_charge_power_max_w = "
+                        f"{rating:g} W")
 
 
 _FIELD_NAMES = tuple(f.name for f in dataclasses.fields(VehicleParams))
@@ -367,7 +393,7 @@ _FIELD_NAMES = tuple(f.name for f in dataclasses.fields(VehicleParams))
 
 def _file_order() -> tuple[str, ...]:
     """The fields in the order of a written file: the optional battery fields in the battery table."""
-    battery = ["battery_cell_voltage_min_v", "battery_cell_voltage_max_v"]
+    battery = ["battery_cell_voltage_min_v", "battery_cell_voltage_max_v", *_CHARGE_TABLE]
     names = [name for name in _FIELD_NAMES if name not in battery]
     at = names.index("aux_power_w") + 1
     names[at:at] = battery

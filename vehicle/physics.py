@@ -112,7 +112,9 @@ def kernel_map(params: VehicleParams) -> KMap:
 def kernel_cell_table(vehicle: VehicleParams) -> _kernel.KCellTable:
     """The cell's open-circuit voltage table for the kernel (SOC as a fraction)."""
     return _kernel.KCellTable(np.asarray(vehicle.battery_ocv_soc_pct, dtype=np.float64) / 100.0,
-                              np.asarray(vehicle.battery_ocv_cell_v, dtype=np.float64))
+                              np.asarray(vehicle.battery_ocv_cell_v, dtype=np.float64),
+                              np.asarray(vehicle.battery_charge_soc_pct, dtype=np.float64) / 100.0,
+                              np.asarray(vehicle.battery_charge_power_soc_w, dtype=np.float64))
 
 
 def kernel_driver(driver: DriverParams) -> KDriver:
@@ -316,7 +318,8 @@ def battery_state(soc_pct: object, omega_radps: object, battery_power_w: object,
     shape, (soc, omega, power) = _broadcast_flat(soc_pct=soc_pct, omega_radps=omega_radps,
                                                  battery_power_w=battery_power_w)
     table = kernel_cell_table(vehicle)
-    out = _kernel.battery_state_array(soc / 100.0, omega, power, table.soc, table.cell_v, kernel_vehicle(vehicle))
+    out = _kernel.battery_state_array(soc / 100.0, omega, power, table.soc, table.cell_v, table.charge_soc,
+                                      table.charge_w, kernel_vehicle(vehicle))
     return {name: out[i].reshape(shape) for i, name in enumerate(BATTERY_STATE)}
 
 

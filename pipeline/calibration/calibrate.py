@@ -9,7 +9,9 @@ What is fitted, from the fitted logs only (held-out logs are replayed and report
 3. the battery, where the logs have its voltage, power and state of charge
    (:mod:`vehicle.calibration.battery`): the cells' open-circuit voltage and resistance, and the
    ceiling of the voltage while charging that holds back the regeneration of a full pack (kept
-   where the fitted logs replay ``CEILING_MIN_GAIN_PCT`` better with it);
+   where the fitted logs replay ``CEILING_MIN_GAIN_PCT`` better with it), and the charge power its
+   management allows over the state of charge (read from the settled lift-offs it holds; kept
+   likewise);
 4. the VCU (:mod:`vehicle.calibration.pedal_map`): the pedal map over pedal and speed with its
    one-pedal lift-off regeneration, the pedal delay and the torque path's filters (fitted to the
    samples where the battery's charge limit does not hold the torque); rate limits are set above
@@ -35,7 +37,7 @@ from evtorque.pipeline.calibration.replay import metrics_csv, replay_logs
 from evtorque.pipeline.errors import InputError
 from evtorque.vehicle import (VehicleParams, battery_state, load_vehicle_params, top_speed_mps, torque_envelope_nm,
                               vehicle_params_dict, vehicle_params_from_dict)
-from evtorque.vehicle.calibration.battery import CEILING_QUANTILE, fit_battery
+from evtorque.vehicle.calibration.battery import CEILING_QUANTILE, fit_battery, fit_charge_limit
 from evtorque.vehicle.calibration.losses import fit_losses
 from evtorque.vehicle.calibration.pedal_map import fit_pedal_map, liftoff_level_nm
 from evtorque.vehicle.calibration.road_load import fit_road_load
@@ -138,10 +140,20 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
     pack = {} if battery is None else _battery_fields(battery)
     if losses is not None:
         pack.update({k: round(v, 6) for k, v in losses.values.items()})
-    say("pedal map and filters")
     top = min(top_speed_mps(base), base.vcu_speed_limiter_mps)
     keep = _map_rows(segs, dataclasses.replace(base, **pack)) if battery is not None else None
     liftoff = liftoff_level_nm(segs, keep)  # what the zero-pedal row is drawn to where the logs say little
+    charge = None
+    if battery is not None and liftoff is not None:
+        # the charge the management allows over the state of charge, read where the lift-off is held
+        # below its level; then the map's rows and the level once more without the samples it holds
+        say("the charge limit over the state of charge")
+        charge = fit_charge_limit(segs, liftoff_nm=liftoff, rating_w=base.battery_charge_power_max_w)
+        if charge is not None:
+            pack.update(battery_charge_soc_pct=charge.soc_pct, battery_charge_power_soc_w=charge.power_w)
+            keep = _map_rows(segs, dataclasses.replace(base, **pack))
+            liftoff = liftoff_level_nm(segs, keep)
+    say("pedal map and filters")
     vcu = fit_pedal_map(segs, torque_peak_nm=base.motor_torque_peak_nm,
                         motor_time_constant_s=base.motor_time_constant_s, top_speed_mps=top,
                         full_pedal_nm=lambda v: _full_pedal_nm(base, v), keep=keep, liftoff_nm=liftoff)
@@ -173,6 +185,18 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
                    "fit_pct_without": fit_without, "kept": bool(fit_with >= fit_without + CEILING_MIN_GAIN_PCT)}
         if not ceiling["kept"]:  # the logs never charge the pack against a ceiling
             car = without
+    charge_limit = None
+    if charge is not None:
+        say("the charge limit over the state of charge: replay with and without it")
+        without = dataclasses.replace(car, battery_charge_soc_pct=(), battery_charge_power_soc_w=())
+        fit_with = replay_logs(logs, car)["pooled"]["replayed"]["fit_pct"]
+        fit_without = replay_logs(logs, without)["pooled"]["replayed"]["fit_pct"]
+        charge_limit = {"soc_pct": list(charge.soc_pct), "power_w": list(charge.power_w),
+                        "lift_off_samples": list(charge.samples), "held_samples": list(charge.held),
+                        "fit_pct_with": fit_with, "fit_pct_without": fit_without,
+                        "kept": bool(fit_with >= fit_without + CEILING_MIN_GAIN_PCT)}
+        if not charge_limit["kept"]:
+            car = without
     # a fitted value beyond the physical bounds (vehicle.bounds) says the logs are not of this car
     vehicle_params_from_dict(vehicle_params_dict(car), source=f"{name} as fitted to {len(logs)} logs")
     fitted = {
@@ -190,7 +214,7 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
             "cell_resistance_ohm": battery.cell_resistance_ohm,
             "cell_resistance_se_ohm": battery.cell_resistance_se_ohm,
             "soc_range_pct": list(battery.soc_range_pct), "rows": battery.rows, "logs": battery.logs,
-            "rms_residual_v": battery.rms_residual_v, "charge_ceiling": ceiling,
+            "rms_residual_v": battery.rms_residual_v, "charge_ceiling": ceiling, "charge_limit": charge_limit,
             "map_rows_at_the_limit": int(sum(int(np.sum(~k)) for k in keep if k is not None)) if keep else 0},
         "vcu": {"filters": dataclasses.asdict(vcu.filters), "pedal_knots_pct": list(vcu.pedal_knots_pct),
                 "speed_knots_mps": [round(v, 4) for v in vcu.speed_knots_mps], "samples": vcu.samples,
@@ -221,6 +245,11 @@ def _notes(fitted: dict, logs: list[str]) -> dict[str, str]:
         if ceiling and ceiling["kept"]:
             notes["battery_cell_voltage_max_v"] = (f"{src}: the {CEILING_QUANTILE:g}th percentile of the voltage while "
                                                    "charging (regeneration is held to it)")
+        limit = bat.get("charge_limit")
+        if limit and limit["kept"]:
+            notes["battery_charge_soc_pct"] = (f"{src}: where settled lift-offs regenerate less than the map's level "
+                                               f"(replay {limit['fit_pct_without']:.2f} -> {limit['fit_pct_with']:.2f} %)")
+            notes["battery_charge_power_soc_w"] = f"{src}: the median charge power of those held lift-offs"
     part = fitted["vcu"].get("slow_part")
     if part:
         notes["vcu_map_slow_torque_nm"] = (f"{src}: pedal, speed and torque of the logs (smoothing "

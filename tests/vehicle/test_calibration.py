@@ -294,3 +294,38 @@ def test_the_battery_fit_gives_back_a_known_pack():
     assert list(fit.ocv_cell_v) == sorted(fit.ocv_cell_v)
     bare = [LogSegment(s.log, s.t_s, s.pedal_pct, s.speed_mps, s.torque_nm) for s in segs]
     assert fit_battery(bare, cells_series=96, cells_parallel=1, ocv_soc_pct=knots, ocv_cell_v=ocv) is None
+
+
+def _held_lift_offs(car, socs, speeds_kmh=(30.0, 45.0, 60.0), duration_s=20.0):
+    """Settled lift-offs of `car` replayed at constant speeds and states of charge (its pedal map's
+    -80 Nm from 5 m/s), with the battery's terminal power: the log a charge limit is read from."""
+    t = np.arange(0.0, duration_s, 0.1)
+    out = []
+    for soc in socs:
+        for kmh in speeds_kmh:
+            speed = np.full(t.size, kmh / 3.6)
+            pedal = np.zeros(t.size)
+            soc_pct = np.full(t.size, float(soc))
+            res = replay_vcu(t, pedal, speed, vehicle=car, soc_pct=soc_pct, regen=True)
+            out.append(LogSegment(f"s{soc}", t, pedal, speed, res["torque_nm"], battery_power_w=res["battery_power_w"],
+                                  soc_pct=soc_pct))
+    return out
+
+
+def test_the_charge_limit_over_the_state_of_charge_comes_back(car):
+    """A management that takes 50 kW up to 75 % SOC and 10 kW at 90 %, linear between: replayed
+    lift-offs (-80 Nm) at 30, 45 and 60 km/h ask for at most 35.9 kW (60 km/h), so the table holds
+    them from 82.5 % (30 kW) on: there and above it comes back, at 60 km/h alone at 82.5 %, at every
+    speed at 90 %, from the last knot at the rating (80 %). Without a table of its own the car's
+    lift-offs say it has none."""
+    from evtorque.vehicle.calibration.battery import fit_charge_limit
+
+    held = dataclasses.replace(car, battery_charge_soc_pct=(75.0, 90.0), battery_charge_power_soc_w=(50000.0, 10000.0))
+    socs = np.arange(60.0, 90.1, 2.5)
+    fit = fit_charge_limit(_held_lift_offs(held, socs), liftoff_nm=-80.0, rating_w=car.battery_charge_power_max_w)
+    settled = 200 - 15  # samples of a 20 s lift-off after its first 1.5 s
+    assert fit.soc_pct == (80.0, 82.5, 85.0, 87.5, 90.0)
+    assert fit.power_w[0] == car.battery_charge_power_max_w == 50000.0
+    assert np.allclose(fit.power_w[1:], np.interp(fit.soc_pct[1:], (75.0, 90.0), (50000.0, 10000.0)), rtol=1e-5)
+    assert fit.samples == (3 * settled,) * 5 and fit.held[1] == settled and fit.held[-1] == 3 * settled
+    assert fit_charge_limit(_held_lift_offs(car, socs), liftoff_nm=-80.0, rating_w=car.battery_charge_power_max_w) is None

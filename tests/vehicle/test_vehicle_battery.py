@@ -134,3 +134,64 @@ def test_a_charge_ends_where_the_open_circuit_voltage_reaches_the_ceiling(leaf):
     car = dataclasses.replace(leaf, battery_cell_voltage_max_v=3.95)
     assert car.battery_full_soc_pct == pytest.approx(70.0 + 10.0 * 0.03 / 0.07, rel=1e-12)
     assert leaf.battery_full_soc_pct == 100.0
+
+
+def test_the_management_charge_table_holds_regeneration_by_state_of_charge(leaf):
+    """A table of 30 kW at 70 % falling to 10 kW at 90 %: at 80 % the limit is the middle, 20 kW;
+    beyond the knots the end values; below the rating and the ceiling it is what binds. At 1000
+    rad/s the motor then takes T with 1000 T + loss(T, w) + aux = -20,000 W: the battery_state's
+    torque floor solves that quadratic."""
+    car = dataclasses.replace(leaf, battery_charge_soc_pct=(70.0, 90.0), battery_charge_power_soc_w=(30000.0, 10000.0))
+    s = battery_state(np.array([50.0, 80.0, 95.0]), 1000.0, 0.0, car)
+    assert s["charge_limit_w"] == pytest.approx([30000.0, 20000.0, 10000.0], rel=1e-12)
+    kv_a = car.motor_loss_torque2_w_per_nm2
+    base = (car.motor_loss_speed_w_per_radps * 1000.0 + car.motor_loss_speed2_w_per_radps2 * 1e6
+            + car.motor_loss_const_w + car.aux_power_w)
+    t = s["torque_min_nm"][1]
+    assert 1000.0 * t + kv_a * t * t + base == pytest.approx(-20000.0, rel=1e-9)
+    assert battery_state(80.0, 1000.0, 0.0, leaf)["charge_limit_w"] == 30000.0  # no table: the rating
+
+
+def test_the_charge_table_holds_a_replayed_lift_off(leaf):
+    """One-pedal lift-off at 15 m/s replayed at 85 % and at 60 % SOC with a table of 30 kW at 70 %,
+    10 kW at 80 % and 2 kW at 90 %: at 85 % the battery takes no more than 6 kW, and the motor
+    regenerates the torque that gives (battery_state's floor); at 60 % (30 kW, the end value) the
+    pedal map's own lift-off torque, as without a table."""
+    from evtorque.vehicle import replay_vcu
+
+    car = dataclasses.replace(leaf, battery_charge_soc_pct=(70.0, 80.0, 90.0),
+                              battery_charge_power_soc_w=(30000.0, 10000.0, 2000.0))
+    t = np.arange(0.0, 20.0, 0.1)
+    speed = np.full_like(t, 15.0)
+    pedal = np.zeros_like(t)
+    high = replay_vcu(t, pedal, speed, vehicle=car, soc_pct=np.full_like(t, 85.0), regen=True)
+    low = replay_vcu(t, pedal, speed, vehicle=car, soc_pct=np.full_like(t, 60.0), regen=True)
+    free = replay_vcu(t, pedal, speed, vehicle=leaf, soc_pct=np.full_like(t, 60.0), regen=True)
+    floor = battery_state(85.0, 15.0 * leaf.gear_ratio / leaf.wheel_radius_m, 0.0, car)
+    assert high["battery_power_w"][-1] == pytest.approx(-6000.0, rel=1e-6)
+    assert high["torque_nm"][-1] == pytest.approx(floor["torque_min_nm"], rel=1e-6)
+    assert low["torque_nm"][-1] == pytest.approx(free["torque_nm"][-1], rel=1e-12)
+    assert low["torque_nm"][-1] < high["torque_nm"][-1] - 5.0
+
+
+@pytest.mark.parametrize("fields, match", [
+    ({"battery_charge_soc_pct": [80.0, 75.0], "battery_charge_power_soc_w": [1e4, 2e4]}, "strictly increasing"),
+    ({"battery_charge_soc_pct": [75.0, 85.0], "battery_charge_power_soc_w": [1e4]}, "2 powers, one per knot"),
+    ({"battery_charge_soc_pct": [75.0, 85.0], "battery_charge_power_soc_w": [1e4, 9e9]}, "0 to battery_charge_power"),
+    ({"battery_charge_soc_pct": [75.0, 120.0], "battery_charge_power_soc_w": [1e4, 1e4]}, "within 0-100"),
+])
+def test_a_bad_charge_table_is_refused(leaf, fields, match):
+    from evtorque.vehicle import VehicleParamsError, vehicle_params_dict, vehicle_params_from_dict
+
+    with pytest.raises(VehicleParamsError, match=f"car.toml: field 'battery_charge.*{match}"):
+        vehicle_params_from_dict(vehicle_params_dict(leaf) | fields, source="car.toml")
+
+
+def test_a_charge_table_survives_its_vehicle_file(leaf, tmp_path):
+    from evtorque.vehicle import load_vehicle_params
+    from evtorque.vehicle.parameters import vehicle_params_toml
+
+    car = dataclasses.replace(leaf, battery_charge_soc_pct=(75.0, 87.5), battery_charge_power_soc_w=(30000.0, 12000.5))
+    path = tmp_path / "car.toml"
+    path.write_text(vehicle_params_toml(car))
+    assert load_vehicle_params(path) == car

@@ -136,7 +136,7 @@ def test_every_field_has_a_validation_rule():
     from evtorque.vehicle import bounds, parameters
 
     checked = (set(bounds.BOUNDS) | parameters._STR_FIELDS | parameters._INT_FIELDS | parameters._TUPLE_FIELDS
-               | parameters._MAP_AXES | parameters._MAP_TABLES | {parameters._SLOW_TAUS})
+               | parameters._MAP_AXES | parameters._MAP_TABLES | {parameters._SLOW_TAUS} | set(parameters._CHARGE_TABLE))
     assert checked == {f.name for f in dataclasses.fields(vehicle.VehicleParams)}
     # every number has a bound with a reason, and every bound is a finite range or a sign
     for name, bound in {**bounds.BOUNDS, **bounds.INT_BOUNDS}.items():

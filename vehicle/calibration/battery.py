@@ -129,3 +129,80 @@ def fit_battery(segments: list[LogSegment], *, cells_series: int, cells_parallel
                       r_pack * per_cell, se * per_cell, ceiling / cells_series,
                       (float(soc.min()), float(soc.max())), int(len(soc)), len(joined),
                       float(np.sqrt(np.mean(resid ** 2))))
+
+
+# ---- the charge limit over the state of charge ---------------------------------------------
+# A full pack takes less regeneration: the battery management lowers the charge it allows as the
+# state of charge rises (the i3's 32 summer trips: the full one-pedal regeneration of -84 Nm below
+# about 80 % SOC, the charge held to about 20 kW at 82.5 % and 11-15 kW at 85 %, and the terminal
+# voltage then still below the ceiling). Where the foot is off and settled, the pedal map asks
+# for its lift-off torque; a torque weaker than that by more than HELD_MARGIN_NM is held by the
+# battery, and the charge power of those samples is the limit at their state of charge.
+CHARGE_KNOT_PCT = 2.5  # the table's knots, % of state of charge apart (each knot reads +- half of it)
+CHARGE_MIN_SPEED_KMH = 10.0  # lift-off samples from this speed (below it the regeneration fades)
+HELD_MARGIN_NM = 5.0
+HELD_MIN_SHARE = 0.25  # of a knot's settled lift-off samples held, for the knot to have a limit
+HELD_MIN_SAMPLES = 30
+HELD_RATING_SHARE = 0.98  # a limit this near the pack's rating is the rating's
+
+
+@dataclass(frozen=True)
+class ChargeLimitFit:
+    """The charge power limit over the state of charge (the vehicle file's battery_charge_*), and
+    per knot what it was read from: settled lift-off samples, the held ones among them."""
+
+    soc_pct: tuple[float, ...]
+    power_w: tuple[float, ...]
+    samples: tuple[int, ...]
+    held: tuple[int, ...]
+
+
+def fit_charge_limit(segments: list[LogSegment], *, liftoff_nm: float, rating_w: float,
+                     settled_s: float = 1.5, pedal_max_pct: float = 0.5) -> ChargeLimitFit | None:
+    """The battery management's charge power limit over the state of charge, from the logs'
+    settled lift-offs (pedal under `pedal_max_pct` for `settled_s`, from CHARGE_MIN_SPEED_KMH,
+    charging): at each knot (CHARGE_KNOT_PCT apart) where at least HELD_MIN_SHARE of them (and
+    HELD_MIN_SAMPLES) regenerate weaker than `liftoff_nm` (the map's settled lift-off torque, Nm)
+    by HELD_MARGIN_NM, the median charge power of those; the table starts with `rating_w` (the
+    pack's rating) one knot below the first held knot and does not rise with the charge (knots
+    without a limit take the one below). None: the logs lack power or state of charge, or no
+    knot is held."""
+    soc_all, power_all, held_all = [], [], []
+    for seg in segments:
+        if seg.soc_pct is None or seg.battery_power_w is None:
+            continue
+        off = seg.pedal_pct < pedal_max_pct
+        at = np.arange(len(off))
+        run = at - np.maximum.accumulate(np.where(off, -1, at)) - 1  # samples off before this one
+        pick = (off & (run * seg.sample_time_s >= settled_s - 1e-9) & (seg.speed_mps * 3.6 >= CHARGE_MIN_SPEED_KMH)
+                & np.isfinite(seg.soc_pct) & np.isfinite(seg.battery_power_w) & (seg.battery_power_w < 0.0))
+        soc_all.append(seg.soc_pct[pick])
+        power_all.append(-seg.battery_power_w[pick])
+        held_all.append(seg.torque_nm[pick] > liftoff_nm + HELD_MARGIN_NM)
+    if not soc_all or not sum(len(s) for s in soc_all):
+        return None
+    soc, power, held = (np.concatenate(c) for c in (soc_all, power_all, held_all))
+    half = 0.5 * CHARGE_KNOT_PCT
+    knots = np.arange(np.floor(soc.min() / CHARGE_KNOT_PCT), np.ceil(soc.max() / CHARGE_KNOT_PCT) + 1) * CHARGE_KNOT_PCT
+    limits, counts, helds = [], [], []
+    for k in knots:
+        near = (soc > k - half) & (soc <= k + half)
+        h = near & held
+        counts.append(int(near.sum()))
+        helds.append(int(h.sum()))
+        enough = helds[-1] >= HELD_MIN_SAMPLES and helds[-1] >= HELD_MIN_SHARE * counts[-1]
+        limits.append(min(float(np.median(power[h])), rating_w) if enough else np.nan)
+    limits = np.asarray(limits)
+    first = np.flatnonzero(np.isfinite(limits))
+    if not len(first):
+        return None
+    table = np.minimum.accumulate(np.minimum(np.where(np.isfinite(limits), limits, np.inf), rating_w))
+    below = np.flatnonzero(table < HELD_RATING_SHARE * rating_w)
+    if not len(below):  # held only where the rating holds them: no limit of the management's own
+        return None
+    # from the last knot at the rating, without the inner knots of a level stretch (the same line)
+    i0 = max(int(below[0]) - 1, 0)
+    keep = [i for i in range(i0, len(knots))
+            if i in (i0, len(knots) - 1) or not table[i - 1] == table[i] == table[i + 1]]
+    return ChargeLimitFit(tuple(float(knots[i]) for i in keep), tuple(round(float(table[i]), 1) for i in keep),
+                          tuple(counts[i] for i in keep), tuple(helds[i] for i in keep))
