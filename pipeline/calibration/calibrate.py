@@ -143,16 +143,10 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
     top = min(top_speed_mps(base), base.vcu_speed_limiter_mps)
     keep = _map_rows(segs, dataclasses.replace(base, **pack)) if battery is not None else None
     liftoff = liftoff_level_nm(segs, keep)  # what the zero-pedal row is drawn to where the logs say little
-    charge = None
-    if battery is not None and liftoff is not None:
-        # the charge the management allows over the state of charge, read where the lift-off is held
-        # below its level; then the map's rows and the level once more without the samples it holds
-        say("the charge limit over the state of charge")
-        charge = fit_charge_limit(segs, liftoff_nm=liftoff, rating_w=base.battery_charge_power_max_w)
-        if charge is not None:
-            pack.update(battery_charge_soc_pct=charge.soc_pct, battery_charge_power_soc_w=charge.power_w)
-            keep = _map_rows(segs, dataclasses.replace(base, **pack))
-            liftoff = liftoff_level_nm(segs, keep)
+    # the charge the management allows over the state of charge, read where the lift-off is held
+    # below its level (the map is fitted as without it; whether the car keeps it, the replay says)
+    charge = (fit_charge_limit(segs, liftoff_nm=liftoff, rating_w=base.battery_charge_power_max_w)
+              if battery is not None and liftoff is not None else None)
     say("pedal map and filters")
     vcu = fit_pedal_map(segs, torque_peak_nm=base.motor_torque_peak_nm,
                         motor_time_constant_s=base.motor_time_constant_s, top_speed_mps=top,
@@ -186,17 +180,18 @@ def calibrated_vehicle(base: VehicleParams, logs: list[MeasuredLog]):
         if not ceiling["kept"]:  # the logs never charge the pack against a ceiling
             car = without
     charge_limit = None
-    if charge is not None:
+    if charge is not None:  # on top of the ceiling's choice
         say("the charge limit over the state of charge: replay with and without it")
-        without = dataclasses.replace(car, battery_charge_soc_pct=(), battery_charge_power_soc_w=())
-        fit_with = replay_logs(logs, car)["pooled"]["replayed"]["fit_pct"]
-        fit_without = replay_logs(logs, without)["pooled"]["replayed"]["fit_pct"]
+        held = dataclasses.replace(car, battery_charge_soc_pct=charge.soc_pct, battery_charge_power_soc_w=charge.power_w)
+        fit_with = replay_logs(logs, held)["pooled"]["replayed"]["fit_pct"]
+        fit_without = ((ceiling["fit_pct_with"] if ceiling["kept"] else ceiling["fit_pct_without"]) if ceiling
+                       else replay_logs(logs, car)["pooled"]["replayed"]["fit_pct"])  # the car as it stands
         charge_limit = {"soc_pct": list(charge.soc_pct), "power_w": list(charge.power_w),
                         "lift_off_samples": list(charge.samples), "held_samples": list(charge.held),
                         "fit_pct_with": fit_with, "fit_pct_without": fit_without,
                         "kept": bool(fit_with >= fit_without + CEILING_MIN_GAIN_PCT)}
-        if not charge_limit["kept"]:
-            car = without
+        if charge_limit["kept"]:
+            car = held
     # a fitted value beyond the physical bounds (vehicle.bounds) says the logs are not of this car
     vehicle_params_from_dict(vehicle_params_dict(car), source=f"{name} as fitted to {len(logs)} logs")
     fitted = {

@@ -54,10 +54,13 @@ def test_the_known_car_comes_back(calibrated):
     assert ceiling["kept"] and ceiling["cell_voltage_max_v"] == pytest.approx(4.1, abs=0.003)
     assert bat["charge_ceiling"]["fit_pct_with"] > bat["charge_ceiling"]["fit_pct_without"] + 1.0
     assert bat["map_rows_at_the_limit"] > 100
+    # the car has no charge limit over the state of charge beyond its ceiling: none is kept
+    assert bat["charge_limit"] is None or not bat["charge_limit"]["kept"]
     held = doc["replay"]["logs"]["Trip4"]
     assert held["role"] == "held-out" and held["fit_pct"] > 93.0 and held["pearson_r"] > 0.995
     assert held["battery_power"]["pearson_r"] > 0.99
     car = load_vehicle_params(out / doc["vehicle_file"])  # a vehicle file generate and cycle take
+    assert car.battery_charge_soc_pct == car.battery_charge_power_soc_w == ()
     assert car.name == "bmw_i3_60ah_calibrated" and car.vcu_map_torque_nm
     # the map's slow part instead of the slow shares, its smoothing chosen by the two folds of logs
     part = doc["vcu"]["slow_part"]
