@@ -95,10 +95,11 @@ def evaluation(model_dir: Path, data, out: Path) -> dict:
 
 
 def per_dataset(doc: dict) -> dict:
-    """name -> free-run fit, r, max error, envelope exceeded, from an evaluate metrics.json (None
-    where the free run diverged)."""
+    """name -> free-run fit, r, max error, envelope exceeded, samples beyond the training data's
+    range, from an evaluate metrics.json (None where the free run diverged)."""
     return {name: {"fit_pct": m.get("fit_sim_pct"), "pearson_r": m.get("pearson_r"),
-                   "max_abs_err_nm": m.get("max_abs_err_nm"), "envelope_exceeded": m.get("envelope_exceeded")}
+                   "max_abs_err_nm": m.get("max_abs_err_nm"), "envelope_exceeded": m.get("envelope_exceeded"),
+                   "samples_beyond_training": m.get("samples_beyond_training")}
             for name, m in doc["narx"].items()}
 
 
@@ -109,7 +110,8 @@ def summary(rows: dict) -> dict:
     return {"n": len(rows), "median_fit_pct": statistics.median(fits) if fits else None,
             "min_fit_pct": min(fits) if fits else None, "median_pearson_r": statistics.median(rs) if rs else None,
             "min_pearson_r": min(rs) if rs else None, "diverged": diverged,
-            "envelope_exceeded": sorted(n for n, r in rows.items() if r["envelope_exceeded"])}
+            "envelope_exceeded": sorted(n for n, r in rows.items() if r["envelope_exceeded"]),
+            "beyond_training": sorted(n for n, r in rows.items() if r.get("samples_beyond_training"))}
 
 
 def main() -> None:

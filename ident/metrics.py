@@ -77,7 +77,8 @@ def metrics_from_outputs(y, y_sim, y_1step) -> dict:
     -------
     dict with ``fit_sim_pct``, ``fit_1step_pct``, ``rmse_nm``, ``max_abs_err_nm``,
     ``pearson_r`` (error and correlation figures of the free-run simulation), ``samples``
-    (`evaluate_model` adds the torque envelope's figures, `envelope_figures`).
+    (`evaluate_model` adds the torque envelope's figures, `envelope_figures`, and where the inputs
+    leave the training data's range, `training_range_figures`).
     Non-finite values (a diverged simulation) are None, so the JSON stays valid.
     """
     y, y_sim = _pair(y, y_sim)
@@ -121,7 +122,40 @@ def evaluate_model(model, datasets: Sequence[IdentData]) -> tuple[dict, list[np.
     # within the envelope (hold_envelope) is still reported where the network leaves it
     own = sims if model.held_envelope_ is None else [model.simulate(d, envelope=False) for d in datasets]
     block.update(envelope_figures(model, datasets, own))
+    block.update(training_range_figures(model, datasets))
     return block, sims
+
+
+# An input this far beyond the training data's range (a share of the range's span) counts as
+# beyond it: a logger's rounding at the range's ends is not an extrapolation
+BEYOND_TRAINING_SHARE = 0.005
+
+
+def training_range_figures(model, datasets: Sequence[IdentData]) -> dict:
+    """Where the datasets' measured inputs leave the training data's range (``data_ranges_``):
+    ``samples_beyond_training`` (samples after the initial conditions with an input beyond its
+    range by more than BEYOND_TRAINING_SHARE of its span) and ``beyond_training`` ({channel:
+    {"data": [lowest, highest] of the datasets' values, "trained": the training data's}} of each
+    channel that leaves it); None for both where
+    the model holds no ranges. A free run there is an extrapolation, whatever its fit says (a NARX
+    trained on the i3's odd trips, up to 40 m/s, ran away on an even trip's stretch at 41.9 m/s)."""
+    ranges, w = model.data_ranges_, model.window_
+    if not ranges or not datasets:
+        return {"samples_beyond_training": None, "beyond_training": None}
+    names = datasets[0].input_names
+    beyond = np.zeros(sum(max(d.n_samples - w, 0) for d in datasets), dtype=bool)
+    channels = {}
+    for j, name in enumerate(names):
+        if name not in ranges:
+            continue
+        lo, hi = ranges[name]
+        tol = BEYOND_TRAINING_SHARE * (hi - lo)
+        u = np.concatenate([d.u[w:, j] for d in datasets])
+        out = (u < lo - tol) | (u > hi + tol)
+        if out.any():
+            beyond |= out
+            channels[name] = {"data": [float(u.min()), float(u.max())], "trained": [float(lo), float(hi)]}
+    return {"samples_beyond_training": int(beyond.sum()), "beyond_training": channels}
 
 
 def envelope_figures(model, datasets: Sequence[IdentData], sims: Sequence[np.ndarray]) -> dict:
@@ -134,3 +168,11 @@ def envelope_figures(model, datasets: Sequence[IdentData], sims: Sequence[np.nda
         return {"envelope_exceeded": None, "envelope_excess_max_nm": None, "samples_outside_envelope": None}
     j = names.index(OMEGA)
     return env.check(np.concatenate([s[w:] for s in sims]), np.concatenate([d.u[w:, j] for d in datasets]))
+
+
+def beyond_text(name: str, channel: dict) -> str:
+    """One channel of ``beyond_training`` in words: the side(s) where the data leave the range."""
+    (lo, hi), (t_lo, t_hi) = channel["data"], channel["trained"]
+    tol = BEYOND_TRAINING_SHARE * (t_hi - t_lo)
+    parts = ([f"down to {lo:.4g}"] if lo < t_lo - tol else []) + ([f"up to {hi:.4g}"] if hi > t_hi + tol else [])
+    return f"{name} {' and '.join(parts)} (trained {t_lo:.4g} to {t_hi:.4g})"

@@ -500,7 +500,7 @@ def _print_metrics(out: Path, metrics: dict) -> None:
                      ("fit_sim_pct", "fit_1step_pct", "max_abs_err_nm")}
                 r = "n/a" if m.get("pearson_r") is None else f"{m['pearson_r']:.4f}"
                 print(f"  {model:6s} {name:24s} fit_sim {f['fit_sim_pct']} %  fit_1step {f['fit_1step_pct']} %  "
-                      f"max|err| {f['max_abs_err_nm']} Nm  r {r}{_envelope_mark(m)}")
+                      f"max|err| {f['max_abs_err_nm']} Nm  r {r}{_envelope_mark(m)}{_beyond_mark(m)}")
 
 
 def _envelope_mark(block: dict) -> str:
@@ -510,6 +510,17 @@ def _envelope_mark(block: dict) -> str:
     excess = block.get("envelope_excess_max_nm")
     by = "diverged" if excess is None else f"up to {excess:.1f} Nm beyond it"
     return f"  OUTSIDE the car's torque envelope ({by}, {block.get('samples_outside_envelope')} samples)"
+
+
+def _beyond_mark(block: dict) -> str:
+    """What a metrics line adds where the inputs leave the training data's range."""
+    channels = block.get("beyond_training")
+    if not channels:
+        return ""
+    from evtorque.ident.metrics import beyond_text  # the CLI imports the model code where it reports on it
+
+    what = ", ".join(beyond_text(name, c) for name, c in channels.items())
+    return f"  BEYOND the training data ({what}; {block.get('samples_beyond_training')} samples)"
 
 
 def _print_physics(check: dict) -> None:

@@ -578,19 +578,23 @@ def _tyre_limit(train_sets: list[_Dataset]) -> TyreLimit:
 _CSV_METRICS = ("fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples")
 # after content_hash and path (the columns before them stay where they were)
 _CSV_ENVELOPE = ("envelope_exceeded", "envelope_excess_max_nm", "samples_outside_envelope")
+# after them: where the inputs leave the training data's range (`ident.metrics.training_range_figures`;
+# the channels that do, separated by ';')
+_CSV_BEYOND = ("samples_beyond_training", "beyond_training_channels")
 
 
 def metrics_table(metrics: dict, groups: dict[str, list[_Dataset]], roles: dict[str, str], root: Path) -> str:
     """``metrics.csv``: one row per model and dataset key of metrics.json, with the dataset's role,
     source, seed, content hash and path relative to `root` (empty for the pooled ``train`` row of
-    several datasets), then the torque envelope's figures (`ident.metrics.envelope_figures`)."""
+    several datasets), then the torque envelope's figures (`ident.metrics.envelope_figures`) and
+    where the inputs leave the training data's range (`ident.metrics.training_range_figures`)."""
     import csv
     import io
 
     text = io.StringIO()
     writer = csv.writer(text, lineterminator="\n")
     writer.writerow(["model", "dataset", "role", "source", "seed", *_CSV_METRICS, "content_hash", "path",
-                     *_CSV_ENVELOPE])
+                     *_CSV_ENVELOPE, *_CSV_BEYOND])
     for model, blocks in metrics.items():
         for key, block in blocks.items():
             group = groups[key]
@@ -599,7 +603,9 @@ def metrics_table(metrics: dict, groups: dict[str, list[_Dataset]], roles: dict[
             values = [_csv_value(block.get(m)) for m in _CSV_METRICS]
             writer.writerow([model, key, roles[key], info.get("source") or "", _csv_value(info.get("seed")),
                              *values, info.get("content_hash") or "", info.get("path") or "",
-                             *(_csv_value(block.get(m)) for m in _CSV_ENVELOPE)])
+                             *(_csv_value(block.get(m)) for m in _CSV_ENVELOPE),
+                             _csv_value(block.get("samples_beyond_training")),
+                             ";".join(block.get("beyond_training") or {})])
     return text.getvalue()
 
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from evtorque.ident.errors import IdentError
 from evtorque.ident.fmu import read_fmu_info
+from evtorque.ident.metrics import beyond_text
 from evtorque.pipeline.errors import InputError
 from evtorque.pipeline.jobs.identify import FMU_FILE
 from evtorque.pipeline.outputs import check_not_builtin
@@ -197,11 +198,12 @@ def _results_table(metrics: dict | None, lap: dict | None, cycles: dict) -> str:
         lines = "".join(
             f"<tr><td>{html.escape(name + role_note.get(roles.get(name), ''))}</td><td>{_fmt(m.get('fit_sim_pct'))}</td><td>{_fmt(m.get('fit_1step_pct'))}</td>"
             f"<td>{_fmt(m.get('rmse_nm'))}</td><td>{_fmt(m.get('max_abs_err_nm'))}</td><td>{_fmt(m.get('pearson_r'), 4)}</td>"
-            f"<td>{_envelope_cell(m)}</td></tr>"
+            f"<td>{_envelope_cell(m)}</td><td>{_beyond_cell(m)}</td></tr>"
             for name, m in block.items() if isinstance(m, dict) and "fit_sim_pct" in m)
         blocks.append(f"<h3>{'linear ARX' if model == 'linear' else 'NARX'}</h3><table><tr><th>dataset</th>"
                       "<th>fit free run (%)</th><th>fit 1-step (%)</th><th>RMSE (Nm)</th><th>max |err| (Nm)</th>"
-                      f"<th>Pearson r</th><th>torque envelope</th></tr>{lines}</table>")
+                      f"<th>Pearson r</th><th>torque envelope</th><th>inputs against the training data</th></tr>"
+                      f"{lines}</table>")
     wall = metrics.get("train_wall_s")
     return table + "".join(blocks) + (f"<p class='note'>training wall time {wall:.1f} s</p>" if wall else "")
 
@@ -215,6 +217,18 @@ def _envelope_cell(block: dict) -> str:
     excess = block.get("envelope_excess_max_nm")
     by = "diverged" if excess is None else f"+{excess:.1f} Nm"
     return f"<b>OUTSIDE</b> ({by}, {block.get('samples_outside_envelope')} samples)"
+
+
+def _beyond_cell(block: dict) -> str:
+    """Whether the inputs stay within the training data's range: within, beyond (marked, the
+    channels and their values), or unknown."""
+    if block.get("samples_beyond_training") is None:
+        return "n/a"
+    channels = block.get("beyond_training") or {}
+    if not channels:
+        return "within"
+    what = ", ".join(html.escape(beyond_text(name, c)) for name, c in channels.items())
+    return f"<b>BEYOND</b> ({what}; {block.get('samples_beyond_training')} samples)"
 
 
 def _gap_filling_section(run: Path) -> str:

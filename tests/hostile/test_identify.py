@@ -256,6 +256,35 @@ def test_a_free_run_outside_the_torque_envelope_is_marked(cli, model_copy, urban
     assert int(rows["narx"]["samples_outside_envelope"]) == block["samples_outside_envelope"]
 
 
+def test_inputs_beyond_the_training_data_are_marked(cli, model_copy, urban_dataset, tmp_path):
+    """A held-out trip faster than every fitted one (41.9 m/s against 40) ran a NARX away, reported
+    as a fit like any other: the stretch beyond the training data's range is now counted and named."""
+    import csv
+
+    code, printed, _ = cli("evaluate", "--model", model_copy, "--data", urban_dataset, "--out", tmp_path / "ok")
+    block = json.loads((tmp_path / "ok" / "metrics.json").read_text())["narx"]["artemis-urban/seed=0"]
+    assert code == 0 and block["samples_beyond_training"] == 0 and block["beyond_training"] == {}
+    assert "BEYOND" not in printed
+    fast = pd.read_parquet(urban_dataset)
+    doc = json.loads((model_copy / "narx" / "model.json").read_text())
+    trained, window = doc["data_ranges"]["vx_mps"], doc["structure"]["window"]
+    fast["vx_mps"] *= 1.5
+    fast["omega_radps"] *= 1.5
+    fast.to_parquet(tmp_path / "fast.parquet")
+    code, printed, err = cli("evaluate", "--model", model_copy, "--data", tmp_path / "fast.parquet",
+                             "--out", tmp_path / "fast")
+    (block,) = json.loads((tmp_path / "fast" / "metrics.json").read_text())["narx"].values()
+    over = int((fast["vx_mps"].to_numpy()[window:] > trained[1] + 0.005 * (trained[1] - trained[0])).sum())
+    assert code == 0 and set(block["beyond_training"]) == {"omega_radps", "vx_mps"}
+    assert block["beyond_training"]["vx_mps"]["trained"] == trained
+    assert block["samples_beyond_training"] >= over > 100
+    narx_line = next(line for line in printed.splitlines() if line.strip().startswith("narx"))
+    assert "BEYOND the training data (omega_radps up to" in narx_line and "vx_mps up to" in narx_line
+    rows = {r["model"]: r for r in csv.DictReader((tmp_path / "fast" / "metrics.csv").open())}
+    assert rows["narx"]["beyond_training_channels"] == "omega_radps;vx_mps"
+    assert int(rows["narx"]["samples_beyond_training"]) == block["samples_beyond_training"]
+
+
 def test_a_model_saved_before_the_envelope_takes_it_from_its_derived_input(model_copy):
     """Older model.json files have no torque_envelope; the full-pedal moment's constants are the car's."""
     from evtorque.ident.persist import load_model

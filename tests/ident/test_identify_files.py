@@ -16,7 +16,8 @@ from evtorque.pipeline.jobs.identify import evaluate, export, train
 
 QUICK = dict(na=1, nb=1, nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5)
 KEYS = {"fit_sim_pct", "fit_1step_pct", "rmse_nm", "max_abs_err_nm", "pearson_r", "samples",
-        "envelope_exceeded", "envelope_excess_max_nm", "samples_outside_envelope"}
+        "envelope_exceeded", "envelope_excess_max_nm", "samples_outside_envelope", "samples_beyond_training",
+        "beyond_training"}
 
 
 def write_dataset(path, data, source, content_hash="h-" + "0" * 8, metadata=None, **overrides):

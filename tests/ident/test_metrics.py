@@ -48,3 +48,39 @@ def test_metric_input_errors():
         fit_pct([1, 2, 3], [1, 2])
     with pytest.raises(IdentError, match=r"y: constant"):
         fit_pct([1, 1, 1], [1, 2, 3])
+
+
+def test_inputs_beyond_the_training_range_are_counted_and_named():
+    """An ARX fitted on speeds 0-10 m/s and pedals 0-50 %: a dataset that reaches 12 m/s has
+    its samples above 10.05 m/s (the range plus half a percent of its span) counted, after the
+    initial conditions, and the speed named with its own and the training range; one at 10.04 m/s
+    is within (a logger's rounding); a model without ranges says nothing."""
+    from evtorque.ident import ArxModel, IdentData
+    from evtorque.ident.metrics import beyond_text, evaluate_model, training_range_figures
+
+    rng = np.random.default_rng(0)
+    n = 600
+    t = np.arange(n) * 0.1
+    pedal = 25.0 + 25.0 * np.sin(t / 3.0)
+    speed = 5.0 + 5.0 * np.sin(t / 7.0)
+    u = np.column_stack([pedal, speed])
+    y = 2.0 * pedal - 3.0 * speed + rng.normal(0.0, 0.1, n)
+    names = ("pedal_pct", "vx_mps")
+    model = ArxModel(na=1, nb=1).fit(IdentData(u, y, "train", input_names=names))
+    w = model.window_
+    fast = np.column_stack([pedal, np.linspace(0.0, 12.0, n)])
+    data = IdentData(fast, y, "fast", input_names=names)
+    lo, hi = model.data_ranges_["vx_mps"]
+    expected = int(np.sum(fast[w:, 1] > hi + 0.005 * (hi - lo)))
+    figures = training_range_figures(model, [data])
+    assert figures["samples_beyond_training"] == expected > 50
+    assert list(figures["beyond_training"]) == ["vx_mps"]
+    assert figures["beyond_training"]["vx_mps"]["data"] == [fast[w:, 1].min(), 12.0]
+    assert figures["beyond_training"]["vx_mps"]["trained"] == [lo, hi]
+    assert beyond_text("vx_mps", figures["beyond_training"]["vx_mps"]) == f"vx_mps up to 12 (trained {lo:.4g} to {hi:.4g})"
+    assert evaluate_model(model, [data])[0]["samples_beyond_training"] == expected
+    rounding = np.column_stack([pedal, np.minimum(np.linspace(0.0, 12.0, n), hi + 0.004 * (hi - lo))])
+    assert training_range_figures(model, [IdentData(rounding, y, "r", input_names=names)]) == {
+        "samples_beyond_training": 0, "beyond_training": {}}
+    model.data_ranges_ = None
+    assert training_range_figures(model, [data]) == {"samples_beyond_training": None, "beyond_training": None}

@@ -101,3 +101,18 @@ def test_report_marks_a_free_run_outside_the_torque_envelope(run_dir, tmp_path):
     metrics["narx"]["train"].update(envelope_exceeded=True, envelope_excess_max_nm=955.0, samples_outside_envelope=42)
     (run / "model" / "metrics.json").write_text(json.dumps(metrics))
     assert "<b>OUTSIDE</b> (+955.0 Nm, 42 samples)" in build_report(run).read_text()
+
+
+def test_report_marks_inputs_beyond_the_training_data(run_dir, tmp_path):
+    """A dataset whose speeds leave the training data's range: its row says so, with the channel."""
+    import json
+
+    run = tmp_path / "run"
+    shutil.copytree(run_dir, run)
+    page = build_report(run).read_text()
+    assert "<th>inputs against the training data</th>" in page and "BEYOND" not in page
+    metrics = json.loads((run / "model" / "metrics.json").read_text())
+    metrics["narx"]["train"].update(samples_beyond_training=447, beyond_training={
+        "vx_mps": {"data": [0.0, 41.72], "trained": [0.0, 39.95]}})
+    (run / "model" / "metrics.json").write_text(json.dumps(metrics))
+    assert "<b>BEYOND</b> (vx_mps up to 41.72 (trained 0 to 39.95); 447 samples)" in build_report(run).read_text()
