@@ -157,24 +157,20 @@ class ChargeLimitFit:
     held: tuple[int, ...]
 
 
-def fit_charge_limit(segments: list[LogSegment], *, liftoff_nm: float, rating_w: float,
-                     settled_s: float = 1.5, pedal_max_pct: float = 0.5) -> ChargeLimitFit | None:
+def fit_charge_limit(segments: list[LogSegment], *, liftoff_nm: float, rating_w: float) -> ChargeLimitFit | None:
     """The battery management's charge power limit over the state of charge, from the logs'
-    settled lift-offs (pedal under `pedal_max_pct` for `settled_s`, from CHARGE_MIN_SPEED_KMH,
-    charging): at each knot (CHARGE_KNOT_PCT apart) where at least HELD_MIN_SHARE of them (and
-    HELD_MIN_SAMPLES) regenerate weaker than `liftoff_nm` (the map's settled lift-off torque, Nm)
-    by HELD_MARGIN_NM, the median charge power of those; the table starts with `rating_w` (the
-    pack's rating) one knot below the first held knot and does not rise with the charge (knots
-    without a limit take the one below). None: the logs lack power or state of charge, or no
-    knot is held."""
+    settled lift-offs (`LogSegment.settled_lift_off`, from CHARGE_MIN_SPEED_KMH, charging): at each
+    knot (CHARGE_KNOT_PCT apart) where at least HELD_MIN_SHARE of them (and HELD_MIN_SAMPLES)
+    regenerate weaker than `liftoff_nm` (the map's settled lift-off torque, Nm) by HELD_MARGIN_NM,
+    the median charge power of those. The table starts with `rating_w` (the pack's rating) one knot
+    below the first knot held below HELD_RATING_SHARE of it and does not rise with the charge (knots
+    without a limit take the one below; inner knots of a level stretch are left out). None: the
+    logs lack power or state of charge, or no knot is held below the rating."""
     soc_all, power_all, held_all = [], [], []
     for seg in segments:
         if seg.soc_pct is None or seg.battery_power_w is None:
             continue
-        off = seg.pedal_pct < pedal_max_pct
-        at = np.arange(len(off))
-        run = at - np.maximum.accumulate(np.where(off, -1, at)) - 1  # samples off before this one
-        pick = (off & (run * seg.sample_time_s >= settled_s - 1e-9) & (seg.speed_mps * 3.6 >= CHARGE_MIN_SPEED_KMH)
+        pick = (seg.settled_lift_off() & (seg.speed_mps * 3.6 >= CHARGE_MIN_SPEED_KMH)
                 & np.isfinite(seg.soc_pct) & np.isfinite(seg.battery_power_w) & (seg.battery_power_w < 0.0))
         soc_all.append(seg.soc_pct[pick])
         power_all.append(-seg.battery_power_w[pick])

@@ -443,25 +443,19 @@ def _refine_for_slow_part(segments, keep, filters, pk, vk, penalty, prior_idx, p
     return filters, tried
 
 
-LIFTOFF_PEDAL_MAX_PCT = 0.5  # the foot off (the realism stage's zero pedal is the same 0.5 %)
-LIFTOFF_SETTLED_S = 1.5  # the foot off this long before a row counts as settled lift-off
 LIFTOFF_SPEEDS_KMH = (10.0, 70.0)  # where the lift-off level is read (above the fade, below the battery's limits)
 LIFTOFF_MIN_ROWS = 200  # settled lift-off rows a level needs (fewer: none)
 
 
 def liftoff_level_nm(segments: list[LogSegment], keep=None) -> float | None:
-    """The median torque of the settled lift-offs of `segments` (pedal under LIFTOFF_PEDAL_MAX_PCT for
-    LIFTOFF_SETTLED_S, at LIFTOFF_SPEEDS_KMH, among the rows `keep`); None with fewer than
+    """The median torque of the settled lift-offs of `segments` (`LogSegment.settled_lift_off`, at
+    LIFTOFF_SPEEDS_KMH, among the rows `keep`); None with fewer than
     LIFTOFF_MIN_ROWS."""
     keep = keep or [None] * len(segments)
     rows = []
     for seg, k in zip(segments, keep):
-        off = seg.pedal_pct < LIFTOFF_PEDAL_MAX_PCT
-        at = np.arange(len(off))
-        run = at - np.maximum.accumulate(np.where(off, -1, at)) - 1  # samples off before this one
         kmh = seg.speed_mps * 3.6
-        pick = (off & (run * seg.sample_time_s >= LIFTOFF_SETTLED_S - 1e-9) & (kmh >= LIFTOFF_SPEEDS_KMH[0])
-                & (kmh <= LIFTOFF_SPEEDS_KMH[1]))
+        pick = seg.settled_lift_off() & (kmh >= LIFTOFF_SPEEDS_KMH[0]) & (kmh <= LIFTOFF_SPEEDS_KMH[1])
         if k is not None:
             pick &= k
         rows.append(seg.torque_nm[pick])

@@ -6,6 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+LIFTOFF_PEDAL_MAX_PCT = 0.5  # the foot off (the realism stage's zero pedal is the same 0.5 %)
+LIFTOFF_SETTLED_S = 1.5  # the foot off this long before a row counts as settled lift-off
+
 
 @dataclass(frozen=True)
 class LogSegment:
@@ -42,6 +45,14 @@ class LogSegment:
     @property
     def sample_time_s(self) -> float:
         return float(self.t_s[1] - self.t_s[0]) if len(self.t_s) > 1 else 0.1
+
+    def settled_lift_off(self) -> np.ndarray:
+        """The samples of a settled lift-off: the pedal under LIFTOFF_PEDAL_MAX_PCT, and so for
+        LIFTOFF_SETTLED_S before them (bool array)."""
+        off = self.pedal_pct < LIFTOFF_PEDAL_MAX_PCT
+        at = np.arange(len(off))
+        run = at - np.maximum.accumulate(np.where(off, -1, at)) - 1  # samples off before this one
+        return off & (run * self.sample_time_s >= LIFTOFF_SETTLED_S - 1e-9)
 
     def omega(self, gear_ratio: float, wheel_radius_m: float) -> np.ndarray:
         """The motor speed: measured, or the speed through the reduction (no slip)."""
