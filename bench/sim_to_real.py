@@ -15,8 +15,9 @@ DataPort 2020, doi:10.21227/6jr9-5235, CC BY 4.0):
    the odd trips (what the test drives missed, for logs + simulation), their manoeuvre stretches;
 4. `evtorque dyno` of the laps and their filled stretches (the car on a simulated dynamometer:
    their pedal at their speed shifted in time) and of the odd trips (the car model on their
-   pedal: no measured torque), and `evtorque train` of seven NARX models (the default options and
-   inputs):
+   pedal: no measured torque), and `evtorque train` of seven NARX models (the default inputs; the
+   rows with simulated laps or stretches with `--omega-from-speed`, the laps alone with the
+   speeds' present values only, SIMULATION_OPTIONS below):
    - *simulation*: the laps and their filled stretches (validation: the simulated Artemis cycles
      and the dynamometer runs of the odd trips' pedal, simulated torque only: the choice among
      restarts and checkpoints sees a person's pedal; with the cycles alone, training seed 1 chose
@@ -63,6 +64,17 @@ ROWS = ("simulation", "simulation + dyno", "dyno of the fitted trips' pedal",
 
 
 RESUME = False  # --resume: a step whose output folder holds its summary is not run again
+# Closed-loop simulation hands a network the moment in two inputs a car's logs do not carry: the
+# tyres' slip (motor against vehicle speed; the i3's logs derive the one from the other) and the
+# acceleration (in closed loop the torque makes it; on the road the grade and the wind share it).
+# The rows with laps or filled stretches take the motor speed as the vehicle speed through the
+# reduction (`train --omega-from-speed`); the laps alone see the speeds' present values only
+# (--nb 12 1 1 1: 1.2 s of pedal, the map's slowest part is 1 s; simulation alone went from 29.8
+# to 86.7-88.6 % over three training seeds). Beside dynamometer runs or logs the speeds' history
+# stays: the dynamometer's acceleration is not the torque's, the logs' is the road's (--nb 12 1 1 1
+# cost simulation + dyno 2.7 points, the logs 1.1 and let a free run run away).
+SLIP_OPTIONS = ("--omega-from-speed",)
+SIMULATION_OPTIONS = (*SLIP_OPTIONS, "--nb", "12", "1", "1", "1")
 
 
 def run(*args) -> float:
@@ -191,15 +203,17 @@ def main() -> None:
         # the simulation's models choose among their restarts and checkpoints on the cycles and
         # the car model's replay of the fitted trips (simulated torque on a person's pedal: a
         # start whose free run leaves the car there is not chosen; no measured torque)
-        "simulation": {"data": laps + filled["laps"], "val": cycles + dyno_logs},
-        "simulation + dyno": {"data": laps + filled["laps"] + dyno_sets, "val": cycles + dyno_logs},
+        "simulation": {"data": laps + filled["laps"], "val": cycles + dyno_logs, "options": SIMULATION_OPTIONS},
+        "simulation + dyno": {"data": laps + filled["laps"] + dyno_sets, "val": cycles + dyno_logs,
+                              "options": SLIP_OPTIONS},
         "dyno of the fitted trips' pedal": {"data": dyno_logs, "val": cycles},
         "simulation + dyno + dyno of the fitted trips' pedal": {"data": laps + filled["laps"] + dyno_sets + dyno_logs,
-                                                               "val": cycles},
+                                                               "val": cycles, "options": SLIP_OPTIONS},
         "logs": {"data": [p / "dataset.parquet" for p in fitted], "val": []},
-        "logs + simulation": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"], "val": cycles},
+        "logs + simulation": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"], "val": cycles,
+                              "options": SLIP_OPTIONS},
         "logs + simulation + dyno": {"data": [p / "dataset.parquet" for p in fitted] + filled["logs"] + dyno_fill,
-                                     "val": cycles},
+                                     "val": cycles, "options": SLIP_OPTIONS},
     }
     assert tuple(trainings) == ROWS
     suffix = f"_seed{args.train_seed}" if args.train_seed else ""
@@ -209,7 +223,8 @@ def main() -> None:
             continue
         out = work / f"train{suffix}" / label.replace(" + ", "_").replace(" ", "_")
         val = ["--val", *spec["val"]] if spec["val"] else []
-        options = [part for opt in args.train_option for part in opt.replace("=", " ").replace(",", " ").split()]
+        options = [*spec.get("options", ()),
+                   *(part for opt in args.train_option for part in opt.replace("=", " ").replace(",", " ").split())]
         wall = run("train", "--data", *spec["data"], *val, *options, "--seed", args.train_seed, "--out", out,
                    "--overwrite")
         trips = per_dataset(evaluation(out, [p / "dataset.parquet" for p in held],

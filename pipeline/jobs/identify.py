@@ -106,7 +106,8 @@ DEFAULT_OPTIONS = {
 # the keyword options of NarxModel, read from its signature (one list, not retyped here); the
 # derived inputs and the output limit come from the inputs and the data's car, not from options
 _NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters) - {"derived", "output_limit"}
-TRAIN_OPTIONS = _NARX_OPTIONS | {"inputs", "output", "figures", "tyre_limit"}  # train's keywords (batch files too)
+TRAIN_OPTIONS = _NARX_OPTIONS | {"inputs", "output", "figures", "tyre_limit", "omega_from_speed"}  # train's keywords (batch files too)
+OMEGA_FROM_SPEED = "omega_from_speed"
 
 
 # ----------------------------------------------------------------------------- datasets
@@ -307,6 +308,7 @@ class TrainOptions:
     output: str
     figures: bool
     tyre_limit: bool
+    omega_from_speed: bool  # the motor-speed input taken as the vehicle speed through the reduction
     narx_given: dict  # the NarxModel keywords given
     narx: dict  # the NarxModel keywords: the defaults and the given ones
 
@@ -325,9 +327,13 @@ def check_train_options(options: dict) -> TrainOptions:
     measured = tuple(n for n in inputs if n != FULL_PEDAL)
     make_figures = opts.pop("figures", True)
     tyre_limit = opts.pop("tyre_limit", True)
-    for name, value in (("figures", make_figures), ("tyre_limit", tyre_limit)):
+    omega_from_speed = opts.pop(OMEGA_FROM_SPEED, False)
+    for name, value in (("figures", make_figures), ("tyre_limit", tyre_limit), (OMEGA_FROM_SPEED, omega_from_speed)):
         if not isinstance(value, bool):
             raise InputError(f"option {name}: got {value!r}; expected true or false")
+    if omega_from_speed and not set(SOURCES) <= set(measured):
+        raise InputError(f"option {OMEGA_FROM_SPEED}: inputs {list(inputs)}; expected {' and '.join(SOURCES)} among "
+                         "them (the motor speed is taken as the vehicle speed through the car's reduction)")
     unknown = sorted(set(opts) - _NARX_OPTIONS)
     if unknown:
         raise InputError(f"option {unknown[0]!r}: unknown; expected one of {sorted(TRAIN_OPTIONS)}")
@@ -339,7 +345,7 @@ def check_train_options(options: dict) -> TrainOptions:
         NarxModel(**narx_opts).check_params(len(inputs))
     except IdentError as exc:
         raise InputError(f"option {exc}") from None
-    return TrainOptions(inputs, measured, output, make_figures, tyre_limit, opts, narx_opts)
+    return TrainOptions(inputs, measured, output, make_figures, tyre_limit, omega_from_speed, opts, narx_opts)
 
 
 def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = False, **options) -> dict:
@@ -394,6 +400,13 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
     train_sets = [read_ident_dataset(p, measured, output) for p in train_paths]
     val_sets = [read_ident_dataset(p, measured, output) for p in val_paths]
     test_sets = [read_ident_dataset(p, measured, output) for p in test_paths]
+    rolling = None
+    if o.omega_from_speed:  # every dataset as a log without a motor-speed channel has it
+        rolling = {"radps_per_mps": _one_car(train_sets, _reduction_radps_per_mps,
+                                             f"({OMEGA_FROM_SPEED} takes the motor speed as the vehicle speed "
+                                             "through the car's gear and wheel)", lambda k: f"reduction {k:g} rad/m")}
+        for d in train_sets + val_sets + test_sets:
+            _rolling_motor_speed(d, rolling["radps_per_mps"])
     derived, inputs_note = None, None
     if FULL_PEDAL in inputs:
         try:
@@ -453,7 +466,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
             + [d.provenance("validation", out_dir) for d in val_sets]
             + [d.provenance("test", out_dir) for d in test_sets],
             "options": {"inputs": list(inputs), "output": output, **narx_opts, "derived": derived,
-                        "output_limit": output_limit},
+                        "output_limit": output_limit, OMEGA_FROM_SPEED: rolling},
         }
         with staged_output(out_dir, "train", overwrite=overwrite, inputs=all_paths) as tmp:
             fig_dir = tmp / "figures" if make_figures else None
@@ -470,6 +483,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
                 "inputs_note": inputs_note,
                 "torque_envelope": None if envelope is None else envelope.as_dict(),
                 "torque_envelope_note": envelope_note,
+                OMEGA_FROM_SPEED: rolling,
                 "figures": figures,
             }
             write_json(tmp / "metrics.json", _clean(doc))
@@ -540,6 +554,31 @@ def _one_car(train_sets: list[_Dataset], build, needs: str, describe):
         raise InputError(f"{pb[0]}: its car's {describe(b)} differs from {pa[0]}'s {describe(a)}; expected one "
                          "car in the training data")
     return next(iter(found))
+
+
+def _reduction_radps_per_mps(vehicle: dict) -> float:
+    """Motor speed per vehicle speed of a rolling wheel, rad/s per m/s (gear ratio over the wheel's
+    rolling radius) of a dataset's car (the metadata's dict of its fields)."""
+    from evtorque.vehicle import vehicle_params_from_dict
+
+    p = vehicle_params_from_dict(dict(vehicle), "dataset metadata vehicle")
+    return p.gear_ratio / p.wheel_radius_m
+
+
+def _rolling_motor_speed(d: _Dataset, radps_per_mps: float) -> None:
+    """The dataset's motor-speed input replaced by its vehicle speed times the reduction (in place).
+
+    A simulated car's motor speed carries its tyres' slip, and the slip carries the moment: a
+    network given motor and vehicle speed reads the torque off their ratio (fitted to the i3's
+    simulated laps, 29.8 % on its measured trips, whose motor speed the import derives from the
+    speed). A logger without a motor-speed channel records this one (`pipeline.logs.importer`)."""
+    parts = []
+    for part in d.parts:
+        i_w, i_v = (part.input_names.index(c) for c in SOURCES)
+        u = part.u.copy()
+        u[:, i_w] = u[:, i_v] * radps_per_mps
+        parts.append(dataclasses.replace(part, u=u))
+    d.parts = parts
 
 
 def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMoment:
@@ -689,6 +728,10 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True, overwrite:
         raise InputError("data_paths: no dataset given; expected at least one Parquet file")
     check_output_dir(out_dir, "evaluate", overwrite=overwrite, inputs=[*paths, model_dir])
     sets = [read_ident_dataset(p, ref.input_names_, ref.output_name_) for p in paths]
+    rolling = (getattr(ref, "provenance_", None) or {}).get("options", {}).get(OMEGA_FROM_SPEED)
+    if rolling:  # the data as the model was trained on them (train's omega_from_speed)
+        for d in sets:
+            _rolling_motor_speed(d, float(rolling["radps_per_mps"]))
     _check_lengths(sets, max(m.window_ for m in models.values()), ref.output_name_)
     _label(sets)
     with blas_threads(int(getattr(models.get("narx", ref), "n_threads", 1) or 1)):  # as the training had it
@@ -706,6 +749,7 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True, overwrite:
                 "torque_envelope": {k: None if m.envelope_ is None else m.envelope_.as_dict()
                                     for k, m in models.items()},
                 "datasets": [d.provenance("evaluation", out_dir) for d in sets],
+                OMEGA_FROM_SPEED: rolling or None,
                 "figures": figs,
             }
             doc["wall_s"] = time.perf_counter() - t0

@@ -211,3 +211,49 @@ def test_outputs_have_the_umask_mode_not_tempfile_privacy(files, tmp_path):
              if p.parent != tmp_path or p.name in ("m", "e", "x")}
     assert modes and {p: m for p, m in modes.items() if m != (0o750 if (tmp_path / p).is_dir() else 0o640)} == {}
     assert {"m/narx", "m/narx/model.json", "e/figures", "x/torque.c"} <= set(modes)
+
+
+def test_omega_from_speed_trains_and_evaluates_on_the_rolling_motor_speed(torque_like_data, tmp_path):
+    """A simulated car's motor speed carries its tyres' slip, and the slip the moment: with
+    omega_from_speed every dataset's motor speed is its vehicle speed through the car's gear and
+    wheel (the hand ratio), in training and in evaluate, so a model so trained answers a lap with
+    slip exactly as the same lap without; the ratio is in metrics.json and the model's provenance.
+    Data of no known car or inputs without both speeds are refused with one line."""
+    from evtorque.vehicle import load_vehicle_params, vehicle_params_dict
+
+    car = load_vehicle_params("leaf_2011")
+    k = car.gear_ratio / car.wheel_radius_m  # rad/s of the motor per m/s of a rolling wheel
+    meta = {"vehicle": json.dumps(vehicle_params_dict(car))}
+    train_data, val_data = torque_like_data
+    vx = np.abs(train_data.u[:, 2]) + 1.0
+    slip = 1e-4 * train_data.y  # what a tyre model gives: slip in proportion to the moment
+    rolling = write_dataset(tmp_path / "rolling.parquet", train_data, "lap", metadata=meta,
+                            vx_mps=vx, omega_radps=vx * k)
+    slipping = write_dataset(tmp_path / "slipping.parquet", train_data, "lap_slip", metadata=meta,
+                             vx_mps=vx, omega_radps=vx * k * (1.0 + slip))
+    val = write_dataset(tmp_path / "val.parquet", val_data, "artemis-motorway130", metadata=meta)
+    quick = dict(QUICK, restarts=1, figures=False)
+    doc = train([slipping], [val], tmp_path / "m", omega_from_speed=True, **quick)
+    assert doc["omega_from_speed"] == {"radps_per_mps": pytest.approx(k, rel=1e-12)}
+    assert json.loads((tmp_path / "m" / "narx" / "model.json").read_text())["provenance"]["options"][
+        "omega_from_speed"] == doc["omega_from_speed"]
+    ev = evaluate(tmp_path / "m", [slipping, rolling], tmp_path / "ev")
+    assert ev["omega_from_speed"] == doc["omega_from_speed"]
+    for key in ("fit_sim_pct", "rmse_nm", "pearson_r"):
+        assert ev["narx"]["lap_slip"][key] == ev["narx"]["lap"][key]  # the slip is not seen
+        assert ev["narx"]["lap_slip"][key] == pytest.approx(doc["narx"]["train"][key], rel=1e-9)
+    # without the option the same lap with slip is another input to the model
+    plain = train([slipping], [val], tmp_path / "p", **quick)
+    assert plain["omega_from_speed"] is None
+    ev_plain = evaluate(tmp_path / "p", [slipping, rolling], tmp_path / "evp")
+    assert ev_plain["narx"]["lap_slip"]["rmse_nm"] != ev_plain["narx"]["lap"]["rmse_nm"]
+    # refused: data of no known car, inputs without the motor speed, a value that is no bool
+    logger = write_dataset(tmp_path / "logger.parquet", train_data, "logger")
+    with pytest.raises(InputError, match=r"logger.parquet: metadata vehicle: missing; .*omega_from_speed"):
+        train([logger], [], tmp_path / "x", omega_from_speed=True, **quick)
+    with pytest.raises(InputError, match=r"option omega_from_speed: inputs \['pedal_pct', 'vx_mps'\]; expected "
+                                         r"omega_radps and vx_mps among them"):
+        train([rolling], [], tmp_path / "x", omega_from_speed=True, inputs=["pedal_pct", "vx_mps"], **quick)
+    with pytest.raises(InputError, match="option omega_from_speed: got 'yes'; expected true or false"):
+        train([rolling], [], tmp_path / "x", omega_from_speed="yes", **quick)
+    assert not (tmp_path / "x").exists()
