@@ -106,8 +106,8 @@ DEFAULT_OPTIONS = {
 # the keyword options of NarxModel, read from its signature (one list, not retyped here); the
 # derived inputs and the output limit come from the inputs and the data's car, not from options
 _NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters) - {"derived", "output_limit"}
-TRAIN_OPTIONS = _NARX_OPTIONS | {"inputs", "output", "figures", "tyre_limit", "omega_from_speed"}  # train's keywords (batch files too)
-OMEGA_FROM_SPEED = "omega_from_speed"
+OMEGA_FROM_SPEED = "omega_from_speed"  # the motor-speed input as the vehicle speed through the reduction
+TRAIN_OPTIONS = _NARX_OPTIONS | {"inputs", "output", "figures", "tyre_limit", OMEGA_FROM_SPEED}  # train's keywords (batch files too)
 
 
 # ----------------------------------------------------------------------------- datasets
@@ -728,7 +728,7 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True, overwrite:
         raise InputError("data_paths: no dataset given; expected at least one Parquet file")
     check_output_dir(out_dir, "evaluate", overwrite=overwrite, inputs=[*paths, model_dir])
     sets = [read_ident_dataset(p, ref.input_names_, ref.output_name_) for p in paths]
-    rolling = (getattr(ref, "provenance_", None) or {}).get("options", {}).get(OMEGA_FROM_SPEED)
+    rolling = ref.provenance_.get("options", {}).get(OMEGA_FROM_SPEED)  # load_model sets provenance_
     if rolling:  # the data as the model was trained on them (train's omega_from_speed)
         for d in sets:
             _rolling_motor_speed(d, float(rolling["radps_per_mps"]))
