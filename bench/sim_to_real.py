@@ -73,6 +73,10 @@ RESUME = False  # --resume: a step whose output folder holds its summary is not 
 # to 86.7-88.6 % over three training seeds). Beside dynamometer runs or logs the speeds' history
 # stays: the dynamometer's acceleration is not the torque's, the logs' is the road's (--nb 12 1 1 1
 # cost simulation + dyno 2.7 points, the logs 1.1 and let a free run run away).
+# These options were chosen on the even trips' free runs (issue 26: the orders 8, 12 and 16, the
+# option on and off, each evaluated on them): for the options the even trips are validation, not a
+# test; the held-back trips of other seasons are. With logs among the training data train reads the
+# motor speed so by default (the logs derive it); the option is given here all the same.
 SLIP_OPTIONS = ("--omega-from-speed",)
 SIMULATION_OPTIONS = (*SLIP_OPTIONS, "--nb", "12", "1", "1", "1")
 

@@ -48,13 +48,15 @@ def model_document(model) -> dict:
     """Everything needed to evaluate the model elsewhere, as plain JSON values."""
     _check_model(model)
     p = model.params_
+    k = getattr(model, "omega_from_speed_radps_per_mps", None)
+    rolling = "" if k is None else f"{OMEGA} := {SPEED} * {float(k)!r} (the channel's value is not used); "
     return {
         "format": JSON_FORMAT_NAME,
         "format_version": JSON_FORMAT_VERSION,
         "structure": model.structure(),
         "regressors": regressor_names(model),
         "equation": (
-            "x = [(y(t-i) - y_mean) / y_std for i in 1..na] + [(u_j(t-nk_j-i) - u_mean_j) / "
+            rolling + "x = [(y(t-i) - y_mean) / y_std for i in 1..na] + [(u_j(t-nk_j-i) - u_mean_j) / "
             "u_std_j for j, i in 0..nb_j-1]; y_n = offset + linear . x + output_weight . "
             "sigmoid(x @ hidden_weight + hidden_bias); y = y_n * y_std + y_mean; "
             "sigmoid(z) = 1 / (1 + exp(-z))"
@@ -143,11 +145,14 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
         limit_push = f"    s->vx_prev = u[{i_v}];\n"
         limit_note = (f"\n * Output held at the tyres' limit at {FRICTION}, {SPEED} and the acceleration (backward difference"
                       "\n * of vx); the uncut output is fed back.")
+    rolling = getattr(model, "omega_from_speed_radps_per_mps", None)
+    # the motor speed as the model reads it (RegressorModel.as_modelled): the channel, or the speed times the reduction
+    omega_c = (f"u[{model.input_names_.index(OMEGA)}]" if rolling is None
+               else f"({float(rolling)!r} * u[{model.input_names_.index(SPEED)}])")
     env = model.held_envelope_
     if env is not None:  # held within the car's torque envelope at the motor speed (NarxModel.hold_envelope)
-        i_w = model.input_names_.index(OMEGA)
         limit_c += ("    {  /* held within the car's torque envelope, N.m; the uncut y_n is fed back */\n"
-                    f"        double w_ = fabs(u[{i_w}]);\n"
+                    f"        double w_ = fabs({omega_c});\n"
                     f"        double e_ = (w_ * {env.torque_peak_nm!r} <= {env.power_max_w!r}) ? {env.torque_peak_nm!r} : "
                     f"{env.power_max_w!r} / w_;\n"
                     "        double lo_ = (-e_ - y_mean) / y_std, hi_ = (e_ - y_mean) / y_std;\n"
@@ -159,6 +164,9 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
     guard = re.sub(r"[^A-Z0-9]", "_", header.name.upper())
     channels = ", ".join(f"[{j}] {n}" for j, n in enumerate(model.input_names_))
     derived_note = ("\n * Derived inputs, computed from them inside: " + ", ".join(derived)) if derived else ""
+    if rolling is not None:
+        derived_note = (f"\n * {OMEGA} is read as {SPEED} x {float(rolling):g} rad/m (the wheel rolling: the channel's value is "
+                        "not used)" + derived_note)
     h = f"""/* {header.name}: {model.kind.upper()} model of {model.output_name_} (evtorque export).
  * Inputs u[{n_in}]: {channels}; sample time {model.sample_time_s_:g} s.{derived_note}{limit_note}
  * Orders {o.describe()}; {units} sigmoid units; {p.n_params} parameters.
@@ -192,7 +200,9 @@ double {prefix}_step({prefix}_state *s, const double u[{up}_N_INPUTS]);
 """
     nb_list = ", ".join(str(b) for b in o.nb)
     derived_c = C_FUNCTION if derived else ""
-    src = {name: f"u[{model.input_names_.index(name)}]" for name in SOURCES} if derived else {}
+    src = {name: f"f[{model.input_names_.index(name)}]" for name in SOURCES} if derived else {}
+    rolling_line = ("" if rolling is None else
+                    f"    f[{model.input_names_.index(OMEGA)}] = {omega_c};  /* the motor speed of a rolling wheel */\n")
     derived_lines = "".join(f"    f[{n_in + k}] = {spec.c_expression(src[SOURCES[0]], src[SOURCES[1]])};  /* {name} */\n"
                             for k, (name, spec) in enumerate(derived.items()))
     nk_list = ", ".join(str(k) for k in o.nk)
@@ -222,7 +232,7 @@ static void features(const double u[{up}_N_INPUTS], double f[{up}_N_FEATURES])
 {{
     int j;
     for (j = 0; j < {up}_N_INPUTS; ++j) f[j] = u[j];
-{derived_lines}}}
+{rolling_line}{derived_lines}}}
 
 void {prefix}_init({prefix}_state *s)
 {{

@@ -211,6 +211,8 @@ def describe_model(model, metrics: dict | None = None) -> str:
     text = (f"{s['kind'].upper()} model of {model.output_name_} from "
             f"{', '.join(model.input_names_)} (evtorque)"
             + (f", computing {', '.join(s['derived_inputs'])} from them" if s.get("derived_inputs") else "")
+            + (f", reading omega_radps as vx_mps x {s['omega_from_speed_radps_per_mps']:g} rad/m (a rolling wheel; "
+               "the omega_radps input is not used)" if s.get("omega_from_speed_radps_per_mps") else "")
             + f": orders na={s['na']}, nb={s['nb']}, "
             f"nk={s['nk']}, " + (f"{s['units']} sigmoid units, " if s["units"] else "")
             + f"{s['n_params']} parameters; sample time "

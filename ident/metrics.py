@@ -142,6 +142,7 @@ def training_range_figures(model, datasets: Sequence[IdentData]) -> dict:
     ranges, w = model.data_ranges_, model.window_
     if not ranges or not datasets:
         return {"samples_beyond_training": None, "beyond_training": None}
+    datasets = [model.as_modelled(d) for d in datasets]  # as the ranges were recorded
     names = datasets[0].input_names
     beyond = np.zeros(sum(max(d.n_samples - w, 0) for d in datasets), dtype=bool)
     channels = {}
@@ -167,6 +168,7 @@ def envelope_figures(model, datasets: Sequence[IdentData], sims: Sequence[np.nda
     if env is None or OMEGA not in names:
         return {"envelope_exceeded": None, "envelope_excess_max_nm": None, "samples_outside_envelope": None}
     j = names.index(OMEGA)
+    datasets = [model.as_modelled(d) for d in datasets]  # the motor speed the model reads
     return env.check(np.concatenate([s[w:] for s in sims]), np.concatenate([d.u[w:, j] for d in datasets]))
 
 

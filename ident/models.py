@@ -52,6 +52,27 @@ class RegressorModel:
     kind = "base"
     envelope_ = None
     data_ranges_ = None
+    omega_from_speed_radps_per_mps = None  # see ArxModel
+
+    def as_modelled(self, data: IdentData) -> IdentData:
+        """The data as the model reads them: with ``omega_from_speed_radps_per_mps`` the motor
+        speed is the vehicle speed times that reduction (a rolling wheel), whatever the data's
+        motor-speed channel holds; else the data themselves. Every entry point (fit, simulate,
+        predict, the exported C and FMU) reads its inputs so."""
+        k = self.omega_from_speed_radps_per_mps
+        if k is None:
+            return data
+        names = _speed_channels(data, "the motor speed taken from the vehicle speed needs")
+        u = data.u.copy()
+        u[:, names.index(OMEGA)] = u[:, names.index(SPEED)] * float(k)
+        return dataclasses.replace(data, u=u)
+
+    def _check_omega_from_speed(self) -> None:
+        k = self.omega_from_speed_radps_per_mps
+        if k is not None and (isinstance(k, bool) or not isinstance(k, (int, float, np.floating))
+                              or not (np.isfinite(k) and k > 0)):
+            raise IdentError(f"omega_from_speed_radps_per_mps: got {k!r}; expected None or a reduction > 0, "
+                             "rad/s per m/s")
 
     def _planned_params(self, orders: Orders) -> int:
         """Parameters a fit with these orders will have (offset + linear part)."""
@@ -85,7 +106,8 @@ class RegressorModel:
         return self
 
     def _check_hyperparameters(self) -> None:
-        """Hyperparameters beside the orders (none here)."""
+        """Hyperparameters beside the orders (the motor speed's source here)."""
+        self._check_omega_from_speed()
 
     def _check_fitted(self, action: str) -> None:
         if not hasattr(self, "params_"):
@@ -109,7 +131,7 @@ class RegressorModel:
                 f"{self.sample_time_s_:g} as in the training data"
             )
         check_length(data, self.orders_)
-        return data
+        return self.as_modelled(data)
 
     @property
     def feature_names_(self) -> tuple[str, ...]:
@@ -121,11 +143,7 @@ class RegressorModel:
         spec = derived_spec(self.derived)
         if not spec:
             return data
-        names = tuple(data.input_names)
-        missing = [c for c in SOURCES if c not in names]
-        if missing:
-            raise IdentError(f"dataset '{data.name}': the derived inputs {sorted(spec)} need the channels "
-                             f"{list(SOURCES)}; got {list(names)}")
+        names = _speed_channels(data, f"the derived inputs {sorted(spec)} need")
         omega, vx = (data.u[:, names.index(c)] for c in SOURCES)
         extra = [d.values(omega, vx)[:, None] for d in spec.values()]
         return dataclasses.replace(data, u=np.concatenate([data.u, *extra], axis=1), input_names=names + tuple(spec))
@@ -172,7 +190,8 @@ class RegressorModel:
         return input_regressors(u_n, self.orders_), y_n
 
     def _setup(self, datasets, argname: str) -> list[IdentData]:
-        items = as_dataset_list(datasets, argname)
+        self._check_omega_from_speed()
+        items = [self.as_modelled(d) for d in as_dataset_list(datasets, argname)]
         features = [self._features(d) for d in items]
         self.orders_ = Orders.from_spec(self.na, self.nb, self.nk, features[0].n_inputs)
         for d in items:
@@ -265,6 +284,7 @@ class RegressorModel:
             "kind": self.kind,
             "inputs": list(self.input_names_),
             "derived_inputs": self._derived_params(),
+            "omega_from_speed_radps_per_mps": self.omega_from_speed_radps_per_mps,
             "output_limit": _limit_params(getattr(self, "output_limit", None)),
             "held_within_envelope": None if self.held_envelope_ is None else self.held_envelope_.as_dict(),
             "output": self.output_name_,
@@ -274,6 +294,15 @@ class RegressorModel:
             "units": self.params_.units,
             "n_params": self.n_params_,
         }
+
+
+def _speed_channels(data: IdentData, what: str) -> tuple[str, ...]:
+    """The data's channel names, checked to hold both speeds (`ident.derived.SOURCES`); `what`
+    says who needs them in the IdentError."""
+    names = tuple(data.input_names)
+    if not set(SOURCES) <= set(names):
+        raise IdentError(f"dataset '{data.name}': {what} the channels {list(SOURCES)}; got {list(names)}")
+    return names
 
 
 def _solve_arx_least_squares(x: np.ndarray, target: np.ndarray) -> tuple[float, np.ndarray]:
@@ -312,6 +341,12 @@ class ArxModel(RegressorModel):
     derived : dict or None
         Derived inputs the model computes from its measured ones (`ident.derived`):
         ``{"full_pedal_nm": constants}``; they follow the measured inputs in ``nb`` and ``nk``.
+    omega_from_speed_radps_per_mps : float or None
+        Read the motor-speed input as the vehicle speed times this reduction (gear ratio over
+        the wheel's rolling radius), whatever the data's motor-speed channel holds
+        (`as_modelled`): a model for a car whose logs have no motor-speed channel, or trained on
+        simulation whose motor speed carries the tyres' slip (and with it the moment). None: the
+        channel as it is.
 
     Attributes
     ----------
@@ -326,15 +361,17 @@ class ArxModel(RegressorModel):
 
     kind = "arx"
 
-    def __init__(self, *, na=2, nb=2, nk=0, derived=None):
+    def __init__(self, *, na=2, nb=2, nk=0, derived=None, omega_from_speed_radps_per_mps=None):
         self.na = na
         self.nb = nb
         self.nk = nk
         self.derived = derived
+        self.omega_from_speed_radps_per_mps = omega_from_speed_radps_per_mps
 
     def get_params(self) -> dict:
         """Hyperparameters as given to the constructor (derived inputs as plain dicts)."""
-        return {"na": self.na, "nb": self.nb, "nk": self.nk, "derived": self._derived_params()}
+        return {"na": self.na, "nb": self.nb, "nk": self.nk, "derived": self._derived_params(),
+                "omega_from_speed_radps_per_mps": self.omega_from_speed_radps_per_mps}
 
     def fit(self, datasets: IdentData | Sequence[IdentData]) -> "ArxModel":
         """Least-squares fit of the one-step prediction error on all training datasets.
@@ -433,8 +470,8 @@ class NarxModel(RegressorModel):
         Most samples the windows of one free-run stage hold: on larger data half of them are
         the windows where the model's free run is worst, the other half evenly spaced over the
         rest, chosen anew at every check (None: every window).
-    derived : dict or None
-        Derived inputs, as for :class:`ArxModel`.
+    derived, omega_from_speed_radps_per_mps
+        As for :class:`ArxModel`.
     output_limit : dict or None
         ``{"tyre_limit_nm": {constants of the car}}``: the output is held at the tyres' limit
         at the ``road_friction`` and ``vx_mps`` inputs and the acceleration (the backward
@@ -498,6 +535,7 @@ class NarxModel(RegressorModel):
         derived=None,
         output_limit=None,
         hold_envelope=False,
+        omega_from_speed_radps_per_mps=None,
     ):
         self.na = na
         self.nb = nb
@@ -522,6 +560,7 @@ class NarxModel(RegressorModel):
         self.derived = derived
         self.output_limit = output_limit
         self.hold_envelope = hold_envelope
+        self.omega_from_speed_radps_per_mps = omega_from_speed_radps_per_mps
 
     def size_for(self, n_inputs: int) -> tuple[Orders, int]:
         self._check_hyperparameters()
@@ -559,6 +598,7 @@ class NarxModel(RegressorModel):
             "derived": self._derived_params(),
             "output_limit": _limit_params(self.output_limit),
             "hold_envelope": self.hold_envelope,
+            "omega_from_speed_radps_per_mps": self.omega_from_speed_radps_per_mps,
         }
 
     def _check_hyperparameters(self) -> None:
@@ -593,6 +633,7 @@ class NarxModel(RegressorModel):
             v = getattr(self, name)
             if v is not None and not is_count(v, 1):
                 raise IdentError(f"{name}: got {v!r}; expected None or an integer >= 1")
+        self._check_omega_from_speed()
         for name in ("one_step_feedback", "select_with_train", "hold_envelope"):
             if not isinstance(getattr(self, name), (bool, np.bool_)):
                 raise IdentError(f"{name}: got {getattr(self, name)!r}; expected a bool")

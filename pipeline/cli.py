@@ -244,10 +244,11 @@ TRAIN_HYPERPARAMETERS = {
     "tyre_limit": ("bool", "hold a road_friction model's output at the tyres' limit (default on)"),
     "hold_envelope": ("bool", "hold the output within the data's car's torque envelope, the network's own "
                               "output still checked against it (default on)"),
-    "omega_from_speed": ("bool", "take the motor-speed input as the vehicle speed through the data's car's "
-                                 "reduction in every dataset, as a log without a motor-speed channel has it "
-                                 "(simulated motor speed carries the tyre slip, and with it the moment; "
-                                 "evaluate does the same; default off)"),
+    "omega_from_speed": ("bool", "the models read the motor-speed input as the vehicle speed through the data's "
+                                 "car's reduction, as a log without a motor-speed channel has it (simulated motor "
+                                 "speed carries the tyre slip, and with it the moment), in training, evaluate and "
+                                 "every export (default: on where a training log's motor speed is derived from "
+                                 "its speed, else off)"),
 }
 
 

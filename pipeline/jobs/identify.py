@@ -21,8 +21,8 @@ import numpy as np
 
 import evtorque.ident.plots as plots
 from evtorque.ident.data import DEFAULT_INPUTS, DEFAULT_OUTPUT, IdentData
-from evtorque.ident.derived import (FRICTION, FULL_PEDAL, SOURCES, SPEED, TYRE_LIMIT, FullPedalMoment, TorqueEnvelope,
-                           TyreLimit)
+from evtorque.ident.derived import (FRICTION, FULL_PEDAL, OMEGA, SOURCES, SPEED, TYRE_LIMIT, FullPedalMoment,
+                                    TorqueEnvelope, TyreLimit)
 from evtorque.ident.errors import IdentError
 from evtorque.ident.export import export_c, export_json
 from evtorque.ident.fmu import export_fmu
@@ -105,8 +105,13 @@ DEFAULT_OPTIONS = {
 }
 # the keyword options of NarxModel, read from its signature (one list, not retyped here); the
 # derived inputs and the output limit come from the inputs and the data's car, not from options
-_NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters) - {"derived", "output_limit"}
-OMEGA_FROM_SPEED = "omega_from_speed"  # the motor-speed input as the vehicle speed through the reduction
+# (and the reduction that turns the speed into the motor speed comes from the car, by omega_from_speed)
+_NARX_OPTIONS = frozenset(inspect.signature(NarxModel).parameters) - {"derived", "output_limit",
+                                                                      "omega_from_speed_radps_per_mps"}
+# the motor-speed input as the vehicle speed through the car's reduction: true, false, or None (the
+# default: true where a training dataset's motor speed is itself derived from its speed, a log
+# without a motor-speed channel, so that every dataset is read as that log was measured)
+OMEGA_FROM_SPEED = "omega_from_speed"
 TRAIN_OPTIONS = _NARX_OPTIONS | {"inputs", "output", "figures", "tyre_limit", OMEGA_FROM_SPEED}  # train's keywords (batch files too)
 
 
@@ -308,7 +313,7 @@ class TrainOptions:
     output: str
     figures: bool
     tyre_limit: bool
-    omega_from_speed: bool  # the motor-speed input taken as the vehicle speed through the reduction
+    omega_from_speed: bool | None  # the motor-speed input as the vehicle speed through the reduction (None: auto)
     narx_given: dict  # the NarxModel keywords given
     narx: dict  # the NarxModel keywords: the defaults and the given ones
 
@@ -327,9 +332,9 @@ def check_train_options(options: dict) -> TrainOptions:
     measured = tuple(n for n in inputs if n != FULL_PEDAL)
     make_figures = opts.pop("figures", True)
     tyre_limit = opts.pop("tyre_limit", True)
-    omega_from_speed = opts.pop(OMEGA_FROM_SPEED, False)
+    omega_from_speed = opts.pop(OMEGA_FROM_SPEED, None)
     for name, value in (("figures", make_figures), ("tyre_limit", tyre_limit), (OMEGA_FROM_SPEED, omega_from_speed)):
-        if not isinstance(value, bool):
+        if not isinstance(value, bool) and not (name == OMEGA_FROM_SPEED and value is None):
             raise InputError(f"option {name}: got {value!r}; expected true or false")
     if omega_from_speed and not set(SOURCES) <= set(measured):
         raise InputError(f"option {OMEGA_FROM_SPEED}: inputs {list(inputs)}; expected {' and '.join(SOURCES)} among "
@@ -400,13 +405,7 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
     train_sets = [read_ident_dataset(p, measured, output) for p in train_paths]
     val_sets = [read_ident_dataset(p, measured, output) for p in val_paths]
     test_sets = [read_ident_dataset(p, measured, output) for p in test_paths]
-    rolling = None
-    if o.omega_from_speed:  # every dataset as a log without a motor-speed channel has it
-        rolling = {"radps_per_mps": _one_car(train_sets, _reduction_radps_per_mps,
-                                             f"({OMEGA_FROM_SPEED} takes the motor speed as the vehicle speed "
-                                             "through the car's gear and wheel)", lambda k: f"reduction {k:g} rad/m")}
-        for d in train_sets + val_sets + test_sets:
-            _rolling_motor_speed(d, rolling["radps_per_mps"])
+    rolling = _omega_from_speed(o, train_sets)
     derived, inputs_note = None, None
     if FULL_PEDAL in inputs:
         try:
@@ -431,8 +430,10 @@ def train(train_paths, val_paths, out_dir, *, test_paths=(), overwrite: bool = F
             inputs_note = "; ".join(n for n in (inputs_note, f"{TYRE_LIMIT} left out: {exc}") if n)
     _label(train_sets, reserved=("train",))  # reported as train:<label>
     _label(val_sets + test_sets, reserved=("train",))
-    arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"], derived=derived)
-    narx = NarxModel(**narx_opts, derived=derived, output_limit=output_limit)
+    k_roll = None if rolling is None else rolling["radps_per_mps"]
+    arx = ArxModel(na=narx_opts["na"], nb=narx_opts["nb"], nk=narx_opts["nk"], derived=derived,
+                   omega_from_speed_radps_per_mps=k_roll)
+    narx = NarxModel(**narx_opts, derived=derived, output_limit=output_limit, omega_from_speed_radps_per_mps=k_roll)
     envelope, envelope_note = _torque_envelope(train_sets)
     arx.envelope_ = narx.envelope_ = envelope  # the free runs are checked against it (metrics)
     try:
@@ -565,20 +566,37 @@ def _reduction_radps_per_mps(vehicle: dict) -> float:
     return p.gear_ratio / p.wheel_radius_m
 
 
-def _rolling_motor_speed(d: _Dataset, radps_per_mps: float) -> None:
-    """The dataset's motor-speed input replaced by its vehicle speed times the reduction (in place).
+def motor_speed_derived(meta: dict) -> bool:
+    """Whether a dataset's motor speed was derived from its vehicle speed (the metadata's
+    ``log.derived`` of `pipeline.logs.importer`: a log without a motor-speed channel)."""
+    try:
+        return OMEGA in (json.loads(meta.get("log") or "{}").get("derived") or {})
+    except (TypeError, ValueError, AttributeError):
+        return False  # not a log's metadata
+
+
+def _omega_from_speed(o: TrainOptions, train_sets: list[_Dataset]) -> dict | None:
+    """The models' reduction for reading the motor speed as the vehicle speed (``radps_per_mps``,
+    with ``why``), or None.
 
     A simulated car's motor speed carries its tyres' slip, and the slip carries the moment: a
     network given motor and vehicle speed reads the torque off their ratio (fitted to the i3's
     simulated laps, 29.8 % on its measured trips, whose motor speed the import derives from the
-    speed). A logger without a motor-speed channel records this one (`pipeline.logs.importer`)."""
-    parts = []
-    for part in d.parts:
-        i_w, i_v = (part.input_names.index(c) for c in SOURCES)
-        u = part.u.copy()
-        u[:, i_w] = u[:, i_v] * radps_per_mps
-        parts.append(dataclasses.replace(part, u=u))
-    d.parts = parts
+    speed). A log without a motor-speed channel has none (`pipeline.logs.importer`); so by
+    default (``omega_from_speed`` None) a training that has such a log reads every dataset so."""
+    logs = [d.name for d in train_sets if motor_speed_derived(d.meta)]
+    if o.omega_from_speed is False or (o.omega_from_speed is None and not (logs and set(SOURCES) <= set(o.measured))):
+        return None
+    if o.omega_from_speed:
+        why = f"{OMEGA_FROM_SPEED} given"
+    else:
+        why = (f"{len(logs)} of {len(train_sets)} training datasets derive their motor speed from their speed "
+               f"(a log without a motor-speed channel: {logs[0]}{', ...' if len(logs) > 1 else ''}); every dataset "
+               f"is read so ({OMEGA_FROM_SPEED} false: as they are)")
+    k = _one_car(train_sets, _reduction_radps_per_mps,
+                 f"({OMEGA_FROM_SPEED} takes the motor speed as the vehicle speed through the car's gear and wheel"
+                 + ("" if o.omega_from_speed else f"; {why}") + ")", lambda k: f"reduction {k:g} rad/m")
+    return {"radps_per_mps": k, "why": why}
 
 
 def _full_pedal_moment(train_sets: list[_Dataset], inputs: tuple) -> FullPedalMoment:
@@ -695,6 +713,10 @@ def _load_models(model_dir) -> dict:
             model = load_model(d)
         except IdentError as exc:
             raise InputError(str(exc)) from None
+        rolling = (model.provenance_.get("options") or {}).get(OMEGA_FROM_SPEED)
+        if rolling and model.omega_from_speed_radps_per_mps is None:
+            # trained before the models read the motor speed so themselves (train rewrote the data then)
+            model.omega_from_speed_radps_per_mps = float(rolling["radps_per_mps"])
         models[MODEL_KEYS[model.kind]] = model
     return models
 
@@ -728,10 +750,7 @@ def evaluate(model_dir, data_paths, out_dir, *, figures: bool = True, overwrite:
         raise InputError("data_paths: no dataset given; expected at least one Parquet file")
     check_output_dir(out_dir, "evaluate", overwrite=overwrite, inputs=[*paths, model_dir])
     sets = [read_ident_dataset(p, ref.input_names_, ref.output_name_) for p in paths]
-    rolling = ref.provenance_.get("options", {}).get(OMEGA_FROM_SPEED)  # load_model sets provenance_
-    if rolling:  # the data as the model was trained on them (train's omega_from_speed)
-        for d in sets:
-            _rolling_motor_speed(d, float(rolling["radps_per_mps"]))
+    rolling = ref.provenance_.get("options", {}).get(OMEGA_FROM_SPEED)  # the models read the data so themselves
     _check_lengths(sets, max(m.window_ for m in models.values()), ref.output_name_)
     _label(sets)
     with blas_threads(int(getattr(models.get("narx", ref), "n_threads", 1) or 1)):  # as the training had it

@@ -111,7 +111,9 @@ def _logs_summary(metrics: dict, model_dir: Path, log_train, log_test) -> dict:
             "held_out_narx": per_log,
             "held_out_median_fit_pct": statistics.median(fits) if fits else None,
             "held_out_median_pearson_r": statistics.median(rs) if rs else None,
-            "held_out_envelope_exceeded": sorted(n for n, m in per_log.items() if m["envelope_exceeded"])}
+            "held_out_envelope_exceeded": sorted(n for n, m in per_log.items() if m["envelope_exceeded"]),
+            # how the models read the motor speed (train's omega_from_speed: on by default where the logs derive it)
+            "omega_from_speed": metrics.get("omega_from_speed")}
 
 
 def _run_stages(out: Path, *, scenario, seed, cycles, duration_s, train_options, fill_rounds, vehicle, regen, logs,

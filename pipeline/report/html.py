@@ -425,8 +425,12 @@ def _identification_section(run: Path, model_dir: Path, metrics: dict | None) ->
     if metrics:
         fits, others = model_figures(model_dir, [f for f in metrics.get("figures", [])
                                                  if isinstance(f, str) and ("narx" in f or "train_linear" in f)])
+        rolling = metrics.get("omega_from_speed")
+        rolling = (f"<p>The models read the motor speed as the vehicle speed x {rolling['radps_per_mps']:.4g} rad/m "
+                   f"(a rolling wheel): {html.escape(str(rolling.get('why', '')))}.</p>"
+                   if isinstance(rolling, dict) and "radps_per_mps" in rolling else "")
         return (f"<p>NARX structure: "
-                f"{html.escape(json.dumps(metrics.get('structure', {}).get('narx', {})))}</p>"
+                f"{html.escape(json.dumps(metrics.get('structure', {}).get('narx', {})))}</p>{rolling}"
                 f"{fmu}<div class='figs'>{fits}{others}</div>")
     if (model_dir / FMU_FILE).exists():
         return fmu

@@ -107,3 +107,37 @@ def test_export_errors(three_input_narx, tmp_path):
         export_c(model, tmp_path / "x.c", prefix="1abc")
     src, hdr = export_c(model, tmp_path / "plain")
     assert (src.name, hdr.name) == ("plain.c", "plain.h")
+
+
+def test_a_model_that_reads_the_motor_speed_off_the_speed_does_so_in_c(torque_like_data, tmp_path):
+    """omega_from_speed_radps_per_mps: the model reads omega as vx x the reduction in fit, simulate
+    and its C export alike (the derived full-pedal moment and the envelope's hold at that omega),
+    whatever the omega channel holds: a lap with slip and the same lap rolling give the same free
+    run, in Python and in C; without it the slip is another input."""
+    import dataclasses
+
+    from evtorque.ident.derived import FullPedalMoment, TorqueEnvelope
+
+    train, val = torque_like_data
+    k = 9.665 / 0.339  # the i3's gear over its wheel, rad/s per m/s
+    vx = np.abs(train.u[:, 2]) + 1.0
+    rolling = dataclasses.replace(train, u=np.column_stack([train.u[:, 0], vx * k, vx]))
+    slipping = dataclasses.replace(rolling, u=rolling.u * [1.0, 1.0, 1.0] + np.outer(1e-3 * train.y, [0, 1, 0]))
+    derived = {"full_pedal_nm": FullPedalMoment(280.0, 80_000.0, 1100.0, 40.0, 120.0)}
+    model = NarxModel(na=2, nb=2, nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5,
+                      derived=derived, hold_envelope=True, omega_from_speed_radps_per_mps=k)
+    model.envelope_ = TorqueEnvelope(60.0, 80_000.0)  # tight: the hold acts on this data
+    model.fit(slipping)
+    sim = model.simulate(slipping)
+    np.testing.assert_array_equal(sim, model.simulate(rolling))  # the channel's slip is not read
+    assert np.max(sim[model.window_:]) <= 60.0 + 1e-9 and np.max(model.simulate(slipping, envelope=False)) > 60.0
+    c_out = _run_c(model, slipping, tmp_path, "evt_narx")
+    assert np.max(np.abs(c_out - sim)) < 1e-9
+    assert model.get_params()["omega_from_speed_radps_per_mps"] == k
+    assert export_json(model, tmp_path / "w.json") and "omega_radps := vx_mps * " in json.loads(
+        (tmp_path / "w.json").read_text())["equation"]
+    plain = NarxModel(na=2, nb=2, nk=0, units=3, one_step_iters=30, horizons=(20,), free_run_iters=5,
+                      derived=derived).fit(slipping)
+    assert not np.array_equal(plain.simulate(slipping), plain.simulate(rolling))
+    with pytest.raises(Exception, match=r"omega_from_speed_radps_per_mps: got -1.0; expected None or a reduction"):
+        NarxModel(omega_from_speed_radps_per_mps=-1.0).fit(slipping)

@@ -234,7 +234,7 @@ def test_omega_from_speed_trains_and_evaluates_on_the_rolling_motor_speed(torque
     val = write_dataset(tmp_path / "val.parquet", val_data, "artemis-motorway130", metadata=meta)
     quick = dict(QUICK, restarts=1, figures=False)
     doc = train([slipping], [val], tmp_path / "m", omega_from_speed=True, **quick)
-    assert doc["omega_from_speed"] == {"radps_per_mps": pytest.approx(k, rel=1e-12)}
+    assert doc["omega_from_speed"] == {"radps_per_mps": pytest.approx(k, rel=1e-12), "why": "omega_from_speed given"}
     assert json.loads((tmp_path / "m" / "narx" / "model.json").read_text())["provenance"]["options"][
         "omega_from_speed"] == doc["omega_from_speed"]
     ev = evaluate(tmp_path / "m", [slipping, rolling], tmp_path / "ev")
@@ -242,11 +242,23 @@ def test_omega_from_speed_trains_and_evaluates_on_the_rolling_motor_speed(torque
     for key in ("fit_sim_pct", "rmse_nm", "pearson_r"):
         assert ev["narx"]["lap_slip"][key] == ev["narx"]["lap"][key]  # the slip is not seen
         assert ev["narx"]["lap_slip"][key] == pytest.approx(doc["narx"]["train"][key], rel=1e-9)
+    # the model reads the data so itself: its export too (tests/ident/test_export.py)
+    model = json.loads((tmp_path / "m" / "narx" / "model.json").read_text())
+    assert model["hyperparameters"]["omega_from_speed_radps_per_mps"] == pytest.approx(k, rel=1e-12)
     # without the option the same lap with slip is another input to the model
     plain = train([slipping], [val], tmp_path / "p", **quick)
     assert plain["omega_from_speed"] is None
     ev_plain = evaluate(tmp_path / "p", [slipping, rolling], tmp_path / "evp")
     assert ev_plain["narx"]["lap_slip"]["rmse_nm"] != ev_plain["narx"]["lap"]["rmse_nm"]
+    # by default a training with a log whose motor speed the import derived from its speed reads
+    # every dataset so (the laps' slip would be an input the log never has); false: as they are
+    log_meta = {**meta, "log": json.dumps({"derived": {"omega_radps": "vx_mps x gear_ratio / wheel_radius_m"}})}
+    log = write_dataset(tmp_path / "log.parquet", train_data, "measured/TripX", metadata=log_meta,
+                        vx_mps=vx, omega_radps=vx * k)
+    auto = train([log, slipping], [val], tmp_path / "a", **quick)
+    assert auto["omega_from_speed"]["radps_per_mps"] == pytest.approx(k, rel=1e-12)
+    assert auto["omega_from_speed"]["why"].startswith("1 of 2 training datasets derive their motor speed")
+    assert train([log, slipping], [val], tmp_path / "n", omega_from_speed=False, **quick)["omega_from_speed"] is None
     # refused: data of no known car, inputs without the motor speed, a value that is no bool
     logger = write_dataset(tmp_path / "logger.parquet", train_data, "logger")
     with pytest.raises(InputError, match=r"logger.parquet: metadata vehicle: missing; .*omega_from_speed"):

@@ -178,6 +178,10 @@ def test_the_main_job_with_a_car_and_its_logs(tmp_path, small_scenario):
     assert list(block["held_out_narx"]) == ["measured/Trip3"]
     assert block["held_out_median_fit_pct"] == block["held_out_narx"]["measured/Trip3"]["fit_sim_pct"]
     assert json.loads((out / "run.json").read_text())["logs"] == json.loads(json.dumps(block))
+    # the logs have no motor-speed channel: the filled stretches' motor speed is read as theirs is
+    assert block["omega_from_speed"]["why"].startswith("3 of 4 training datasets derive their motor speed")
+    assert "The models read the motor speed as the vehicle speed x 28.51 rad/m (a rolling wheel): 3 of 4" in (
+        out / "report.html").read_text()
     cov_logs = json.loads((out / "coverage_logs" / "coverage.json").read_text())
     assert [d["name"] for d in cov_logs["datasets"]] == ["measured/Trip0", "measured/Trip1", "measured/Trip2"]
     assert cov_logs["vehicle"] == "bmw_i3_60ah"
