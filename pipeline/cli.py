@@ -318,7 +318,8 @@ def cmd_run(args) -> int:
     out = check_output_dir(args.out, "run", overwrite=args.overwrite)  # before the long work
     summary = run_main_job(out, **({} if args.fill_rounds is None else {"fill_rounds": args.fill_rounds}),
                            vehicle=args.vehicle, regen=args.regen, logs=args.logs or (), holdout_logs=args.holdout,
-                           dyno=args.dyno, driver=args.driver, soc_pct=args.soc, overwrite=args.overwrite)
+                           dyno=args.dyno, driver=args.driver, soc_pct=args.soc,
+                           train_options=_given_hyperparameters(args) or None, overwrite=args.overwrite)
     lap = summary["lap"]
     print(f"main job -> {out} ({summary['wall_s']:.0f} s)")
     print(f"  lap dataset: {out / 'lap' / 'dataset.parquet'} ({lap['samples']} samples, "
@@ -593,6 +594,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="train on the simulated data's dynamometer runs too (evtorque dyno): the models learn the "
                    "torque from the pedal, not from the acceleration, and carry over to the real car")
     _driver_options(p)
+    _train_hyperparameter_options(p)  # the training's, as evtorque train takes them
     _overwrite_option(p)
     p.set_defaults(func=cmd_run)
 

@@ -60,6 +60,9 @@ def run_main_job(out_dir: str | Path, *, scenario: str | Path = DEFAULT_SCENARIO
         raise InputError(f"fill_rounds: got {fill_rounds!r}; expected a whole number of rounds, 0..{MAX_ROUNDS}")
     if holdout_logs and not logs:
         raise InputError("holdout_logs: given without logs; expected --holdout with --logs")
+    from evtorque.pipeline.jobs.identify import check_train_options
+
+    check_train_options(dict(train_options or {}))  # before the long work, not after a lap
     with replacing_output(out_dir, "run", overwrite=overwrite) as out:
         return _run_stages(out, scenario=scenario, seed=seed, cycles=cycles, duration_s=duration_s,
                            train_options=train_options, fill_rounds=fill_rounds, vehicle=vehicle, regen=regen,

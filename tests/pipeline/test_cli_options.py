@@ -70,3 +70,18 @@ def test_the_progress_of_a_short_run_ends_at_its_duration(caplog):
     got = [(r.progress["done"], r.progress["total"], r.progress["unit"]) for r in caplog.records]
     assert got == [(300.0, 600.0, "s"), (600.0, 600.0, "s"), (4000.0, 12_000.0, "m")]
     assert caplog.records[0].getMessage() == "SUMO lap, seed 3: 4.0 km, t = 300 s"
+
+
+def test_the_main_job_takes_the_trainings_options_and_checks_them_first(tmp_path, capsys):
+    """`evtorque run` takes train's hyperparameters (a car's simulation-only recipe, say), spelt as
+    train spells them, and refuses a bad one before any lap is driven."""
+    from evtorque.pipeline.cli import _given_hyperparameters
+
+    run = dict(_subparsers(build_parser()))[("run",)]
+    args = run.parse_args(["--omega-from-speed", "--nb", "12", "1", "1", "1", "--units", "20"])
+    assert _given_hyperparameters(args) == {"omega_from_speed": True, "nb": [12, 1, 1, 1], "units": 20}
+    assert _given_hyperparameters(run.parse_args([])) == {}
+    assert main(["run", "--out", str(tmp_path / "r"), "--nb", "0"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "nb" in err[0] and "expected" in err[0]
+    assert not (tmp_path / "r").exists()
