@@ -412,3 +412,29 @@ def test_a_friction_input_left_unconnected_is_a_dry_road(tmp_path):
     ref = python_warm(model, dry)
     assert np.max(np.abs(res["torque_nm"][1:] - ref)) < 1e-9
     assert np.max(ref) > 50.0  # the dry road's moment, not one held near 0
+
+
+def test_a_model_that_reads_the_motor_speed_off_the_speed_does_so_in_the_fmu(lap, tmp_path):
+    """train --omega-from-speed: the unit reads omega_radps as vx_mps through the car's reduction,
+    as train and evaluate do, so a motor speed with 5 % slip in it gives the very free run of the
+    recorded one (in the FMU and in Python), and its description says so."""
+    _need_compiler()
+    train([lap[0]], [], tmp_path / "m", omega_from_speed=True, **SMALL)
+    model = load_model(tmp_path / "m" / "narx")
+    k = model.omega_from_speed_radps_per_mps
+    u = lap[1].u[:600]
+    i_w, i_v = (list(lap[1].input_names).index(c) for c in ("omega_radps", "vx_mps"))
+    assert k == pytest.approx(np.median(u[u[:, i_v] > 5, i_w] / u[u[:, i_v] > 5, i_v]), rel=0.02)  # the car's
+    slipping = u.copy()
+    slipping[:, i_w] *= 1.05
+    path = tmp_path / "narx.fmu"
+    export(tmp_path / "m", "fmu", path)
+    ts = model.sample_time_s_
+    runs = [simulate_fmu(str(path), input=_signals(x, ts, lap[1].input_names), stop_time=len(x) * ts,
+                         output_interval=ts)["torque_nm"][1:] for x in (u, slipping)]
+    ref = python_warm(model, u)
+    assert np.ptp(ref) > 20.0
+    np.testing.assert_array_equal(runs[0], runs[1])  # the motor-speed input is not read
+    assert np.max(np.abs(runs[1] - python_warm(model, slipping))) < 1e-9
+    assert np.max(np.abs(runs[0] - ref)) < 1e-9
+    assert f"reading omega_radps as vx_mps x {k:g} rad/m" in read_model_description(str(path)).description
