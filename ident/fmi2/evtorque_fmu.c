@@ -501,7 +501,19 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real currentCommunicationPoin
         return fmi2Error;
     }
     n = (long)k;
-    for (i = 0; i < n; ++i) c->y = EVT_FMU_STEP(&c->model, c->u);
+    for (i = 0; i < n; ++i) {
+        c->y = EVT_FMU_STEP(&c->model, c->u);
+        /* the free run diverged (the network's own output, y_hist[0], is what a hold within the
+         * envelope would hide): no number to hand on, and none after it */
+        if (!isfinite(c->y) || !isfinite(c->model.y_hist[0])) {
+            say(c, fmi2Error, "fmi2DoStep: the model's free run diverged at t = %.17g s (the network's "
+                "output is not finite); expected a model that is stable at these inputs: the unit stops here",
+                now + (double)i * ts);
+            c->steps += (double)i;
+            c->mode = MODE_ERROR;
+            return fmi2Error;
+        }
+    }
     c->steps += k;
     return fmi2OK;
 }

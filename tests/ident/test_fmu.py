@@ -438,3 +438,34 @@ def test_a_model_that_reads_the_motor_speed_off_the_speed_does_so_in_the_fmu(lap
     assert np.max(np.abs(runs[1] - python_warm(model, slipping))) < 1e-9
     assert np.max(np.abs(runs[0] - ref)) < 1e-9
     assert f"reading omega_radps as vx_mps x {k:g} rad/m" in read_model_description(str(path)).description
+
+
+def test_a_free_run_that_diverges_stops_the_unit_with_an_error(trained, lap, tmp_path):
+    """A network whose free run runs away (here: its own output fed back with a gain of 3) is not
+    handed on as a number: the hold within the envelope would show the envelope's bound, Python's
+    metrics report it as left; the unit says where it diverged and refuses to go on."""
+    _need_compiler()
+    from evtorque.ident.fmu import export_fmu
+
+    model = load_model(trained[0] / "narx")
+    model.params_.linear[0] = 3.0  # y(t-1) in normalised units: unstable
+    u = lap[1].u[:800]
+    data = IdentData(u, np.zeros(len(u)), "run", input_names=model.input_names_, output_name=model.output_name_,
+                     sample_time_s=model.sample_time_s_)
+    with np.errstate(all="ignore"):
+        own, held = model.simulate(data, envelope=False), model.simulate(data)
+    # the network runs away, and for a while the held output shows the envelope's bound instead
+    assert (np.isfinite(held) & ~(np.abs(own) < 1e6)).any()
+    path = tmp_path / "runaway.fmu"
+    export_fmu(model, path)
+    s = _Slave((extract(str(path)), read_model_description(str(path))))
+    with pytest.raises(FMICallException) as stopped:
+        s.run(u, model.sample_time_s_)
+    assert stopped.value.status == fmi2Error
+    said = [m for status, m in s.messages if status == fmi2Error]
+    assert len(said) == 1 and re.fullmatch(r"fmi2DoStep: the model's free run diverged at t = [0-9.e+-]+ s \(the "
+                                           r"network's output is not finite\); expected a model that is stable "
+                                           r"at these inputs: the unit stops here", said[0])
+    with pytest.raises(FMICallException):  # and it does not go on
+        s.fmu.doStep(0.0, model.sample_time_s_)
+    s.fmu.freeInstance()
