@@ -48,7 +48,7 @@ def model_document(model) -> dict:
     """Everything needed to evaluate the model elsewhere, as plain JSON values."""
     _check_model(model)
     p = model.params_
-    k = getattr(model, "omega_from_speed_radps_per_mps", None)
+    k = model.omega_from_speed_radps_per_mps
     rolling = "" if k is None else f"{OMEGA} := {SPEED} * {float(k)!r} (the channel's value is not used); "
     return {
         "format": JSON_FORMAT_NAME,
@@ -145,7 +145,7 @@ def c_sources(model, prefix: str, source_name: str) -> tuple[str, str]:
         limit_push = f"    s->vx_prev = u[{i_v}];\n"
         limit_note = (f"\n * Output held at the tyres' limit at {FRICTION}, {SPEED} and the acceleration (backward difference"
                       "\n * of vx); the uncut output is fed back.")
-    rolling = getattr(model, "omega_from_speed_radps_per_mps", None)
+    rolling = model.omega_from_speed_radps_per_mps
     # the motor speed as the model reads it (RegressorModel.as_modelled): the channel, or the speed times the reduction
     omega_c = (f"u[{model.input_names_.index(OMEGA)}]" if rolling is None
                else f"({float(rolling)!r} * u[{model.input_names_.index(SPEED)}])")

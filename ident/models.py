@@ -67,13 +67,6 @@ class RegressorModel:
         u[:, names.index(OMEGA)] = u[:, names.index(SPEED)] * float(k)
         return dataclasses.replace(data, u=u)
 
-    def _check_omega_from_speed(self) -> None:
-        k = self.omega_from_speed_radps_per_mps
-        if k is not None and (isinstance(k, bool) or not isinstance(k, (int, float, np.floating))
-                              or not (np.isfinite(k) and k > 0)):
-            raise IdentError(f"omega_from_speed_radps_per_mps: got {k!r}; expected None or a reduction > 0, "
-                             "rad/s per m/s")
-
     def _planned_params(self, orders: Orders) -> int:
         """Parameters a fit with these orders will have (offset + linear part)."""
         return 1 + orders.n_regressors
@@ -107,7 +100,11 @@ class RegressorModel:
 
     def _check_hyperparameters(self) -> None:
         """Hyperparameters beside the orders (the motor speed's source here)."""
-        self._check_omega_from_speed()
+        k = self.omega_from_speed_radps_per_mps
+        if k is not None and (isinstance(k, bool) or not isinstance(k, (int, float, np.floating))
+                              or not (np.isfinite(k) and k > 0)):
+            raise IdentError(f"omega_from_speed_radps_per_mps: got {k!r}; expected None or a reduction > 0, "
+                             "rad/s per m/s")
 
     def _check_fitted(self, action: str) -> None:
         if not hasattr(self, "params_"):
@@ -190,7 +187,6 @@ class RegressorModel:
         return input_regressors(u_n, self.orders_), y_n
 
     def _setup(self, datasets, argname: str) -> list[IdentData]:
-        self._check_omega_from_speed()
         items = [self.as_modelled(d) for d in as_dataset_list(datasets, argname)]
         features = [self._features(d) for d in items]
         self.orders_ = Orders.from_spec(self.na, self.nb, self.nk, features[0].n_inputs)
@@ -381,6 +377,7 @@ class ArxModel(RegressorModel):
         IdentError
             Bad orders, data shorter than the regressor window or constant channels.
         """
+        self._check_hyperparameters()
         items = self._setup(datasets, "datasets")
         t0 = time.perf_counter()
         x, target = _stacked_rows(self, items)
@@ -633,7 +630,7 @@ class NarxModel(RegressorModel):
             v = getattr(self, name)
             if v is not None and not is_count(v, 1):
                 raise IdentError(f"{name}: got {v!r}; expected None or an integer >= 1")
-        self._check_omega_from_speed()
+        super()._check_hyperparameters()
         for name in ("one_step_feedback", "select_with_train", "hold_envelope"):
             if not isinstance(getattr(self, name), (bool, np.bool_)):
                 raise IdentError(f"{name}: got {getattr(self, name)!r}; expected a bool")

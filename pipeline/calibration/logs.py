@@ -8,7 +8,6 @@ that is not measured (a simulated lap) is refused: a calibration fits a car to i
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,7 +16,7 @@ import pandas as pd
 
 from evtorque.pipeline.dataset.io import SEGMENT_COLUMN, dataset_paths, read_dataset
 from evtorque.pipeline.errors import InputError
-from evtorque.pipeline.logs.importer import is_log_name, log_name, log_paths, read_log
+from evtorque.pipeline.logs.importer import import_info, is_log_name, log_name, log_paths, read_log
 from evtorque.vehicle.calibration import LogSegment
 
 _NEEDED = ["t_s", "vx_mps", "pedal_pct", "torque_nm"]
@@ -61,11 +60,8 @@ def _from_dataset(path: Path) -> MeasuredLog:
     if ds.meta.get("measured") != "true" and not str(ds.meta.get("source", "")).startswith("measured/"):
         raise InputError(f"{path}: source {ds.meta.get('source')!r} is not a measured log; expected the datasets of "
                          "evtorque log import (or the logger exports themselves)")
-    try:
-        info = json.loads(ds.meta.get("log", "{}"))
-    except ValueError:
-        info = {}
-    derived = info.get("derived", {}) if isinstance(info, dict) else {}
+    info = import_info(ds.meta)
+    derived = info.get("derived", {})
     name = str(ds.meta.get("source", path.parent.name)).removeprefix("measured/")
     frame = ds.frame
     bad = [c for c in _NEEDED if not np.isfinite(frame[c].to_numpy(dtype=float)).all()]
@@ -75,7 +71,7 @@ def _from_dataset(path: Path) -> MeasuredLog:
     omega_derived = "omega_radps" in derived
     return MeasuredLog(name, path, _frame_segments(name, frame, omega_derived), omega_derived,
                        {"source": "dataset", "derived": derived,
-                        "cut_seconds_by_signal": info.get("cut_seconds_by_signal", {}) if isinstance(info, dict) else {}})
+                        "cut_seconds_by_signal": info.get("cut_seconds_by_signal", {})})
 
 
 def _from_export(path: Path, vehicle, columns, units) -> MeasuredLog:

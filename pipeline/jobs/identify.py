@@ -33,6 +33,7 @@ from evtorque.ident.threads import blas_threads
 from evtorque.pipeline.dataset.io import SEGMENT_COLUMN, dataset_paths, distinct_names, read_dataset
 from evtorque.pipeline.dataset.schema import DATASET_COLUMNS, MOMENT_COLUMNS
 from evtorque.pipeline.errors import InputError, read_json_file
+from evtorque.pipeline.logs.importer import import_info
 from evtorque.pipeline.outputs import check_output_dir, relative_path, slug, staged_output, write_json
 
 MODEL_KEYS = {"arx": "linear", "narx": "narx"}
@@ -566,15 +567,6 @@ def _reduction_radps_per_mps(vehicle: dict) -> float:
     return p.gear_ratio / p.wheel_radius_m
 
 
-def motor_speed_derived(meta: dict) -> bool:
-    """Whether a dataset's motor speed was derived from its vehicle speed (the metadata's
-    ``log.derived`` of `pipeline.logs.importer`: a log without a motor-speed channel)."""
-    try:
-        return OMEGA in (json.loads(meta.get("log") or "{}").get("derived") or {})
-    except (TypeError, ValueError, AttributeError):
-        return False  # not a log's metadata
-
-
 def _omega_from_speed(o: TrainOptions, train_sets: list[_Dataset]) -> dict | None:
     """The models' reduction for reading the motor speed as the vehicle speed (``radps_per_mps``,
     with ``why``), or None.
@@ -584,7 +576,8 @@ def _omega_from_speed(o: TrainOptions, train_sets: list[_Dataset]) -> dict | Non
     simulated laps, 29.8 % on its measured trips, whose motor speed the import derives from the
     speed). A log without a motor-speed channel has none (`pipeline.logs.importer`); so by
     default (``omega_from_speed`` None) a training that has such a log reads every dataset so."""
-    logs = [d.name for d in train_sets if motor_speed_derived(d.meta)]
+    # a log without a motor-speed channel: its import derived the motor speed from the speed
+    logs = [d.name for d in train_sets if OMEGA in (import_info(d.meta).get("derived") or {})]
     if o.omega_from_speed is False or (o.omega_from_speed is None and not (logs and set(SOURCES) <= set(o.measured))):
         return None
     if o.omega_from_speed:

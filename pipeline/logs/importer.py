@@ -20,6 +20,7 @@ The input files are only read (their SHA-256 is recorded).
 from __future__ import annotations
 
 import glob
+import json
 import logging
 import os
 import time
@@ -39,6 +40,16 @@ _log = logging.getLogger(__name__)
 
 LOG_SUFFIXES = (".csv", ".txt", ".tsv", ".dat", ".log")
 COMPRESSED = (".gz", ".bz2", ".xz")
+
+
+def import_info(meta: dict) -> dict:
+    """What the import recorded in a dataset's metadata (``log``: the file, its columns, the
+    ``derived`` ones and how, the cuts); {} for a dataset that no log import wrote."""
+    try:
+        info = json.loads(meta.get("log") or "{}")
+    except (TypeError, ValueError):
+        return {}
+    return info if isinstance(info, dict) else {}
 
 
 def log_paths(items) -> list[Path]:
